@@ -1,0 +1,128 @@
+"""The ``askhelp`` command line.
+
+Each command is a thin shell over a library function; errors in user input
+(scenario files, gate specs, paths) are printed as one clear message with a
+non-zero exit, never as a traceback.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from dataclasses import replace
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from app.scenarios.loader import ScenarioError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_show_locals=False,
+                  help="askhelp: point-goal navigation that learns when to ask a human for help.")
+scenarios_app = typer.Typer(no_args_is_help=True, help="Generate and validate scenario files.")
+app.add_typer(scenarios_app, name="scenarios")
+
+
+def _fail(message: str, code: int = 2) -> None:
+    typer.secho(f"error: {message}", fg=typer.colors.RED, err=True)
+    raise typer.Exit(code)
+
+
+@app.command()
+def run(
+    split: Optional[str] = typer.Option(None, help="bundled split: train, val or transfer"),
+    scenario: Optional[Path] = typer.Option(None, help="a scenario file or folder (instead of --split)"),
+    agent: str = typer.Option("expert", help="expert, random, nav[:CKPT]"),
+    gate: str = typer.Option("never", help="never, always, random:P, and the learned/uncertainty gates"),
+    episodes: int = typer.Option(100, min=1, help="how many episodes (the pool is cycled if smaller)"),
+    seed: int = typer.Option(0, help="same seed, same episodes and same randomness"),
+    out: Optional[Path] = typer.Option(None, help="folder for episodes.csv and summary.json"),
+    workers: int = typer.Option(1, min=1, help="processes to spread episodes over"),
+    rgb_size: int = typer.Option(64, min=16, max=512, help="policy camera resolution (square)"),
+    max_steps: int = typer.Option(500, min=1, help="step limit per episode"),
+) -> None:
+    """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
+    from tqdm import tqdm
+
+    from app.runner import RunSpec, pooled_episodes, run_many, split_path
+    from app.sim.config import SimConfig
+
+    if (split is None) == (scenario is None):
+        _fail("give exactly one of --split NAME or --scenario PATH")
+    try:
+        path = split_path(split) if split else scenario
+        pool = pooled_episodes(path)
+        config = replace(SimConfig(), rgb_width=rgb_size, rgb_height=rgb_size, max_episode_steps=max_steps)
+        from app.agents import build_agent
+        from app.gates import build_gate
+
+        build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
+        spec = RunSpec(agent, gate, config)
+        bar = tqdm(total=episodes, unit="ep", desc=f"{agent} / {gate}", file=sys.stderr, dynamic_ncols=True,
+                   disable=None, mininterval=0.5)
+        succ = [0]
+
+        def progress(rec) -> None:
+            succ[0] += rec.success
+            bar.update(1)
+            bar.set_postfix(success=f"{succ[0] / bar.n:.3f}", refresh=False)
+
+        _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=progress)
+        bar.close()
+    except (ScenarioError, ValueError, FileNotFoundError) as exc:
+        _fail(str(exc))
+    shown = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in summary.items() if k != "config"}
+    typer.echo(json.dumps(shown, indent=2))
+    if out:
+        typer.echo(f"wrote {out / 'episodes.csv'} and {out / 'summary.json'}")
+
+
+@scenarios_app.command("validate")
+def scenarios_validate(
+    path: Path = typer.Argument(..., help="a scenario file or a folder of them"),
+    agent_radius: float = typer.Option(0.18, help="agent radius used for navigability"),
+) -> None:
+    """Check files: format, fields, navigable starts and goals, reachability."""
+    from app.scenarios.validate import validate_path
+
+    problems, n_files, n_episodes = validate_path(path, agent_radius)
+    if problems:
+        for p in problems:
+            typer.secho(p, fg=typer.colors.RED, err=True)
+        _fail(f"{len(problems)} problem(s) in {path}", code=1)
+    typer.echo(f"ok: {n_files} file(s), {n_episodes} episode(s)")
+
+
+@scenarios_app.command("generate")
+def scenarios_generate(
+    style: str = typer.Option(..., help="train (MP3D-like), val (HM3D-like) or transfer (office floor)"),
+    out: Path = typer.Option(..., help="folder to write the .yaml files into"),
+    scenes: int = typer.Option(10, min=1, help="how many scenes"),
+    episodes_per_scene: int = typer.Option(20, min=1, help="episodes sampled per scene"),
+    seed: int = typer.Option(0, help="generator seed; same seed, same files"),
+    split: Optional[str] = typer.Option(None, help="split label written into the files (default: style)"),
+) -> None:
+    """Write procedural multi-room scenes with Habitat-style filtered episodes."""
+    from app.scenarios.generator import STYLES, generate_split
+
+    if style not in STYLES:
+        _fail(f"unknown style {style!r}; choose from {', '.join(STYLES)}")
+    written = generate_split(style, out, scenes, episodes_per_scene, seed, split_label=split)
+    typer.echo(f"wrote {len(written)} scenario file(s) to {out}")
+
+
+@scenarios_app.command("bundle")
+def scenarios_bundle(root: Path = typer.Option(Path("scenarios"), help="where the splits go")) -> None:
+    """Regenerate the committed train/val/transfer splits exactly as shipped."""
+    from app.scenarios.generator import build_bundled_splits
+
+    for name, files in build_bundled_splits(root).items():
+        typer.echo(f"{name}: {len(files)} file(s)")
+
+
+def main() -> None:
+    app()
+
+
+if __name__ == "__main__":
+    main()

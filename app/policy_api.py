@@ -1,0 +1,78 @@
+"""The three roles in askhelp's step loop, as small protocols.
+
+- An :class:`Agent` proposes an action each step (the autonomous robot).
+- A :class:`HelpGate` looks at the observation and the agent's proposal and decides
+  whether to ask for help (the paper's interaction policy, or a baseline rule).
+- A :class:`Helper` supplies the action when help is asked: the shortest-path expert
+  headless, a person in the console.
+
+The loop in :mod:`app.episode` knows only these protocols, which is what lets a
+learned gate, a scripted expert and a human plug in without special cases.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from app.scenarios.loader import Episode
+from app.sim.config import Action, SimConfig
+
+Observation = dict[str, np.ndarray]
+
+
+@dataclass(frozen=True)
+class StepContext:
+    """What the loop knows about the current step, beyond the observation.
+
+    ``position``/``heading`` are privileged (not in the agent's sensors); only the
+    scripted expert and the coordinator's map may use them.
+    """
+
+    episode: Episode
+    config: SimConfig
+    step: int
+    position: tuple[float, float]
+    heading: float
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """An agent's action for this step, with what a gate may read to judge it."""
+
+    action: Action
+    action_probs: np.ndarray | None = None  # (4,) distribution, when the agent has one
+    features: np.ndarray | None = None  # the policy's visual embedding (the paper's theta_t part)
+    extras: dict[str, Any] = field(default_factory=dict)
+
+
+@runtime_checkable
+class Agent(Protocol):
+    name: str
+
+    def reset(self, episode: Episode, seed: int) -> None: ...
+
+    def propose(self, observation: Observation, ctx: StepContext) -> Proposal: ...
+
+    def observe(self, action: Action, by_helper: bool) -> None:
+        """Told which action was actually executed (a recurrent policy conditions on it)."""
+
+
+@runtime_checkable
+class HelpGate(Protocol):
+    name: str
+
+    def reset(self, episode: Episode, seed: int) -> None: ...
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool: ...
+
+
+@runtime_checkable
+class Helper(Protocol):
+    name: str
+
+    def reset(self, episode: Episode, seed: int) -> None: ...
+
+    def act(self, observation: Observation, ctx: StepContext) -> Action: ...

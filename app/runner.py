@@ -1,0 +1,165 @@
+"""The headless runner: many episodes, the same ones for the same seed, CSV out.
+
+Episodes are chosen by shuffling the pooled episodes of the split with the run's
+seed; each then gets its own seed derived from (run seed, position in the run).
+:func:`run_one` is a pure function of (episode, seed, agent spec, gate spec,
+config), so a pool of processes, or of machines, can map it over the list.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from app import metrics
+from app.agents import build_agent
+from app.episode import EpisodeRecord, run_episode
+from app.gates import build_gate
+from app.helpers import ExpertHelper
+from app.scenarios.loader import Episode, ScenarioError, load_scenarios
+from app.sim.config import SimConfig
+from app.sim.env import PointNavEnv
+
+CSV_COLUMNS = [
+    "episode_id", "scenario", "split", "success", "spl", "steps", "agent_steps", "human_steps",
+    "interaction_rate", "help_requests", "geodesic_distance", "path_length", "final_distance",
+    "collisions", "called_stop", "gate", "agent", "helper", "seed",
+    "start_x", "start_y", "goal_x", "goal_y",
+]
+
+
+def scenarios_root() -> Path:
+    """Where the bundled splits live: ``$ASKHELP_SCENARIOS`` or the repository's ``scenarios/``."""
+    env = os.environ.get("ASKHELP_SCENARIOS")
+    if env:
+        return Path(env)
+    here = Path(__file__).resolve().parent.parent / "scenarios"
+    return here if here.is_dir() else Path.cwd() / "scenarios"
+
+
+def split_path(split: str) -> Path:
+    path = scenarios_root() / split
+    if not path.is_dir():
+        known = sorted(p.name for p in scenarios_root().iterdir() if p.is_dir()) if scenarios_root().is_dir() else []
+        raise ScenarioError(f"no split named {split!r} under {scenarios_root()} (known: {', '.join(known) or 'none'})")
+    return path
+
+
+def pooled_episodes(path: str | Path) -> list[Episode]:
+    return [ep for sc in load_scenarios(path) for ep in sc.episodes]
+
+
+def select_episodes(episodes: Sequence[Episode], n: int, seed: int) -> list[tuple[Episode, int]]:
+    """``n`` (episode, episode seed) pairs: a seeded shuffle, cycled if ``n`` exceeds the pool."""
+    if not episodes:
+        raise ScenarioError("no episodes to run")
+    rng = np.random.default_rng(seed)
+    out: list[tuple[Episode, int]] = []
+    while len(out) < n:
+        for idx in rng.permutation(len(episodes)):
+            if len(out) == n:
+                break
+            out.append((episodes[idx], len(out)))
+    return [(ep, episode_seed(seed, i)) for ep, i in out]
+
+
+def episode_seed(run_seed: int, index: int) -> int:
+    return int(np.random.SeedSequence([run_seed, index]).generate_state(1)[0])
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    agent: str
+    gate: str
+    config: SimConfig = SimConfig()
+
+
+# One environment and one set of policies per process, reused across episodes.
+_WORKER: dict = {}
+
+
+def _worker_parts(spec: RunSpec):
+    if _WORKER.get("spec") != spec:
+        if "env" in _WORKER:
+            _WORKER["env"].close()
+        cfg = spec.config
+        _WORKER.update(spec=spec, agent=build_agent(spec.agent, cfg), gate=build_gate(spec.gate, cfg),
+                       helper=ExpertHelper(cfg), env=None)
+    return _WORKER
+
+
+def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
+    """Run one episode in this process; pure in (episode, seed, spec)."""
+    parts = _worker_parts(spec)
+    if parts["env"] is None:
+        parts["env"] = PointNavEnv([episode], spec.config)
+    return run_episode(parts["env"], episode, seed, parts["agent"], parts["gate"], parts["helper"])
+
+
+def _run_star(args: tuple[Episode, int, RunSpec]) -> EpisodeRecord:
+    return run_one(*args)
+
+
+def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: int = 1) -> Iterator[EpisodeRecord]:
+    """Records in plan order, computed in this process or a pool of ``workers``."""
+    if workers <= 1:
+        for ep, s in plan:
+            yield run_one(ep, s, spec)
+        return
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        yield from pool.map(_run_star, [(ep, s, spec) for ep, s in plan], chunksize=4)
+
+
+def summarize(records: Sequence[EpisodeRecord], **extra) -> dict:
+    n = len(records)
+    total_steps = sum(r.steps for r in records)
+    return {
+        "n_episodes": n,
+        "success": metrics.mean(float(r.success) for r in records),
+        "spl": metrics.mean(r.spl for r in records),
+        # The paper's interaction rate is a per-episode ratio, averaged over episodes.
+        "interaction_rate": metrics.mean(r.interaction_rate for r in records),
+        # Pooled: all human actions over all actions, the figure a help budget is set in.
+        "interaction_rate_pooled": (sum(r.human_steps for r in records) / total_steps) if total_steps else math.nan,
+        "mean_steps": metrics.mean(r.steps for r in records),
+        "mean_collisions": metrics.mean(r.collisions for r in records),
+        "help_requests_per_episode": metrics.mean(r.help_requests for r in records),
+        **extra,
+    }
+
+
+def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+        w.writeheader()
+        for r in records:
+            row = r.row()
+            for k, v in row.items():
+                if isinstance(v, float):
+                    row[k] = round(v, 6)
+            w.writerow(row)
+
+
+def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out: Path | None, workers: int = 1,
+             progress: Callable[[EpisodeRecord], None] | None = None) -> tuple[list[EpisodeRecord], dict]:
+    plan = select_episodes(episodes, n, seed)
+    records: list[EpisodeRecord] = []
+    for rec in iter_records(plan, spec, workers):
+        records.append(rec)
+        if progress:
+            progress(rec)
+    summary = summarize(records, agent=spec.agent, gate=spec.gate, seed=seed, config=asdict(spec.config))
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        write_csv(records, out / "episodes.csv")
+        (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return records, summary

@@ -1,0 +1,282 @@
+"""The pybullet world: a scene's bodies, the agent's pose, its moves and its camera.
+
+This is the physics and rendering layer only. Episodes, success and rewards live in
+:mod:`app.sim.env`; HTTP and policies never reach in here.
+
+Collision follows Habitat's navmesh behaviour: every wall and obstacle blocks the
+agent's whole height (a low table blocks like a high one), and a blocked
+``move_forward`` slides along the surface it hit instead of stopping dead.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+from app.sim._pybullet import pb
+
+from app.scenarios.geometry import Circle, Rect, scene_footprints
+from app.scenarios.schema import SceneSpec, Texture
+from app.sim.config import Action, SimConfig
+from app.sim.textures import hex_to_rgba01, make_texture
+
+_SUBSTEP_M = 0.05  # longest straight move checked at once; thinner than any wall, so no tunnelling
+_PUSH_ITERATIONS = 4
+_AGENT_BODY_HEIGHT = 1.0  # collision cylinder spans z in [0.5, 1.5]; obstacles are extruded past it
+_COLLISION_EXTRUSION = 2.0
+
+
+@dataclass(frozen=True)
+class MoveResult:
+    collided: bool
+    distance_moved: float
+
+
+class Simulator:
+    """One pybullet DIRECT client holding one scene at a time.
+
+    Rebuilding a scene costs tens of milliseconds, so :meth:`load_scene` is a no-op
+    when asked for the scene already loaded (same content hash).
+    """
+
+    def __init__(self, config: SimConfig | None = None) -> None:
+        self.config = config or SimConfig()
+        self._cid = pb.connect(pb.DIRECT)
+        self._texdir = Path(tempfile.mkdtemp(prefix="askhelp-textures-"))
+        self._textures: dict[tuple, int] = {}
+        self._scene_key: str | None = None
+        self._scene: SceneSpec | None = None
+        self._static: list[int] = []
+        self._static_xy = np.zeros((0, 3))  # centre x, y, bounding radius per static body
+        self._agent = -1
+        self._x = self._y = self._heading = 0.0
+        self._proj_cache: dict[tuple[int, int], list[float]] = {}
+
+    # -- scene ------------------------------------------------------------------
+    @property
+    def scene(self) -> SceneSpec | None:
+        return self._scene
+
+    def load_scene(self, scene: SceneSpec, key: str) -> None:
+        if key == self._scene_key:
+            return
+        pb.resetSimulation(physicsClientId=self._cid)
+        self._textures.clear()
+        self._static = []
+        bounds: list[tuple[float, float, float]] = []
+        sx, sy = scene.size
+        hcol = max(scene.wall_height, _COLLISION_EXTRUSION)
+
+        # The floor's edge blocks like a wall, invisibly (no boundary wall is drawn implicitly).
+        for cx, cy, hx, hy in ((sx / 2, -0.5, sx / 2 + 1, 0.5), (sx / 2, sy + 0.5, sx / 2 + 1, 0.5),
+                               (-0.5, sy / 2, 0.5, sy / 2 + 1), (sx + 0.5, sy / 2, 0.5, sy / 2 + 1)):
+            self._static.append(self._body_box((cx, cy, hcol / 2), (hx, hy, hcol / 2), None, collide=True))
+            bounds.append((cx, cy, math.hypot(hx, hy)))
+
+        n_walls = len(scene.walls)
+        for i, fp in enumerate(scene_footprints(scene)):
+            is_wall = i < n_walls
+            ob = None if is_wall else scene.obstacles[i - n_walls]
+            if isinstance(fp, Rect):
+                vis_h = scene.wall_height if is_wall else fp.height
+                color = scene.wall_color if is_wall else ob.color  # type: ignore[union-attr]
+                tex = scene.wall_texture if is_wall else ob.texture  # type: ignore[union-attr]
+                body = self._body_box((fp.cx, fp.cy, vis_h / 2), (fp.hx, fp.hy, vis_h / 2), color, collide=True,
+                                      yaw=fp.yaw, collision_height=hcol, texture=tex, texture_span=2 * fp.hx)
+                bounds.append((fp.cx, fp.cy, math.hypot(fp.hx, fp.hy)))
+            else:
+                assert isinstance(fp, Circle)
+                body = self._body_cylinder(fp, ob.color, hcol, ob.texture)  # type: ignore[union-attr]
+                bounds.append((fp.cx, fp.cy, fp.r))
+            self._static.append(body)
+        self._static_xy = np.array(bounds, dtype=np.float64)
+        # Floor and ceiling last: TinyRenderer draws bodies in creation order and shades only
+        # fragments that pass the depth test, so drawing the walls first skips shading the floor
+        # and ceiling behind them. Visual only, never in the agent's way.
+        self._body_box((sx / 2, sy / 2, -0.05), (sx / 2, sy / 2, 0.05), scene.floor_color, collide=False,
+                       texture=scene.floor_texture, texture_span=max(sx, sy))
+        if scene.ceiling_color:
+            self._body_box((sx / 2, sy / 2, scene.wall_height + 0.05), (sx / 2, sy / 2, 0.05), scene.ceiling_color,
+                           collide=False)
+
+        shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=self.config.agent_radius_m,
+                                        height=_AGENT_BODY_HEIGHT, physicsClientId=self._cid)
+        self._agent = pb.createMultiBody(0, shape, -1, basePosition=[0, 0, 1.0], physicsClientId=self._cid)
+        self._scene_key, self._scene = key, scene
+
+    def _texture_id(self, tex: Texture, base_color: str, span: float) -> int:
+        repeats = max(1, round(tex.scale * span))
+        k = (tex.kind, base_color, tex.color2, repeats)
+        if k not in self._textures:
+            img = make_texture(tex.kind, base_color, tex.color2, repeats)
+            path = self._texdir / f"tex{len(self._textures)}-{abs(hash(k)) % 10**8}.png"
+            cv2.imwrite(str(path), img[:, :, ::-1])
+            self._textures[k] = pb.loadTexture(str(path), physicsClientId=self._cid)
+        return self._textures[k]
+
+    def _body_box(self, center, half, color: str | None, collide: bool, yaw: float = 0.0,
+                  collision_height: float | None = None, texture: Texture | None = None,
+                  texture_span: float = 1.0) -> int:
+        cid = self._cid
+        vis = -1
+        if color is not None:
+            vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=list(half), rgbaColor=hex_to_rgba01(color),
+                                       physicsClientId=cid)
+        col = -1
+        z = center[2]
+        if collide:
+            hz = (collision_height or 2 * half[2]) / 2
+            col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[half[0], half[1], hz],
+                                          collisionFramePosition=[0, 0, hz - z], physicsClientId=cid)
+        body = pb.createMultiBody(0, col, vis, basePosition=list(center),
+                                  baseOrientation=pb.getQuaternionFromEuler([0, 0, yaw]), physicsClientId=cid)
+        if texture is not None and color is not None:
+            pb.changeVisualShape(body, -1, textureUniqueId=self._texture_id(texture, color, texture_span),
+                                 rgbaColor=[1, 1, 1, 1], physicsClientId=cid)
+        return body
+
+    def _body_cylinder(self, fp: Circle, color: str, collision_height: float, texture: Texture | None) -> int:
+        cid = self._cid
+        vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=fp.r, length=fp.height, rgbaColor=hex_to_rgba01(color),
+                                   physicsClientId=cid)
+        z = fp.height / 2
+        col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=fp.r, height=collision_height,
+                                      collisionFramePosition=[0, 0, collision_height / 2 - z], physicsClientId=cid)
+        body = pb.createMultiBody(0, col, vis, basePosition=[fp.cx, fp.cy, z], physicsClientId=cid)
+        if texture is not None:
+            pb.changeVisualShape(body, -1, textureUniqueId=self._texture_id(texture, color, 2 * math.pi * fp.r),
+                                 rgbaColor=[1, 1, 1, 1], physicsClientId=cid)
+        return body
+
+    # -- pose -------------------------------------------------------------------
+    @property
+    def position(self) -> tuple[float, float]:
+        return self._x, self._y
+
+    @property
+    def heading(self) -> float:
+        """Radians counter-clockwise from +x, wrapped to (-pi, pi]."""
+        return self._heading
+
+    def set_pose(self, x: float, y: float, heading_rad: float) -> None:
+        self._x, self._y = float(x), float(y)
+        self._heading = _wrap(heading_rad)
+
+    def penetration(self, x: float, y: float) -> list[tuple[float, float, float]]:
+        """Contacts of the agent's body placed at (x, y): (normal x, normal y, depth > 0)."""
+        self._require_scene()
+        cid = self._cid
+        pb.resetBasePositionAndOrientation(self._agent, [x, y, 1.0], [0, 0, 0, 1], physicsClientId=cid)
+        r = self.config.agent_radius_m
+        d = np.hypot(self._static_xy[:, 0] - x, self._static_xy[:, 1] - y) - self._static_xy[:, 2]
+        out = []
+        for idx in np.nonzero(d < r + 0.02)[0]:
+            for pt in pb.getClosestPoints(self._agent, self._static[idx], 0.0, physicsClientId=cid):
+                depth = -pt[8]
+                if depth <= 1e-6:
+                    continue
+                nx, ny = pt[7][0], pt[7][1]
+                norm = math.hypot(nx, ny)
+                if norm < 1e-9:
+                    continue
+                out.append((nx / norm, ny / norm, depth))
+        return out
+
+    def is_free(self, x: float, y: float) -> bool:
+        return not self.penetration(x, y)
+
+    def step(self, action: Action) -> MoveResult:
+        """Apply one action. ``stop`` does not move; the task layer ends the episode."""
+        cfg = self.config
+        if action == Action.TURN_LEFT:
+            self._heading = _wrap(self._heading + math.radians(cfg.turn_angle_deg))
+        elif action == Action.TURN_RIGHT:
+            self._heading = _wrap(self._heading - math.radians(cfg.turn_angle_deg))
+        elif action == Action.MOVE_FORWARD:
+            return self._move(cfg.forward_step_m * math.cos(self._heading), cfg.forward_step_m * math.sin(self._heading))
+        return MoveResult(False, 0.0)
+
+    def _move(self, dx: float, dy: float) -> MoveResult:
+        x0, y0 = self._x, self._y
+        n = max(1, math.ceil(math.hypot(dx, dy) / _SUBSTEP_M))
+        collided = False
+        x, y = x0, y0
+        for _ in range(n):
+            tx, ty = x + dx / n, y + dy / n
+            contacts = self.penetration(tx, ty)
+            if contacts:
+                collided = True
+                if not self.config.allow_sliding:
+                    break
+                for _ in range(_PUSH_ITERATIONS):
+                    for nx, ny, depth in contacts:
+                        tx += nx * (depth + 1e-4)
+                        ty += ny * (depth + 1e-4)
+                    contacts = self.penetration(tx, ty)
+                    if not contacts:
+                        break
+                if contacts:
+                    break  # wedged in a corner: stay at the last free point
+            x, y = tx, ty
+        self._x, self._y = x, y
+        return MoveResult(collided, math.hypot(x - x0, y - y0))
+
+    # -- camera -------------------------------------------------------------------
+    def _projection(self, width: int, height: int) -> list[float]:
+        k = (width, height)
+        if k not in self._proj_cache:
+            # pybullet takes the vertical field of view; the spec fixes the horizontal one.
+            vfov = math.degrees(2 * math.atan(math.tan(math.radians(self.config.hfov_deg) / 2) * height / width))
+            self._proj_cache[k] = pb.computeProjectionMatrixFOV(vfov, width / height, 0.05, 60.0,
+                                                                physicsClientId=self._cid)
+        return self._proj_cache[k]
+
+    def render(self, width: int | None = None, height: int | None = None) -> np.ndarray:
+        """Egocentric RGB (H, W, 3) uint8 from the camera at ``camera_height_m``."""
+        self._require_scene()
+        w = width or self.config.rgb_width
+        h = height or self.config.rgb_height
+        z = self.config.camera_height_m
+        c, s = math.cos(self._heading), math.sin(self._heading)
+        view = pb.computeViewMatrix([self._x, self._y, z], [self._x + c, self._y + s, z], [0, 0, 1],
+                                    physicsClientId=self._cid)
+        _, _, rgba, _, _ = pb.getCameraImage(w, h, view, self._projection(w, h), renderer=pb.ER_TINY_RENDERER,
+                                             flags=pb.ER_NO_SEGMENTATION_MASK, shadow=0,
+                                             lightDirection=list(self.config.light_direction),
+                                             physicsClientId=self._cid)
+        return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
+
+    def render_display(self) -> np.ndarray:
+        """The high-resolution frame for a human display."""
+        return self.render(self.config.display_width, self.config.display_height)
+
+    def _require_scene(self) -> None:
+        if self._scene_key is None:
+            raise RuntimeError("no scene loaded: call load_scene() first")
+
+    def close(self) -> None:
+        if self._cid >= 0:
+            try:
+                pb.disconnect(physicsClientId=self._cid)
+            except pb.error:
+                pass
+            self._cid = -1
+        shutil.rmtree(self._texdir, ignore_errors=True)
+
+    def __del__(self) -> None:  # best effort; explicit close() is preferred
+        try:
+            self.close()
+        except Exception:
+            pass
+
+
+def _wrap(angle: float) -> float:
+    a = math.fmod(angle + math.pi, 2 * math.pi)
+    if a <= 0:
+        a += 2 * math.pi
+    return a - math.pi

@@ -1,0 +1,1 @@
+"""Learned policies: the navigation policy and the interaction (help) gate, with their training."""
