@@ -60,12 +60,13 @@ def run(
         spec = RunSpec(agent, gate, config)
         bar = tqdm(total=episodes, unit="ep", desc=f"{agent} / {gate}", file=sys.stderr, dynamic_ncols=True,
                    disable=None, mininterval=0.5)
-        succ = [0]
+        tally = {"done": 0, "success": 0}
 
         def progress(rec) -> None:
-            succ[0] += rec.success
+            tally["done"] += 1
+            tally["success"] += rec.success
             bar.update(1)
-            bar.set_postfix(success=f"{succ[0] / bar.n:.3f}", refresh=False)
+            bar.set_postfix(success=f"{tally['success'] / tally['done']:.3f}", refresh=False)
 
         _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=progress)
         bar.close()

@@ -29,6 +29,7 @@ _SUBSTEP_M = 0.05  # longest straight move checked at once; thinner than any wal
 _PUSH_ITERATIONS = 4
 _AGENT_BODY_HEIGHT = 1.0  # collision cylinder spans z in [0.5, 1.5]; obstacles are extruded past it
 _COLLISION_EXTRUSION = 2.0
+_PRISM_SIDES = 12
 
 
 @dataclass(frozen=True)
@@ -98,16 +99,23 @@ class Simulator:
         # Floor and ceiling last: TinyRenderer draws bodies in creation order and shades only
         # fragments that pass the depth test, so drawing the walls first skips shading the floor
         # and ceiling behind them. Visual only, never in the agent's way.
-        self._body_box((sx / 2, sy / 2, -0.05), (sx / 2, sy / 2, 0.05), scene.floor_color, collide=False,
-                       texture=scene.floor_texture, texture_span=max(sx, sy))
+        self._body_quad(sx, sy, 0.0, scene.floor_color, facing_up=True, texture=scene.floor_texture)
         if scene.ceiling_color:
-            self._body_box((sx / 2, sy / 2, scene.wall_height + 0.05), (sx / 2, sy / 2, 0.05), scene.ceiling_color,
-                           collide=False)
+            self._body_quad(sx, sy, scene.wall_height, scene.ceiling_color, facing_up=False)
 
         shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=self.config.agent_radius_m,
                                         height=_AGENT_BODY_HEIGHT, physicsClientId=self._cid)
         self._agent = pb.createMultiBody(0, shape, -1, basePosition=[0, 0, 1.0], physicsClientId=self._cid)
+        self._hide_collision_only_bodies()
         self._scene_key, self._scene = key, scene
+
+    def _hide_collision_only_bodies(self) -> None:
+        """pybullet's TinyRenderer draws the collision shape of a body that has no visual
+        shape. The agent's cylinder encloses the camera and the floor-edge guards are
+        huge, so both would be rasterised every frame; a fully transparent colour makes
+        the renderer skip them (measured: about 0.8 ms of a 3.3 ms 64x64 frame)."""
+        for body in (self._agent, *self._static[:4]):
+            pb.changeVisualShape(body, -1, rgbaColor=[0, 0, 0, 0], physicsClientId=self._cid)
 
     def _texture_id(self, tex: Texture, base_color: str, span: float) -> int:
         repeats = max(1, round(tex.scale * span))
@@ -140,10 +148,53 @@ class Simulator:
                                  rgbaColor=[1, 1, 1, 1], physicsClientId=cid)
         return body
 
+    def _body_quad(self, sx: float, sy: float, z: float, color: str, facing_up: bool,
+                   texture: Texture | None = None) -> int:
+        """A floor or ceiling as one two-triangle quad: a box would add four sides and an
+        underside that the rasteriser still has to reject pixel by pixel."""
+        verts = [[0, 0, z], [sx, 0, z], [sx, sy, z], [0, sy, z]]
+        idx = [0, 1, 2, 0, 2, 3] if facing_up else [0, 2, 1, 0, 3, 2]
+        normal = [0, 0, 1] if facing_up else [0, 0, -1]
+        vis = pb.createVisualShape(pb.GEOM_MESH, vertices=verts, indices=idx, uvs=[[0, 0], [1, 0], [1, 1], [0, 1]],
+                                   normals=[normal] * 4, rgbaColor=hex_to_rgba01(color), physicsClientId=self._cid)
+        body = pb.createMultiBody(0, -1, vis, physicsClientId=self._cid)
+        if texture is not None:
+            pb.changeVisualShape(body, -1, textureUniqueId=self._texture_id(texture, color, max(sx, sy)),
+                                 rgbaColor=[1, 1, 1, 1], physicsClientId=self._cid)
+        return body
+
+    def _prism_visual(self, radius: float, height: float, color: str) -> int:
+        """A cylinder drawn as a 12-sided prism with a top cap and no bottom.
+
+        pybullet's own cylinder mesh has several times the triangles and dominated the
+        frame time in column-lined corridors; the 12-gon stays within 3.5 % of the true
+        radius, and collisions still use the exact cylinder."""
+        n = _PRISM_SIDES
+        h = height / 2
+        ang = [2 * math.pi * k / n for k in range(n)]
+        ring = [[radius * math.cos(a), radius * math.sin(a)] for a in ang]
+        verts, normals, uvs, idx = [], [], [], []
+        for k in range(n):
+            a, b = ring[k], ring[(k + 1) % n]
+            mid = (ang[k] + math.pi / n)
+            nrm = [math.cos(mid), math.sin(mid), 0.0]
+            base = len(verts)
+            verts += [[a[0], a[1], -h], [b[0], b[1], -h], [b[0], b[1], h], [a[0], a[1], h]]
+            normals += [nrm] * 4
+            uvs += [[k / n, 0], [(k + 1) / n, 0], [(k + 1) / n, 1], [k / n, 1]]
+            idx += [base, base + 1, base + 2, base, base + 2, base + 3]
+        top = len(verts)
+        verts += [[p[0], p[1], h] for p in ring]
+        normals += [[0.0, 0.0, 1.0]] * n
+        uvs += [[0.5 + 0.5 * math.cos(a), 0.5 + 0.5 * math.sin(a)] for a in ang]
+        for k in range(1, n - 1):
+            idx += [top, top + k, top + k + 1]
+        return pb.createVisualShape(pb.GEOM_MESH, vertices=verts, indices=idx, normals=normals, uvs=uvs,
+                                    rgbaColor=hex_to_rgba01(color), physicsClientId=self._cid)
+
     def _body_cylinder(self, fp: Circle, color: str, collision_height: float, texture: Texture | None) -> int:
         cid = self._cid
-        vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=fp.r, length=fp.height, rgbaColor=hex_to_rgba01(color),
-                                   physicsClientId=cid)
+        vis = self._prism_visual(fp.r, fp.height, color)
         z = fp.height / 2
         col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=fp.r, height=collision_height,
                                       collisionFramePosition=[0, 0, collision_height / 2 - z], physicsClientId=cid)
@@ -203,6 +254,11 @@ class Simulator:
 
     def _move(self, dx: float, dy: float) -> MoveResult:
         x0, y0 = self._x, self._y
+        # Fast path: a step shorter than any wall plus the agent's diameter cannot jump
+        # through it, so a free end point and a free midpoint mean a free step.
+        if math.hypot(dx, dy) <= 0.3 and self.is_free(x0 + dx / 2, y0 + dy / 2) and self.is_free(x0 + dx, y0 + dy):
+            self._x, self._y = x0 + dx, y0 + dy
+            return MoveResult(False, math.hypot(dx, dy))
         n = max(1, math.ceil(math.hypot(dx, dy) / _SUBSTEP_M))
         collided = False
         x, y = x0, y0

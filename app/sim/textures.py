@@ -19,7 +19,7 @@ def hex_to_rgba01(color: str, alpha: float = 1.0) -> list[float]:
     return [r / 255.0, g / 255.0, b / 255.0, alpha]
 
 
-def make_texture(kind: str, color: str, color2: str, repeats: int, size: int = 128, seed: int = 0) -> np.ndarray:
+def make_texture(kind: str, color: str, color2: str, repeats: int, size: int = 64, seed: int = 0) -> np.ndarray:
     """An RGB uint8 image of ``kind`` with ``repeats`` periods across it."""
     a = np.array(hex_to_rgb(color), dtype=np.float32)
     b = np.array(hex_to_rgb(color2), dtype=np.float32)
