@@ -17,10 +17,12 @@ import typer
 
 from app.scenarios.loader import ScenarioError
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_show_locals=False,
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="askhelp: point-goal navigation that learns when to ask a human for help.")
 scenarios_app = typer.Typer(no_args_is_help=True, help="Generate and validate scenario files.")
 app.add_typer(scenarios_app, name="scenarios")
+train_app = typer.Typer(no_args_is_help=True, help="Train the navigation policy (and, later, the help gate).")
+app.add_typer(train_app, name="train")
 
 
 def _fail(message: str, code: int = 2) -> None:
@@ -44,7 +46,8 @@ def run(
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from tqdm import tqdm
 
-    from app.runner import RunSpec, pooled_episodes, run_many, split_path
+    from app.runner import RunSpec, run_many
+    from app.scenarios.bundled import pooled_episodes, split_path
     from app.sim.config import SimConfig
 
     if (split is None) == (scenario is None):
@@ -119,6 +122,71 @@ def scenarios_bundle(root: Path = typer.Option(Path("scenarios"), help="where th
 
     for name, files in build_bundled_splits(root).items():
         typer.echo(f"{name}: {len(files)} file(s)")
+
+
+@scenarios_app.command("snapshot")
+def scenarios_snapshot(
+    path: Path = typer.Argument(..., help="a scenario file or folder"),
+    out: Path = typer.Option(..., help="PNG to write"),
+    episode: int = typer.Option(0, min=0, help="index into the pooled episodes"),
+    width: int = typer.Option(640, min=16),
+    height: int = typer.Option(480, min=16),
+) -> None:
+    """Render the egocentric frame at an episode's start (for docs and eyeballing styles)."""
+    import math
+
+    import cv2
+
+    from app.scenarios.bundled import pooled_episodes
+    from app.sim.simulator import Simulator
+
+    try:
+        eps = pooled_episodes(path)
+    except ScenarioError as exc:
+        _fail(str(exc))
+    ep = eps[episode % len(eps)]
+    sim = Simulator()
+    sim.load_scene(ep.scene, ep.scene_key)
+    sim.set_pose(ep.start[0], ep.start[1], math.radians(ep.start_heading_deg))
+    frame = sim.render(width, height)
+    sim.close()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    cv2.imwrite(str(out), frame[:, :, ::-1])
+    typer.echo(f"wrote {out} ({ep.episode_id})")
+
+
+@train_app.command("nav")
+def train_nav(
+    out: Path = typer.Option(Path("policies/checkpoints/nav.pt"), help="final checkpoint (card written beside it)"),
+    work_dir: Path = typer.Option(Path("runs/train-nav"), help="datasets and per-stage checkpoints"),
+    stage: str = typer.Option("all", help="bc (behaviour cloning only) or all (bc, then the DAgger rounds)"),
+    resume: bool = typer.Option(True, help="skip stages already finished in --work-dir"),
+    seed: int = typer.Option(0),
+    workers: int = typer.Option(2, min=1, help="rollout processes"),
+    bc_episodes: int = typer.Option(900, min=1),
+    bc_epochs: int = typer.Option(6, min=1),
+    dagger_rounds: int = typer.Option(3, min=0),
+    dagger_episodes: int = typer.Option(450, min=1),
+    dagger_epochs: int = typer.Option(2, min=1),
+    tiny: bool = typer.Option(False, help="a seconds-long smoke run (tests use it)"),
+) -> None:
+    """Imitation-learn the navigation policy on the train split (BC, then DAgger)."""
+    from dataclasses import replace as dc_replace
+
+    from policies.nav.imitation import ImitationConfig, run_imitation, tiny_config
+
+    if stage not in ("bc", "all"):
+        _fail("--stage must be bc or all")
+    if tiny:
+        cfg = dc_replace(tiny_config(str(work_dir), str(out)), seed=seed)
+    else:
+        cfg = ImitationConfig(out=str(out), work_dir=str(work_dir), seed=seed, workers=workers,
+                              bc_episodes=bc_episodes, bc_epochs=bc_epochs, dagger_rounds=dagger_rounds,
+                              dagger_episodes=dagger_episodes, dagger_epochs=dagger_epochs)
+    command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
+    record = run_imitation(cfg, resume=resume, stage=stage, command=command)
+    typer.echo(json.dumps({"checkpoint": str(out), "stages": record["stages"],
+                           "wall_time_s": record["wall_time_s"], "dataset_frames": record["dataset_frames"]}))
 
 
 def main() -> None:

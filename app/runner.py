@@ -11,8 +11,8 @@ from __future__ import annotations
 import csv
 import json
 import math
-import os
 from collections.abc import Callable, Iterator, Sequence
+import multiprocessing
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -24,7 +24,8 @@ from app.agents import build_agent
 from app.episode import EpisodeRecord, run_episode
 from app.gates import build_gate
 from app.helpers import ExpertHelper
-from app.scenarios.loader import Episode, ScenarioError, load_scenarios
+
+from app.scenarios.loader import Episode, ScenarioError
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 
@@ -34,27 +35,6 @@ CSV_COLUMNS = [
     "collisions", "called_stop", "gate", "agent", "helper", "seed",
     "start_x", "start_y", "goal_x", "goal_y",
 ]
-
-
-def scenarios_root() -> Path:
-    """Where the bundled splits live: ``$ASKHELP_SCENARIOS`` or the repository's ``scenarios/``."""
-    env = os.environ.get("ASKHELP_SCENARIOS")
-    if env:
-        return Path(env)
-    here = Path(__file__).resolve().parent.parent / "scenarios"
-    return here if here.is_dir() else Path.cwd() / "scenarios"
-
-
-def split_path(split: str) -> Path:
-    path = scenarios_root() / split
-    if not path.is_dir():
-        known = sorted(p.name for p in scenarios_root().iterdir() if p.is_dir()) if scenarios_root().is_dir() else []
-        raise ScenarioError(f"no split named {split!r} under {scenarios_root()} (known: {', '.join(known) or 'none'})")
-    return path
-
-
-def pooled_episodes(path: str | Path) -> list[Episode]:
-    return [ep for sc in load_scenarios(path) for ep in sc.episodes]
 
 
 def select_episodes(episodes: Sequence[Episode], n: int, seed: int) -> list[tuple[Episode, int]]:
@@ -114,7 +94,8 @@ def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: in
         for ep, s in plan:
             yield run_one(ep, s, spec)
         return
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    # spawn, not fork: a forked child can inherit torch's thread pool locks mid-use and hang.
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
         yield from pool.map(_run_star, [(ep, s, spec) for ep, s in plan], chunksize=4)
 
 

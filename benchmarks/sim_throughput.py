@@ -2,7 +2,7 @@
 
 Measures, side by side in one run:
 - steps/s for ``env.step`` (move + collision + policy-resolution render), per split
-  and policy resolution;
+  and policy resolution, along expert routes and along random walks;
 - milliseconds per high-resolution display render (640x480 and 320x240);
 - expert planning time per episode (the goal's distance and cost fields).
 
@@ -25,26 +25,50 @@ from pathlib import Path
 import numpy as np
 
 from app.expert import ShortestPathExpert, navgrid_for
-from app.runner import pooled_episodes, split_path
+from app.scenarios.bundled import pooled_episodes, split_path
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 
 RESULTS = Path(__file__).resolve().parent / "results" / "sim_throughput.json"
 
 
-def step_rate(episodes, config: SimConfig, steps_per_episode: int, n_episodes: int, seed: int = 0) -> list[float]:
-    """Steps/s per episode for a mix of forward (60 %) and turn actions, like a driving agent's."""
+def _expert_actions(env: PointNavEnv, episode, config: SimConfig) -> list[Action]:
+    grid = navgrid_for(episode.scene, episode.scene_key, config.agent_radius_m, config.grid_resolution_m)
+    expert = ShortestPathExpert(grid, episode.goal, config)
+    env.reset(options={"episode": episode})
+    actions = []
+    while True:
+        a = expert.act(env.sim.position, env.sim.heading)
+        actions.append(a)
+        _, _, term, trunc, _ = env.step(int(a))
+        if term or trunc:
+            return actions
+
+
+def step_rate(episodes, config: SimConfig, steps_per_episode: int, n_episodes: int, route: str,
+              seed: int = 0) -> list[float]:
+    """Steps/s per episode of ``env.step`` (move, collisions, policy-resolution render).
+
+    ``route="expert"`` replays the expert's actions (how a navigating agent moves: few
+    collisions); ``route="random"`` is a random walk of 60 % forward, 20 % each turn,
+    which spends much of its time sliding along walls (collision resolution, close-up
+    walls filling the frame): a pessimistic bound.
+    """
     env = PointNavEnv(episodes, config)
     rng = np.random.default_rng(seed)
     rates = []
     for k in range(n_episodes):
-        env.reset(options={"episode": episodes[k % len(episodes)]})
-        actions = rng.choice([Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT], size=steps_per_episode,
-                             p=[0.6, 0.2, 0.2])
+        ep = episodes[k % len(episodes)]
+        if route == "expert":
+            actions = [a for a in _expert_actions(env, ep, config) if a != Action.STOP]
+        else:
+            actions = list(rng.choice([Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT],
+                                      size=steps_per_episode, p=[0.6, 0.2, 0.2]))
+        env.reset(options={"episode": ep})
         t0 = time.perf_counter()
         for a in actions:
             env.step(int(a))
-        rates.append(steps_per_episode / (time.perf_counter() - t0))
+        rates.append(len(actions) / (time.perf_counter() - t0))
     env.close()
     return rates
 
@@ -93,11 +117,15 @@ def main() -> None:
         eps = [eps[i] for i in rng.permutation(len(eps))]
         for res in (64, 96, 128):
             cfg = replace(base, rgb_width=res, rgb_height=res)
-            rates = step_rate(eps, cfg, n_steps, n_eps if res == 64 else max(2, n_eps // 3))
-            med = statistics.median(rates)
-            results["step_plus_render_steps_per_s"][f"{split}@{res}"] = {"median": round(med, 1),
-                                                                        "min": round(min(rates), 1)}
-            rows.append((split, f"step + render {res}x{res}", f"{med:.0f} steps/s", f"{1000 / med:.2f} ms"))
+            for route in ("expert", "random"):
+                if res != 64 and route == "random":
+                    continue
+                rates = step_rate(eps, cfg, n_steps, n_eps if res == 64 else max(2, n_eps // 3), route)
+                med = statistics.median(rates)
+                results["step_plus_render_steps_per_s"][f"{split}@{res}/{route}"] = {
+                    "median": round(med, 1), "min": round(min(rates), 1), "episodes": len(rates)}
+                rows.append((split, f"step + render {res}x{res}, {route} route", f"{med:.0f} steps/s",
+                             f"{1000 / med:.2f} ms"))
         for w, h in ((640, 480), (320, 240)):
             ms = statistics.median(render_ms(eps, base, w, h, max(3, n_eps)))
             results["display_render_ms"][f"{split}@{w}x{h}"] = round(ms, 2)

@@ -178,3 +178,10 @@ class PointNavEnv(gym.Env):
             "steps": st.steps,
             "success": st.success,
         }
+
+
+def make_split_env(split: str = "train", config: SimConfig | None = None, render_mode: str | None = None) -> PointNavEnv:
+    """Entry point for ``gymnasium.make("askhelp/PointNav-v0", split=...)``."""
+    from app.scenarios.bundled import split_episodes
+
+    return PointNavEnv(split_episodes(split), config, render_mode=render_mode)

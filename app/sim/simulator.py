@@ -18,7 +18,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-from app.sim._pybullet import pb
+from app.sim._pybullet import connect_direct, pb
 
 from app.scenarios.geometry import Circle, Rect, scene_footprints
 from app.scenarios.schema import SceneSpec, Texture
@@ -47,7 +47,7 @@ class Simulator:
 
     def __init__(self, config: SimConfig | None = None) -> None:
         self.config = config or SimConfig()
-        self._cid = pb.connect(pb.DIRECT)
+        self._cid = connect_direct()
         self._texdir = Path(tempfile.mkdtemp(prefix="askhelp-textures-"))
         self._textures: dict[tuple, int] = {}
         self._scene_key: str | None = None
@@ -69,6 +69,7 @@ class Simulator:
         pb.resetSimulation(physicsClientId=self._cid)
         self._textures.clear()
         self._static = []
+        self._collision_only: list[int] = []
         bounds: list[tuple[float, float, float]] = []
         sx, sy = scene.size
         hcol = max(scene.wall_height, _COLLISION_EXTRUSION)
@@ -77,6 +78,7 @@ class Simulator:
         for cx, cy, hx, hy in ((sx / 2, -0.5, sx / 2 + 1, 0.5), (sx / 2, sy + 0.5, sx / 2 + 1, 0.5),
                                (-0.5, sy / 2, 0.5, sy / 2 + 1), (sx + 0.5, sy / 2, 0.5, sy / 2 + 1)):
             self._static.append(self._body_box((cx, cy, hcol / 2), (hx, hy, hcol / 2), None, collide=True))
+            self._collision_only.append(self._static[-1])
             bounds.append((cx, cy, math.hypot(hx, hy)))
 
         n_walls = len(scene.walls)
@@ -114,7 +116,7 @@ class Simulator:
         shape. The agent's cylinder encloses the camera and the floor-edge guards are
         huge, so both would be rasterised every frame; a fully transparent colour makes
         the renderer skip them (measured: about 0.8 ms of a 3.3 ms 64x64 frame)."""
-        for body in (self._agent, *self._static[:4]):
+        for body in (self._agent, *self._collision_only):
             pb.changeVisualShape(body, -1, rgbaColor=[0, 0, 0, 0], physicsClientId=self._cid)
 
     def _texture_id(self, tex: Texture, base_color: str, span: float) -> int:

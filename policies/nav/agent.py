@@ -1,0 +1,71 @@
+"""The trained navigation policy as an askhelp agent: ``--agent nav[:CHECKPOINT]``.
+
+It keeps the GRU state and the previous executed action across an episode (the
+action the helper took, when it did, so the memory stays true to what happened),
+and exposes its visual embedding and action distribution to the gate.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from app.agents import register_agent
+from app.policy_api import Observation, Proposal, StepContext
+from app.scenarios.loader import Episode
+from app.sim.config import Action, SimConfig
+from policies.nav.checkpoint import load_checkpoint
+from policies.nav.network import NavPolicy
+from policies.nav.rollouts import START_ACTION
+
+_CACHE: dict[str, NavPolicy] = {}
+
+
+class NavAgent:
+    """Samples from the policy's distribution with a per-episode seeded generator
+    (``greedy=True`` takes the arg-max instead)."""
+
+    def __init__(self, policy: NavPolicy, name: str = "nav", greedy: bool = False) -> None:
+        self.policy = policy
+        self.name = name
+        self.greedy = greedy
+        self._hidden = policy.initial_hidden(1)
+        self._prev = START_ACTION
+        self._rng = np.random.default_rng(0)
+
+    def reset(self, episode: Episode, seed: int) -> None:
+        self._hidden = self.policy.initial_hidden(1)
+        self._prev = START_ACTION
+        self._rng = np.random.default_rng([seed, 0x4E41])
+
+    def propose(self, observation: Observation, ctx: StepContext) -> Proposal:
+        rgb = torch.from_numpy(np.ascontiguousarray(observation["rgb"]))[None]
+        pg = torch.from_numpy(np.asarray(observation["pointgoal_with_gps_compass"], dtype=np.float32))[None]
+        with torch.inference_mode():
+            out = self.policy.step(rgb, pg, torch.tensor([self._prev]), self._hidden)
+        self._hidden = out.hidden
+        probs = out.probs[0].numpy().astype(np.float64)
+        probs /= probs.sum()
+        action = int(np.argmax(probs)) if self.greedy else int(self._rng.choice(len(probs), p=probs))
+        return Proposal(Action(action), action_probs=probs, features=out.visual[0].numpy(),
+                        extras={"value": float(out.value[0])})
+
+    def observe(self, action: Action, by_helper: bool) -> None:
+        self._prev = int(action)
+
+
+def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
+    """``nav``, ``nav:PATH``, ``nav:greedy`` or ``nav:PATH:greedy``."""
+    parts = [p for p in (arg or "").split(":") if p]
+    greedy = "greedy" in parts
+    paths = [p for p in parts if p != "greedy"]
+    path = paths[0] if paths else ""
+    key = path or "<default>"
+    if key not in _CACHE:
+        torch.set_num_threads(1)  # batch-1 inference is fastest on one thread, and workers share the cores
+        _CACHE[key] = load_checkpoint(path or None)
+    return NavAgent(_CACHE[key], name="nav" + (f":{path}" if path else "") + (":greedy" if greedy else ""),
+                    greedy=greedy)
+
+
+register_agent("nav", build_nav_agent)

@@ -1,0 +1,79 @@
+"""The procedural generator and the committed splits."""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import pytest
+
+from app.expert.navgrid import NavGrid
+from app.scenarios.bundled import split_episodes, split_path
+from app.scenarios.generator import generate_split
+from app.scenarios.loader import load_scenarios
+from app.scenarios.validate import validate_path
+
+
+@pytest.mark.parametrize("style", ["train", "val", "transfer"])
+def test_generated_files_validate_and_follow_habitat_filters(tmp_path, style):
+    files = generate_split(style, tmp_path, scenes=1, episodes_per_scene=8, seed=5)
+    problems, n_files, n_eps = validate_path(tmp_path)
+    assert problems == [] and n_files == 1 and n_eps == 8
+    sc = load_scenarios(tmp_path)[0]
+    assert sc.scene.walls and sc.split == style
+    grid = NavGrid(sc.scene, 0.18)
+    for ep in sc.episodes:
+        geo = grid.geodesic_distance(ep.start, ep.goal)
+        assert geo >= 1.0 and math.isfinite(geo)
+    assert files[0].read_text().startswith("# generated")
+
+
+def test_generator_is_deterministic(tmp_path):
+    a = generate_split("val", tmp_path / "a", 1, 4, seed=9)[0].read_text()
+    b = generate_split("val", tmp_path / "b", 1, 4, seed=9)[0].read_text()
+    c = generate_split("val", tmp_path / "c", 1, 4, seed=10)[0].read_text()
+    assert a == b and a != c
+
+
+def test_split_sizes():
+    train = load_scenarios(split_path("train"))
+    val = load_scenarios(split_path("val"))
+    transfer = load_scenarios(split_path("transfer"))
+    assert len(train) >= 30
+    assert len(val) >= 10 and sum(len(s.episodes) for s in val) >= 200
+    fixed = [s for s in transfer if s.name == "stata-fixed"]
+    assert len(fixed) == 1 and len(fixed[0].episodes) == 14
+    assert sum(len(s.episodes) for s in transfer) - 14 >= 100
+    assert {s.split for s in train} == {"train"} and {s.split for s in val} == {"val"}
+    # unseen layouts: no scene is shared between the splits
+    keys = lambda scs: {e.scene_key for s in scs for e in s.episodes}  # noqa: E731
+    assert not (keys(train) & keys(val)) and not (keys(train) & keys(transfer))
+
+
+@pytest.mark.parametrize("split", ["train", "val", "transfer"])
+def test_most_episodes_are_not_straight_lines(split):
+    eps = split_episodes(split)[::5]
+    ratios = []
+    for ep in eps:
+        grid = NavGrid(ep.scene, 0.18)
+        ratios.append(grid.geodesic_distance(ep.start, ep.goal) / math.dist(ep.start, ep.goal))
+    assert sum(r >= 1.1 for r in ratios) / len(ratios) >= 0.9
+
+
+def test_val_is_harder_than_train():
+    """HM3D-like val: more clutter per square metre and longer paths than MP3D-like train."""
+    def stats(split):
+        scs = load_scenarios(split_path(split))
+        area = sum(s.scene.size[0] * s.scene.size[1] for s in scs)
+        clutter = sum(len(s.scene.obstacles) for s in scs) / area
+        eps = [e for s in scs for e in s.episodes]
+        return clutter, sum(math.dist(e.start, e.goal) for e in eps) / len(eps)
+    (c_train, d_train), (c_val, d_val) = stats("train"), stats("val")
+    assert c_val > 1.3 * c_train and d_val > d_train
+
+
+def test_gymnasium_make_on_a_split():
+    env = gym.make("askhelp/PointNav-v0", split="val")
+    obs, info = env.reset(seed=0)
+    assert obs["rgb"].shape == (64, 64, 3) and info["episode_id"].startswith("val-")
+    env.close()
