@@ -81,6 +81,57 @@ def run(
         typer.echo(f"wrote {out / 'episodes.csv'} and {out / 'summary.json'}")
 
 
+@app.command()
+def evaluate(
+    agent: str = typer.Option("nav", help="agent spec, as for run"),
+    gate: str = typer.Option("never", help="gate spec, as for run"),
+    splits: str = typer.Option("train,val,transfer", help="comma-separated bundled splits"),
+    episodes: int = typer.Option(200, min=1),
+    seed: int = typer.Option(0),
+    workers: int = typer.Option(2, min=1),
+    out: Path = typer.Option(Path("runs/evaluate"), help="one sub-folder per split, plus table.md"),
+    card: Optional[Path] = typer.Option(None, help="a checkpoint card (.json) to record the table in"),
+) -> None:
+    """``run`` over several splits with one agent and gate; a Markdown table and, optionally, the card."""
+    from app.runner import RunSpec, run_many
+    from app.scenarios.bundled import split_episodes
+    from app.agents import build_agent
+    from app.gates import build_gate
+    from app.sim.config import SimConfig
+
+    config = SimConfig()
+    try:
+        build_agent(agent, config), build_gate(gate, config)
+        names = [s.strip() for s in splits.split(",") if s.strip()]
+        rows = {}
+        for name in names:
+            pool = split_episodes(name)
+            _, summary = run_many(pool, episodes, seed, RunSpec(agent, gate, config), out / name, workers=workers)
+            rows[name] = summary
+            typer.echo(f"{name}: success {summary['success']:.3f}  spl {summary['spl']:.3f}", err=True)
+    except (ScenarioError, ValueError) as exc:
+        _fail(str(exc))
+    lines = ["| split | episodes | success | SPL | interaction rate | collisions / episode | mean steps |",
+             "|---|---|---|---|---|---|---|"]
+    for name, s in rows.items():
+        lines.append(f"| {name} | {s['n_episodes']} | {s['success']:.3f} | {s['spl']:.3f} | "
+                     f"{s['interaction_rate']:.3f} | {s['mean_collisions']:.2f} | {s['mean_steps']:.1f} |")
+    cmd = (f"askhelp evaluate --agent {agent} --gate {gate} --splits {','.join(rows)} --episodes {episodes} "
+           f"--seed {seed}")
+    table = "\n".join(lines)
+    (out / "table.md").write_text(f"{table}\n\n`{cmd}`\n")
+    typer.echo(table)
+    if card is not None:
+        data = json.loads(card.read_text()) if card.exists() else {}
+        data.setdefault("evaluation", {})[f"{agent} / {gate}"] = {
+            "command": cmd,
+            "per_split": {k: {m: v[m] for m in ("n_episodes", "success", "spl", "interaction_rate",
+                                                  "mean_collisions", "mean_steps")} for k, v in rows.items()},
+        }
+        card.write_text(json.dumps(data, indent=2) + "\n")
+        typer.echo(f"recorded in {card}")
+
+
 @scenarios_app.command("validate")
 def scenarios_validate(
     path: Path = typer.Argument(..., help="a scenario file or a folder of them"),
@@ -164,7 +215,7 @@ def train_nav(
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1, help="rollout processes"),
     bc_episodes: int = typer.Option(900, min=1),
-    bc_epochs: int = typer.Option(6, min=1),
+    bc_epochs: int = typer.Option(8, min=1),
     dagger_rounds: int = typer.Option(3, min=0),
     dagger_episodes: int = typer.Option(450, min=1),
     dagger_epochs: int = typer.Option(2, min=1),

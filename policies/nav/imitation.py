@@ -44,7 +44,7 @@ class ImitationConfig:
     """Environments stepped in lock-step per rollout process (the learner runs batched)."""
     bc_episodes: int = 900
     """Expert-driven episodes for behaviour cloning (900 = every train episode once)."""
-    bc_epochs: int = 6
+    bc_epochs: int = 8
     dagger_rounds: int = 3
     dagger_episodes: int = 450
     """Learner-driven, expert-labelled episodes per DAgger round."""
@@ -184,19 +184,20 @@ def run_imitation(cfg: ImitationConfig, resume: bool = True, stage: str = "all",
         with (work / "dataset.pkl").open("rb") as f:
             return pickle.load(f)
 
-    stages = ["bc"] + [f"dagger{k + 1}" for k in range(cfg.dagger_rounds)]
+    stages = ["bc_data", "bc"] + [f"dagger{k + 1}" for k in range(cfg.dagger_rounds)]
     if stage == "bc":
-        stages = stages[:1]
+        stages = stages[:2]
     data: list[Trajectory] = []
     for name in stages:
         if name in state["done"]:
             continue
-        previous = stages[stages.index(name) - 1] if name != "bc" else None
+        previous = stages[stages.index(name) - 1] if name != "bc_data" else None
         if previous and not data:
             data = load_stage(previous)
-        if name == "bc":
+        if name == "bc_data":
             pool = [episodes[i] for i in rng.permutation(len(episodes))[: cfg.bc_episodes]]
             data = _rollouts(None, pool, 1.0, cfg, rng, "bc rollouts (expert drives)")
+        elif name == "bc":
             state["history"] += train_epochs(policy, opt, data, cfg.bc_epochs, cfg, rng, "bc")
         else:
             k = int(name.removeprefix("dagger")) - 1

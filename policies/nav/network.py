@@ -92,10 +92,18 @@ class PolicyOutput:
         return torch.softmax(self.logits, dim=-1)
 
 
+GOAL_FEATURES = 4
+
+
 def goal_features(pointgoal: torch.Tensor) -> torch.Tensor:
-    """(distance, angle) -> (distance, cos angle, sin angle), as Habitat feeds the goal."""
+    """(distance, angle) -> (distance / 10, log(distance + 0.1), cos angle, sin angle).
+
+    Habitat feeds (distance, cos, sin); the log term is added because the stop decision
+    hinges on telling 0.2 m from 0.4 m, which a small network trained briefly does not
+    resolve from a raw distance that spans 0-30 m (it stopped early, 0.3-0.9 m short)."""
     rho, phi = pointgoal[..., 0:1], pointgoal[..., 1:2]
-    return torch.cat([rho, torch.cos(phi), torch.sin(phi)], dim=-1)
+    rho = rho.clamp_min(0.0)
+    return torch.cat([rho / 10.0, torch.log(rho + 0.1), torch.cos(phi), torch.sin(phi)], dim=-1)
 
 
 class NavPolicy(nn.Module):
@@ -106,7 +114,7 @@ class NavPolicy(nn.Module):
         self.cfg = cfg or NavNetConfig()
         c = self.cfg
         self.encoder = ResNetEncoder(c)
-        self.goal_embed = nn.Linear(3, c.goal_dim)
+        self.goal_embed = nn.Sequential(nn.Linear(GOAL_FEATURES, 64), nn.ReLU(), nn.Linear(64, c.goal_dim))
         self.prev_action_embed = nn.Embedding(NUM_ACTIONS + 1, c.action_embed_dim)  # index 4: episode start
         self.gru = nn.GRU(c.visual_dim + c.goal_dim + c.action_embed_dim, c.hidden_dim)
         self.actor = nn.Linear(c.hidden_dim, NUM_ACTIONS)
