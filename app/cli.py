@@ -240,6 +240,61 @@ def train_nav(
                            "wall_time_s": record["wall_time_s"], "dataset_frames": record["dataset_frames"]}))
 
 
+@train_app.command("gate")
+def train_gate_cmd(
+    lambda_h: float = typer.Option(0.5, "--lambda-h", help="interaction penalty weight (Eq. 4)"),
+    total_steps: int = typer.Option(250_000, min=1),
+    out: Optional[Path] = typer.Option(None, help="default policies/checkpoints/gate-lh<L>.pt"),
+    work_dir: Optional[Path] = typer.Option(None, help="default runs/train-gate-lh<L>"),
+    nav: Optional[Path] = typer.Option(None, help="frozen nav checkpoint (default: the shipped one)"),
+    distance_mode: str = typer.Option("cumulative", help="cumulative (Eq. 3 as read) or per_step (ablation)"),
+    workers: int = typer.Option(2, min=1),
+    seed: int = typer.Option(0),
+    resume: bool = typer.Option(True),
+    tiny: bool = typer.Option(False, help="a seconds-long smoke run"),
+) -> None:
+    """PPO on the paper's reward: learn when to ask for help (train split)."""
+    from dataclasses import replace as dc_replace
+
+    from policies.gate.checkpoint import default_gate_path
+    from policies.gate.ppo import GatePPOConfig, tiny_gate_config, train_gate
+    from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+
+    if distance_mode not in ("cumulative", "per_step"):
+        _fail("--distance-mode must be cumulative or per_step")
+    out = out or default_gate_path(lambda_h)
+    work_dir = work_dir or Path(f"runs/train-gate-lh{lambda_h:g}")
+    nav_path = str(nav or DEFAULT_CHECKPOINT)
+    if tiny:
+        cfg = tiny_gate_config(lambda_h, str(work_dir), str(out), nav_path)
+    else:
+        cfg = GatePPOConfig(lambda_h=lambda_h, total_steps=total_steps, out=str(out), work_dir=str(work_dir),
+                            nav_checkpoint=nav_path, workers=workers, seed=seed)
+    cfg = dc_replace(cfg, seed=seed, distance_mode=distance_mode)
+    command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
+    try:
+        record = train_gate(cfg, resume=resume, command=command)
+    except ValueError as exc:
+        _fail(str(exc))
+    last = record["history"][-1] if record["history"] else {}
+    typer.echo(json.dumps({"checkpoint": str(out), "steps": record["steps"], "wall_time_s": record["wall_time_s"],
+                           "last_iteration": last}))
+
+
+@train_app.command("novelty")
+def train_novelty(
+    episodes: int = typer.Option(150, min=1, help="train-split episodes driven by the nav policy"),
+    seed: int = typer.Option(0),
+) -> None:
+    """Fit the novelty gate's statistics (train-split embeddings of the nav policy)."""
+    from policies.gate.novelty import fit_from_train_split
+
+    try:
+        typer.echo(json.dumps(fit_from_train_split(episodes, seed)))
+    except ValueError as exc:
+        _fail(str(exc))
+
+
 def main() -> None:
     app()
 

@@ -1,0 +1,1 @@
+"""The interaction policy (when to ask for help), its PPO training, and the baseline gates."""

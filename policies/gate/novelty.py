@@ -1,0 +1,51 @@
+"""Fitting the novelty gate: embeddings the nav policy produces on the train split."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.episode import EpisodeRun
+from app.policy_api import Observation, Proposal, StepContext
+from app.runner import select_episodes
+from app.scenarios.bundled import split_episodes
+from app.scenarios.loader import Episode
+from app.sim.config import SimConfig
+from app.sim.env import PointNavEnv
+from policies.gate.gates import NOVELTY_STATS, fit_novelty_stats
+from policies.nav.agent import build_nav_agent
+
+
+class _RecordingGate:
+    """Never asks; keeps every ``stride``-th embedding it sees."""
+
+    name = "never"
+
+    def __init__(self, stride: int) -> None:
+        self.stride, self.k, self.features = stride, 0, []
+
+    def reset(self, episode: Episode, seed: int) -> None:
+        pass
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        if self.k % self.stride == 0 and proposal.features is not None:
+            self.features.append(np.asarray(proposal.features, dtype=np.float64))
+        self.k += 1
+        return False
+
+
+def fit_from_train_split(episodes: int = 150, seed: int = 0, stride: int = 3, nav: str | None = None) -> dict:
+    cfg = SimConfig()
+    agent = build_nav_agent(nav, cfg)
+    gate = _RecordingGate(stride)
+    env = PointNavEnv(split_episodes("train")[:1], cfg)
+    for ep, s in select_episodes(split_episodes("train"), episodes, seed):
+        run = EpisodeRun(env, ep, s, agent, gate)
+        while not run.done:
+            run.decide()
+            run.execute(None)
+    env.close()
+    meta = fit_novelty_stats(np.stack(gate.features), NOVELTY_STATS)
+    meta.update({"episodes": episodes, "seed": seed, "stride": stride,
+                 "command": f"askhelp train novelty --episodes {episodes} --seed {seed}"})
+    NOVELTY_STATS.with_suffix(".json").write_text(__import__("json").dumps(meta, indent=2) + "\n")
+    return meta

@@ -1,0 +1,192 @@
+"""PPO for the interaction policy (CleanRL-style, one file, in running order).
+
+Each iteration plays whole episodes on the train split with the current gate
+(sampling its decisions), turns them into the paper's rewards (policies.gate.reward),
+computes GAE advantages per episode, and takes a few epochs of clipped-objective
+minibatch updates. A checkpoint is written every iteration; ``resume`` continues from
+the last one.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.distributions import Categorical
+from tqdm import tqdm
+
+from app.scenarios.bundled import split_episodes
+from app.sim.config import SimConfig
+from policies.gate.checkpoint import save_gate
+from policies.gate.network import GateNetConfig, GatePolicy
+from policies.gate.reward import RewardConfig, interaction_rewards
+from policies.gate.rollouts import GateEpisode, GateRolloutPool
+from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+
+
+@dataclass
+class GatePPOConfig:
+    """Every setting of ``askhelp train gate``."""
+
+    lambda_h: float = 0.5
+    """Interaction penalty weight (Eq. 4)."""
+    total_steps: int = 250_000
+    """Environment steps of training (the paper's budget)."""
+    split: str = "train"
+    nav_checkpoint: str = str(DEFAULT_CHECKPOINT)
+    """The frozen navigation policy whose features the gate reads."""
+    out: str = "policies/checkpoints/gate-lh0.5.pt"
+    work_dir: str = "runs/train-gate-lh0.5"
+    seed: int = 0
+    workers: int = 2
+    num_envs: int = 8
+    """Environments stepped in lock-step per worker (nav and gate run batched)."""
+    episodes_per_iteration: int = 32
+    lr: float = 3e-4
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    update_epochs: int = 4
+    minibatch_size: int = 512
+    clip_coef: float = 0.2
+    ent_coef: float = 0.01
+    vf_coef: float = 0.5
+    max_grad_norm: float = 0.5
+    distance_mode: str = "cumulative"
+    """Eq. 3 as read in policies.gate.reward, or "per_step" (ablation)."""
+    success_reward: float = 2.5
+    lambda_d: float = 0.9
+    net: GateNetConfig = field(default_factory=GateNetConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+
+    def reward(self) -> RewardConfig:
+        return RewardConfig(self.success_reward, self.lambda_d, self.lambda_h, self.distance_mode)
+
+
+# -- advantages ----------------------------------------------------------------------------
+
+def episode_returns(ep: GateEpisode, values: np.ndarray, cfg: GatePPOConfig) -> tuple[np.ndarray, np.ndarray]:
+    """GAE(gamma, lambda) advantages and returns of one finished episode (terminal at its end)."""
+    certainty = np.abs(ep.probs[:, 1] - ep.probs[:, 0])
+    rewards = interaction_rewards(ep.progress, ep.action.astype(bool), certainty, ep.success, cfg.reward())
+    T = len(rewards)
+    adv = np.zeros(T, dtype=np.float64)
+    last = 0.0
+    for t in reversed(range(T)):
+        next_v = values[t + 1] if t + 1 < T else 0.0
+        delta = rewards[t] + cfg.gamma * next_v - values[t]
+        last = delta + cfg.gamma * cfg.gae_lambda * last
+        adv[t] = last
+    return adv, adv + values
+
+
+# -- the run, in order -------------------------------------------------------------------------
+
+def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = None) -> dict:
+    torch.set_num_threads(1)
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+    work = Path(cfg.work_dir)
+    work.mkdir(parents=True, exist_ok=True)
+    gate = GatePolicy(cfg.net)
+    opt = torch.optim.Adam(gate.parameters(), lr=cfg.lr, eps=1e-5)
+    state = {"steps": 0, "episodes": 0, "iteration": 0, "history": [], "wall_s": 0.0}
+    ckpt = work / "last.pt"
+    if resume and ckpt.exists():
+        saved = torch.load(ckpt, weights_only=False)
+        gate.load_state_dict(saved["gate"])
+        opt.load_state_dict(saved["opt"])
+        rng.bit_generator.state = saved["rng"]
+        state = saved["state"]
+    episodes = split_episodes(cfg.split)
+    pool = GateRolloutPool(cfg.workers)
+    t0 = time.time() - state["wall_s"]
+    bar = tqdm(total=cfg.total_steps, initial=state["steps"], unit="step", desc=f"gate lambda_h={cfg.lambda_h}",
+               disable=None, mininterval=5)
+    try:
+        while state["steps"] < cfg.total_steps:
+            # -- rollouts
+            idx = rng.integers(len(episodes), size=cfg.episodes_per_iteration)
+            seeds = rng.integers(0, 2**31 - 1, size=cfg.episodes_per_iteration)
+            eps = pool.play([episodes[i] for i in idx], [int(s) for s in seeds], gate, cfg.nav_checkpoint, cfg.sim,
+                            cfg.num_envs)
+            # -- advantages
+            theta = torch.from_numpy(np.concatenate([e.theta for e in eps]))
+            with torch.no_grad():
+                values = gate(theta)[1].numpy().astype(np.float64)
+            advs, rets, k = [], [], 0
+            for e in eps:
+                a, r = episode_returns(e, values[k:k + len(e)], cfg)
+                advs.append(a)
+                rets.append(r)
+                k += len(e)
+            b_adv = torch.from_numpy(np.concatenate(advs)).float()
+            b_ret = torch.from_numpy(np.concatenate(rets)).float()
+            b_act = torch.from_numpy(np.concatenate([e.action for e in eps]))
+            b_logp = torch.from_numpy(np.concatenate([e.logprob for e in eps]))
+            # -- PPO update
+            n = len(b_act)
+            clipfracs, pg_losses, v_losses, entropies = [], [], [], []
+            for _ in range(cfg.update_epochs):
+                perm = torch.from_numpy(rng.permutation(n))
+                for start in range(0, n, cfg.minibatch_size):
+                    mb = perm[start:start + cfg.minibatch_size]
+                    logits, v = gate(theta[mb])
+                    dist = Categorical(logits=logits)
+                    logp = dist.log_prob(b_act[mb])
+                    ratio = torch.exp(logp - b_logp[mb])
+                    adv = b_adv[mb]
+                    adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+                    pg_loss = torch.max(-adv * ratio, -adv * ratio.clamp(1 - cfg.clip_coef, 1 + cfg.clip_coef)).mean()
+                    v_loss = 0.5 * ((v - b_ret[mb]) ** 2).mean()
+                    ent = dist.entropy().mean()
+                    loss = pg_loss - cfg.ent_coef * ent + cfg.vf_coef * v_loss
+                    opt.zero_grad()
+                    loss.backward()
+                    torch.nn.utils.clip_grad_norm_(gate.parameters(), cfg.max_grad_norm)
+                    opt.step()
+                    clipfracs.append(float(((ratio - 1).abs() > cfg.clip_coef).float().mean()))
+                    pg_losses.append(pg_loss.item())
+                    v_losses.append(v_loss.item())
+                    entropies.append(ent.item())
+            # -- bookkeeping
+            state["steps"] += n
+            state["episodes"] += len(eps)
+            state["iteration"] += 1
+            state["wall_s"] = time.time() - t0
+            log = {"iteration": state["iteration"], "steps": state["steps"], "episodes": state["episodes"],
+                   "success": float(np.mean([e.success for e in eps])),
+                   "interaction_rate": float(np.mean([e.interaction_rate for e in eps])),
+                   "mean_return": float(np.mean([r[0] for r in rets])), "pg_loss": float(np.mean(pg_losses)),
+                   "v_loss": float(np.mean(v_losses)), "entropy": float(np.mean(entropies)),
+                   "clipfrac": float(np.mean(clipfracs)), "wall_s": round(state["wall_s"], 1)}
+            state["history"].append(log)
+            print(json.dumps(log), flush=True)
+            bar.update(n)
+            torch.save({"gate": gate.state_dict(), "opt": opt.state_dict(), "rng": rng.bit_generator.state,
+                        "state": state}, ckpt)
+    finally:
+        bar.close()
+        pool.close()
+    record = {"command": command, "config": _jsonable(asdict(cfg)), "steps": state["steps"],
+              "episodes": state["episodes"], "iterations": state["iteration"],
+              "wall_time_s": round(state["wall_s"], 1), "history": state["history"]}
+    save_gate(gate, cfg.out, record)
+    return record
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {k: _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    return x
+
+
+def tiny_gate_config(lambda_h: float, work_dir: str, out: str, nav_checkpoint: str) -> GatePPOConfig:
+    return replace(GatePPOConfig(), lambda_h=lambda_h, work_dir=work_dir, out=out, nav_checkpoint=nav_checkpoint,
+                   total_steps=3000, workers=1, num_envs=8, episodes_per_iteration=8, minibatch_size=256,
+                   update_epochs=4, lr=1e-3, sim=replace(SimConfig(), max_episode_steps=120))

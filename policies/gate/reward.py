@@ -1,0 +1,65 @@
+"""The interaction policy's reward, the paper's Eq. 2-4, in one place.
+
+    r*_t = s * [goal reached at t] + d*_t - lambda*_t                         (Eq. 2)
+    d*_t = sum_{i=0..t} (d_t - d_{t-1}) / (1 + i * lambda_d)                  (Eq. 3, as printed)
+    lambda*_t = lambda_h * (1 - c_t) * h_t / (h_t + a_t)  if help requested   (Eq. 4)
+              = 0                                         otherwise
+
+Reading of Eq. 3. As printed, with d the distance to the goal, d_t - d_{t-1} is
+negative when the robot gets closer, so the term would reward moving away, and the
+summand does not depend on the summation index. askhelp reads it as the paper's text
+describes it, a *cumulative distance reward with hyperbolic discounting* of progress:
+
+    d*_t = sum_{i=1..t} (d_{i-1} - d_i) / (1 + i * lambda_d),   lambda_d = 0.9
+
+i.e. each step's progress (geodesic distance gained) discounted hyperbolically by its
+time index and accumulated up to t. The ablation ``distance_mode="per_step"`` uses the
+summand alone, (d_{t-1} - d_t) / (1 + t * lambda_d), without accumulation.
+
+h_t and a_t are the human and agent action counts up to and including step t, and c_t
+the certainty of the gate's own distribution when it acted (computed at collection).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    success_reward: float = 2.5
+    """s; Habitat's PointNav success reward."""
+    lambda_d: float = 0.9
+    """Hyperbolic discount of the distance reward (the paper's 0.9)."""
+    lambda_h: float = 0.5
+    """Weight of the interaction penalty (the paper's Table I: 0, 0.5, 1)."""
+    distance_mode: str = "cumulative"
+    """"cumulative" (Eq. 3 as read above) or "per_step" (the ablation)."""
+
+
+def interaction_rewards(progress: np.ndarray, asked: np.ndarray, certainty: np.ndarray, success: bool,
+                        cfg: RewardConfig) -> np.ndarray:
+    """Per-step rewards r*_t of one episode.
+
+    progress[t] = d_{t-1} - d_t (geodesic metres gained at step t, t = 1..T, index 0 = step 1);
+    asked[t] = whether help was requested at step t; certainty[t] = c_t.
+    """
+    T = len(progress)
+    i = np.arange(1, T + 1, dtype=np.float64)
+    discounted = np.asarray(progress, dtype=np.float64) / (1.0 + i * cfg.lambda_d)
+    if cfg.distance_mode == "cumulative":
+        d_star = np.cumsum(discounted)
+    elif cfg.distance_mode == "per_step":
+        d_star = discounted
+    else:
+        raise ValueError(f"unknown distance_mode {cfg.distance_mode!r}")
+    asked = np.asarray(asked, dtype=bool)
+    h = np.cumsum(asked)  # human actions so far, this step included
+    ratio = h / i  # h_t / (h_t + a_t)
+    penalty = np.where(asked, cfg.lambda_h * (1.0 - np.asarray(certainty, dtype=np.float64)) * ratio, 0.0)
+    reward = d_star - penalty
+    if success and T:
+        reward[-1] += cfg.success_reward
+    return reward

@@ -1,0 +1,165 @@
+"""Episodes played by the frozen nav policy under an interaction policy being trained.
+
+Worker processes each step ``num_envs`` environments in lock-step through the same
+:class:`app.episode.EpisodeRun` loop the runner uses: the nav policy proposes (one
+batched forward), the gate decides (one batched forward, sampled), the shortest-path
+expert acts when help was asked. Each episode comes back with what PPO needs: the
+gate's inputs theta_t, its action and log-probability, its probabilities (for the
+certainty c_t in the reward) and the progress made at every step.
+"""
+
+from __future__ import annotations
+
+import io
+import multiprocessing
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from app.episode import EpisodeRun
+from app.helpers import ExpertHelper
+from app.policy_api import Observation, Proposal, StepContext
+from app.scenarios.loader import Episode
+from app.sim.config import SimConfig
+from app.sim.env import PointNavEnv
+from policies.gate.network import ASK, GateNetConfig, GatePolicy, gate_inputs
+from policies.nav.batched import BatchedNav
+from policies.nav.checkpoint import load_checkpoint
+
+
+@dataclass
+class GateEpisode:
+    episode_id: str
+    theta: np.ndarray  # (T, D) float32
+    action: np.ndarray  # (T,) int64: 1 = asked
+    logprob: np.ndarray  # (T,) float32
+    probs: np.ndarray  # (T, 2) float32
+    progress: np.ndarray  # (T,) float32: geodesic metres gained at each step
+    success: bool
+    spl: float
+
+    def __len__(self) -> int:
+        return len(self.action)
+
+    @property
+    def interaction_rate(self) -> float:
+        return float(self.action.mean()) if len(self) else 0.0
+
+
+class _SlotGate:
+    """The gate's decision for one slot, computed in the batched forward pass."""
+
+    name = "learned"
+
+    def __init__(self) -> None:
+        self.decision = False
+
+    def reset(self, episode: Episode, seed: int) -> None:
+        pass
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        return self.decision
+
+
+_WORKER: dict = {}
+
+
+def _nav(path: str) -> torch.nn.Module:
+    if _WORKER.get("nav_path") != path:
+        torch.set_num_threads(1)
+        _WORKER.update(nav_path=path, nav=load_checkpoint(path or None))
+    return _WORKER["nav"]
+
+
+def play_chunk(args) -> list[GateEpisode]:
+    """Play (episode, seed) jobs to the end; pure in its arguments."""
+    jobs, gate_state, gate_cfg, nav_path, sim_cfg, num_envs, greedy_gate = args
+    nav = _nav(nav_path)
+    gate = GatePolicy(GateNetConfig(**gate_cfg))
+    gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
+    gate.eval()
+    n = max(1, min(num_envs, len(jobs)))
+    batch = BatchedNav(nav, n)
+    envs = [PointNavEnv([jobs[0][0]], sim_cfg) for _ in range(n)]
+    helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
+    gates = [_SlotGate() for _ in range(n)]
+    pending = list(jobs)
+    runs: list[EpisodeRun | None] = [None] * n
+    logs: list[dict] = [{} for _ in range(n)]
+    rngs = [np.random.default_rng(0) for _ in range(n)]
+    out: list[GateEpisode] = []
+
+    def start(i: int) -> None:
+        if not pending:
+            runs[i] = None
+            return
+        ep, seed = pending.pop(0)
+        helpers[i].reset(ep, seed)
+        runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert")
+        rngs[i] = np.random.default_rng([seed, 0x6A7E])
+        logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "dist": [runs[i].record.geodesic_distance]}
+
+    for i in range(n):
+        start(i)
+    while any(r is not None for r in runs):
+        active = [i for i, r in enumerate(runs) if r is not None]
+        obs = [runs[i].observation for i in active]
+        batch.forward(active, obs)
+        feats = torch.from_numpy(np.stack([batch.pending[i].features for i in active]))
+        pg = torch.from_numpy(np.stack([o["pointgoal_with_gps_compass"] for o in obs]).astype(np.float32))
+        theta = gate_inputs(feats, pg)
+        with torch.inference_mode():
+            probs = gate.probs(theta).numpy().astype(np.float64)
+        for k, i in enumerate(active):
+            p = probs[k] / probs[k].sum()
+            a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
+            gates[i].decision = a == ASK
+            run = runs[i]
+            decision = run.decide()
+            step = run.execute(helpers[i].act(run.observation, run.context()) if decision.help_requested else None)
+            log = logs[i]
+            log["theta"].append(theta[k].numpy())
+            log["action"].append(a)
+            log["logprob"].append(float(np.log(max(p[a], 1e-12))))
+            log["probs"].append(p.astype(np.float32))
+            log["dist"].append(step.distance_to_goal)
+            if run.done:
+                d = np.array(log["dist"], dtype=np.float64)
+                d[~np.isfinite(d)] = np.nan
+                progress = np.nan_to_num(d[:-1] - d[1:], nan=0.0)
+                out.append(GateEpisode(run.episode.episode_id, np.stack(log["theta"]).astype(np.float32),
+                                       np.array(log["action"], dtype=np.int64),
+                                       np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
+                                       progress.astype(np.float32), run.record.success, run.record.spl))
+                start(i)
+    for env in envs:
+        env.close()
+    return out
+
+
+class GateRolloutPool:
+    """Persistent worker processes, so each keeps its nav policy and scene caches warm."""
+
+    def __init__(self, workers: int) -> None:
+        self.workers = workers
+        self._pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) \
+            if workers > 1 else None
+
+    def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, nav_path: str,
+             sim_cfg: SimConfig, num_envs: int, greedy_gate: bool = False) -> list[GateEpisode]:
+        buf = io.BytesIO()
+        torch.save(gate.state_dict(), buf)
+        jobs = list(zip(episodes, seeds))
+        per = max(1, -(-len(jobs) // max(1, self.workers)))
+        chunks = [jobs[i:i + per] for i in range(0, len(jobs), per)]
+        args = [(c, buf.getvalue(), gate.config_dict(), nav_path, sim_cfg, num_envs, greedy_gate) for c in chunks]
+        if self._pool is None:
+            return [e for a in args for e in play_chunk(a)]
+        return [e for res in self._pool.map(play_chunk, args) for e in res]
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown()

@@ -1,0 +1,87 @@
+"""The interaction policy: the paper's reward, the baseline gates, and a tiny PPO run whose
+behaviour depends on the interaction penalty."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from policies.gate.network import GatePolicy, certainty
+from policies.gate.reward import RewardConfig, interaction_rewards
+
+
+def test_certainty_is_the_probability_margin():
+    p = torch.tensor([[0.5, 0.5], [0.9, 0.1], [0.2, 0.8]])
+    assert torch.allclose(certainty(p), torch.tensor([0.0, 0.8, 0.6]))
+
+
+def test_cumulative_distance_reward_rewards_progress():
+    progress = np.array([0.25, 0.25, -0.25, 0.0])
+    r = interaction_rewards(progress, np.zeros(4, bool), np.ones(4), False, RewardConfig(lambda_h=0.0))
+    discounted = progress / (1 + np.arange(1, 5) * 0.9)
+    assert np.allclose(r, np.cumsum(discounted))
+    assert r[0] > 0 and r[2] < r[1]  # moving away lowers it
+    per_step = interaction_rewards(progress, np.zeros(4, bool), np.ones(4), False,
+                                   RewardConfig(lambda_h=0.0, distance_mode="per_step"))
+    assert np.allclose(per_step, discounted)
+
+
+def test_interaction_penalty_follows_eq4():
+    progress = np.zeros(4)
+    asked = np.array([False, True, True, False])
+    cert = np.array([0.9, 0.2, 0.6, 0.1])
+    r = interaction_rewards(progress, asked, cert, False, RewardConfig(lambda_h=0.5))
+    # h_t / (h_t + a_t): 0/1, 1/2, 2/3, 2/4
+    expected = -np.array([0.0, 0.5 * 0.8 * 0.5, 0.5 * 0.4 * (2 / 3), 0.0])
+    assert np.allclose(r, expected)
+    assert interaction_rewards(progress, asked, cert, True, RewardConfig(lambda_h=0.5))[-1] == pytest.approx(2.5)
+
+
+def test_gate_network_outputs():
+    g = GatePolicy()
+    logits, v = g(torch.zeros(5, 260))
+    assert logits.shape == (5, 2) and v.shape == (5,)
+
+
+@pytest.fixture(scope="module")
+def tiny_nav(tmp_path_factory):
+    d = tmp_path_factory.mktemp("gate-nav")
+    res = subprocess.run([sys.executable, "-m", "app.cli", "train", "nav", "--tiny", "--no-resume",
+                          "--work-dir", str(d / "w"), "--out", str(d / "nav.pt")], capture_output=True, text=True,
+                         timeout=600)
+    assert res.returncode == 0, res.stderr[-2000:]
+    return d / "nav.pt"
+
+
+def _train(tiny_nav, tmp_path, lam):
+    out = tmp_path / f"gate-{lam}.pt"
+    res = subprocess.run([sys.executable, "-m", "app.cli", "train", "gate", "--tiny", "--no-resume",
+                          "--lambda-h", str(lam), "--nav", str(tiny_nav), "--work-dir", str(tmp_path / f"w{lam}"),
+                          "--out", str(out)], capture_output=True, text=True, timeout=900)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return out, json.loads(out.with_suffix(".json").read_text())
+
+
+def test_higher_penalty_means_less_help(tiny_nav, tmp_path):
+    """After a few thousand steps, lambda_h = 0 asks more than a heavy penalty does."""
+    _, free = _train(tiny_nav, tmp_path, 0.0)
+    _, costly = _train(tiny_nav, tmp_path, 8.0)
+    tail = lambda card: np.mean([h["interaction_rate"] for h in card["training"]["history"][-3:]])  # noqa: E731
+    assert tail(free) > tail(costly) + 0.1, (tail(free), tail(costly))
+
+
+def test_learned_and_baseline_gates_run(tiny_nav, tmp_path, example_scenario):
+    from app.runner import RunSpec, run_many
+
+    out, _ = _train(tiny_nav, tmp_path, 0.5)
+    eps = list(example_scenario.episodes)
+    for gate in (f"learned:{out}", "entropy:0.9"):
+        _, s = run_many(eps, 2, 0, RunSpec(f"nav:{tiny_nav}", gate), None)
+        assert s["n_episodes"] == 2 and 0.0 <= s["interaction_rate"] <= 1.0
+    with pytest.raises(ValueError, match="--agent nav"):
+        run_many(eps, 1, 0, RunSpec("random", f"learned:{out}"), None)  # the random agent has no features
