@@ -82,6 +82,49 @@ def run(
 
 
 @app.command()
+def console(
+    scenario: Optional[Path] = typer.Option(None, help="scenario file or folder (default: the 14 fixed transfer episodes)"),
+    split: Optional[str] = typer.Option(None, help="a bundled split instead of --scenario"),
+    agent: Optional[str] = typer.Option(None, help="default: the shipped nav policy (expert if none)"),
+    gate: Optional[str] = typer.Option(None, help="default: the learned gate (random:0.3 if none)"),
+    host: str = typer.Option("127.0.0.1", help="bind address of both servers; non-loopback needs a token to drive"),
+    port: int = typer.Option(8000, help="FastAPI port (open this one)"),
+    viser_port: int = typer.Option(8080, help="viser port"),
+    db: Path = typer.Option(Path("runs/console.db"), help="SQLite recording"),
+    episodes: Optional[int] = typer.Option(None, min=1, help="how many episodes (default: all in the scenario)"),
+    seed: int = typer.Option(0),
+    step_rate: float = typer.Option(4.0, min=0.2, max=30, help="autonomous steps per second"),
+    token: Optional[str] = typer.Option(None, help="driving token (generated when bound off loopback)"),
+) -> None:
+    """The operator console: watch the robot, drive it when it asks for help."""
+    from app.console.server import ConsoleOptions, serve
+
+    if scenario is not None and split is not None:
+        _fail("give at most one of --scenario and --split")
+    try:
+        serve(ConsoleOptions(scenario, split, agent, gate, host, port, viser_port, db, episodes, seed, step_rate,
+                             token))
+    except (ScenarioError, ValueError, OSError) as exc:
+        _fail(str(exc))
+
+
+@app.command()
+def export(
+    db: Path = typer.Option(..., help="the console's SQLite recording"),
+    out: Path = typer.Option(..., help="CSV to write"),
+    session: Optional[str] = typer.Option(None, help="one session id (default: all)"),
+) -> None:
+    """Write the per-episode CSV of a console recording (the same file the page downloads)."""
+    from app.console.store import export_csv
+
+    try:
+        n = export_csv(db, out, session)
+    except (FileNotFoundError, ValueError) as exc:
+        _fail(str(exc))
+    typer.echo(f"wrote {out} ({n} episode(s))")
+
+
+@app.command()
 def evaluate(
     agent: str = typer.Option("nav", help="agent spec, as for run"),
     gate: str = typer.Option("never", help="gate spec, as for run"),
@@ -293,6 +336,27 @@ def train_novelty(
         typer.echo(json.dumps(fit_from_train_split(episodes, seed)))
     except ValueError as exc:
         _fail(str(exc))
+
+
+@app.command()
+def table1(
+    split: str = typer.Option("val"),
+    episodes: int = typer.Option(200, min=1),
+    seed: int = typer.Option(0),
+    workers: int = typer.Option(2, min=1),
+    out: Path = typer.Option(Path("results"), help="table1.csv, table1.md, pareto.csv, pareto.png, runs/"),
+    sweeps: bool = typer.Option(True, help="also sweep the random, entropy and novelty gates (Pareto plot)"),
+) -> None:
+    """The paper's Table I from the committed checkpoints, plus the Pareto plot."""
+    from policies.gate.table1 import build_table1
+
+    try:
+        result = build_table1(split, episodes, seed, workers, out, sweeps)
+    except ValueError as exc:
+        _fail(str(exc))
+    typer.echo(result["table_md"])
+    if "comparison_md" in result:
+        typer.echo("\n" + result["comparison_md"])
 
 
 def main() -> None:

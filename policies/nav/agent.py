@@ -22,10 +22,12 @@ _CACHE: dict[str, NavPolicy] = {}
 
 
 class NavAgent:
-    """Samples from the policy's distribution with a per-episode seeded generator
-    (``greedy=True`` takes the arg-max instead)."""
+    """Takes the arg-max action by default; ``greedy=False`` samples from the policy's
+    distribution with a per-episode seeded generator instead. Arg-max is the default
+    because sampling lets a small ``stop`` probability fire somewhere along a long
+    episode: on train episodes the BC policy succeeded 0.57 greedy against 0.27 sampled."""
 
-    def __init__(self, policy: NavPolicy, name: str = "nav", greedy: bool = False) -> None:
+    def __init__(self, policy: NavPolicy, name: str = "nav", greedy: bool = True) -> None:
         self.policy = policy
         self.name = name
         self.greedy = greedy
@@ -55,16 +57,16 @@ class NavAgent:
 
 
 def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
-    """``nav``, ``nav:PATH``, ``nav:greedy`` or ``nav:PATH:greedy``."""
+    """``nav``, ``nav:PATH``, ``nav:sample`` or ``nav:PATH:sample`` (sampled actions)."""
     parts = [p for p in (arg or "").split(":") if p]
-    greedy = "greedy" in parts
-    paths = [p for p in parts if p != "greedy"]
+    greedy = "sample" not in parts
+    paths = [p for p in parts if p not in ("sample", "greedy")]
     path = paths[0] if paths else ""
     key = path or "<default>"
     if key not in _CACHE:
         torch.set_num_threads(1)  # batch-1 inference is fastest on one thread, and workers share the cores
         _CACHE[key] = load_checkpoint(path or None)
-    return NavAgent(_CACHE[key], name="nav" + (f":{path}" if path else "") + (":greedy" if greedy else ""),
+    return NavAgent(_CACHE[key], name="nav" + (f":{path}" if path else "") + ("" if greedy else ":sample"),
                     greedy=greedy)
 
 

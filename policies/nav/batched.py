@@ -21,7 +21,7 @@ from policies.nav.rollouts import START_ACTION
 
 
 class BatchedNav:
-    def __init__(self, policy: NavPolicy, slots: int, greedy: bool = False) -> None:
+    def __init__(self, policy: NavPolicy, slots: int, greedy: bool = True) -> None:
         self.policy = policy
         self.greedy = greedy
         self.hidden = policy.initial_hidden(slots)

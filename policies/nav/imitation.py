@@ -61,6 +61,8 @@ class ImitationConfig:
     inflection_weight: float = 3.0
     """Loss weight on steps where the expert's action changes (Wijmans et al., EmbodiedQA),
     so rare turns and stops are not drowned out by long runs of move_forward."""
+    augment: float = 1.0
+    """Strength of the per-episode colour jitter (0 turns it off)."""
     threads: int = 2
     net: NavNetConfig = field(default_factory=NavNetConfig)
     sim: SimConfig = field(default_factory=SimConfig)
@@ -101,6 +103,28 @@ def _pad(trajs: list[Trajectory]):
             torch.from_numpy(mask), lengths)
 
 
+# -- augmentation ------------------------------------------------------------------------
+
+def photometric_augment(rgb: torch.Tensor, rng: np.random.Generator, strength: float) -> torch.Tensor:
+    """Per-episode colour jitter of padded frames (T, B, H, W, 3) uint8: a random channel
+    order, per-channel gains, brightness and contrast. Unseen buildings differ in paint
+    and floors far more than in geometry; the jitter makes the encoder rely on the latter."""
+    if strength <= 0:
+        return rgb
+    x = rgb.float()
+    B = x.shape[1]
+    for b in range(B):
+        xb = x[:, b]
+        if rng.random() < 0.5:
+            xb = xb[..., torch.from_numpy(rng.permutation(3))]
+        gain = torch.from_numpy(rng.uniform(1 - 0.3 * strength, 1 + 0.3 * strength, 3)).float()
+        mean = xb.mean()
+        contrast = float(rng.uniform(1 - 0.3 * strength, 1 + 0.3 * strength))
+        bright = float(rng.uniform(-25, 25) * strength)
+        x[:, b] = ((xb * gain - mean) * contrast + mean + bright)
+    return x.clamp_(0, 255).to(torch.uint8)
+
+
 # -- loss -------------------------------------------------------------------------------
 
 def imitation_loss(policy: NavPolicy, batch, inflection_weight: float) -> tuple[torch.Tensor, float]:
@@ -124,7 +148,9 @@ def train_epochs(policy: NavPolicy, opt: torch.optim.Optimizer, data: list[Traje
         losses, accs = [], []
         bar = tqdm(batches, desc=f"{label} epoch {epoch + 1}/{epochs}", unit="batch", disable=None, mininterval=2)
         for idx in bar:
-            loss, acc = imitation_loss(policy, _pad([data[i] for i in idx]), cfg.inflection_weight)
+            batch = _pad([data[i] for i in idx])
+            batch = (photometric_augment(batch[0], rng, cfg.augment),) + batch[1:]
+            loss, acc = imitation_loss(policy, batch, cfg.inflection_weight)
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(policy.parameters(), 1.0)

@@ -6,10 +6,10 @@ scene:
   size: [10.7, 10.0]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#9c6b3c'
-  wall_color: '#cdbb9e'
+  floor_color: '#7a4e2d'
+  wall_color: '#e8e0d0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#7f5731', scale: 1.0}
+  floor_texture: {kind: planks, color2: '#8f5c35', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [10.7, 0.0]
@@ -66,22 +66,22 @@ scene:
     center: [5.81, 7.92]
     size: [0.48, 0.52, 0.95]
     yaw_deg: 154.0
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [4.76, 9.35]
     size: [0.53, 0.49, 0.87]
     yaw_deg: 54.3
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: cylinder
     center: [5.72, 4.3]
     radius: 0.24
     height: 0.89
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [6.85, 0.39]
     radius: 0.18
     height: 0.77
-    color: '#4a3526'
+    color: '#6b4f3a'
 episodes:
 - id: train-000/000
   start: [5.78, 6.43]

@@ -6,11 +6,11 @@ scene:
   size: [13.6, 7.1]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
-  wall_color: '#d7c4a8'
+  floor_color: '#5d6166'
+  wall_color: '#e4e4e0'
   ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#b0a089', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#6d7278', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#babab7', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [13.6, 0.0]
@@ -61,7 +61,7 @@ scene:
     center: [12.71, 5.77]
     size: [0.52, 0.48, 0.99]
     yaw_deg: 128.4
-    color: '#3f2f25'
+    color: '#3d5a40'
 episodes:
 - id: train-001/000
   start: [11.18, 2.08]

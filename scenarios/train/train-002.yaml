@@ -7,9 +7,9 @@ scene:
   wall_height: 2.5
   wall_thickness: 0.15
   floor_color: '#8b5a2b'
-  wall_color: '#e8e0d0'
+  wall_color: '#efe4cf'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#a46a32', scale: 1.0}
+  floor_texture: {kind: noise, color2: '#a46a32', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [11.2, 0.0]
@@ -48,7 +48,7 @@ scene:
     center: [5.68, 7.03]
     size: [0.85, 0.32, 1.99]
     yaw_deg: -2.6
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [5.72, 5.2]
     radius: 0.26
@@ -58,37 +58,37 @@ scene:
     center: [8.11, 0.47]
     size: [0.54, 0.48, 0.96]
     yaw_deg: 167.1
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [10.43, 2.54]
     size: [0.51, 0.46, 0.88]
     yaw_deg: 90.1
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [10.15, 1.4]
     radius: 0.26
     height: 0.85
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [0.98, 5.5]
     size: [0.54, 0.5, 0.91]
     yaw_deg: 111.9
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [1.91, 6.12]
     size: [0.46, 0.48, 0.93]
     yaw_deg: 148.4
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [3.18, 6.69]
     size: [0.51, 0.46, 0.97]
     yaw_deg: 143.2
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [1.35, 0.57]
     size: [1.7, 0.94, 0.87]
     yaw_deg: -0.5
-    color: '#7b4a2a'
+    color: '#4a3526'
 episodes:
 - id: train-002/000
   start: [8.53, 2.88]

@@ -6,10 +6,10 @@ scene:
   size: [13.1, 7.0]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#9c6b3c'
-  wall_color: '#e6d8c3'
+  floor_color: '#7a4e2d'
+  wall_color: '#cdbb9e'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: noise, color2: '#7f5731', scale: 1.0}
+  floor_texture: {kind: noise, color2: '#8f5c35', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [13.1, 0.0]
@@ -52,37 +52,37 @@ scene:
     center: [11.84, 6.07]
     size: [1.29, 0.87, 0.73]
     yaw_deg: 169.5
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [9.47, 3.41]
     radius: 0.22
     height: 0.91
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [12.81, 0.66]
     size: [0.97, 0.37, 1.7]
     yaw_deg: 91.6
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [9.85, 1.9]
     size: [0.47, 0.53, 0.99]
     yaw_deg: 36.0
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [6.74, 5.92]
     size: [0.51, 0.49, 0.95]
     yaw_deg: 176.7
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [5.12, 6.74]
     size: [1.32, 0.31, 1.87]
     yaw_deg: 1.9
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: cylinder
     center: [0.44, 3.17]
     radius: 0.24
     height: 0.94
-    color: '#4a3526'
+    color: '#6b4f3a'
 episodes:
 - id: train-003/000
   start: [5.48, 3.53]

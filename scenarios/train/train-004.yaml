@@ -7,9 +7,9 @@ scene:
   wall_height: 2.5
   wall_thickness: 0.15
   floor_color: '#8b5a2b'
-  wall_color: '#d7c4a8'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#a46a32', scale: 1.0}
+  wall_color: '#efe4cf'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: noise, color2: '#a46a32', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [10.4, 0.0]
@@ -46,37 +46,37 @@ scene:
     center: [9.67, 9.28]
     size: [1.07, 0.42, 1.94]
     yaw_deg: 1.3
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [5.31, 6.91]
     size: [1.12, 0.89, 0.76]
     yaw_deg: 8.0
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [5.23, 9.04]
     size: [1.96, 0.9, 0.85]
     yaw_deg: 1.8
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [2.23, 6.48]
     size: [1.28, 0.76, 0.75]
     yaw_deg: 56.3
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [1.7, 9.09]
     size: [1.83, 0.8, 0.88]
     yaw_deg: -1.5
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [5.8, 2.82]
     size: [1.2, 0.66, 0.78]
     yaw_deg: 102.9
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: cylinder
     center: [4.67, 3.86]
     radius: 0.2
     height: 0.61
-    color: '#6b4f3a'
+    color: '#3f2f25'
 episodes:
 - id: train-004/000
   start: [8.03, 4.28]

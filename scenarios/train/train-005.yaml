@@ -6,10 +6,10 @@ scene:
   size: [10.8, 10.7]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
-  wall_color: '#e6d8c3'
+  floor_color: '#5d6166'
+  wall_color: '#cdbb9e'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
+  floor_texture: {kind: planks, color2: '#6d7278', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [10.8, 0.0]
@@ -63,32 +63,32 @@ scene:
     center: [6.01, 7.13]
     size: [0.5, 0.52, 0.98]
     yaw_deg: 124.4
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [10.17, 2.38]
     size: [2.05, 1.05, 0.61]
     yaw_deg: 87.5
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [7.2, 1.01]
     size: [1.28, 0.41, 1.77]
     yaw_deg: 92.5
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [8.68, 2.06]
     size: [0.52, 0.51, 0.88]
     yaw_deg: 89.1
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [4.17, 0.89]
     size: [0.52, 0.54, 0.92]
     yaw_deg: 91.2
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: cylinder
     center: [2.55, 0.92]
     radius: 0.2
     height: 0.61
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [2.54, 4.06]
     size: [0.45, 0.54, 0.95]
@@ -98,7 +98,7 @@ scene:
     center: [0.79, 2.61]
     size: [1.98, 1.36, 0.62]
     yaw_deg: 88.4
-    color: '#3f2f25'
+    color: '#3d5a40'
 episodes:
 - id: train-005/000
   start: [9.83, 5.43]

@@ -6,10 +6,10 @@ scene:
   size: [13.2, 10.3]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#9c6b3c'
-  wall_color: '#c9b79c'
+  floor_color: '#7a4e2d'
+  wall_color: '#e4e4e0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#7f5731', scale: 1.0}
+  floor_texture: {kind: noise, color2: '#8f5c35', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [13.2, 0.0]
@@ -70,42 +70,42 @@ scene:
     center: [6.46, 3.16]
     radius: 0.17
     height: 0.56
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [12.69, 9.18]
     size: [1.89, 0.8, 0.85]
     yaw_deg: 87.2
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [8.53, 5.96]
     size: [0.54, 0.54, 0.91]
     yaw_deg: 2.4
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [8.51, 7.29]
     radius: 0.17
     height: 0.7
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [8.72, 0.54]
     size: [2.19, 0.86, 0.81]
     yaw_deg: -0.4
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [0.9, 8.4]
     size: [0.48, 0.47, 0.93]
     yaw_deg: 94.2
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [2.43, 5.53]
     size: [2.17, 0.88, 0.82]
     yaw_deg: 91.0
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [2.71, 2.22]
     size: [1.26, 0.33, 1.48]
     yaw_deg: 92.7
-    color: '#a67b5b'
+    color: '#5a6270'
 episodes:
 - id: train-006/000
   start: [10.73, 2.58]

@@ -6,10 +6,10 @@ scene:
   size: [13.3, 9.5]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#cdbb9e'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
+  floor_color: '#8a8a86'
+  wall_color: '#c9b79c'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: planks, color2: '#71716d', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [13.3, 0.0]
@@ -56,17 +56,17 @@ scene:
     center: [9.76, 8.84]
     size: [0.5, 0.51, 0.98]
     yaw_deg: 143.9
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [11.07, 7.16]
     size: [0.9, 0.64, 0.74]
     yaw_deg: 55.0
-    color: '#6b4f3a'
+    color: '#5a6270'
   - shape: cylinder
     center: [9.37, 2.7]
     radius: 0.25
     height: 1.2
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [6.51, 4.24]
     size: [1.22, 0.63, 0.74]
@@ -76,22 +76,22 @@ scene:
     center: [1.05, 6.79]
     size: [1.23, 0.37, 1.56]
     yaw_deg: 1.8
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [3.21, 3.33]
     size: [2.2, 0.82, 0.86]
     yaw_deg: 0.5
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [3.1, 5.06]
     size: [0.51, 0.5, 1.0]
     yaw_deg: 135.1
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [0.61, 4.87]
     size: [0.51, 0.47, 0.91]
     yaw_deg: 73.3
-    color: '#3f2f25'
+    color: '#8f3b2e'
 episodes:
 - id: train-007/000
   start: [7.83, 0.83]

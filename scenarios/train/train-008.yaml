@@ -6,11 +6,11 @@ scene:
   size: [13.8, 10.4]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#efe4cf'
+  floor_color: '#b5aa98'
+  wall_color: '#cfd8cc'
   ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#c3baa9', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#948b7c', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#a9b1a7', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [13.8, 0.0]
@@ -83,17 +83,17 @@ scene:
     center: [12.68, 10.07]
     size: [0.81, 0.45, 1.76]
     yaw_deg: 0.7
-    color: '#6b4f3a'
+    color: '#5a6270'
   - shape: box
     center: [11.14, 4.28]
     size: [0.51, 0.54, 0.94]
     yaw_deg: 68.3
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [10.31, 6.38]
     size: [0.82, 0.7, 0.75]
     yaw_deg: 37.3
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [13.13, 1.45]
     size: [0.51, 0.48, 0.98]
@@ -103,22 +103,22 @@ scene:
     center: [10.45, 0.29]
     size: [0.94, 0.37, 1.83]
     yaw_deg: 1.7
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: cylinder
     center: [7.13, 1.11]
     radius: 0.24
     height: 1.16
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [2.18, 9.38]
     size: [1.49, 0.65, 0.77]
     yaw_deg: 136.8
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [0.56, 5.4]
     size: [0.55, 0.48, 0.91]
     yaw_deg: 75.0
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [1.82, 5.07]
     radius: 0.22

@@ -6,11 +6,11 @@ scene:
   size: [11.3, 10.8]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#7a4e2d'
-  wall_color: '#e8e0d0'
+  floor_color: '#6e4b33'
+  wall_color: '#efe4cf'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#8f5c35', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#beb7aa', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#c3baa9', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [11.3, 0.0]
@@ -61,27 +61,27 @@ scene:
     center: [9.68, 10.37]
     radius: 0.26
     height: 0.55
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [5.99, 8.79]
     size: [0.54, 0.54, 0.86]
     yaw_deg: 99.2
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [5.53, 10.28]
     size: [2.05, 0.84, 0.76]
     yaw_deg: 0.9
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [7.15, 5.92]
     size: [1.39, 0.37, 1.8]
     yaw_deg: 90.5
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [4.57, 6.44]
     size: [1.14, 0.4, 1.29]
     yaw_deg: 90.2
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [1.56, 9.67]
     size: [1.3, 0.9, 0.76]
@@ -96,22 +96,22 @@ scene:
     center: [2.51, 6.4]
     size: [1.19, 0.86, 0.76]
     yaw_deg: 54.7
-    color: '#5c3b24'
+    color: '#7b4a2a'
   - shape: box
     center: [8.16, 2.21]
     size: [1.26, 0.9, 0.74]
     yaw_deg: 16.5
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [4.78, 0.83]
     size: [1.93, 1.45, 0.56]
     yaw_deg: -2.8
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [2.62, 2.47]
     size: [0.85, 0.35, 1.73]
     yaw_deg: 89.1
-    color: '#5c3b24'
+    color: '#7b4a2a'
 episodes:
 - id: train-009/000
   start: [5.48, 8.53]

@@ -6,10 +6,11 @@ scene:
   size: [9.8, 10.6]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
+  floor_color: '#8a8a86'
   wall_color: '#d9cbb0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: noise, color2: '#836249', scale: 1.0}
+  floor_texture: {kind: noise, color2: '#71716d', scale: 1.0}
+  wall_texture: {kind: noise, color2: '#b1a690', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [9.8, 0.0]
@@ -48,17 +49,17 @@ scene:
     center: [9.04, 8.86]
     size: [2.03, 1.32, 0.56]
     yaw_deg: 90.3
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [6.92, 5.24]
     size: [0.85, 0.98, 0.73]
     yaw_deg: 165.5
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [8.12, 2.02]
     size: [0.48, 0.54, 0.94]
     yaw_deg: 91.2
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [3.04, 9.94]
     radius: 0.26
@@ -68,12 +69,12 @@ scene:
     center: [3.38, 3.66]
     size: [0.83, 0.7, 0.76]
     yaw_deg: 162.2
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [0.95, 3.73]
     radius: 0.19
     height: 1.14
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [3.03, 0.85]
     size: [1.15, 0.95, 0.75]

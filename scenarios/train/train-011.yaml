@@ -6,11 +6,11 @@ scene:
   size: [13.8, 9.4]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
-  wall_color: '#efe4cf'
+  floor_color: '#b5aa98'
+  wall_color: '#cfd8cc'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#c3baa9', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#948b7c', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#a9b1a7', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [13.8, 0.0]
@@ -63,37 +63,37 @@ scene:
     center: [13.12, 4.35]
     radius: 0.22
     height: 1.08
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [11.67, 8.77]
     size: [2.02, 1.06, 0.65]
     yaw_deg: -2.8
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [10.97, 6.11]
     radius: 0.23
     height: 0.68
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [13.53, 2.38]
     size: [1.66, 0.33, 1.5]
     yaw_deg: 91.2
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [8.0, 5.68]
     size: [1.13, 0.8, 0.76]
     yaw_deg: 0.8
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [9.75, 5.02]
     size: [0.91, 0.35, 1.61]
     yaw_deg: 92.1
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [0.44, 7.53]
     radius: 0.16
     height: 0.55
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [3.21, 4.13]
     size: [0.53, 0.53, 0.91]
@@ -103,7 +103,7 @@ scene:
     center: [1.47, 1.18]
     size: [1.03, 0.74, 0.74]
     yaw_deg: 171.6
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [3.8, 1.72]
     size: [1.47, 0.8, 0.74]

@@ -7,10 +7,10 @@ scene:
   wall_height: 2.5
   wall_thickness: 0.15
   floor_color: '#8b5a2b'
-  wall_color: '#c9b79c'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#a46a32', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#a4967f', scale: 1.5}
+  wall_color: '#b9c2c8'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: noise, color2: '#a46a32', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#979fa4', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [12.5, 0.0]
@@ -85,7 +85,7 @@ scene:
     center: [5.79, 7.2]
     size: [0.51, 0.54, 0.9]
     yaw_deg: 118.2
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [6.83, 6.34]
     size: [0.52, 0.49, 0.89]
@@ -95,22 +95,22 @@ scene:
     center: [11.39, 4.95]
     radius: 0.26
     height: 0.69
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [11.17, 1.39]
     radius: 0.25
     height: 1.06
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [0.78, 8.2]
     size: [1.9, 1.35, 0.65]
     yaw_deg: 87.6
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [1.28, 1.42]
     size: [0.55, 0.51, 0.88]
     yaw_deg: 50.7
-    color: '#a67b5b'
+    color: '#8f3b2e'
 episodes:
 - id: train-012/000
   start: [1.07, 2.62]

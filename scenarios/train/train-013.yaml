@@ -6,11 +6,11 @@ scene:
   size: [9.9, 10.0]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#d7c4a8'
-  ceiling_color: '#f2efe8'
-  floor_texture: {kind: noise, color2: '#836249', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#b0a089', scale: 1.5}
+  floor_color: '#8a8a86'
+  wall_color: '#c8c8c4'
+  ceiling_color: '#ece6da'
+  floor_texture: {kind: checker, color2: '#71716d', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#a4a4a0', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [9.9, 0.0]
@@ -59,62 +59,62 @@ scene:
     center: [8.59, 8.51]
     size: [0.51, 0.5, 0.94]
     yaw_deg: 172.7
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [9.6, 8.46]
     size: [1.08, 0.4, 1.9]
     yaw_deg: 91.5
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [9.37, 4.89]
     radius: 0.26
     height: 0.81
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [4.72, 8.98]
     size: [0.51, 0.49, 0.94]
     yaw_deg: 87.9
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [1.51, 8.71]
     size: [0.49, 0.54, 0.96]
     yaw_deg: 173.6
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [3.23, 6.17]
     size: [1.77, 0.93, 0.89]
     yaw_deg: 88.2
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [4.95, 6.4]
     size: [1.0, 0.87, 0.74]
     yaw_deg: 7.7
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [0.26, 5.99]
     size: [1.04, 0.31, 1.57]
     yaw_deg: 91.0
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [2.06, 6.07]
     radius: 0.2
     height: 0.95
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [8.19, 3.65]
     size: [1.67, 0.93, 0.83]
     yaw_deg: 0.2
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [3.52, 0.27]
     size: [1.26, 0.32, 1.78]
     yaw_deg: -2.8
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [0.56, 2.18]
     size: [1.68, 0.91, 0.8]
     yaw_deg: 87.9
-    color: '#7b4a2a'
+    color: '#4a3526'
 episodes:
 - id: train-013/000
   start: [3.93, 2.02]

@@ -6,11 +6,11 @@ scene:
   size: [13.3, 8.8]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
-  wall_color: '#e6d8c3'
+  floor_color: '#5d6166'
+  wall_color: '#cdbb9e'
   ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#bcb19f', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#6d7278', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#a89981', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [13.3, 0.0]
@@ -77,22 +77,22 @@ scene:
     center: [12.02, 4.03]
     size: [0.45, 0.53, 0.94]
     yaw_deg: 117.3
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [7.83, 3.76]
     radius: 0.2
     height: 0.5
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: cylinder
     center: [8.82, 1.21]
     radius: 0.16
     height: 0.78
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [8.6, 0.27]
     size: [1.02, 0.32, 1.67]
     yaw_deg: -1.4
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: cylinder
     center: [3.37, 8.08]
     radius: 0.22
@@ -102,22 +102,22 @@ scene:
     center: [5.9, 7.6]
     radius: 0.17
     height: 0.97
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [5.12, 6.58]
     radius: 0.26
     height: 0.62
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [3.23, 4.07]
     size: [1.57, 0.31, 1.95]
     yaw_deg: 90.6
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: cylinder
     center: [5.74, 3.75]
     radius: 0.19
     height: 1.01
-    color: '#a67b5b'
+    color: '#8f3b2e'
 episodes:
 - id: train-014/000
   start: [1.83, 3.62]

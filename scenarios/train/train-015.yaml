@@ -6,10 +6,10 @@ scene:
   size: [12.3, 7.6]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#d9cbb0'
-  ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
+  floor_color: '#8a8a86'
+  wall_color: '#e6d8c3'
+  ceiling_color: '#ece6da'
+  floor_texture: {kind: planks, color2: '#71716d', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [12.3, 0.0]
@@ -50,47 +50,47 @@ scene:
     center: [12.01, 5.49]
     size: [1.5, 0.37, 1.58]
     yaw_deg: 91.0
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [10.59, 4.88]
     size: [0.49, 0.48, 0.98]
     yaw_deg: 154.9
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: cylinder
     center: [7.15, 5.86]
     radius: 0.2
     height: 0.79
-    color: '#6b4f3a'
+    color: '#5a6270'
   - shape: cylinder
     center: [7.25, 7.02]
     radius: 0.16
     height: 1.06
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [6.16, 3.94]
     radius: 0.29
     height: 1.14
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [7.44, 1.39]
     radius: 0.23
     height: 0.55
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: box
     center: [8.19, 4.02]
     size: [0.83, 0.42, 1.2]
     yaw_deg: 88.2
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [0.57, 5.95]
     size: [2.11, 0.93, 0.88]
     yaw_deg: 91.1
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [1.95, 2.41]
     size: [1.38, 0.97, 0.75]
     yaw_deg: 139.4
-    color: '#6b4f3a'
+    color: '#3f2f25'
 episodes:
 - id: train-015/000
   start: [7.08, 5.12]

@@ -6,10 +6,10 @@ scene:
   size: [9.7, 10.6]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#d7c4a8'
-  ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
+  floor_color: '#8a8a86'
+  wall_color: '#e4e4e0'
+  ceiling_color: '#ece6da'
+  floor_texture: {kind: planks, color2: '#71716d', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [9.7, 0.0]
@@ -62,7 +62,7 @@ scene:
     center: [9.37, 9.51]
     size: [1.72, 0.45, 1.5]
     yaw_deg: 90.6
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [7.04, 2.41]
     size: [1.68, 0.84, 0.82]
@@ -72,32 +72,32 @@ scene:
     center: [3.65, 7.23]
     size: [0.82, 0.34, 1.99]
     yaw_deg: -2.5
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [0.51, 9.15]
     size: [1.99, 0.8, 0.79]
     yaw_deg: 91.2
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [4.88, 1.14]
     size: [0.49, 0.49, 0.9]
     yaw_deg: 155.4
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [3.66, 2.59]
     size: [0.52, 0.5, 0.87]
     yaw_deg: 149.9
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [3.26, 1.25]
     size: [1.13, 0.36, 1.22]
     yaw_deg: 91.2
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [5.24, 2.8]
     size: [0.54, 0.52, 0.98]
     yaw_deg: 90.6
-    color: '#6b4f3a'
+    color: '#3f2f25'
 episodes:
 - id: train-016/000
   start: [5.43, 5.73]

@@ -6,10 +6,10 @@ scene:
   size: [13.1, 7.0]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#7a4e2d'
-  wall_color: '#efe4cf'
+  floor_color: '#a0785a'
+  wall_color: '#d8c0c0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#8f5c35', scale: 1.0}
+  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [13.1, 0.0]
@@ -56,37 +56,37 @@ scene:
     center: [12.84, 3.97]
     size: [1.18, 0.32, 1.26]
     yaw_deg: 88.4
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: cylinder
     center: [10.88, 6.39]
     radius: 0.28
     height: 0.66
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [12.58, 1.7]
     size: [1.66, 0.84, 0.81]
     yaw_deg: 87.9
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [11.18, 1.32]
     size: [0.51, 0.48, 1.0]
     yaw_deg: 151.4
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: cylinder
     center: [4.79, 2.08]
     radius: 0.15
     height: 0.91
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [1.42, 6.46]
     size: [1.73, 0.87, 0.88]
     yaw_deg: 2.7
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [1.86, 0.68]
     size: [1.97, 1.15, 0.61]
     yaw_deg: -2.9
-    color: '#7b4a2a'
+    color: '#4a3526'
 episodes:
 - id: train-017/000
   start: [7.38, 5.03]

@@ -6,10 +6,10 @@ scene:
   size: [10.7, 9.0]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
+  floor_color: '#8a8a86'
   wall_color: '#d9cbb0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: noise, color2: '#836249', scale: 1.0}
+  floor_texture: {kind: noise, color2: '#71716d', scale: 1.0}
   wall_texture: {kind: noise, color2: '#b1a690', scale: 1.5}
   walls:
   - - [0.0, 0.0]
@@ -53,17 +53,17 @@ scene:
     center: [9.72, 1.76]
     size: [1.5, 0.71, 0.76]
     yaw_deg: 46.5
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [6.57, 5.64]
     size: [1.42, 0.66, 0.77]
     yaw_deg: 161.7
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [0.79, 5.33]
     size: [0.45, 0.54, 0.97]
     yaw_deg: 110.4
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [0.3, 1.17]
     size: [1.14, 0.39, 1.48]

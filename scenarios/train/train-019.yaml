@@ -72,32 +72,32 @@ scene:
     center: [7.13, 3.75]
     radius: 0.28
     height: 0.8
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [5.43, 10.54]
     size: [1.3, 0.31, 1.78]
     yaw_deg: 0.3
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [3.83, 9.86]
     size: [1.05, 0.96, 0.74]
     yaw_deg: 100.6
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [3.77, 7.64]
     size: [1.6, 0.87, 0.82]
     yaw_deg: 2.3
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [3.76, 1.36]
     size: [0.51, 0.51, 0.98]
     yaw_deg: 42.0
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [0.62, 8.99]
     size: [1.99, 1.03, 0.53]
     yaw_deg: 87.7
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [2.13, 9.67]
     size: [2.0, 0.85, 0.82]

@@ -6,11 +6,11 @@ scene:
   size: [13.8, 7.9]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#9c6b3c'
-  wall_color: '#e8e0d0'
+  floor_color: '#a0785a'
+  wall_color: '#efe4cf'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: noise, color2: '#7f5731', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#beb7aa', scale: 1.5}
+  floor_texture: {kind: checker, color2: '#836249', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#c3baa9', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [13.8, 0.0]
@@ -74,27 +74,27 @@ scene:
     center: [11.36, 6.25]
     size: [0.49, 0.45, 0.87]
     yaw_deg: 19.6
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: cylinder
     center: [8.83, 1.85]
     radius: 0.15
     height: 0.88
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [6.74, 7.4]
     size: [0.5, 0.49, 0.85]
     yaw_deg: 6.0
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [3.68, 7.59]
     size: [1.0, 0.41, 1.41]
     yaw_deg: 1.5
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [0.79, 6.04]
     size: [0.55, 0.53, 0.88]
     yaw_deg: 100.0
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [1.63, 7.18]
     size: [0.54, 0.53, 0.95]
@@ -104,7 +104,7 @@ scene:
     center: [0.78, 1.22]
     radius: 0.17
     height: 0.73
-    color: '#6b4f3a'
+    color: '#a67b5b'
 episodes:
 - id: train-020/000
   start: [7.88, 2.48]

@@ -6,10 +6,10 @@ scene:
   size: [11.5, 9.5]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
-  wall_color: '#cdbb9e'
-  ceiling_color: '#f2efe8'
-  floor_texture: {kind: noise, color2: '#81583c', scale: 1.0}
+  floor_color: '#b5aa98'
+  wall_color: '#d7c4a8'
+  ceiling_color: '#ece6da'
+  floor_texture: {kind: noise, color2: '#948b7c', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [11.5, 0.0]
@@ -65,7 +65,7 @@ scene:
     center: [11.21, 8.42]
     size: [1.79, 0.38, 1.91]
     yaw_deg: 92.1
-    color: '#5c3b24'
+    color: '#7b4a2a'
   - shape: box
     center: [8.03, 7.42]
     size: [0.97, 0.76, 0.75]
@@ -75,12 +75,12 @@ scene:
     center: [9.78, 8.58]
     size: [1.13, 0.75, 0.73]
     yaw_deg: 12.3
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [7.67, 5.79]
     size: [0.53, 0.46, 0.91]
     yaw_deg: 161.2
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [6.67, 2.39]
     size: [1.05, 0.44, 1.86]
@@ -90,7 +90,7 @@ scene:
     center: [1.38, 5.27]
     size: [1.35, 0.86, 0.76]
     yaw_deg: 21.1
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [1.77, 1.84]
     radius: 0.18

@@ -6,10 +6,11 @@ scene:
   size: [10.3, 9.6]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#9c6b3c'
-  wall_color: '#e8e0d0'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#7f5731', scale: 1.0}
+  floor_color: '#7a4e2d'
+  wall_color: '#c9b79c'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: planks, color2: '#8f5c35', scale: 1.0}
+  wall_texture: {kind: noise, color2: '#a4967f', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [10.3, 0.0]
@@ -58,12 +59,12 @@ scene:
     center: [3.17, 7.71]
     size: [1.85, 0.88, 0.88]
     yaw_deg: 89.9
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [8.26, 2.97]
     radius: 0.16
     height: 0.54
-    color: '#a67b5b'
+    color: '#5a6270'
 episodes:
 - id: train-022/000
   start: [9.43, 5.23]

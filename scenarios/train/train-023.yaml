@@ -7,10 +7,10 @@ scene:
   wall_height: 2.5
   wall_thickness: 0.15
   floor_color: '#8b5a2b'
-  wall_color: '#e8e0d0'
+  wall_color: '#c9b79c'
   ceiling_color: '#ece6da'
   floor_texture: {kind: planks, color2: '#a46a32', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#beb7aa', scale: 1.5}
+  wall_texture: {kind: stripes, color2: '#a4967f', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [10.4, 0.0]
@@ -57,37 +57,37 @@ scene:
     center: [4.53, 9.27]
     radius: 0.2
     height: 1.04
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [9.41, 4.72]
     size: [1.03, 0.74, 0.75]
     yaw_deg: 91.2
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [1.85, 2.82]
     radius: 0.3
     height: 0.65
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [2.6, 1.13]
     size: [0.5, 0.5, 0.97]
     yaw_deg: 27.1
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [1.46, 0.26]
     size: [1.24, 0.3, 1.47]
     yaw_deg: -2.0
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: cylinder
     center: [1.24, 1.86]
     radius: 0.22
     height: 1.15
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [3.14, 2.82]
     size: [0.49, 0.55, 0.98]
     yaw_deg: 93.3
-    color: '#3f2f25'
+    color: '#3d5a40'
 episodes:
 - id: train-023/000
   start: [1.88, 9.83]

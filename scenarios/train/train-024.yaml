@@ -6,10 +6,10 @@ scene:
   size: [12.0, 7.7]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#efe4cf'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
+  floor_color: '#6e4b33'
+  wall_color: '#d8c0c0'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [12.0, 0.0]
@@ -56,22 +56,22 @@ scene:
     center: [11.69, 6.12]
     size: [1.56, 0.41, 1.34]
     yaw_deg: 91.5
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [9.78, 7.36]
     radius: 0.17
     height: 0.67
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [9.73, 5.79]
     radius: 0.22
     height: 0.79
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [9.81, 1.86]
     size: [0.5, 0.46, 0.94]
     yaw_deg: 57.2
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [9.29, 0.72]
     radius: 0.29
@@ -81,37 +81,37 @@ scene:
     center: [8.88, 3.76]
     size: [1.1, 0.38, 1.86]
     yaw_deg: 92.7
-    color: '#6b4f3a'
+    color: '#5a6270'
   - shape: box
     center: [11.3, 2.49]
     size: [1.94, 1.19, 0.53]
     yaw_deg: 91.0
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [6.4, 6.09]
     size: [0.46, 0.48, 0.97]
     yaw_deg: 147.1
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: cylinder
     center: [7.84, 5.28]
     radius: 0.28
     height: 0.96
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [0.28, 6.55]
     size: [1.65, 0.36, 1.58]
     yaw_deg: 89.6
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [4.45, 2.32]
     radius: 0.19
     height: 1.16
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [3.28, 0.7]
     radius: 0.25
     height: 1.07
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [0.52, 2.01]
     size: [0.55, 0.48, 0.97]
@@ -121,7 +121,7 @@ scene:
     center: [0.44, 0.82]
     radius: 0.24
     height: 0.74
-    color: '#3f2f25'
+    color: '#8f3b2e'
 episodes:
 - id: train-024/000
   start: [1.28, 1.58]

@@ -6,11 +6,11 @@ scene:
   size: [10.9, 8.8]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#d7c4a8'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#b0a089', scale: 1.5}
+  floor_color: '#8a8a86'
+  wall_color: '#efe4cf'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: planks, color2: '#71716d', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#c3baa9', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [10.9, 0.0]
@@ -65,12 +65,12 @@ scene:
     center: [4.74, 7.75]
     size: [0.53, 0.48, 0.99]
     yaw_deg: 69.5
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [4.88, 4.89]
     size: [1.05, 0.85, 0.77]
     yaw_deg: 33.2
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [4.83, 0.87]
     size: [0.48, 0.49, 0.98]

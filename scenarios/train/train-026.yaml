@@ -6,10 +6,11 @@ scene:
   size: [10.4, 10.5]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#7a4e2d'
-  wall_color: '#cdbb9e'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#8f5c35', scale: 1.0}
+  floor_color: '#a0785a'
+  wall_color: '#d7c4a8'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
+  wall_texture: {kind: noise, color2: '#b0a089', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [10.4, 0.0]
@@ -58,27 +59,27 @@ scene:
     center: [9.68, 6.03]
     size: [0.48, 0.51, 0.92]
     yaw_deg: 32.8
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: cylinder
     center: [7.14, 7.45]
     radius: 0.15
     height: 1.02
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: box
     center: [10.11, 1.44]
     size: [1.43, 0.38, 1.84]
     yaw_deg: 91.4
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [8.11, 2.6]
     size: [1.7, 0.91, 0.9]
     yaw_deg: 88.3
-    color: '#5c3b24'
+    color: '#7b4a2a'
   - shape: cylinder
     center: [6.43, 2.14]
     radius: 0.24
     height: 0.59
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [6.72, 0.32]
     size: [1.04, 0.43, 1.42]
@@ -88,7 +89,7 @@ scene:
     center: [4.63, 0.76]
     size: [0.96, 0.38, 1.26]
     yaw_deg: 88.3
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [0.69, 8.56]
     size: [2.04, 1.17, 0.64]
@@ -98,17 +99,17 @@ scene:
     center: [2.88, 10.04]
     radius: 0.2
     height: 1.3
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [1.46, 3.4]
     size: [1.13, 0.41, 1.75]
     yaw_deg: 1.8
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: box
     center: [1.28, 1.08]
     size: [1.53, 0.8, 0.78]
     yaw_deg: 122.0
-    color: '#5c3b24'
+    color: '#7b4a2a'
 episodes:
 - id: train-026/000
   start: [2.33, 2.62]

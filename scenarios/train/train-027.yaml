@@ -6,11 +6,11 @@ scene:
   size: [10.6, 7.9]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#c9b79c'
+  floor_color: '#8a8a86'
+  wall_color: '#b9c2c8'
   ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#a4967f', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#71716d', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#979fa4', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [10.6, 0.0]
@@ -55,7 +55,7 @@ scene:
     center: [9.65, 5.51]
     radius: 0.26
     height: 1.01
-    color: '#a67b5b'
+    color: '#8f3b2e'
   - shape: box
     center: [5.87, 5.96]
     size: [0.83, 0.35, 1.67]
@@ -75,7 +75,7 @@ scene:
     center: [3.01, 1.43]
     size: [0.48, 0.53, 0.97]
     yaw_deg: 14.6
-    color: '#8c6d4f'
+    color: '#a67b5b'
 episodes:
 - id: train-027/000
   start: [8.18, 6.38]

@@ -7,10 +7,10 @@ scene:
   wall_height: 2.5
   wall_thickness: 0.15
   floor_color: '#8b5a2b'
-  wall_color: '#e8e0d0'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: planks, color2: '#a46a32', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#beb7aa', scale: 1.5}
+  wall_color: '#efe4cf'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: noise, color2: '#a46a32', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#c3baa9', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [9.4, 0.0]
@@ -49,42 +49,42 @@ scene:
     center: [6.31, 9.41]
     size: [1.23, 0.37, 1.85]
     yaw_deg: -0.1
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [6.42, 8.37]
     size: [0.47, 0.53, 0.91]
     yaw_deg: 62.8
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [5.72, 4.78]
     size: [2.07, 1.03, 0.53]
     yaw_deg: 90.8
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [9.08, 3.94]
     size: [1.14, 0.42, 1.38]
     yaw_deg: 88.3
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [0.58, 7.51]
     size: [2.17, 0.95, 0.83]
     yaw_deg: 89.6
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [3.73, 5.82]
     radius: 0.26
     height: 0.86
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: box
     center: [8.65, 1.35]
     size: [0.46, 0.55, 0.95]
     yaw_deg: 52.4
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [1.85, 1.44]
     size: [1.14, 0.68, 0.76]
     yaw_deg: 81.9
-    color: '#a67b5b'
+    color: '#8f3b2e'
 episodes:
 - id: train-028/000
   start: [7.18, 7.62]

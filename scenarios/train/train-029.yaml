@@ -6,10 +6,10 @@ scene:
   size: [9.1, 7.7]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#c9b79c'
+  floor_color: '#b5aa98'
+  wall_color: '#b9c2c8'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#836249', scale: 1.0}
+  floor_texture: {kind: planks, color2: '#948b7c', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [9.1, 0.0]
@@ -40,7 +40,7 @@ scene:
     center: [6.44, 6.8]
     size: [2.01, 1.58, 0.57]
     yaw_deg: 0.9
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [7.24, 0.97]
     size: [1.3, 0.71, 0.75]
@@ -50,7 +50,7 @@ scene:
     center: [1.57, 0.55]
     size: [0.5, 0.51, 0.9]
     yaw_deg: 47.9
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: cylinder
     center: [0.93, 1.74]
     radius: 0.21

@@ -6,10 +6,10 @@ scene:
   size: [13.6, 9.0]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
+  floor_color: '#5d6166'
   wall_color: '#d9cbb0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
+  floor_texture: {kind: planks, color2: '#6d7278', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [13.6, 0.0]
@@ -66,7 +66,7 @@ scene:
     center: [10.71, 4.14]
     radius: 0.26
     height: 0.87
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: box
     center: [12.57, 1.5]
     size: [1.58, 0.61, 0.78]
@@ -76,22 +76,22 @@ scene:
     center: [7.5, 8.71]
     size: [1.2, 0.36, 1.73]
     yaw_deg: -0.3
-    color: '#6b4f3a'
+    color: '#5a6270'
   - shape: box
     center: [6.62, 7.04]
     size: [0.45, 0.54, 0.87]
     yaw_deg: 28.2
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [8.69, 7.28]
     size: [1.21, 0.74, 0.78]
     yaw_deg: 92.8
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [1.27, 7.38]
     size: [0.98, 0.83, 0.76]
     yaw_deg: 170.2
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: cylinder
     center: [6.15, 4.32]
     radius: 0.25
@@ -101,12 +101,12 @@ scene:
     center: [8.8, 3.58]
     size: [1.52, 0.42, 1.81]
     yaw_deg: 0.3
-    color: '#3f2f25'
+    color: '#8f3b2e'
   - shape: box
     center: [6.73, 0.61]
     size: [1.97, 1.01, 0.56]
     yaw_deg: 3.0
-    color: '#3f2f25'
+    color: '#8f3b2e'
 episodes:
 - id: train-030/000
   start: [4.48, 3.12]

@@ -6,11 +6,11 @@ scene:
   size: [9.4, 9.2]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
+  floor_color: '#5d6166'
   wall_color: '#d9cbb0'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#81583c', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#b1a690', scale: 1.5}
+  floor_texture: {kind: planks, color2: '#6d7278', scale: 1.0}
+  wall_texture: {kind: stripes, color2: '#b1a690', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [9.4, 0.0]
@@ -59,12 +59,12 @@ scene:
     center: [8.63, 7.31]
     size: [1.91, 1.32, 0.6]
     yaw_deg: 88.2
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: cylinder
     center: [5.6, 6.49]
     radius: 0.26
     height: 1.09
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [6.67, 0.5]
     size: [0.49, 0.49, 0.94]
@@ -74,12 +74,12 @@ scene:
     center: [7.67, 1.21]
     radius: 0.23
     height: 0.71
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [4.75, 0.74]
     radius: 0.3
     height: 0.77
-    color: '#4a3526'
+    color: '#6b4f3a'
 episodes:
 - id: train-031/000
   start: [6.48, 7.53]

@@ -6,10 +6,11 @@ scene:
   size: [13.1, 8.4]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#a0785a'
-  wall_color: '#efe4cf'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: noise, color2: '#836249', scale: 1.0}
+  floor_color: '#8a8a86'
+  wall_color: '#cfd8cc'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: checker, color2: '#71716d', scale: 1.0}
+  wall_texture: {kind: noise, color2: '#a9b1a7', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [13.1, 0.0]
@@ -50,17 +51,17 @@ scene:
     center: [12.84, 5.99]
     size: [1.17, 0.31, 1.32]
     yaw_deg: 90.2
-    color: '#3f2f25'
+    color: '#3d5a40'
   - shape: box
     center: [9.69, 5.51]
     size: [0.89, 0.79, 0.77]
     yaw_deg: 170.0
-    color: '#8c6d4f'
+    color: '#a67b5b'
   - shape: cylinder
     center: [7.14, 5.78]
     radius: 0.16
     height: 0.56
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [7.22, 7.29]
     radius: 0.17
@@ -70,22 +71,22 @@ scene:
     center: [4.42, 7.94]
     radius: 0.15
     height: 1.18
-    color: '#5c3b24'
+    color: '#7b4a2a'
   - shape: box
     center: [1.22, 7.39]
     size: [0.86, 0.7, 0.74]
     yaw_deg: 25.1
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: box
     center: [3.88, 1.14]
     size: [2.04, 1.39, 0.55]
     yaw_deg: 87.2
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [1.11, 1.44]
     size: [0.48, 0.47, 1.0]
     yaw_deg: 8.0
-    color: '#a67b5b'
+    color: '#5a6270'
 episodes:
 - id: train-032/000
   start: [6.18, 6.12]

@@ -6,10 +6,10 @@ scene:
   size: [10.4, 8.4]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#6e4b33'
-  wall_color: '#e8e0d0'
-  ceiling_color: '#ece6da'
-  floor_texture: {kind: noise, color2: '#81583c', scale: 1.0}
+  floor_color: '#5d6166'
+  wall_color: '#efe4cf'
+  ceiling_color: '#f7f7f7'
+  floor_texture: {kind: noise, color2: '#6d7278', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [10.4, 0.0]
@@ -48,17 +48,17 @@ scene:
     center: [9.86, 6.27]
     size: [2.18, 0.87, 0.76]
     yaw_deg: 88.1
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: box
     center: [8.23, 8.12]
     size: [1.13, 0.35, 1.32]
     yaw_deg: 0.8
-    color: '#7b4a2a'
+    color: '#4a3526'
   - shape: cylinder
     center: [4.55, 6.23]
     radius: 0.22
     height: 0.86
-    color: '#4a3526'
+    color: '#8c6d4f'
   - shape: box
     center: [3.95, 7.43]
     size: [1.31, 0.64, 0.76]
@@ -68,7 +68,7 @@ scene:
     center: [1.35, 6.35]
     size: [1.23, 0.85, 0.76]
     yaw_deg: 67.3
-    color: '#a67b5b'
+    color: '#5a6270'
   - shape: box
     center: [0.71, 8.12]
     size: [1.18, 0.35, 1.48]
@@ -78,12 +78,12 @@ scene:
     center: [1.96, 2.08]
     size: [1.99, 1.39, 0.51]
     yaw_deg: 88.4
-    color: '#6b4f3a'
+    color: '#3f2f25'
   - shape: box
     center: [1.01, 0.26]
     size: [1.69, 0.31, 1.63]
     yaw_deg: -1.4
-    color: '#a67b5b'
+    color: '#8f3b2e'
 episodes:
 - id: train-033/000
   start: [3.33, 1.93]

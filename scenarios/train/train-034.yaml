@@ -6,10 +6,10 @@ scene:
   size: [10.2, 7.1]
   wall_height: 2.5
   wall_thickness: 0.15
-  floor_color: '#7a4e2d'
-  wall_color: '#e8e0d0'
+  floor_color: '#a0785a'
+  wall_color: '#efe4cf'
   ceiling_color: '#f2efe8'
-  floor_texture: {kind: planks, color2: '#8f5c35', scale: 1.0}
+  floor_texture: {kind: noise, color2: '#836249', scale: 1.0}
   walls:
   - - [0.0, 0.0]
     - [10.2, 0.0]
@@ -42,7 +42,7 @@ scene:
     center: [9.74, 4.13]
     size: [0.45, 0.49, 0.86]
     yaw_deg: 24.6
-    color: '#6b4f3a'
+    color: '#a67b5b'
   - shape: cylinder
     center: [8.6, 2.61]
     radius: 0.26
@@ -52,7 +52,7 @@ scene:
     center: [9.1, 0.71]
     radius: 0.21
     height: 0.55
-    color: '#8c6d4f'
+    color: '#6b4f3a'
   - shape: box
     center: [7.51, 1.46]
     size: [0.49, 0.54, 0.86]
@@ -62,7 +62,7 @@ scene:
     center: [2.4, 5.14]
     size: [0.85, 0.86, 0.76]
     yaw_deg: 47.8
-    color: '#4a3526'
+    color: '#8c6d4f'
 episodes:
 - id: train-034/000
   start: [8.12, 2.18]

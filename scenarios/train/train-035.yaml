@@ -7,10 +7,10 @@ scene:
   wall_height: 2.5
   wall_thickness: 0.15
   floor_color: '#9c6b3c'
-  wall_color: '#d7c4a8'
-  ceiling_color: '#f2efe8'
+  wall_color: '#e4e4e0'
+  ceiling_color: '#ece6da'
   floor_texture: {kind: planks, color2: '#7f5731', scale: 1.0}
-  wall_texture: {kind: noise, color2: '#b0a089', scale: 1.5}
+  wall_texture: {kind: stripes, color2: '#babab7', scale: 1.5}
   walls:
   - - [0.0, 0.0]
     - [11.4, 0.0]
@@ -65,7 +65,7 @@ scene:
     center: [9.67, 0.32]
     size: [1.35, 0.43, 1.77]
     yaw_deg: -0.6
-    color: '#4a3526'
+    color: '#6b4f3a'
   - shape: cylinder
     center: [9.86, 3.57]
     radius: 0.26
@@ -75,12 +75,12 @@ scene:
     center: [7.01, 0.64]
     size: [2.05, 1.07, 0.57]
     yaw_deg: 2.0
-    color: '#5c3b24'
+    color: '#7b4a2a'
   - shape: cylinder
     center: [1.42, 8.28]
     radius: 0.16
     height: 0.82
-    color: '#3f2f25'
+    color: '#8f3b2e'
 episodes:
 - id: train-035/000
   start: [5.43, 3.38]

@@ -1,0 +1,193 @@
+"""The console's HTTP and WebSocket API (routes only; the session logic is in session.py).
+
+Drive routes (anything that changes the session or moves the robot) need the token
+when the server is bound to a non-loopback address; read routes never do.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import secrets
+from dataclasses import dataclass
+from pathlib import Path
+
+import viser
+from fastapi import Depends, FastAPI, HTTPException, Request, WebSocket, WebSocketDisconnect
+from fastapi.responses import HTMLResponse, PlainTextResponse, Response
+from fastapi.staticfiles import StaticFiles
+from pydantic import BaseModel, Field
+
+from app.console.session import ConsoleSession, NotInHelpMode, SessionNotRunning
+from app.console.store import episodes_csv
+from app.sim.config import Action
+
+STATIC = Path(__file__).resolve().parents[2] / "static"
+MAX_WS_MESSAGE = 4096
+
+
+@dataclass
+class ConsoleContext:
+    session: ConsoleSession
+    viser_port: int
+    token: str | None  # None: loopback, no token needed
+
+
+class ActionBody(BaseModel):
+    action: str = Field(description="move_forward, turn_left, turn_right or stop", max_length=32)
+
+
+class StepRateBody(BaseModel):
+    hz: float = Field(ge=0.2, le=30)
+
+
+def create_app(ctx: ConsoleContext) -> FastAPI:
+    app = FastAPI(title="askhelp console", version="1", description="Drive and watch a live askhelp session.")
+    app.state.ctx = ctx
+    if STATIC.is_dir():
+        app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    def require_driver(request: Request) -> None:
+        if ctx.token is None:
+            return
+        given = request.headers.get("x-askhelp-token") or request.query_params.get("token")
+        if not given or not secrets.compare_digest(given, ctx.token):
+            raise HTTPException(status_code=401, detail="driving needs the token printed when the console started")
+
+    @app.get("/api/health")
+    def health() -> dict:
+        return {"status": "ok", "session": ctx.session.session_id, "session_status": ctx.session.state()["status"]}
+
+    @app.get("/api/state")
+    def state() -> dict:
+        return ctx.session.state()
+
+    @app.post("/api/session/start", dependencies=[Depends(require_driver)])
+    def start() -> dict:
+        try:
+            ctx.session.start()
+        except SessionNotRunning as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        return ctx.session.state()
+
+    @app.post("/api/session/pause", dependencies=[Depends(require_driver)])
+    def pause() -> dict:
+        ctx.session.pause()
+        return ctx.session.state()
+
+    @app.post("/api/session/resume", dependencies=[Depends(require_driver)])
+    def resume() -> dict:
+        ctx.session.resume()
+        return ctx.session.state()
+
+    @app.post("/api/session/skip", dependencies=[Depends(require_driver)])
+    def skip() -> dict:
+        ctx.session.skip()
+        return ctx.session.state()
+
+    @app.post("/api/session/stop", dependencies=[Depends(require_driver)])
+    def stop() -> dict:
+        ctx.session.stop()
+        return ctx.session.state()
+
+    @app.put("/api/session/step-rate", dependencies=[Depends(require_driver)])
+    def step_rate(body: StepRateBody) -> dict:
+        ctx.session.set_step_rate(body.hz)
+        return ctx.session.state()
+
+    @app.post("/api/action", dependencies=[Depends(require_driver)],
+              responses={409: {"description": "help is not requested: the robot drives"}})
+    def action(body: ActionBody) -> dict:
+        try:
+            act = Action.parse(body.action)
+        except ValueError as exc:
+            raise HTTPException(status_code=422, detail=str(exc)) from None
+        try:
+            ctx.session.submit_action(act)
+        except NotInHelpMode as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        return {"accepted": act.name.lower()}
+
+    @app.get("/api/episodes")
+    def episodes() -> list[dict]:
+        return ctx.session.store.episodes(ctx.session.session_id)
+
+    @app.get("/api/episodes.csv", response_class=PlainTextResponse)
+    def episodes_csv_route() -> Response:
+        text = episodes_csv(ctx.session.store.episodes(ctx.session.session_id))
+        return Response(text, media_type="text/csv",
+                        headers={"content-disposition": f"attachment; filename=askhelp-{ctx.session.session_id}.csv"})
+
+    @app.get("/", response_class=HTMLResponse)
+    def page(request: Request) -> HTMLResponse:
+        return HTMLResponse(console_page(request, ctx))
+
+    @app.websocket("/ws")
+    async def ws(socket: WebSocket) -> None:
+        """State pushed on change; operator actions in, ``{"type": "action", "action": ...}``."""
+        await socket.accept()
+        token = socket.query_params.get("token")
+        may_drive = ctx.token is None or (token is not None and secrets.compare_digest(token, ctx.token))
+        last = None
+
+        async def push() -> None:
+            nonlocal last
+            while True:
+                st = ctx.session.state()
+                st["may_drive"] = may_drive
+                text = json.dumps(st)
+                if text != last:
+                    await socket.send_text(text)
+                    last = text
+                await asyncio.sleep(0.02)
+
+        pusher = asyncio.create_task(push())
+        try:
+            while True:
+                raw = await socket.receive_text()
+                if len(raw) > MAX_WS_MESSAGE:
+                    await socket.send_text(json.dumps({"type": "error", "detail": "message too large"}))
+                    continue
+                try:
+                    msg = json.loads(raw)
+                    kind = msg.get("type")
+                except (ValueError, AttributeError):
+                    await socket.send_text(json.dumps({"type": "error", "detail": "malformed message"}))
+                    continue
+                if kind != "action":
+                    await socket.send_text(json.dumps({"type": "error", "detail": f"unknown message type {kind!r}"}))
+                    continue
+                if not may_drive:
+                    await socket.send_text(json.dumps({"type": "error", "detail": "watching only: no token"}))
+                    continue
+                try:
+                    ctx.session.submit_action(Action.parse(str(msg.get("action", ""))))
+                    await socket.send_text(json.dumps({"type": "ack", "action": msg.get("action")}))
+                except NotInHelpMode as exc:
+                    await socket.send_text(json.dumps({"type": "ignored", "detail": str(exc)}))
+                except ValueError as exc:
+                    await socket.send_text(json.dumps({"type": "error", "detail": str(exc)}))
+        except WebSocketDisconnect:
+            pass
+        finally:
+            pusher.cancel()
+
+    return app
+
+
+_VISER_INDEX = Path(viser.__file__).parent / "client" / "build" / "index.html"
+
+
+def console_page(request: Request, ctx: ConsoleContext) -> str:
+    """viser's own client page with askhelp's input and control script added."""
+    html = _VISER_INDEX.read_text(encoding="utf-8")
+    host = request.url.hostname or "127.0.0.1"
+    token = request.query_params.get("token", "")
+    cfg = json.dumps({"viserUrl": f"ws://{host}:{ctx.viser_port}", "token": token})
+    # The inline part runs before viser's bundle: it points the viser client at its own
+    # server (``?websocket=``) before that client reads the URL.
+    redirect = ("(function(){var p=new URLSearchParams(location.search);if(!p.has('websocket')){"
+                "p.set('websocket',window.ASKHELP.viserUrl);location.replace(location.pathname+'?'+p.toString());}})();")
+    inject = (f'<link rel="stylesheet" href="/static/console.css">'
+              f'<script>window.ASKHELP = {cfg};{redirect}</script><script src="/static/console.js" defer></script>')
+    return html.replace("</head>", inject + "</head>", 1)

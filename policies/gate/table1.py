@@ -1,0 +1,212 @@
+"""The paper's Table I on askhelp's splits, and the success / interaction-rate Pareto plot.
+
+Every row runs the same episodes with the same seeds (``select_episodes(split, n, seed)``)
+through the headless runner, the frozen nav policy driving and the scripted expert
+helping. Each run is cached under ``OUT/runs/<name>/`` with its spec, so an interrupted
+table resumes and a finished one is rebuilt from the files.
+
+Baselines are swept over their thresholds: ``random:P`` directly over P; the entropy and
+novelty gates over thresholds placed at quantiles of their scores on train-split episodes,
+so that each sweep point targets an interaction rate.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from app import metrics
+from app.episode import EpisodeRun
+from app.policy_api import Observation, Proposal, StepContext
+from app.runner import RunSpec, run_many, select_episodes
+from app.scenarios.bundled import split_episodes
+from app.scenarios.loader import Episode
+from app.sim.config import SimConfig
+from app.sim.env import PointNavEnv
+from policies.gate.checkpoint import default_gate_path
+from policies.gate.gates import NOVELTY_STATS, NoveltyGate
+
+LAMBDAS = (0.0, 0.5, 1.0)
+TARGET_RATES = (0.1, 0.2, 0.3, 0.45, 0.6)
+
+
+@dataclass
+class Row:
+    name: str
+    gate: str
+    summary: dict
+
+
+def _run(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path) -> Row:
+    folder = out / "runs" / name
+    spec_file = folder / "spec.json"
+    spec = {"agent": "nav", "gate": gate, "episodes": episodes, "seed": seed}
+    if spec_file.exists() and json.loads(spec_file.read_text()) == spec and (folder / "summary.json").exists():
+        return Row(name, gate, json.loads((folder / "summary.json").read_text()))
+    _, summary = run_many(pool, episodes, seed, RunSpec("nav", gate, SimConfig()), folder, workers=workers)
+    spec_file.write_text(json.dumps(spec))
+    print(f"{name:>24}  success {summary['success']:.3f}  spl {summary['spl']:.3f}  "
+          f"interaction {summary['interaction_rate']:.3f}", flush=True)
+    return Row(name, gate, summary)
+
+
+class _ScoreRecorder:
+    """Never asks; records the entropy and novelty scores the baselines would threshold."""
+
+    name = "never"
+
+    def __init__(self, novelty: NoveltyGate | None) -> None:
+        self.novelty = novelty
+        self.entropy: list[float] = []
+        self.novel: list[float] = []
+
+    def reset(self, episode: Episode, seed: int) -> None:
+        pass
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        p = np.clip(np.asarray(proposal.action_probs, dtype=np.float64), 1e-12, 1.0)
+        self.entropy.append(float(-(p * np.log(p)).sum()))
+        if self.novelty is not None:
+            self.novel.append(self.novelty.score(proposal.features))
+        return False
+
+
+def calibrate_thresholds(episodes: int = 40, seed: int = 1) -> dict[str, list[float]]:
+    """Thresholds at the (1 - r) quantiles of train-split scores, r in TARGET_RATES."""
+    from policies.nav.agent import build_nav_agent
+
+    cfg = SimConfig()
+    agent = build_nav_agent(None, cfg)
+    rec = _ScoreRecorder(NoveltyGate(1.0) if NOVELTY_STATS.exists() else None)
+    pool = split_episodes("train")
+    env = PointNavEnv(pool[:1], cfg)
+    for ep, s in select_episodes(pool, episodes, seed):
+        run = EpisodeRun(env, ep, s, agent, rec)
+        while not run.done:
+            run.decide()
+            run.execute(None)
+    env.close()
+    out = {"entropy": [round(float(np.quantile(rec.entropy, 1 - r)), 4) for r in TARGET_RATES]}
+    if rec.novel:
+        out["novelty"] = [round(float(np.quantile(rec.novel, 1 - r)), 4) for r in TARGET_RATES]
+    return out
+
+
+def _interpolate(points: list[tuple[float, float]], rate: float) -> float:
+    pts = sorted(points)
+    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    if not (xs[0] <= rate <= xs[-1]):
+        return math.nan
+    return float(np.interp(rate, xs, ys))
+
+
+def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
+                 out: Path = Path("results"), sweeps: bool = True) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    pool = split_episodes(split)
+    baseline = _run("autonomous", "never", pool, episodes, seed, workers, out)
+    base_success = baseline.summary["success"]
+    learned = [_run(f"learned-lh{lam:g}", f"learned:{default_gate_path(lam)}", pool, episodes, seed, workers, out)
+               for lam in LAMBDAS]
+    # -- Table I
+    table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,
+              "interaction_rate": baseline.summary["interaction_rate"], "xi": ""}]
+    for lam, row in zip(LAMBDAS, learned):
+        s = row.summary
+        table.append({"lambda_h": lam, "spl": s["spl"], "success": s["success"],
+                      "interaction_rate": s["interaction_rate"],
+                      "xi": metrics.efficiency(s["success"], base_success, s["interaction_rate"])})
+    with (out / "table1.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["lambda_h", "spl", "success", "interaction_rate", "xi"])
+        w.writeheader()
+        for r in table:
+            w.writerow({k: (round(v, 4) if isinstance(v, float) else v) for k, v in r.items()})
+    md = ["| λ_h | SPL ↑ | Success ↑ | Interaction rate ↓ | ξ ↑ |", "|---|---|---|---|---|"]
+    for r in table[1:]:
+        md.append(f"| {r['lambda_h']:g} | {r['spl']:.3f} | {r['success']:.3f} | {r['interaction_rate']:.3f} | "
+                  f"{r['xi']:.3f} |")
+    md.append(f"| autonomous | {table[0]['spl']:.3f} | {table[0]['success']:.3f} | "
+              f"{table[0]['interaction_rate']:.3f} | — |")
+    result = {"split": split, "episodes": episodes, "seed": seed, "table": table, "table_md": "\n".join(md)}
+    if sweeps:
+        result.update(_pareto(pool, episodes, seed, workers, out, baseline, learned))
+    (out / "table1.md").write_text(result["table_md"] + "\n\n" + result.get("comparison_md", "") + "\n")
+    (out / "table1.json").write_text(json.dumps(result, indent=2, default=float) + "\n")
+    return result
+
+
+def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row]) -> dict:
+    thresholds = calibrate_thresholds()
+    (out / "thresholds.json").write_text(json.dumps(thresholds, indent=2) + "\n")
+    curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
+    for p in TARGET_RATES:
+        r = _run(f"random-{p:g}", f"random:{p:g}", pool, episodes, seed, workers, out)
+        curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
+    for kind in ("entropy", "novelty"):
+        for t in thresholds.get(kind, []):
+            r = _run(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out)
+            curves[kind].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
+    # The comparison at the learned lambda_h = 0.5 gate's own interaction rate.
+    mid = learned[LAMBDAS.index(0.5)].summary
+    rate = mid["interaction_rate"]
+    matched = _run("random-matched", f"random:{rate:.3f}", pool, episodes, seed, workers, out)
+    comparison = {
+        "learned_lh0.5": {"interaction_rate": rate, "success": mid["success"]},
+        "random_matched": {"gate": matched.gate, "interaction_rate": matched.summary["interaction_rate"],
+                           "success": matched.summary["success"]},
+        "entropy_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["entropy"]], rate),
+        "novelty_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["novelty"]], rate),
+    }
+    cmd = ["| gate at the learned λ_h=0.5 rate | interaction rate | success |", "|---|---|---|",
+           f"| learned λ_h=0.5 | {rate:.3f} | {mid['success']:.3f} |",
+           f"| {matched.gate} | {matched.summary['interaction_rate']:.3f} | {matched.summary['success']:.3f} |",
+           f"| entropy (interpolated on its sweep) | {rate:.3f} | {comparison['entropy_interpolated_success']:.3f} |",
+           f"| novelty (interpolated on its sweep) | {rate:.3f} | {comparison['novelty_interpolated_success']:.3f} |"]
+    with (out / "pareto.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["family", "gate", "interaction_rate", "success"])
+        w.writerow(["autonomous", "never", baseline.summary["interaction_rate"], baseline.summary["success"]])
+        for lam, row in zip(LAMBDAS, learned):
+            w.writerow(["learned", row.gate, row.summary["interaction_rate"], row.summary["success"]])
+        for fam, pts in curves.items():
+            for a, b, g in pts:
+                w.writerow([fam, g, a, b])
+    _plot(out / "pareto.png", baseline, learned, curves)
+    return {"curves": {k: [(a, b, g) for a, b, g in v] for k, v in curves.items()}, "comparison": comparison,
+            "comparison_md": "\n".join(cmd)}
+
+
+def _plot(path: Path, baseline: Row, learned: list[Row], curves) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.6), dpi=120)
+    styles = {"random": ("tab:gray", "o--"), "entropy": ("tab:orange", "s-"), "novelty": ("tab:green", "^-")}
+    for fam, pts in curves.items():
+        if pts:
+            pts = sorted(pts)
+            color, style = styles[fam]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], style, color=color, label=f"{fam} gate (swept)")
+    xs = [r.summary["interaction_rate"] for r in learned]
+    ys = [r.summary["success"] for r in learned]
+    ax.plot(xs, ys, "*", color="tab:red", markersize=14, label="learned gate")
+    for lam, x, y in zip(LAMBDAS, xs, ys):
+        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(6, -12))
+    ax.axhline(baseline.summary["success"], color="k", lw=0.8, ls=":", label="autonomous baseline")
+    ax.set_xlabel("interaction rate (human actions / all actions)")
+    ax.set_ylabel("success")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    ax.set_title("Success against interaction rate (val)")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

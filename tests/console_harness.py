@@ -1,0 +1,118 @@
+"""Starting a real console process and a real headless Chromium, for tests and benchmarks."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+
+CHROMIUM = os.environ.get("ASKHELP_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+REPO = Path(__file__).resolve().parent.parent
+EXAMPLE = REPO / "scenarios" / "examples" / "small-flat.yaml"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Console:
+    def __init__(self, proc: subprocess.Popen, port: int, viser_port: int, db: Path, token: str | None) -> None:
+        self.proc, self.port, self.viser_port, self.db, self.token = proc, port, viser_port, db, token
+        self.url = f"http://127.0.0.1:{port}"
+        self.http = httpx.Client(base_url=self.url, timeout=10)
+
+    def state(self) -> dict:
+        return self.http.get("/api/state").json()
+
+    def post(self, path: str, **kw) -> httpx.Response:
+        headers = dict(kw.pop("headers", {}))
+        if self.token:
+            headers["x-askhelp-token"] = self.token
+        return self.http.post(path, headers=headers, **kw)
+
+    def wait_for(self, predicate, timeout: float = 20.0, what: str = "condition") -> dict:
+        deadline = time.time() + timeout
+        st = self.state()
+        while time.time() < deadline:
+            st = self.state()
+            if predicate(st):
+                return st
+            time.sleep(0.05)
+        raise AssertionError(f"timed out waiting for {what}; last state {st}")
+
+
+@contextlib.contextmanager
+def console(tmp_path: Path, gate: str, agent: str = "expert", host: str = "127.0.0.1", step_rate: float = 4.0,
+            episodes: int = 3, token: str | None = None, scenario: Path = EXAMPLE) -> Iterator[Console]:
+    port, vport = free_port(), free_port()
+    db = tmp_path / f"console-{port}.db"
+    cmd = [sys.executable, "-m", "app.cli", "console", "--scenario", str(scenario), "--agent", agent, "--gate", gate,
+           "--host", host, "--port", str(port), "--viser-port", str(vport), "--db", str(db), "--episodes",
+           str(episodes), "--step-rate", str(step_rate)]
+    if token:
+        cmd += ["--token", token]
+    log = open(tmp_path / f"console-{port}.log", "w")
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+    c = Console(proc, port, vport, db, token)
+    try:
+        deadline = time.time() + 60
+        while True:
+            try:
+                if c.http.get("/api/health").status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            if proc.poll() is not None or time.time() > deadline:
+                log.flush()
+                raise RuntimeError("console did not start:\n" + (tmp_path / f"console-{port}.log").read_text())
+            time.sleep(0.2)
+        yield c
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        log.close()
+
+
+@contextlib.contextmanager
+def browser() -> Iterator[object]:
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        try:
+            yield b
+        finally:
+            b.close()
+
+
+def open_console_page(b, c: Console, query: str = ""):
+    page = b.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(c.url + "/" + query)
+    page.wait_for_selector('img[src^="blob:"]', timeout=30000)
+    page.wait_for_function("window.askhelpState !== undefined", timeout=30000)
+    return page
+
+
+def border_color(page) -> tuple[int, int, int]:
+    """Mean colour of the frame's left border strip, as the browser shows it."""
+    import cv2
+    import numpy as np
+
+    png = page.locator('img[src^="blob:"]').screenshot()
+    img = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1].astype(float)
+    strip = img[img.shape[0] // 3: 2 * img.shape[0] // 3, 2:9]
+    return tuple(int(v) for v in strip.reshape(-1, 3).mean(0))
