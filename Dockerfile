@@ -18,6 +18,9 @@ RUN pip install --no-cache-dir -e .
 
 ENV ASKHELP_SCENARIOS=/opt/askhelp/scenarios
 VOLUME ["/data"]
-# Headless evaluation by default; override the command for other jobs, e.g.
-#   docker run --rm -v "$PWD/runs:/data" askhelp askhelp run --split transfer --agent expert --out /data/transfer
-CMD ["askhelp", "run", "--split", "val", "--agent", "expert", "--gate", "never", "--episodes", "20", "--seed", "0", "--out", "/data/quickstart"]
+EXPOSE 8000 8080
+# The console, reachable from outside the container: it prints the driving token at start.
+#   docker run --rm -p 8000:8000 -p 8080:8080 -v "$PWD/runs:/data" askhelp
+# Headless jobs override the command, e.g.
+#   docker run --rm -v "$PWD/runs:/data" askhelp askhelp run --split val --agent nav --episodes 200 --out /data/val
+CMD ["askhelp", "console", "--host", "0.0.0.0", "--db", "/data/console.db"]

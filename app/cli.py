@@ -136,10 +136,10 @@ def evaluate(
     card: Optional[Path] = typer.Option(None, help="a checkpoint card (.json) to record the table in"),
 ) -> None:
     """``run`` over several splits with one agent and gate; a Markdown table and, optionally, the card."""
-    from app.runner import RunSpec, run_many
-    from app.scenarios.bundled import split_episodes
     from app.agents import build_agent
     from app.gates import build_gate
+    from app.runner import RunSpec, run_many
+    from app.scenarios.bundled import split_episodes
     from app.sim.config import SimConfig
 
     config = SimConfig()

@@ -13,7 +13,7 @@ import math
 from dataclasses import asdict, dataclass, field
 
 from app import metrics
-from app.policy_api import Agent, HelpGate, Helper, Observation, Proposal, StepContext
+from app.policy_api import Agent, Helper, HelpGate, Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import Action
 from app.sim.env import PointNavEnv

@@ -11,8 +11,8 @@ from __future__ import annotations
 import csv
 import json
 import math
-from collections.abc import Callable, Iterator, Sequence
 import multiprocessing
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -24,7 +24,6 @@ from app.agents import build_agent
 from app.episode import EpisodeRecord, run_episode
 from app.gates import build_gate
 from app.helpers import ExpertHelper
-
 from app.scenarios.loader import Episode, ScenarioError
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv

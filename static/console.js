@@ -65,6 +65,11 @@
     panel.querySelector("#askhelp-summary").textContent = last
       ? `last episode ${last.episode_id}: ${last.success ? "success" : "failure"}, SPL ${(+last.spl).toFixed(2)}, ` +
         `${last.steps} steps (${last.human_steps} yours)` : "";
+    const rate = panel.querySelector("#askhelp-rate");
+    if (state.step_rate_hz && document.activeElement !== rate) {
+      rate.value = state.step_rate_hz;
+      panel.querySelector("#askhelp-rate-value").textContent = state.step_rate_hz;
+    }
     if (token) panel.querySelector("#askhelp-csv").href = "/api/episodes.csv?token=" + encodeURIComponent(token);
   }
 

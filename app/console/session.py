@@ -20,9 +20,9 @@ import cv2
 import numpy as np
 
 from app.agents import build_agent
+from app.console.store import SessionStore
 from app.episode import EpisodeRun, StepRecord
 from app.gates import build_gate
-from app.console.store import SessionStore
 from app.runner import select_episodes
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig

@@ -18,10 +18,10 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-from app.sim._pybullet import connect_direct, pb
 
 from app.scenarios.geometry import Circle, Rect, scene_footprints
 from app.scenarios.schema import SceneSpec, Texture
+from app.sim._pybullet import connect_direct, pb
 from app.sim.config import Action, SimConfig
 from app.sim.textures import hex_to_rgba01, make_texture
 

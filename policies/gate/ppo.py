@@ -21,6 +21,7 @@ from tqdm import tqdm
 
 from app.scenarios.bundled import split_episodes
 from app.sim.config import SimConfig
+from policies.checkpoint_io import jsonable
 from policies.gate.checkpoint import save_gate
 from policies.gate.network import GateNetConfig, GatePolicy
 from policies.gate.reward import RewardConfig, interaction_rewards
@@ -171,19 +172,12 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
     finally:
         bar.close()
         pool.close()
-    record = {"command": command, "config": _jsonable(asdict(cfg)), "steps": state["steps"],
+    record = {"command": command, "config": jsonable(asdict(cfg)), "steps": state["steps"],
               "episodes": state["episodes"], "iterations": state["iteration"],
               "wall_time_s": round(state["wall_s"], 1), "history": state["history"]}
     save_gate(gate, cfg.out, record)
     return record
 
-
-def _jsonable(x):
-    if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    return x
 
 
 def tiny_gate_config(lambda_h: float, work_dir: str, out: str, nav_checkpoint: str) -> GatePPOConfig:

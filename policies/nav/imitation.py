@@ -22,6 +22,7 @@ from tqdm import tqdm
 
 from app.scenarios.bundled import split_episodes
 from app.sim.config import SimConfig
+from policies.checkpoint_io import jsonable
 from policies.nav.checkpoint import save_checkpoint
 from policies.nav.network import NavNetConfig, NavPolicy
 from policies.nav.rollouts import Trajectory, collect
@@ -240,7 +241,7 @@ def run_imitation(cfg: ImitationConfig, resume: bool = True, stage: str = "all",
         load_stage(state["done"][-1])
     record = {
         "command": command,
-        "config": _jsonable(asdict(cfg)),
+        "config": jsonable(asdict(cfg)),
         "stages": state["done"],
         "history": state["history"],
         "dataset_frames": int(sum(len(t) for t in data)) if data else None,
@@ -250,13 +251,6 @@ def run_imitation(cfg: ImitationConfig, resume: bool = True, stage: str = "all",
     save_checkpoint(policy, cfg.out, record)
     return record
 
-
-def _jsonable(x):
-    if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    return x
 
 
 def tiny_config(work_dir: str, out: str) -> ImitationConfig:

@@ -10,8 +10,8 @@ the expert only labels (DAgger: the learner sees the states its own mistakes lea
 from __future__ import annotations
 
 import io
-from collections.abc import Sequence
 import multiprocessing
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 

@@ -1,0 +1,45 @@
+"""Reading and writing askhelp's self-describing checkpoints (shared by nav and gate)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import torch
+
+
+class CheckpointError(ValueError):
+    """A checkpoint path that cannot be used; the message says why."""
+
+
+def read_tagged(path: Path, fmt: str, hint: str) -> dict:
+    """The checkpoint dict at ``path`` if it carries the format tag ``fmt``."""
+    if not path.exists():
+        raise CheckpointError(f"{path}: no such checkpoint ({hint})")
+    try:
+        ck = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # a truncated or foreign file
+        raise CheckpointError(f"{path}: not a readable checkpoint ({exc.__class__.__name__}: {exc})") from None
+    if not isinstance(ck, dict) or ck.get("format") != fmt:
+        raise CheckpointError(f"{path}: not an {fmt} checkpoint")
+    return ck
+
+
+def write_tagged(path: Path, fmt: str, net: dict, state_dict: dict, record: dict, card_extra: dict) -> None:
+    """Weights, architecture and training record, plus the JSON card beside them
+    (existing card fields, such as evaluation results, are kept)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.save({"format": fmt, "net": net, "state_dict": state_dict, "record": record}, path)
+    card = path.with_suffix(".json")
+    data = json.loads(card.read_text()) if card.exists() else {}
+    data.update({"checkpoint": path.name, "format": fmt, "network": net, **card_extra, "training": record})
+    card.write_text(json.dumps(data, indent=2) + "\n")
+
+
+def jsonable(x):
+    """Tuples to lists, recursively, so a config dataclass survives a JSON round trip."""
+    if isinstance(x, dict):
+        return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    return x
