@@ -259,7 +259,7 @@ def train_nav(
     workers: int = typer.Option(2, min=1, help="rollout processes"),
     bc_episodes: int = typer.Option(900, min=1),
     bc_epochs: int = typer.Option(8, min=1),
-    dagger_rounds: int = typer.Option(3, min=0),
+    dagger_rounds: int = typer.Option(2, min=0),
     dagger_episodes: int = typer.Option(450, min=1),
     dagger_epochs: int = typer.Option(2, min=1),
     tiny: bool = typer.Option(False, help="a seconds-long smoke run (tests use it)"),

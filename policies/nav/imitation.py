@@ -46,7 +46,7 @@ class ImitationConfig:
     bc_episodes: int = 900
     """Expert-driven episodes for behaviour cloning (900 = every train episode once)."""
     bc_epochs: int = 8
-    dagger_rounds: int = 3
+    dagger_rounds: int = 2
     dagger_episodes: int = 450
     """Learner-driven, expert-labelled episodes per DAgger round."""
     dagger_betas: tuple[float, ...] = (0.3, 0.1, 0.0)
