@@ -4,12 +4,8 @@
 (function () {
   "use strict";
   const cfg = window.ASKHELP || {};
+  // The page's inline head script has already pointed viser at its server (?websocket=).
   const params = new URLSearchParams(window.location.search);
-  if (!params.has("websocket") && cfg.viserUrl) {
-    params.set("websocket", cfg.viserUrl);
-    window.location.replace(window.location.pathname + "?" + params.toString());
-    return;
-  }
   const token = params.get("token") || cfg.token || "";
   const REPEAT_MS = 250; // a held key or stick repeats one action every 250 ms
   const KEYS = {

@@ -213,8 +213,6 @@ class ConsoleSession:
     def _finish_episode(self, status: str) -> None:
         run = self._run
         assert run is not None
-        if status != "finished":
-            run.record.trajectory = list(run.record.trajectory)
         self.store.finish_episode(self.session_id, self._index, run.record, status=status)
         self._last_summary = {**{k: v for k, v in run.record.row().items()
                                  if k in ("episode_id", "success", "spl", "steps", "human_steps",
