@@ -290,7 +290,7 @@ def train_gate_cmd(
     out: Optional[Path] = typer.Option(None, help="default policies/checkpoints/gate-lh<L>.pt"),
     work_dir: Optional[Path] = typer.Option(None, help="default runs/train-gate-lh<L>"),
     nav: Optional[Path] = typer.Option(None, help="frozen nav checkpoint (default: the shipped one)"),
-    distance_mode: str = typer.Option("cumulative", help="cumulative (Eq. 3 as read) or per_step (ablation)"),
+    distance_mode: str = typer.Option("cumulative", help="cumulative (Eq. 3 as read), per_step (ablation) or progress_sum"),
     workers: int = typer.Option(2, min=1),
     seed: int = typer.Option(0),
     resume: bool = typer.Option(True),
@@ -303,8 +303,8 @@ def train_gate_cmd(
     from policies.gate.ppo import GatePPOConfig, tiny_gate_config, train_gate
     from policies.nav.checkpoint import DEFAULT_CHECKPOINT
 
-    if distance_mode not in ("cumulative", "per_step"):
-        _fail("--distance-mode must be cumulative or per_step")
+    if distance_mode not in ("cumulative", "per_step", "progress_sum"):
+        _fail("--distance-mode must be cumulative, per_step or progress_sum")
     out = out or default_gate_path(lambda_h)
     work_dir = work_dir or Path(f"runs/train-gate-lh{lambda_h:g}")
     nav_path = str(nav or DEFAULT_CHECKPOINT)

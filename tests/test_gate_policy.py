@@ -23,12 +23,18 @@ def test_certainty_is_the_probability_margin():
 def test_cumulative_distance_reward_rewards_progress():
     progress = np.array([0.25, 0.25, -0.25, 0.0])
     r = interaction_rewards(progress, np.zeros(4, bool), np.ones(4), False, RewardConfig(lambda_h=0.0))
-    discounted = progress / (1 + np.arange(1, 5) * 0.9)
-    assert np.allclose(r, np.cumsum(discounted))
-    assert r[0] > 0 and r[2] < r[1]  # moving away lowers it
+    weight = np.array([sum(1 / (1 + i * 0.9) for i in range(t + 1)) for t in range(1, 5)])
+    assert np.allclose(r, progress * weight)
+    assert r[0] > 0 and r[2] < 0 and r[3] == 0  # moving away is punished, standing still earns nothing
+    assert r[1] > r[0]  # the same progress is worth more later in the episode
     per_step = interaction_rewards(progress, np.zeros(4, bool), np.ones(4), False,
                                    RewardConfig(lambda_h=0.0, distance_mode="per_step"))
-    assert np.allclose(per_step, discounted)
+    assert np.allclose(per_step, progress)
+    summed = interaction_rewards(progress, np.zeros(4, bool), np.ones(4), False,
+                                 RewardConfig(lambda_h=0.0, distance_mode="progress_sum"))
+    assert np.allclose(summed, np.cumsum(progress / (1 + np.arange(1, 5) * 0.9)))
+    with pytest.raises(ValueError):
+        interaction_rewards(progress, np.zeros(4, bool), np.ones(4), False, RewardConfig(distance_mode="nope"))
 
 
 def test_interaction_penalty_follows_eq4():

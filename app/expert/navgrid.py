@@ -38,6 +38,29 @@ class GeodesicField:
         every corner is."""
         return _bilinear(self.values, self.resolution, x, y, inf_as=1e4)
 
+    def distance(self, x: float, y: float) -> float:
+        """Geodesic distance to the goal at a point, for metrics and rewards: the
+        bilinear mix of the *finite* corners only. Unlike :meth:`at`, whose wall
+        repulsion turns a point beside a wall into thousands of metres, this stays
+        continuous as the agent slides along a wall, so per-step differences are
+        bounded by the distance actually moved."""
+        xs = float(x) / self.resolution - 0.5
+        ys = float(y) / self.resolution - 0.5
+        ny, nx = self.values.shape
+        x0 = min(max(int(math.floor(xs)), 0), nx - 2)
+        y0 = min(max(int(math.floor(ys)), 0), ny - 2)
+        fx = min(max(xs - x0, 0.0), 1.0)
+        fy = min(max(ys - y0, 0.0), 1.0)
+        corners = self.values[[y0, y0, y0 + 1, y0 + 1], [x0, x0 + 1, x0, x0 + 1]]
+        weights = np.array([(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy])
+        finite = np.isfinite(corners)
+        if not finite.any():
+            return math.inf
+        w = weights * finite
+        if w.sum() <= 1e-12:  # only zero-weight corners are finite: take the nearest of them
+            return float(corners[finite].min())
+        return float(np.dot(w[finite], corners[finite]) / w.sum())
+
 
 def _bilinear(grid: np.ndarray, resolution: float, x, y, inf_as: float | None = None):
     xs = np.asarray(x, dtype=np.float64) / resolution - 0.5

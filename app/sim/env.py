@@ -150,8 +150,7 @@ class PointNavEnv(gym.Env):
         return math.hypot(gx - x, gy - y)
 
     def _geodesic_to_goal(self) -> float:
-        d = float(self.state.distance_field.at(*self.sim.position))  # type: ignore[union-attr]
-        return d if d < 1e3 else math.inf
+        return self.state.distance_field.distance(*self.sim.position)  # type: ignore[union-attr]
 
     def pointgoal(self) -> np.ndarray:
         x, y = self.sim.position

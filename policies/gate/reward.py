@@ -6,15 +6,24 @@
               = 0                                         otherwise
 
 Reading of Eq. 3. As printed, with d the distance to the goal, d_t - d_{t-1} is
-negative when the robot gets closer, so the term would reward moving away, and the
-summand does not depend on the summation index. askhelp reads it as the paper's text
-describes it, a *cumulative distance reward with hyperbolic discounting* of progress:
+negative when the robot gets closer, so the term would reward moving away; askhelp
+flips the sign so that progress is rewarded. The summand does not depend on the
+summation index i, so the printed sum is the step's progress times a weight that
+accumulates hyperbolically discounted terms over the episode so far:
 
-    d*_t = sum_{i=1..t} (d_{i-1} - d_i) / (1 + i * lambda_d),   lambda_d = 0.9
+    d*_t = (d_{t-1} - d_t) * W_t,   W_t = sum_{i=0..t} 1 / (1 + i * lambda_d),   lambda_d = 0.9
 
-i.e. each step's progress (geodesic distance gained) discounted hyperbolically by its
-time index and accumulated up to t. The ablation ``distance_mode="per_step"`` uses the
-summand alone, (d_{t-1} - d_t) / (1 + t * lambda_d), without accumulation.
+(W_1 = 1.53, W_10 = 3.5, W_100 = 6.0: the weight grows like log t, so progress late in
+an episode, where the frozen policy tends to get lost, is worth more.) This is
+``distance_mode="cumulative"``, the default. Two other readings are kept as switches:
+
+- ``"per_step"``, the non-cumulative ablation: d*_t = d_{t-1} - d_t (Habitat's
+  PointNav distance reward).
+- ``"progress_sum"``: d*_t = sum_{i=1..t} (d_{i-1} - d_i) / (1 + i * lambda_d), the
+  *accumulated* discounted progress paid again at every step. It was the first
+  reading tried and is not the default: because it keeps paying for past progress
+  each step, a longer episode earns more, so ending an episode early (by asking
+  the expert, who finishes fast) is penalised, the opposite of the paper's intent.
 
 h_t and a_t are the human and agent action counts up to and including step t, and c_t
 the certainty of the gate's own distribution when it acted (computed at collection).
@@ -36,7 +45,7 @@ class RewardConfig:
     lambda_h: float = 0.5
     """Weight of the interaction penalty (the paper's Table I: 0, 0.5, 1)."""
     distance_mode: str = "cumulative"
-    """"cumulative" (Eq. 3 as read above) or "per_step" (the ablation)."""
+    """"cumulative" (Eq. 3 as read above), "per_step" (the ablation) or "progress_sum"."""
 
 
 def interaction_rewards(progress: np.ndarray, asked: np.ndarray, certainty: np.ndarray, success: bool,
@@ -47,12 +56,15 @@ def interaction_rewards(progress: np.ndarray, asked: np.ndarray, certainty: np.n
     asked[t] = whether help was requested at step t; certainty[t] = c_t.
     """
     T = len(progress)
+    progress = np.asarray(progress, dtype=np.float64)
     i = np.arange(1, T + 1, dtype=np.float64)
-    discounted = np.asarray(progress, dtype=np.float64) / (1.0 + i * cfg.lambda_d)
     if cfg.distance_mode == "cumulative":
-        d_star = np.cumsum(discounted)
+        weight = np.cumsum(1.0 / (1.0 + np.arange(0, T + 1) * cfg.lambda_d))[1:]  # W_t, t = 1..T
+        d_star = progress * weight
     elif cfg.distance_mode == "per_step":
-        d_star = discounted
+        d_star = progress
+    elif cfg.distance_mode == "progress_sum":
+        d_star = np.cumsum(progress / (1.0 + i * cfg.lambda_d))
     else:
         raise ValueError(f"unknown distance_mode {cfg.distance_mode!r}")
     asked = np.asarray(asked, dtype=bool)
