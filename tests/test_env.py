@@ -135,3 +135,21 @@ def test_display_render_is_high_resolution(example_scenario):
     frame = env.render()
     assert frame.shape == (480, 640, 3)
     env.close()
+
+
+def test_peek_predicts_the_step_without_taking_it(room_env):
+    """The console renders the operator's possible next views ahead from peek(): it must
+    match what step() then does, sliding along a wall included, and move nothing."""
+    room_env.reset(options={"episode_index": 0})
+    sim = room_env.sim
+    for pose in [(1.0, 1.0, 0.0), (1.0, 0.35, math.radians(-60))]:
+        for action in (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT):
+            sim.set_pose(*pose)
+            before = (*sim.position, sim.heading)
+            predicted = sim.peek(action)
+            assert (*sim.position, sim.heading) == before
+            sim.step(action)
+            assert (*sim.position, sim.heading) == predicted
+            view_there = sim.render(80, 60)
+            sim.set_pose(*before)
+            assert np.array_equal(sim.render(80, 60, pose=predicted), view_there)

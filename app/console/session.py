@@ -28,6 +28,7 @@ from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 
+_MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
 RED = (230, 40, 40)  # the robot drives
 BLUE = (40, 110, 255)  # help requested
 
@@ -92,6 +93,8 @@ class ConsoleSession:
         self._last_summary: dict | None = None
         self._frame: np.ndarray | None = None
         self._frame_seq = 0
+        self._views: dict[tuple[float, float, float], np.ndarray] = {}
+        self._last_human_action: Action | None = None
         self._listeners: list[Callable[[], None]] = []
         self._thread: threading.Thread | None = None
         self._error: str | None = None
@@ -194,11 +197,39 @@ class ConsoleSession:
             except Exception:  # a broken listener must not stop the robot
                 pass
 
+    def _pose(self) -> tuple[float, float, float]:
+        sim = self.env.sim
+        return (*sim.position, sim.heading)
+
+    def _view(self, pose: tuple[float, float, float]) -> np.ndarray:
+        """The display render at ``pose``, from the cache of views rendered ahead."""
+        raw = self._views.get(pose)
+        if raw is None:
+            raw = self.env.sim.render(self.settings.render_width, self.settings.render_height, pose=pose)
+            self._views[pose] = raw
+        return raw
+
     def _publish(self, help_requested: bool) -> None:
-        raw = self.env.sim.render(self.settings.render_width, self.settings.render_height)
+        pose = self._pose()
+        raw = self._view(pose)
+        self._views = {pose: raw}  # views rendered ahead from the last pose are stale now
         self._frame = decorate(raw, help_requested, self.settings)
         self._frame_seq += 1
         self._notify()
+
+    def _render_ahead(self) -> bool:
+        """While the operator decides, render the view one of their next moves would show
+        (the last move first, since held keys repeat it), so the frame is ready the moment
+        the input arrives: rendering is most of the key-to-frame latency. Returns False
+        when every candidate is rendered."""
+        order = [self._last_human_action] if self._last_human_action in _MOVES else []
+        order += [a for a in _MOVES if a not in order]
+        for act in order:
+            pose = self.env.sim.peek(act)
+            if pose not in self._views:
+                self._view(pose)
+                return True
+        return False
 
     def _begin_next(self) -> bool:
         self._index += 1
@@ -265,18 +296,29 @@ class ConsoleSession:
                         entering = False
                 if entering:
                     self._publish(True)
+                ahead = True
                 with self._cv:
                     while (self._pending_action is None and self._status == "running" and not self._skip):
-                        self._cv.wait(0.1)
+                        if ahead:
+                            self._cv.release()
+                            try:
+                                ahead = self._render_ahead()
+                            finally:
+                                self._cv.acquire()
+                        else:
+                            self._cv.wait(0.1)
                     if self._pending_action is None:
                         continue  # paused, stopped or skipped while waiting
                     action = self._pending_action
                     self._pending_action = None
+                    self._last_human_action = action
                     if self._first_response_pending:
                         response = time.monotonic() - self._help_since
                         self._first_response_pending = False
                 step = run.execute(action)
                 next_tick = time.monotonic()
+                self._after_step(step, response, help_shown=True)
+                continue
             else:
                 with self._cv:
                     self._help_since = None
@@ -287,12 +329,18 @@ class ConsoleSession:
                         continue
                 step = run.execute(None)
                 next_tick = max(next_tick + 1.0 / self.settings.step_rate_hz, time.monotonic())
-            self._after_step(step, response)
+                self._after_step(step, None, help_shown=False)
 
-    def _after_step(self, step: StepRecord, response: float | None) -> None:
+    def _after_step(self, step: StepRecord, response: float | None, help_shown: bool) -> None:
+        """Record the step, show the moved view at once (with the border of the mode it
+        was taken in), then ask the gate about the next step and redraw the border only if
+        the mode changed: the nav forward pass and the gate stay off the operator's
+        key-to-frame path."""
         self.store.record_step(self.session_id, self._index, step, response)
         run = self._run
         assert run is not None
+        if not run.done:
+            self._publish(help_shown)
         if run.done:
             with self._cv:
                 self._help_since = None
@@ -304,17 +352,15 @@ class ConsoleSession:
             if not more:
                 self.store.end_session(self.session_id)
             return
-        # While help stays requested, the next frame shows the blue border again.
         nxt = run.decide()
-        if not nxt.help_requested:
-            with self._cv:
+        with self._cv:
+            if not nxt.help_requested:
                 self._help_since = None
-        else:
-            with self._cv:
-                if self._help_since is None:
-                    self._help_since = time.monotonic()
-                    self._first_response_pending = True
-        self._publish(nxt.help_requested)
+            elif self._help_since is None:
+                self._help_since = time.monotonic()
+                self._first_response_pending = True
+        if nxt.help_requested != help_shown:
+            self._publish(nxt.help_requested)
 
     def close(self) -> None:
         self.stop()

@@ -245,22 +245,34 @@ class Simulator:
 
     def step(self, action: Action) -> MoveResult:
         """Apply one action. ``stop`` does not move; the task layer ends the episode."""
-        cfg = self.config
-        if action == Action.TURN_LEFT:
-            self._heading = _wrap(self._heading + math.radians(cfg.turn_angle_deg))
-        elif action == Action.TURN_RIGHT:
-            self._heading = _wrap(self._heading - math.radians(cfg.turn_angle_deg))
-        elif action == Action.MOVE_FORWARD:
-            return self._move(cfg.forward_step_m * math.cos(self._heading), cfg.forward_step_m * math.sin(self._heading))
-        return MoveResult(False, 0.0)
+        self._x, self._y, self._heading, result = self._outcome(action)
+        return result
 
-    def _move(self, dx: float, dy: float) -> MoveResult:
-        x0, y0 = self._x, self._y
+    def peek(self, action: Action) -> tuple[float, float, float]:
+        """The pose ``action`` would lead to, without taking it (the pose others read
+        never changes). Lets a display render the views an operator may ask for next
+        while they are still deciding."""
+        x, y, heading, _ = self._outcome(action)
+        return x, y, heading
+
+    def _outcome(self, action: Action) -> tuple[float, float, float, MoveResult]:
+        cfg = self.config
+        x, y, heading = self._x, self._y, self._heading
+        if action == Action.TURN_LEFT:
+            heading = _wrap(heading + math.radians(cfg.turn_angle_deg))
+        elif action == Action.TURN_RIGHT:
+            heading = _wrap(heading - math.radians(cfg.turn_angle_deg))
+        elif action == Action.MOVE_FORWARD:
+            step = cfg.forward_step_m
+            x, y, result = self._move(x, y, step * math.cos(heading), step * math.sin(heading))
+            return x, y, heading, result
+        return x, y, heading, MoveResult(False, 0.0)
+
+    def _move(self, x0: float, y0: float, dx: float, dy: float) -> tuple[float, float, MoveResult]:
         # Fast path: a step shorter than any wall plus the agent's diameter cannot jump
         # through it, so a free end point and a free midpoint mean a free step.
         if math.hypot(dx, dy) <= 0.3 and self.is_free(x0 + dx / 2, y0 + dy / 2) and self.is_free(x0 + dx, y0 + dy):
-            self._x, self._y = x0 + dx, y0 + dy
-            return MoveResult(False, math.hypot(dx, dy))
+            return x0 + dx, y0 + dy, MoveResult(False, math.hypot(dx, dy))
         n = max(1, math.ceil(math.hypot(dx, dy) / _SUBSTEP_M))
         collided = False
         x, y = x0, y0
@@ -281,8 +293,7 @@ class Simulator:
                 if contacts:
                     break  # wedged in a corner: stay at the last free point
             x, y = tx, ty
-        self._x, self._y = x, y
-        return MoveResult(collided, math.hypot(x - x0, y - y0))
+        return x, y, MoveResult(collided, math.hypot(x - x0, y - y0))
 
     # -- camera -------------------------------------------------------------------
     def _projection(self, width: int, height: int) -> list[float]:
@@ -294,15 +305,17 @@ class Simulator:
                                                                 physicsClientId=self._cid)
         return self._proj_cache[k]
 
-    def render(self, width: int | None = None, height: int | None = None) -> np.ndarray:
-        """Egocentric RGB (H, W, 3) uint8 from the camera at ``camera_height_m``."""
+    def render(self, width: int | None = None, height: int | None = None,
+               pose: tuple[float, float, float] | None = None) -> np.ndarray:
+        """Egocentric RGB (H, W, 3) uint8 from the camera at ``camera_height_m``, at the
+        agent's pose or at ``pose`` = (x, y, heading)."""
         self._require_scene()
         w = width or self.config.rgb_width
         h = height or self.config.rgb_height
         z = self.config.camera_height_m
-        c, s = math.cos(self._heading), math.sin(self._heading)
-        view = pb.computeViewMatrix([self._x, self._y, z], [self._x + c, self._y + s, z], [0, 0, 1],
-                                    physicsClientId=self._cid)
+        x, y, heading = pose if pose is not None else (self._x, self._y, self._heading)
+        c, s = math.cos(heading), math.sin(heading)
+        view = pb.computeViewMatrix([x, y, z], [x + c, y + s, z], [0, 0, 1], physicsClientId=self._cid)
         _, _, rgba, _, _ = pb.getCameraImage(w, h, view, self._projection(w, h), renderer=pb.ER_TINY_RENDERER,
                                              flags=pb.ER_NO_SEGMENTATION_MASK, shadow=0,
                                              lightDirection=list(self.config.light_direction),
