@@ -21,6 +21,8 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
                   help="askhelp: point-goal navigation that learns when to ask a human for help.")
 scenarios_app = typer.Typer(no_args_is_help=True, help="Generate and validate scenario files.")
 app.add_typer(scenarios_app, name="scenarios")
+study_app = typer.Typer(no_args_is_help=True, help="Study protocols: participants, conditions, counterbalancing.")
+app.add_typer(study_app, name="study")
 train_app = typer.Typer(no_args_is_help=True, help="Train the navigation policy (and, later, the help gate).")
 app.add_typer(train_app, name="train")
 
@@ -95,16 +97,24 @@ def console(
     seed: int = typer.Option(0),
     step_rate: float = typer.Option(4.0, min=0.2, max=30, help="autonomous steps per second"),
     token: Optional[str] = typer.Option(None, help="driving token (generated when bound off loopback)"),
+    resume: Optional[str] = typer.Option(None, help="continue a recorded session: its id, or 'latest'"),
+    protocol: Optional[Path] = typer.Option(None, help="a study protocol (scenarios/studies/*.yaml)"),
+    participant: Optional[str] = typer.Option(None, help="participant id (needed with --protocol)"),
+    studies: Optional[Path] = typer.Option(None, help="protocols the coordinator view offers (default scenarios/studies)"),
 ) -> None:
     """The operator console: watch the robot, drive it when it asks for help."""
     from app.console.server import ConsoleOptions, serve
+    from app.console.session import SessionNotRunning
+    from app.console.store import RecordingError
 
     if scenario is not None and split is not None:
         _fail("give at most one of --scenario and --split")
+    if resume and (scenario or split or protocol):
+        _fail("--resume continues a recorded session: it takes no --scenario, --split or --protocol")
     try:
         serve(ConsoleOptions(scenario, split, agent, gate, host, port, viser_port, db, episodes, seed, step_rate,
-                             token))
-    except (ScenarioError, ValueError, OSError) as exc:
+                             token, resume, protocol, participant, studies))
+    except (ScenarioError, ValueError, OSError, SessionNotRunning, RecordingError) as exc:
         _fail(str(exc))
 
 
@@ -113,15 +123,56 @@ def export(
     db: Path = typer.Option(..., help="the console's SQLite recording"),
     out: Path = typer.Option(..., help="CSV to write"),
     session: Optional[str] = typer.Option(None, help="one session id (default: all)"),
+    participant: Optional[str] = typer.Option(None, help="only this participant's sessions"),
+    study: Optional[str] = typer.Option(None, help="only sessions under this protocol name"),
+    steps: bool = typer.Option(False, "--steps", help="one row per step instead of per episode"),
 ) -> None:
-    """Write the per-episode CSV of a console recording (the same file the page downloads)."""
-    from app.console.store import export_csv
+    """Write the per-episode (or per-step) CSV of a console recording; the per-episode one
+    is the same file the page downloads."""
+    from app.console.store import RecordingError, export_csv
 
     try:
-        n = export_csv(db, out, session)
-    except (FileNotFoundError, ValueError) as exc:
+        n = export_csv(db, out, session, participant, study, per_step=steps)
+    except (FileNotFoundError, ValueError, RecordingError) as exc:
         _fail(str(exc))
-    typer.echo(f"wrote {out} ({n} episode(s))")
+    typer.echo(f"wrote {out} ({n} {'step' if steps else 'episode'} row(s))")
+
+
+@app.command()
+def replay(
+    db: Path = typer.Option(..., help="the console's SQLite recording"),
+    session: str = typer.Option(..., help="session id (askhelp export lists them in its CSV)"),
+    episode: int = typer.Option(..., min=0, help="the episode's position in the session (episode_index)"),
+    attempt: Optional[int] = typer.Option(None, min=1, help="which attempt (default: the latest)"),
+    out: Optional[Path] = typer.Option(None, help="folder for map.png, frame-NNNN.jpg and replay.json"),
+    every: int = typer.Option(1, min=1, help="write every Nth frame"),
+) -> None:
+    """Play a recorded episode back: re-simulate its actions, check the trajectory matches
+    the recording exactly, and (with --out) re-render its frames and its map."""
+    from app.console.replay import ReplayError, load_replay, write_replay
+    from app.console.store import RecordingError, SessionStore
+
+    if not db.exists():
+        _fail(f"{db}: no such recording")
+    try:
+        store = SessionStore(db)
+    except RecordingError as exc:
+        _fail(str(exc))
+    try:
+        rep = load_replay(store, session, episode, attempt)
+    except ReplayError as exc:
+        _fail(str(exc))
+    finally:
+        store.close()
+    s = rep.summary()
+    typer.echo(f"{rep.episode.episode_id} (session {session}, episode {episode}, attempt {rep.attempt}): "
+               f"{s['steps']} steps, {s['human_steps']} by the operator, help asked at {len(s['help_steps'])} step(s)")
+    if out:
+        files = write_replay(rep, out, every)
+        typer.echo(f"wrote {len(files)} file(s) to {out}")
+    if not rep.matches:
+        _fail("the re-simulated trajectory differs from the recording", code=1)
+    typer.echo("trajectory reproduced exactly")
 
 
 @app.command()
@@ -189,6 +240,32 @@ def scenarios_validate(
             typer.secho(p, fg=typer.colors.RED, err=True)
         _fail(f"{len(problems)} problem(s) in {path}", code=1)
     typer.echo(f"ok: {n_files} file(s), {n_episodes} episode(s)")
+
+
+@study_app.command("validate")
+def study_validate(
+    path: Path = typer.Argument(..., help="a study protocol file (askhelp-study/1)"),
+) -> None:
+    """Check a protocol: format, fields, gates and agents, its scenario and episodes; print
+    each participant's condition order."""
+    from app.scenarios.validate import validate_path
+    from app.studies.protocol import StudyError, load_protocol
+
+    try:
+        proto = load_protocol(path)
+    except StudyError as exc:
+        _fail(str(exc))
+    problems, _, _ = validate_path(proto.scenario_path)
+    if problems:
+        for p in problems:
+            typer.secho(p, fg=typer.colors.RED, err=True)
+        _fail(f"{path}: scenario: {len(problems)} problem(s) in {proto.model.scenario}", code=1)
+    m = proto.model
+    typer.echo(f"ok: {m.name}: {len(proto.episodes)} episode(s) x {len(m.conditions)} condition(s) x "
+               f"{m.blocks} block(s) = {len(proto.episodes) * len(m.conditions) * m.blocks} per participant")
+    for who in m.participants or ["(every participant)"]:
+        order = proto.condition_order(who) if m.participants else proto.conditions
+        typer.echo(f"  {who}: {' -> '.join(c.name for c in order)}")
 
 
 @scenarios_app.command("generate")

@@ -53,15 +53,20 @@ class Console:
 
 
 @contextlib.contextmanager
-def console(tmp_path: Path, gate: str, agent: str = "expert", host: str = "127.0.0.1", step_rate: float = 4.0,
-            episodes: int = 3, token: str | None = None, scenario: Path = EXAMPLE) -> Iterator[Console]:
+def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host: str = "127.0.0.1",
+            step_rate: float = 4.0, episodes: int = 3, token: str | None = None, scenario: Path | None = EXAMPLE,
+            db: Path | None = None, extra: list[str] | None = None) -> Iterator[Console]:
+    """A console process. ``scenario=None`` (with ``extra`` such as ``--resume ID`` or
+    ``--protocol FILE --participant P``) leaves the session to those options."""
     port, vport = free_port(), free_port()
-    db = tmp_path / f"console-{port}.db"
-    cmd = [sys.executable, "-m", "app.cli", "console", "--scenario", str(scenario), "--agent", agent, "--gate", gate,
-           "--host", host, "--port", str(port), "--viser-port", str(vport), "--db", str(db), "--episodes",
-           str(episodes), "--step-rate", str(step_rate)]
+    db = db or tmp_path / f"console-{port}.db"
+    cmd = [sys.executable, "-m", "app.cli", "console", "--host", host, "--port", str(port), "--viser-port", str(vport),
+           "--db", str(db), "--step-rate", str(step_rate)]
+    if scenario is not None:
+        cmd += ["--scenario", str(scenario), "--agent", agent, "--gate", gate or "always", "--episodes", str(episodes)]
     if token:
         cmd += ["--token", token]
+    cmd += extra or []
     log = open(tmp_path / f"console-{port}.log", "w")
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
     c = Console(proc, port, vport, db, token)

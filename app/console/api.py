@@ -9,16 +9,18 @@ from __future__ import annotations
 import asyncio
 import json
 import secrets
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import viser
 from fastapi import Depends, FastAPI, HTTPException, Request, WebSocket, WebSocketDisconnect
 from fastapi.responses import HTMLResponse, PlainTextResponse, Response
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
-from app.console.session import ConsoleSession, NotInHelpMode, SessionNotRunning
+from app.console.session import ActionTicket, ConsoleSession, NotInHelpMode, SessionNotRunning
 from app.console.store import episodes_csv
 from app.sim.config import Action
 
@@ -28,20 +30,58 @@ MAX_WS_MESSAGE = 4096
 
 @dataclass
 class ConsoleContext:
+    """What the routes share: the live session (the coordinator may replace it), the
+    viser port for the page, and the driving token."""
+
     session: ConsoleSession
     viser_port: int
     token: str | None  # None: loopback, no token needed
+    on_new_session: Callable[[ConsoleSession], None] | None = None
+    operators: int = 0
+
+    def replace_session(self, session: ConsoleSession) -> None:
+        old = self.session
+        for _ in range(self.operators):
+            session.operator_joined()
+        self.session = session
+        if self.on_new_session:
+            self.on_new_session(session)
+        old.close()
+
+    def operator_joined(self) -> None:
+        self.operators += 1
+        self.session.operator_joined()
+
+    def operator_left(self) -> None:
+        self.operators = max(0, self.operators - 1)
+        self.session.operator_left()
 
 
 class ActionBody(BaseModel):
-    action: str = Field(description="move_forward, turn_left, turn_right or stop", max_length=32)
+    model_config = ConfigDict(extra="forbid")
+    action: Literal["move_forward", "turn_left", "turn_right", "stop"] = Field(
+        description="one discrete action, as in the paper")
 
 
 class StepRateBody(BaseModel):
-    hz: float = Field(ge=0.2, le=30)
+    model_config = ConfigDict(extra="forbid")
+    hz: float = Field(ge=0.2, le=30, allow_inf_nan=False, description="autonomous steps per second")
 
 
-def create_app(ctx: ConsoleContext) -> FastAPI:
+class ActionReceipt(BaseModel):
+    accepted: str
+    recorded: bool = Field(description="the step it caused is committed to the recording")
+    step: int | None = Field(None, description="that step's number in the episode")
+    detail: str = ""
+
+
+ACTION_WAIT_S = 5.0
+
+
+def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleSession] | None = None,
+               studies: Path | None = None) -> FastAPI:
+    """The routes. ``make_session(protocol_path, participant)`` lets the coordinator start
+    participants' sessions; without it the coordinator routes are absent."""
     app = FastAPI(title="askhelp console", version="1", description="Drive and watch a live askhelp session.")
     app.state.ctx = ctx
     if STATIC.is_dir():
@@ -51,8 +91,13 @@ def create_app(ctx: ConsoleContext) -> FastAPI:
         if ctx.token is None:
             return
         given = request.headers.get("x-askhelp-token") or request.query_params.get("token")
-        if not given or not secrets.compare_digest(given, ctx.token):
+        if not token_matches(given, ctx.token):
             raise HTTPException(status_code=401, detail="driving needs the token printed when the console started")
+
+    if make_session is not None:
+        from app.console.coordinator import STUDIES, create_coordinator_router
+
+        app.include_router(create_coordinator_router(ctx, require_driver, make_session, studies or STUDIES))
 
     @app.get("/api/health")
     def health() -> dict:
@@ -95,18 +140,17 @@ def create_app(ctx: ConsoleContext) -> FastAPI:
         ctx.session.set_step_rate(body.hz)
         return ctx.session.state()
 
-    @app.post("/api/action", dependencies=[Depends(require_driver)],
+    @app.post("/api/action", dependencies=[Depends(require_driver)], response_model=ActionReceipt,
               responses={409: {"description": "help is not requested: the robot drives"}})
-    def action(body: ActionBody) -> dict:
+    def action(body: ActionBody) -> ActionReceipt:
+        """Answers once the step is taken and committed to the recording (or the input was
+        dropped: the session paused, skipped or got a newer input first)."""
         try:
-            act = Action.parse(body.action)
-        except ValueError as exc:
-            raise HTTPException(status_code=422, detail=str(exc)) from None
-        try:
-            ctx.session.submit_action(act)
+            ticket = ctx.session.submit_action(Action.parse(body.action))
         except NotInHelpMode as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
-        return {"accepted": act.name.lower()}
+        ticket.done.wait(ACTION_WAIT_S)
+        return _receipt(ticket)
 
     @app.get("/api/episodes")
     def episodes() -> list[dict]:
@@ -127,7 +171,7 @@ def create_app(ctx: ConsoleContext) -> FastAPI:
         """State pushed on change; operator actions in, ``{"type": "action", "action": ...}``."""
         await socket.accept()
         token = socket.query_params.get("token")
-        may_drive = ctx.token is None or (token is not None and secrets.compare_digest(token, ctx.token))
+        may_drive = ctx.token is None or token_matches(token, ctx.token)
         last = None
 
         async def push() -> None:
@@ -142,16 +186,24 @@ def create_app(ctx: ConsoleContext) -> FastAPI:
                 await asyncio.sleep(0.02)
 
         pusher = asyncio.create_task(push())
+        if may_drive:
+            ctx.operator_joined()
         try:
             while True:
-                raw = await socket.receive_text()
+                frame = await socket.receive()
+                if frame["type"] == "websocket.disconnect":
+                    break
+                raw = frame.get("text")
+                if raw is None:
+                    await socket.send_text(json.dumps({"type": "error", "detail": "send JSON text, not binary"}))
+                    continue
                 if len(raw) > MAX_WS_MESSAGE:
                     await socket.send_text(json.dumps({"type": "error", "detail": "message too large"}))
                     continue
                 try:
                     msg = json.loads(raw)
                     kind = msg.get("type")
-                except (ValueError, AttributeError):
+                except (ValueError, AttributeError, RecursionError):
                     await socket.send_text(json.dumps({"type": "error", "detail": "malformed message"}))
                     continue
                 if kind != "action":
@@ -161,18 +213,38 @@ def create_app(ctx: ConsoleContext) -> FastAPI:
                     await socket.send_text(json.dumps({"type": "error", "detail": "watching only: no token"}))
                     continue
                 try:
-                    ctx.session.submit_action(Action.parse(str(msg.get("action", ""))))
-                    await socket.send_text(json.dumps({"type": "ack", "action": msg.get("action")}))
+                    ticket = ctx.session.submit_action(Action.parse(str(msg.get("action", ""))))
                 except NotInHelpMode as exc:
                     await socket.send_text(json.dumps({"type": "ignored", "detail": str(exc)}))
+                    continue
                 except ValueError as exc:
                     await socket.send_text(json.dumps({"type": "error", "detail": str(exc)}))
-        except WebSocketDisconnect:
-            pass
+                    continue
+                await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
+                await socket.send_text(json.dumps({"type": "ack", **_receipt(ticket).model_dump()}))
+        except (WebSocketDisconnect, RuntimeError):
+            pass  # the page went away (a RuntimeError is a send on a socket that just closed)
         finally:
             pusher.cancel()
+            if may_drive:
+                ctx.operator_left()
 
     return app
+
+
+def token_matches(given: str | None, token: str) -> bool:
+    """Constant-time, and on bytes: compare_digest refuses non-ASCII str, which a client
+    may well send."""
+    return bool(given) and secrets.compare_digest(given.encode("utf-8", "replace"), token.encode("utf-8"))
+
+
+def _receipt(ticket: ActionTicket) -> ActionReceipt:
+    name = ticket.action.name.lower()
+    if ticket.status == "recorded":
+        return ActionReceipt(accepted=name, recorded=True, step=ticket.step)
+    detail = "dropped: the session paused, skipped or got a newer input first" if ticket.status == "dropped" \
+        else "taken but not yet recorded"
+    return ActionReceipt(accepted=name, recorded=False, detail=detail)
 
 
 _VISER_INDEX = Path(viser.__file__).parent / "client" / "build" / "index.html"

@@ -5,16 +5,17 @@ from __future__ import annotations
 import ipaddress
 import secrets
 import socket
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import uvicorn
 
 from app.console.api import ConsoleContext, create_app
-from app.console.session import ConsoleSession, ConsoleSettings
+from app.console.session import ConsoleSession, ConsoleSettings, SessionNotRunning, plain_plan
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
+from app.studies.protocol import StudyError, load_protocol
 
 DEFAULT_SCENARIO = "transfer/stata-fixed.yaml"  # the paper puts its human on the Stata Center episodes
 
@@ -33,6 +34,12 @@ class ConsoleOptions:
     seed: int = 0
     step_rate_hz: float = 4.0
     token: str | None = None
+    resume: str | None = None
+    """A recorded session to continue: its id, or "latest" (the newest unfinished one)."""
+    protocol: Path | None = None
+    participant: str | None = None
+    studies: Path | None = None
+    """The folder of protocols the coordinator view offers (default scenarios/studies)."""
 
 
 def is_loopback(host: str) -> bool:
@@ -55,36 +62,73 @@ def default_policies() -> tuple[str, str]:
     return agent, gate
 
 
-def build_console(opts: ConsoleOptions) -> tuple[ConsoleSession, ConsoleUI, ConsoleContext]:
+def new_session(opts: ConsoleOptions, store: SessionStore) -> ConsoleSession:
+    """The session the options ask for: resumed from the recording, a participant's
+    session under a study protocol, or a plain run over a scenario."""
+    settings = ConsoleSettings(step_rate_hz=opts.step_rate_hz)
+    if opts.resume:
+        sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume
+        if sid is None:
+            raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
+        return ConsoleSession.resume_from(store, sid, settings=settings)
+    if opts.protocol:
+        if not opts.participant:
+            raise StudyError("--protocol needs --participant")
+        proto = load_protocol(opts.protocol)
+        return ConsoleSession(proto.plan(opts.participant), store, scenario=str(proto.scenario_path),
+                              settings=settings, participant=opts.participant, protocol=proto.name)
     path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
-    episodes = pooled_episodes(path)
     agent, gate = default_policies()
-    agent, gate = opts.agent or agent, opts.gate or gate
+    plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, opts.gate or gate)
+    return ConsoleSession(plan, store, scenario=str(Path(path).resolve()), settings=settings,
+                          participant=opts.participant or "")
+
+
+def build_console(opts: ConsoleOptions) -> tuple[ConsoleSession, ConsoleUI, ConsoleContext]:
     token = opts.token
     if token is None and not is_loopback(opts.host):
         token = secrets.token_urlsafe(16)
     store = SessionStore(opts.db)
-    session = ConsoleSession(episodes, agent, gate, store, n_episodes=opts.episodes, seed=opts.seed,
-                             settings=ConsoleSettings(step_rate_hz=opts.step_rate_hz), scenario_label=str(path))
+    try:
+        session = new_session(opts, store)
+    except Exception:
+        store.close()
+        raise
     ui = ConsoleUI(opts.host, opts.viser_port)
     ui.attach(session)
-    ctx = ConsoleContext(session, ui.port, token)
+    ctx = ConsoleContext(session, ui.port, token, on_new_session=ui.attach)
     return session, ui, ctx
+
+
+def study_session_factory(opts: ConsoleOptions, store: SessionStore):
+    """How the coordinator starts a participant's session under a protocol."""
+
+    def make(protocol: Path, participant: str) -> ConsoleSession:
+        return new_session(replace(opts, resume=None, protocol=protocol, participant=participant), store)
+
+    return make
 
 
 def serve(opts: ConsoleOptions) -> None:
     session, ui, ctx = build_console(opts)
-    app = create_app(ctx)
+    app = create_app(ctx, study_session_factory(opts, session.store), opts.studies)
     shown = opts.host if opts.host not in ("0.0.0.0", "::") else socket.gethostname()
     url = f"http://{shown}:{opts.port}/" + (f"?token={ctx.token}" if ctx.token else "")
     print(f"askhelp console: open {url}", flush=True)
-    print(f"  agent {session.agent_spec}, gate {session.gate_spec}, {len(session.plan)} episode(s), "
-          f"recording to {opts.db}", flush=True)
+    st = session.state()
+    what = f"participant {session.participant}, protocol {session.protocol}, " if session.protocol else ""
+    print(f"  {what}agent {st['agent']}, gate {st['gate']}, {len(session.plan)} episode(s), "
+          f"session {session.session_id}, recording to {opts.db}", flush=True)
+    if session.interrupted:
+        print(f"  resumed: interrupted attempt(s) {session.interrupted} marked; their episodes are played again",
+              flush=True)
     if ctx.token:
         print(f"  driving token: {ctx.token} (pages without it can watch but not drive)", flush=True)
+    print(f"  coordinator view: http://{shown}:{opts.port}/coordinator" + (f"?token={ctx.token}" if ctx.token else ""),
+          flush=True)
     try:
         uvicorn.run(app, host=opts.host, port=opts.port, log_level="warning")
     finally:
-        session.close()
+        ctx.session.close()
         ui.stop()
-        session.store.close()
+        ctx.session.store.close()

@@ -9,12 +9,13 @@ the HTTP routes and the viser page stay thin. It knows nothing of HTTP.
 
 from __future__ import annotations
 
+import json
 import math
 import threading
 import time
 import uuid
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
@@ -25,10 +26,12 @@ from app.episode import EpisodeRun, StepRecord
 from app.gates import build_gate
 from app.runner import select_episodes
 from app.scenarios.loader import Episode
+from app.studies.protocol import PlanItem
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 
 _MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
+_OPERATOR_LEFT = "operator disconnected"
 RED = (230, 40, 40)  # the robot drives
 BLUE = (40, 110, 255)  # help requested
 
@@ -68,25 +71,54 @@ def decorate(frame: np.ndarray, help_requested: bool, settings: ConsoleSettings)
     return img
 
 
+@dataclass
+class ActionTicket:
+    """An operator action on its way to the robot. ``done`` is set once the step it
+    caused is committed to the recording (``status == "recorded"``, ``step`` its
+    number), or once it was dropped unexecuted (skip, pause, stop, or a newer input)."""
+
+    action: Action
+    done: threading.Event = field(default_factory=threading.Event)
+    status: str = "pending"
+    step: int | None = None
+
+    def settle(self, status: str, step: int | None = None) -> None:
+        self.status, self.step = status, step
+        self.done.set()
+
+
+def plain_plan(episodes: Sequence[Episode], n: int | None, seed: int, agent: str, gate: str) -> list[PlanItem]:
+    """A session without a protocol: ``n`` episodes drawn with ``seed``, one condition."""
+    return [PlanItem(ep, s, agent, gate) for ep, s in select_episodes(list(episodes), n or len(episodes), seed)]
+
+
 class ConsoleSession:
-    def __init__(self, episodes: Sequence[Episode], agent: str, gate: str, store: SessionStore,
-                 n_episodes: int | None = None, seed: int = 0, config: SimConfig | None = None,
-                 settings: ConsoleSettings | None = None, session_id: str | None = None,
-                 scenario_label: str = "") -> None:
+    """One operator's session: a plan of episodes (each with its agent and gate),
+    played in order and recorded as it goes. ``resume_from`` continues a recorded
+    session: the attempts a crash cut short are marked interrupted and their episodes
+    are played again; finished ones are not."""
+
+    def __init__(self, plan: Sequence[PlanItem], store: SessionStore, scenario: str = "",
+                 config: SimConfig | None = None, settings: ConsoleSettings | None = None,
+                 session_id: str | None = None, participant: str = "", protocol: str = "",
+                 resume: bool = False) -> None:
+        if not plan:
+            raise ValueError("a session needs at least one episode")
         self.config = config or SimConfig()
         self.settings = settings or ConsoleSettings()
-        self.plan = select_episodes(list(episodes), n_episodes or len(episodes), seed)
-        self.agent_spec, self.gate_spec = agent, gate
-        self.agent = build_agent(agent, self.config)
-        self.gate = build_gate(gate, self.config)
+        self.plan = list(plan)
+        self.participant, self.protocol, self.scenario = participant, protocol, scenario
+        self._policies: dict[tuple[str, str], tuple] = {}
         self.store = store
         self.session_id = session_id or uuid.uuid4().hex[:12]
-        self.env = PointNavEnv([self.plan[0][0]], self.config)
+        self.env = PointNavEnv([self.plan[0].episode], self.config)
         self._cv = threading.Condition()
         self._status = "idle"  # idle | running | paused | finished | stopped
+        self._pause_reason = ""
         self._run: EpisodeRun | None = None
         self._index = -1
-        self._pending_action: Action | None = None
+        self._attempt = 0
+        self._ticket: ActionTicket | None = None
         self._help_since: float | None = None
         self._first_response_pending = False
         self._skip = False
@@ -95,10 +127,41 @@ class ConsoleSession:
         self._frame_seq = 0
         self._views: dict[tuple[float, float, float], np.ndarray] = {}
         self._last_human_action: Action | None = None
+        self._operators = 0
+        self._operator_seen = False
         self._listeners: list[Callable[[], None]] = []
         self._thread: threading.Thread | None = None
         self._error: str | None = None
-        store.start_session(self.session_id, scenario_label, agent, gate)
+        self.interrupted: list[tuple[int, int]] = []
+        if resume:
+            self.interrupted = store.mark_interrupted(self.session_id)
+            store.reopen_session(self.session_id)
+            self._completed = store.completed_indices(self.session_id)
+        else:
+            first = self.plan[0]
+            store.start_session(self.session_id, scenario, first.agent, first.gate, participant, protocol,
+                                [it.spec() for it in self.plan])
+            self._completed = set()
+
+    @classmethod
+    def resume_from(cls, store: SessionStore, session_id: str, **kwargs) -> ConsoleSession:
+        """Rebuild a recorded session's plan from the recording and continue it."""
+        from app.scenarios.bundled import pooled_episodes
+
+        row = store.session(session_id)
+        if row is None:
+            raise SessionNotRunning(f"no session {session_id!r} in {store.path}")
+        if row["status"] == "finished":
+            raise SessionNotRunning(f"session {session_id} is already finished")
+        by_id = {e.episode_id: e for e in pooled_episodes(row["scenario"])}
+        specs = json.loads(row["plan_json"])
+        missing = sorted({s["episode_id"] for s in specs} - set(by_id))
+        if missing:
+            raise SessionNotRunning(f"session {session_id}: episodes not in {row['scenario']}: {', '.join(missing)}")
+        plan = [PlanItem(by_id[s["episode_id"]], int(s["seed"]), s["agent"], s["gate"], s["condition"], s["block"])
+                for s in specs]
+        return cls(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
+                   protocol=row["protocol"], resume=True, **kwargs)
 
     # -- control ---------------------------------------------------------------------
     def add_listener(self, fn: Callable[[], None]) -> None:
@@ -116,17 +179,18 @@ class ConsoleSession:
             self._thread.start()
             self._cv.notify_all()
 
-    def pause(self) -> None:
+    def pause(self, reason: str = "paused") -> None:
         with self._cv:
             if self._status == "running":
-                self._status = "paused"
+                self._status, self._pause_reason = "paused", reason
+                self._drop_ticket()
                 self._cv.notify_all()
         self._notify()
 
     def resume(self) -> None:
         with self._cv:
             if self._status == "paused":
-                self._status = "running"
+                self._status, self._pause_reason = "running", ""
                 self._cv.notify_all()
         self._notify()
 
@@ -134,16 +198,20 @@ class ConsoleSession:
         """End the current episode now (recorded as skipped) and go on to the next."""
         with self._cv:
             self._skip = True
+            self._drop_ticket()
             self._cv.notify_all()
 
     def stop(self) -> None:
         with self._cv:
+            was = self._status
             if self._status not in ("finished", "stopped"):
                 self._status = "stopped"
+            self._drop_ticket()
             self._cv.notify_all()
         if self._thread and self._thread is not threading.current_thread():
             self._thread.join(timeout=5)
-        self.store.end_session(self.session_id)
+        if was not in ("finished", "stopped"):
+            self.store.end_session(self.session_id, "stopped")
         self._notify()
 
     def set_step_rate(self, hz: float) -> None:
@@ -153,29 +221,79 @@ class ConsoleSession:
             self.settings = replace(self.settings, step_rate_hz=float(hz))
             self._cv.notify_all()
 
-    def submit_action(self, action: Action | str | int) -> None:
-        """The operator's input. Refused unless help is being requested right now."""
+    def submit_action(self, action: Action | str | int) -> ActionTicket:
+        """The operator's input. Refused unless help is being requested right now. A newer
+        input replaces one not yet taken (which is settled as dropped)."""
         act = Action.parse(action)
         with self._cv:
             if self._status != "running" or self._run is None or self._help_since is None:
                 raise NotInHelpMode("the robot is not asking for help: input is ignored")
-            self._pending_action = act
+            self._drop_ticket()
+            self._ticket = ActionTicket(act)
             self._cv.notify_all()
+            return self._ticket
+
+    def _drop_ticket(self) -> None:
+        if self._ticket is not None:
+            self._ticket.settle("dropped")
+            self._ticket = None
+
+    # -- operator presence --------------------------------------------------------------
+    def operator_joined(self) -> None:
+        """A page that may drive connected. If the session paused because the operator
+        left while help was requested, it goes on."""
+        with self._cv:
+            self._operators += 1
+            self._operator_seen = True
+            if self._status == "paused" and self._pause_reason == _OPERATOR_LEFT:
+                self._status, self._pause_reason = "running", ""
+            self._cv.notify_all()
+        self._notify()
+
+    def operator_left(self) -> None:
+        with self._cv:
+            self._operators = max(0, self._operators - 1)
+            self._cv.notify_all()
+        self._notify()
+
+    def _operator_missing(self) -> bool:
+        """Only once an operator page has connected: a scripted client driving through
+        the REST API alone never needs a page."""
+        return self._operator_seen and self._operators == 0
 
     # -- reading -----------------------------------------------------------------------
     @property
     def help_requested(self) -> bool:
         return self._help_since is not None
 
+    @property
+    def status(self) -> str:
+        return self._status
+
     def frame(self) -> tuple[int, np.ndarray | None]:
         return self._frame_seq, self._frame
+
+    def current_item(self) -> PlanItem | None:
+        return self.plan[self._index] if 0 <= self._index < len(self.plan) else None
+
+    def trajectory(self) -> list[tuple[float, float]]:
+        """The current episode's positions so far (the coordinator's map; never the operator's)."""
+        run = self._run
+        if run is None:
+            return []
+        return [tuple(run.episode.start)] + [(s.x, s.y) for s in list(run.record.trajectory)]
 
     def state(self) -> dict:
         with self._cv:
             run = self._run
-            st = {"session_id": self.session_id, "status": self._status, "mode": "help" if self.help_requested
-                  else "autonomous", "help_requested": self.help_requested, "episode_number": self._index + 1,
-                  "episodes_total": len(self.plan), "agent": self.agent_spec, "gate": self.gate_spec,
+            item = self.current_item()
+            st = {"session_id": self.session_id, "status": self._status, "pause_reason": self._pause_reason,
+                  "mode": "help" if self.help_requested else "autonomous", "help_requested": self.help_requested,
+                  "episode_number": self._index + 1, "episodes_total": len(self.plan),
+                  "participant": self.participant, "protocol": self.protocol,
+                  "condition": item.condition if item else "", "block": item.block if item else 0,
+                  "attempt": self._attempt, "agent": item.agent if item else self.plan[0].agent,
+                  "gate": item.gate if item else self.plan[0].gate, "operators": self._operators,
                   "step_rate_hz": self.settings.step_rate_hz, "frame_seq": self._frame_seq,
                   "last_episode": self._last_summary, "error": self._error}
             if run is not None:
@@ -231,20 +349,30 @@ class ConsoleSession:
                 return True
         return False
 
+    def _policies_for(self, item: PlanItem) -> tuple:
+        key = (item.agent, item.gate)
+        if key not in self._policies:
+            self._policies[key] = (build_agent(item.agent, self.config), build_gate(item.gate, self.config))
+        return self._policies[key]
+
     def _begin_next(self) -> bool:
         self._index += 1
+        while self._index in self._completed:
+            self._index += 1
         if self._index >= len(self.plan):
             return False
-        ep, seed = self.plan[self._index]
-        self._run = EpisodeRun(self.env, ep, seed, self.agent, self.gate, helper_name="human")
-        self.store.start_episode(self.session_id, self._index, ep.episode_id)
+        item = self.plan[self._index]
+        agent, gate = self._policies_for(item)
+        self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human")
+        self._attempt = self.store.start_episode(self.session_id, self._index, item.episode.episode_id,
+                                                 item.condition, item.block)
         self._help_since = None
         return True
 
     def _finish_episode(self, status: str) -> None:
         run = self._run
         assert run is not None
-        self.store.finish_episode(self.session_id, self._index, run.record, status=status)
+        self.store.finish_episode(self.session_id, self._index, self._attempt, run.record, status=status)
         self._last_summary = {**{k: v for k, v in run.record.row().items()
                                  if k in ("episode_id", "success", "spl", "steps", "human_steps",
                                           "interaction_rate", "help_requests")}, "status": status}
@@ -260,6 +388,10 @@ class ConsoleSession:
 
     def _loop_body(self) -> None:
         if self._run is None and not self._begin_next():
+            with self._cv:
+                self._status = "finished"
+            self.store.end_session(self.session_id, "finished")
+            self._notify()
             return
         self._publish(False)
         next_tick = time.monotonic()
@@ -272,10 +404,11 @@ class ConsoleSession:
                 if self._skip:
                     self._skip = False
                     self._help_since = None
-                    self._pending_action = None
+                    self._drop_ticket()
                     self._finish_episode("skipped")
                     if not self._begin_next():
                         self._status = "finished"
+                        self.store.end_session(self.session_id, "finished")
                         self._notify()
                         return
                     publish_now = True
@@ -298,7 +431,13 @@ class ConsoleSession:
                     self._publish(True)
                 ahead = True
                 with self._cv:
-                    while (self._pending_action is None and self._status == "running" and not self._skip):
+                    while self._ticket is None and self._status == "running" and not self._skip:
+                        if self._operator_missing():
+                            # The operator's page dropped while the robot needs them: wait for
+                            # them rather than let anything else drive.
+                            self._status, self._pause_reason = "paused", _OPERATOR_LEFT
+                            self._cv.notify_all()
+                            break
                         if ahead:
                             self._cv.release()
                             try:
@@ -307,21 +446,24 @@ class ConsoleSession:
                                 self._cv.acquire()
                         else:
                             self._cv.wait(0.1)
-                    if self._pending_action is None:
-                        continue  # paused, stopped or skipped while waiting
-                    action = self._pending_action
-                    self._pending_action = None
-                    self._last_human_action = action
-                    if self._first_response_pending:
-                        response = time.monotonic() - self._help_since
-                        self._first_response_pending = False
+                    ticket, self._ticket = self._ticket, None
+                    if ticket is not None:
+                        self._last_human_action = ticket.action
+                        if self._first_response_pending:
+                            response = time.monotonic() - self._help_since
+                            self._first_response_pending = False
+                if ticket is None:
+                    self._notify()  # the page shows why the robot waits
+                    continue  # paused, stopped or skipped while waiting
+                action = ticket.action
                 step = run.execute(action)
                 next_tick = time.monotonic()
-                self._after_step(step, response, help_shown=True)
+                self._after_step(step, response, help_shown=True, ticket=ticket)
                 continue
             else:
                 with self._cv:
                     self._help_since = None
+                    self._drop_ticket()  # input sent just before the robot took over
                     delay = next_tick - time.monotonic()
                     if delay > 0:
                         self._cv.wait(delay)
@@ -331,12 +473,15 @@ class ConsoleSession:
                 next_tick = max(next_tick + 1.0 / self.settings.step_rate_hz, time.monotonic())
                 self._after_step(step, None, help_shown=False)
 
-    def _after_step(self, step: StepRecord, response: float | None, help_shown: bool) -> None:
+    def _after_step(self, step: StepRecord, response: float | None, help_shown: bool,
+                    ticket: ActionTicket | None = None) -> None:
         """Record the step, show the moved view at once (with the border of the mode it
         was taken in), then ask the gate about the next step and redraw the border only if
         the mode changed: the nav forward pass and the gate stay off the operator's
         key-to-frame path."""
-        self.store.record_step(self.session_id, self._index, step, response)
+        self.store.record_step(self.session_id, self._index, self._attempt, step, response)
+        if ticket is not None:
+            ticket.settle("recorded", step.step)  # durable now: the operator's input is acknowledged
         run = self._run
         assert run is not None
         if not run.done:
@@ -350,7 +495,7 @@ class ConsoleSession:
                     self._status = "finished"
             self._publish(False)
             if not more:
-                self.store.end_session(self.session_id)
+                self.store.end_session(self.session_id, "finished")
             return
         nxt = run.decide()
         with self._cv:

@@ -1,44 +1,68 @@
 """The recording of live sessions: one SQLite file in WAL mode, written as things happen.
 
-Every step is committed when it is recorded, so a crash loses nothing that was
-acknowledged; episodes get their summary row when they end. The per-episode CSV has
-the headless runner's columns plus the session, timestamps and the operator's
-response times to help requests.
+Every step is committed (its own transaction) before it is acknowledged to anyone, so a
+crash loses nothing that was acknowledged. An episode is recorded as *attempts*: the
+attempt a crash cut short stays in the file, marked ``interrupted`` with its steps,
+and the resumed session plays the episode again as the next attempt, so nothing is
+dropped and nothing is counted twice.
+
+The per-episode CSV has the headless runner's columns plus the session, participant,
+condition, block, attempt, timestamps and the operator's response times to help
+requests; the per-step CSV has every recorded step.
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import json
 import sqlite3
 import threading
 import time
+from collections.abc import Iterable
 from pathlib import Path
 
 from app.episode import EpisodeRecord, StepRecord
 from app.runner import CSV_COLUMNS
 
+SCHEMA_VERSION = 2
+
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS sessions (
     session_id TEXT PRIMARY KEY, started_at REAL NOT NULL, ended_at REAL,
-    scenario TEXT, agent TEXT, gate TEXT, operator TEXT
+    scenario TEXT, agent TEXT, gate TEXT, participant TEXT NOT NULL DEFAULT '',
+    protocol TEXT NOT NULL DEFAULT '', plan_json TEXT NOT NULL DEFAULT '[]',
+    status TEXT NOT NULL DEFAULT 'running'
 );
 CREATE TABLE IF NOT EXISTS episodes (
-    session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, episode_id TEXT NOT NULL,
+    session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
+    episode_id TEXT NOT NULL, condition TEXT NOT NULL DEFAULT '', block INTEGER NOT NULL DEFAULT 0,
     started_at REAL NOT NULL, ended_at REAL, status TEXT NOT NULL DEFAULT 'running',
     row_json TEXT, mean_response_s REAL, max_response_s REAL,
-    PRIMARY KEY (session_id, episode_index)
+    PRIMARY KEY (session_id, episode_index, attempt)
 );
 CREATE TABLE IF NOT EXISTS steps (
-    session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, step INTEGER NOT NULL, t REAL NOT NULL,
-    x REAL, y REAL, heading REAL, action TEXT, actor TEXT, help_requested INTEGER, collided INTEGER,
-    distance_to_goal REAL, response_s REAL,
-    PRIMARY KEY (session_id, episode_index, step)
+    session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL, step INTEGER NOT NULL,
+    t REAL NOT NULL, x REAL, y REAL, heading REAL, action TEXT, actor TEXT, help_requested INTEGER,
+    collided INTEGER, distance_to_goal REAL, response_s REAL,
+    PRIMARY KEY (session_id, episode_index, attempt, step)
 );
 """
 
-CONSOLE_COLUMNS = ["session_id", "episode_index"] + CSV_COLUMNS + [
-    "status", "started_at", "ended_at", "mean_response_s", "max_response_s", "help_responses"]
+ENDED = ("finished", "skipped", "interrupted")
+"""Attempt statuses that get a CSV row; a ``running`` attempt is still being played."""
+
+CONSOLE_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt"] + [
+    c for c in CSV_COLUMNS] + ["status", "started_at", "ended_at", "mean_response_s", "max_response_s",
+                               "help_responses"]
+
+STEP_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt",
+                "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested", "collided",
+                "distance_to_goal", "response_s"]
+
+
+class RecordingError(RuntimeError):
+    """The recording file cannot be used (not askhelp's, or from another schema version)."""
 
 
 class SessionStore:
@@ -49,16 +73,29 @@ class SessionStore:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._lock = threading.Lock()
         self._db = sqlite3.connect(self.path, check_same_thread=False, isolation_level=None)
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.execute("PRAGMA synchronous=NORMAL")
+        try:
+            self._db.execute("PRAGMA journal_mode=WAL")
+            # NORMAL in WAL mode: a committed transaction survives a process crash (the
+            # risk this file guards against); only a power cut can lose the last ones.
+            self._db.execute("PRAGMA synchronous=NORMAL")
+            version = self._db.execute("PRAGMA user_version").fetchone()[0]
+            tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+        except sqlite3.DatabaseError as exc:
+            self._db.close()
+            raise RecordingError(f"{self.path}: not an askhelp recording ({exc})") from None
+        if tables and version != SCHEMA_VERSION:
+            self._db.close()
+            raise RecordingError(f"{self.path}: recording format {version}, this askhelp reads {SCHEMA_VERSION}; "
+                                 f"record to a new file (--db)")
         self._db.executescript(SCHEMA)
+        self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
 
     def journal_mode(self) -> str:
         return self._db.execute("PRAGMA journal_mode").fetchone()[0]
 
     def _write(self, sql: str, args: tuple) -> None:
         with self._lock:
-            self._db.execute("BEGIN")
+            self._db.execute("BEGIN IMMEDIATE")
             try:
                 self._db.execute(sql, args)
                 self._db.execute("COMMIT")
@@ -66,93 +103,200 @@ class SessionStore:
                 self._db.execute("ROLLBACK")
                 raise
 
-    def start_session(self, session_id: str, scenario: str, agent: str, gate: str, operator: str = "") -> None:
-        self._write("INSERT OR IGNORE INTO sessions VALUES (?, ?, NULL, ?, ?, ?, ?)",
-                    (session_id, time.time(), scenario, agent, gate, operator))
-
-    def end_session(self, session_id: str) -> None:
-        self._write("UPDATE sessions SET ended_at = ? WHERE session_id = ?", (time.time(), session_id))
-
-    def start_episode(self, session_id: str, index: int, episode_id: str) -> None:
-        self._write("INSERT OR REPLACE INTO episodes (session_id, episode_index, episode_id, started_at, status) "
-                    "VALUES (?, ?, ?, ?, 'running')", (session_id, index, episode_id, time.time()))
-
-    def record_step(self, session_id: str, index: int, step: StepRecord, response_s: float | None) -> None:
-        self._write("INSERT OR REPLACE INTO steps VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                    (session_id, index, step.step, time.time(), step.x, step.y, step.heading, step.action,
-                     step.actor, int(step.help_requested), int(step.collided), step.distance_to_goal, response_s))
-
-    def finish_episode(self, session_id: str, index: int, record: EpisodeRecord, status: str = "finished") -> None:
-        import json
-
+    def _read(self, sql: str, args: tuple = ()) -> list[tuple]:
         with self._lock:
-            rows = self._db.execute("SELECT response_s FROM steps WHERE session_id = ? AND episode_index = ? AND "
-                                    "response_s IS NOT NULL", (session_id, index)).fetchall()
-        responses = [r[0] for r in rows]
-        mean_r = sum(responses) / len(responses) if responses else None
-        max_r = max(responses) if responses else None
-        self._write("UPDATE episodes SET ended_at = ?, status = ?, row_json = ?, mean_response_s = ?, "
-                    "max_response_s = ? WHERE session_id = ? AND episode_index = ?",
-                    (time.time(), status, json.dumps(record.row()), mean_r, max_r, session_id, index))
+            return self._db.execute(sql, args).fetchall()
 
-    def episodes(self, session_id: str | None = None, finished_only: bool = True) -> list[dict]:
-        import json
+    # -- sessions -------------------------------------------------------------------
+    def start_session(self, session_id: str, scenario: str, agent: str, gate: str, participant: str = "",
+                      protocol: str = "", plan: list[dict] | None = None) -> None:
+        self._write("INSERT OR IGNORE INTO sessions (session_id, started_at, scenario, agent, gate, participant, "
+                    "protocol, plan_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                    (session_id, time.time(), scenario, agent, gate, participant, protocol, json.dumps(plan or [])))
 
-        q = ("SELECT session_id, episode_index, episode_id, started_at, ended_at, status, row_json, "
-             "mean_response_s, max_response_s FROM episodes")
-        conds, args = [], []
-        if session_id:
-            conds.append("session_id = ?")
-            args.append(session_id)
-        if finished_only:
-            conds.append("status = 'finished'")
-        if conds:
-            q += " WHERE " + " AND ".join(conds)
-        q += " ORDER BY started_at, episode_index"
+    def end_session(self, session_id: str, status: str = "finished") -> None:
+        self._write("UPDATE sessions SET ended_at = ?, status = ? WHERE session_id = ?",
+                    (time.time(), status, session_id))
+
+    def reopen_session(self, session_id: str) -> None:
+        self._write("UPDATE sessions SET ended_at = NULL, status = 'running' WHERE session_id = ?", (session_id,))
+
+    def session(self, session_id: str) -> dict | None:
         with self._lock:
-            rows = self._db.execute(q, args).fetchall()
-            out = []
-            for sid, idx, eid, t0, t1, status, row_json, mean_r, max_r in rows:
-                n_resp = self._db.execute("SELECT COUNT(*) FROM steps WHERE session_id = ? AND episode_index = ? "
-                                          "AND response_s IS NOT NULL", (sid, idx)).fetchone()[0]
-                row = json.loads(row_json) if row_json else {"episode_id": eid}
-                row.update({"session_id": sid, "episode_index": idx, "status": status, "started_at": t0,
-                            "ended_at": t1, "mean_response_s": mean_r, "max_response_s": max_r,
-                            "help_responses": n_resp})
-                out.append(row)
-        return out
+            cur = self._db.execute("SELECT * FROM sessions WHERE session_id = ?", (session_id,))
+            row = cur.fetchone()
+            return dict(zip([c[0] for c in cur.description], row)) if row else None
 
-    def steps(self, session_id: str, index: int) -> list[dict]:
+    def sessions(self) -> list[dict]:
         with self._lock:
-            cur = self._db.execute("SELECT * FROM steps WHERE session_id = ? AND episode_index = ? ORDER BY step",
-                                   (session_id, index))
+            cur = self._db.execute("SELECT * FROM sessions ORDER BY started_at")
             cols = [c[0] for c in cur.description]
             return [dict(zip(cols, r)) for r in cur.fetchall()]
+
+    def latest_unfinished(self) -> str | None:
+        # A crashed session still says 'running'; prefer it to one that was stopped.
+        rows = self._read("SELECT session_id FROM sessions WHERE status != 'finished' "
+                          "ORDER BY status = 'running' DESC, started_at DESC LIMIT 1")
+        return rows[0][0] if rows else None
+
+    # -- episodes and steps -----------------------------------------------------------
+    def start_episode(self, session_id: str, index: int, episode_id: str, condition: str = "", block: int = 0
+                      ) -> int:
+        """Open a new attempt at episode ``index``; returns its attempt number (1, 2, ...)."""
+        with self._lock:
+            self._db.execute("BEGIN IMMEDIATE")
+            try:
+                prev = self._db.execute("SELECT MAX(attempt) FROM episodes WHERE session_id = ? AND "
+                                        "episode_index = ?", (session_id, index)).fetchone()[0]
+                attempt = (prev or 0) + 1
+                self._db.execute("INSERT INTO episodes (session_id, episode_index, attempt, episode_id, condition, "
+                                 "block, started_at, status) VALUES (?, ?, ?, ?, ?, ?, ?, 'running')",
+                                 (session_id, index, attempt, episode_id, condition, block, time.time()))
+                self._db.execute("COMMIT")
+            except Exception:
+                self._db.execute("ROLLBACK")
+                raise
+        return attempt
+
+    def record_step(self, session_id: str, index: int, attempt: int, step: StepRecord, response_s: float | None
+                    ) -> None:
+        self._write("INSERT INTO steps VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    (session_id, index, attempt, step.step, time.time(), step.x, step.y, step.heading, step.action,
+                     step.actor, int(step.help_requested), int(step.collided), step.distance_to_goal, response_s))
+
+    def _responses(self, session_id: str, index: int, attempt: int) -> list[float]:
+        return [r[0] for r in self._read("SELECT response_s FROM steps WHERE session_id = ? AND episode_index = ? "
+                                         "AND attempt = ? AND response_s IS NOT NULL", (session_id, index, attempt))]
+
+    def finish_episode(self, session_id: str, index: int, attempt: int, record: EpisodeRecord,
+                       status: str = "finished") -> None:
+        responses = self._responses(session_id, index, attempt)
+        self._write("UPDATE episodes SET ended_at = ?, status = ?, row_json = ?, mean_response_s = ?, "
+                    "max_response_s = ? WHERE session_id = ? AND episode_index = ? AND attempt = ?",
+                    (time.time(), status, json.dumps(record.row()),
+                     sum(responses) / len(responses) if responses else None, max(responses) if responses else None,
+                     session_id, index, attempt))
+
+    def mark_interrupted(self, session_id: str) -> list[tuple[int, int]]:
+        """Mark the session's open attempts as interrupted (after a crash), with what their
+        recorded steps say; returns their (episode index, attempt)."""
+        open_ = self._read("SELECT episode_index, attempt FROM episodes WHERE session_id = ? AND status = 'running'",
+                           (session_id,))
+        for index, attempt in open_:
+            rows = self._read("SELECT actor, help_requested, collided, x, y, distance_to_goal, step FROM steps "
+                              "WHERE session_id = ? AND episode_index = ? AND attempt = ? ORDER BY step",
+                              (session_id, index, attempt))
+            human = sum(1 for r in rows if r[0] == "human")
+            partial = {"steps": len(rows), "human_steps": human, "agent_steps": len(rows) - human,
+                       "interaction_rate": human / len(rows) if rows else 0.0,
+                       "collisions": sum(r[2] for r in rows), "success": False, "spl": 0.0,
+                       "final_distance": rows[-1][5] if rows else None}
+            responses = self._responses(session_id, index, attempt)
+            last_t = self._read("SELECT MAX(t) FROM steps WHERE session_id = ? AND episode_index = ? AND attempt = ?",
+                                (session_id, index, attempt))[0][0]
+            self._write("UPDATE episodes SET status = 'interrupted', ended_at = ?, row_json = ?, mean_response_s = ?, "
+                        "max_response_s = ? WHERE session_id = ? AND episode_index = ? AND attempt = ?",
+                        (last_t, json.dumps(partial), sum(responses) / len(responses) if responses else None,
+                         max(responses) if responses else None, session_id, index, attempt))
+        return [(int(i), int(a)) for i, a in open_]
+
+    def completed_indices(self, session_id: str) -> set[int]:
+        """Plan positions whose episode was played to its end (finished or skipped)."""
+        return {r[0] for r in self._read("SELECT DISTINCT episode_index FROM episodes WHERE session_id = ? AND "
+                                         "status IN ('finished', 'skipped')", (session_id,))}
+
+    def episodes(self, session_id: str | None = None, participant: str | None = None, protocol: str | None = None,
+                 statuses: Iterable[str] = ENDED) -> list[dict]:
+        """Per-episode rows (one per ended attempt), oldest first, filtered as asked."""
+        statuses = tuple(statuses)
+        q = ("SELECT e.session_id, s.participant, s.protocol, e.condition, e.block, e.episode_index, e.attempt, "
+             "e.episode_id, e.started_at, e.ended_at, e.status, e.row_json, e.mean_response_s, e.max_response_s, "
+             "(SELECT COUNT(*) FROM steps t WHERE t.session_id = e.session_id AND t.episode_index = e.episode_index "
+             " AND t.attempt = e.attempt AND t.response_s IS NOT NULL) "
+             "FROM episodes e JOIN sessions s ON s.session_id = e.session_id "
+             f"WHERE e.status IN ({', '.join('?' * len(statuses))})")
+        args: list = list(statuses)
+        for col, val in (("e.session_id", session_id), ("s.participant", participant), ("s.protocol", protocol)):
+            if val:
+                q += f" AND {col} = ?"
+                args.append(val)
+        q += " ORDER BY s.started_at, e.episode_index, e.attempt"
+        out = []
+        for (sid, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r,
+             n_resp) in self._read(q, tuple(args)):
+            row = json.loads(row_json) if row_json else {}
+            row.setdefault("episode_id", eid)
+            row.update({"session_id": sid, "participant": part, "protocol": proto, "condition": cond,
+                        "block": block, "episode_index": idx, "attempt": attempt, "status": status,
+                        "started_at": t0, "ended_at": t1, "mean_response_s": mean_r, "max_response_s": max_r,
+                        "help_responses": n_resp})
+            out.append(row)
+        return out
+
+    def steps(self, session_id: str, index: int, attempt: int | None = None) -> list[dict]:
+        """Recorded steps of one attempt (the latest when ``attempt`` is None)."""
+        if attempt is None:
+            attempt = self._read("SELECT MAX(attempt) FROM episodes WHERE session_id = ? AND episode_index = ?",
+                                 (session_id, index))[0][0] or 1
+        with self._lock:
+            cur = self._db.execute("SELECT * FROM steps WHERE session_id = ? AND episode_index = ? AND attempt = ? "
+                                   "ORDER BY step", (session_id, index, attempt))
+            cols = [c[0] for c in cur.description]
+            return [dict(zip(cols, r)) for r in cur.fetchall()]
+
+    def step_rows(self, session_id: str | None = None, participant: str | None = None,
+                  protocol: str | None = None) -> list[dict]:
+        q = ("SELECT t.session_id, s.participant, s.protocol, e.condition, e.block, t.episode_index, t.attempt, "
+             "e.episode_id, t.step, t.t, t.x, t.y, t.heading, t.action, t.actor, t.help_requested, t.collided, "
+             "t.distance_to_goal, t.response_s FROM steps t "
+             "JOIN episodes e ON e.session_id = t.session_id AND e.episode_index = t.episode_index "
+             "AND e.attempt = t.attempt JOIN sessions s ON s.session_id = t.session_id WHERE 1 = 1")
+        args: list = []
+        for col, val in (("t.session_id", session_id), ("s.participant", participant), ("s.protocol", protocol)):
+            if val:
+                q += f" AND {col} = ?"
+                args.append(val)
+        q += " ORDER BY s.started_at, t.episode_index, t.attempt, t.step"
+        return [dict(zip(STEP_COLUMNS, r)) for r in self._read(q, tuple(args))]
 
     def close(self) -> None:
         with self._lock:
             self._db.close()
 
 
-def episodes_csv(rows: list[dict]) -> str:
-    """The per-episode CSV text; the same bytes from the page, the API and the CLI."""
+def _csv(rows: list[dict], columns: list[str]) -> str:
     buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=CONSOLE_COLUMNS, extrasaction="ignore", lineterminator="\n")
+    w = csv.DictWriter(buf, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
     for r in rows:
         w.writerow({k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items()})
     return buf.getvalue()
 
 
-def export_csv(db_path: str | Path, out: str | Path, session_id: str | None = None) -> int:
-    """``askhelp export``: write the CSV of finished episodes; returns the row count."""
+def episodes_csv(rows: list[dict]) -> str:
+    """The per-episode CSV text; the same bytes from the page, the API and the CLI."""
+    return _csv(rows, CONSOLE_COLUMNS)
+
+
+def steps_csv(rows: list[dict]) -> str:
+    return _csv(rows, STEP_COLUMNS)
+
+
+def export_csv(db_path: str | Path, out: str | Path, session_id: str | None = None, participant: str | None = None,
+               protocol: str | None = None, per_step: bool = False) -> int:
+    """``askhelp export``: write the per-episode (or per-step) CSV; returns the row count."""
     path = Path(db_path)
     if not path.exists():
         raise FileNotFoundError(f"{path}: no such recording")
     store = SessionStore(path)
     try:
-        rows = store.episodes(session_id)
+        if per_step:
+            rows = store.step_rows(session_id, participant, protocol)
+            text = steps_csv(rows)
+        else:
+            rows = store.episodes(session_id, participant, protocol)
+            text = episodes_csv(rows)
     finally:
         store.close()
-    Path(out).write_text(episodes_csv(rows))
+    Path(out).write_text(text)
     return len(rows)
