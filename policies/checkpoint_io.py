@@ -36,8 +36,15 @@ def write_tagged(path: Path, fmt: str, net: dict, state_dict: dict, record: dict
     card.write_text(json.dumps(data, indent=2) + "\n")
 
 
+_REPO = Path(__file__).resolve().parents[1]
+
+
 def jsonable(x):
-    """Tuples to lists, recursively, so a config dataclass survives a JSON round trip."""
+    """Tuples to lists, recursively, so a config dataclass survives a JSON round trip;
+    paths inside the repository are written relative to it, so a card reads the same
+    on every machine."""
+    if isinstance(x, str) and x.startswith(str(_REPO) + "/"):
+        return x[len(str(_REPO)) + 1:]
     if isinstance(x, dict):
         return {k: jsonable(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):

@@ -121,3 +121,52 @@ def border_color(page) -> tuple[int, int, int]:
     img = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1].astype(float)
     strip = img[img.shape[0] // 3: 2 * img.shape[0] // 3, 2:9]
     return tuple(int(v) for v in strip.reshape(-1, 3).mean(0))
+
+
+class ScriptedOperator:
+    """A stand-in operator that drives through the REST API whenever help is requested:
+    the shortest-path expert, fed the pose the console's state reports."""
+
+    def __init__(self, c: Console, scenario: Path) -> None:
+        from app.scenarios.bundled import pooled_episodes
+
+        self.c = c
+        self.by_id = {e.episode_id: e for e in pooled_episodes(scenario)}
+        self._experts: dict = {}
+        self.receipts: list[dict] = []
+
+    def _expert(self, episode_id: str):
+        from app.expert import ShortestPathExpert, navgrid_for
+        from app.sim.config import SimConfig
+
+        if episode_id not in self._experts:
+            ep, cfg = self.by_id[episode_id], SimConfig()
+            grid = navgrid_for(ep.scene, ep.scene_key, cfg.agent_radius_m, cfg.grid_resolution_m)
+            self._experts[episode_id] = ShortestPathExpert(grid, ep.goal, cfg)
+        return self._experts[episode_id]
+
+    def act_once(self, st: dict | None = None) -> dict | None:
+        """One action if help is requested now; returns the receipt (None if not asked)."""
+        import math
+
+        st = st or self.c.state()
+        if not (st.get("help_requested") and st.get("status") == "running" and "position" in st):
+            return None
+        action = self._expert(st["episode_id"]).act(tuple(st["position"]), math.radians(st["heading_deg"]))
+        r = self.c.post("/api/action", json={"action": action.name.lower()})
+        if r.status_code == 409:
+            return None  # the robot took over in between
+        r.raise_for_status()
+        receipt = {**r.json(), "episode_number": st["episode_number"], "attempt": st["attempt"]}
+        self.receipts.append(receipt)
+        return receipt
+
+    def drive(self, until, timeout: float = 120.0) -> dict:
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            st = self.c.state()
+            if until(st):
+                return st
+            if self.act_once(st) is None:
+                time.sleep(0.02)
+        raise AssertionError(f"scripted operator timed out; last state {self.c.state()}")

@@ -16,7 +16,8 @@ from typing import Literal
 
 import viser
 from fastapi import Depends, FastAPI, HTTPException, Request, WebSocket, WebSocketDisconnect
-from fastapi.responses import HTMLResponse, PlainTextResponse, Response
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import HTMLResponse, JSONResponse, PlainTextResponse, Response
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -84,6 +85,14 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
     participants' sessions; without it the coordinator routes are absent."""
     app = FastAPI(title="askhelp console", version="1", description="Drive and watch a live askhelp session.")
     app.state.ctx = ctx
+
+    @app.exception_handler(RequestValidationError)
+    async def invalid_request(request: Request, exc: RequestValidationError) -> JSONResponse:
+        """422 with where and why, but not the offending input: FastAPI's own handler
+        echoes it back and fails (a 500) on a body that is not valid UTF-8."""
+        errors = [{"loc": [p if isinstance(p, int) else str(p) for p in e.get("loc", ())],
+                   "msg": str(e.get("msg", "")), "type": str(e.get("type", ""))} for e in exc.errors()]
+        return JSONResponse(status_code=422, content={"detail": errors})
     if STATIC.is_dir():
         app.mount("/static", StaticFiles(directory=STATIC), name="static")
 

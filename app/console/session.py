@@ -274,7 +274,10 @@ class ConsoleSession:
         return self._frame_seq, self._frame
 
     def current_item(self) -> PlanItem | None:
-        return self.plan[self._index] if 0 <= self._index < len(self.plan) else None
+        """The item being played; before the start, the one that will be played first."""
+        if self._index < 0:
+            return next((it for i, it in enumerate(self.plan) if i not in self._completed), None)
+        return self.plan[self._index] if self._index < len(self.plan) else None
 
     def trajectory(self) -> list[tuple[float, float]]:
         """The current episode's positions so far (the coordinator's map; never the operator's)."""
