@@ -100,7 +100,7 @@ def console(
     resume: Optional[str] = typer.Option(None, help="continue a recorded session: its id, or 'latest'"),
     protocol: Optional[Path] = typer.Option(None, help="a study protocol (scenarios/studies/*.yaml)"),
     participant: Optional[str] = typer.Option(None, help="participant id (needed with --protocol)"),
-    studies: Optional[Path] = typer.Option(None, help="protocols the coordinator view offers (default scenarios/studies)"),
+    studies: Optional[Path] = typer.Option(None, help="protocols the coordinator offers (default scenarios/studies)"),
 ) -> None:
     """The operator console: watch the robot, drive it when it asks for help."""
     from app.console.server import ConsoleOptions, serve

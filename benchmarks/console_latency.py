@@ -2,7 +2,11 @@
 
 - key press -> the new frame shown: the page's <img> gets a new blob URL (a
   MutationObserver timestamps it), measured from the moment the key is pressed, over
-  N trials while help is requested (the expert agent, the ``always`` gate);
+  N trials while help is requested (the expert agent, the ``always`` gate), with a
+  seeded random mix of forward / left / right presses. Measured twice: at an
+  operator's pace (each press ``--gap-ms`` after the previous frame appeared; 250 ms
+  is the page's own repeat interval for a held key), and back to back (the next press
+  the instant the frame appears, so no view can have been rendered ahead);
 - frames per second shown while the robot drives (``never`` gate, 15 steps/s asked).
 
 Writes ``benchmarks/results/console_latency.json``.
@@ -33,7 +37,10 @@ for (const img of document.querySelectorAll('img[src^="blob:"]')) watch(img);
 """
 
 
-def key_to_frame(trials: int, tmp: Path) -> list[float]:
+def key_to_frame(trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> list[float]:
+    import random
+
+    rng = random.Random(seed)
     out = []
     with console(tmp, gate="always", episodes=50) as c, browser() as b:
         page = open_console_page(b, c)
@@ -41,17 +48,24 @@ def key_to_frame(trials: int, tmp: Path) -> list[float]:
         c.wait_for(lambda s: s.get("help_requested"), what="help")
         page.wait_for_function("window.askhelpState.help_requested === true")
         page.evaluate(OBSERVER)
-        keys = ["KeyA", "KeyD"]  # turning never ends an episode
         for k in range(trials + 3):
+            key = rng.choice(["KeyW", "KeyA", "KeyD"])  # never stop: that would end the episode
             n = page.evaluate("window.__frames.length")
             t0 = page.evaluate("performance.now()")
-            page.keyboard.press(keys[k % 2])
+            page.keyboard.press(key)
             page.wait_for_function(f"window.__frames.length > {n}", timeout=10000)
             t1 = page.evaluate(f"window.__frames[{n}]")
             if k >= 3:  # warm-up
                 out.append(t1 - t0)
-            page.wait_for_timeout(60)
+            if gap_ms:
+                page.wait_for_timeout(gap_ms)
     return out
+
+
+def _stats(lat: list[float]) -> dict:
+    s = sorted(lat)
+    return {"p50": round(statistics.median(s), 1), "p95": round(s[max(0, int(0.95 * len(s)) - 1)], 1),
+            "max": round(s[-1], 1), "trials": len(s)}
 
 
 def driving_fps(seconds: float, tmp: Path) -> float:
@@ -70,16 +84,18 @@ def driving_fps(seconds: float, tmp: Path) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=60)
+    ap.add_argument("--gap-ms", type=int, default=250, help="operator pace: ms from a frame to the next press")
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
-        lat = key_to_frame(args.trials, Path(d))
+        paced = key_to_frame(args.trials, Path(d), args.gap_ms)
+        back_to_back = key_to_frame(args.trials, Path(d), 0)
         fps = driving_fps(8.0, Path(d))
-    lat_sorted = sorted(lat)
-    res = {"command": "python benchmarks/console_latency.py" + (f" --trials {args.trials}" if args.trials != 60 else ""),
-           "key_to_frame_ms": {"p50": round(statistics.median(lat), 1),
-                               "p95": round(lat_sorted[max(0, int(0.95 * len(lat)) - 1)], 1),
-                               "max": round(max(lat), 1), "trials": len(lat)},
+    extra = (f" --trials {args.trials}" if args.trials != 60 else "") + (
+        f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "")
+    res = {"command": "python benchmarks/console_latency.py" + extra,
+           "key_to_frame_ms": {**_stats(paced), "gap_ms": args.gap_ms},
+           "key_to_frame_back_to_back_ms": _stats(back_to_back),
            "frames_per_s_while_driving": round(fps, 2), "asked_step_rate_hz": 15}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(res, indent=2) + "\n")

@@ -87,8 +87,11 @@ def test_learned_and_baseline_gates_run(tiny_nav, tmp_path, example_scenario):
 
     out, _ = _train(tiny_nav, tmp_path, 0.5)
     eps = list(example_scenario.episodes)
-    for gate in (f"learned:{out}", "entropy:0.9"):
+    for gate in (f"learned:{out}", f"learned:{out}:greedy", "entropy:0.9"):
         _, s = run_many(eps, 2, 0, RunSpec(f"nav:{tiny_nav}", gate), None)
         assert s["n_episodes"] == 2 and 0.0 <= s["interaction_rate"] <= 1.0
+    # the sampled gate draws from a per-episode seeded stream: the same run twice is identical
+    runs = [run_many(eps, 2, 0, RunSpec(f"nav:{tiny_nav}", f"learned:{out}"), None)[0] for _ in range(2)]
+    assert [r.row() for r in runs[0]] == [r.row() for r in runs[1]]
     with pytest.raises(ValueError, match="--agent nav"):
         run_many(eps, 1, 0, RunSpec("random", f"learned:{out}"), None)  # the random agent has no features

@@ -83,7 +83,8 @@ def test_participant_plans_follow_the_square(tmp_path):
     p1 = [it.condition for it in proto.plan("p1")]
     p2 = [it.condition for it in proto.plan("p2")]
     assert p1 == ["manual", "manual", "shared", "shared"] and p2 == ["shared", "shared", "manual", "manual"]
-    assert [it.episode.episode_id for it in proto.plan("p1")][:2] == [it.episode.episode_id for it in proto.plan("p2")][:2]
+    first_two = [[it.episode.episode_id for it in proto.plan(p)][:2] for p in ("p1", "p2")]
+    assert first_two[0] == first_two[1]  # the same episodes for everyone
     with pytest.raises(StudyError, match="not in the protocol"):
         proto.plan("p9")
 

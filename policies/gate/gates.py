@@ -1,7 +1,8 @@
 """Gates that read the navigation policy: the learned interaction policy and two
 uncertainty baselines from the paper's related work. Registered into app.gates.
 
-- ``learned[:CKPT]``: the PPO-trained MLP; asks when P(a_h | theta_t) > P(a_r | theta_t).
+- ``learned[:CKPT][:greedy]``: the PPO-trained MLP; asks with probability P(a_h | theta_t),
+  drawn per step as in training (``greedy``: asks when P(a_h) > P(a_r)).
 - ``entropy:T``: explicit uncertainty; asks when the nav policy's action distribution
   has entropy above T nats (max ln 4 = 1.386).
 - ``novelty:T``: a novelty criterion in the manner of robot-gated interactive imitation
@@ -35,13 +36,20 @@ def _need_features(proposal: Proposal, gate: str) -> np.ndarray:
 
 
 class LearnedGate:
-    def __init__(self, path: Path) -> None:
+    """Draws each decision from the policy's distribution, seeded by the episode seed:
+    PPO trains a stochastic policy and this is the policy it trained. ``greedy`` asks
+    when P(ask) > P(proceed) instead; measured on val it asks far less and succeeds far
+    less (README, "The interaction policy")."""
+
+    def __init__(self, path: Path, sample: bool = True) -> None:
         self.policy = load_gate(path)
-        self.name = f"learned:{path.name}"
+        self.sample = sample
+        self.name = f"learned:{path.name}" + ("" if sample else ":greedy")
         self.last_certainty = float("nan")
+        self._rng = np.random.default_rng(0)
 
     def reset(self, episode: Episode, seed: int) -> None:
-        pass
+        self._rng = np.random.default_rng([seed, 0x6A7E])
 
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
         feats = torch.from_numpy(np.asarray(_need_features(proposal, "learned"), dtype=np.float32))[None]
@@ -49,6 +57,8 @@ class LearnedGate:
         with torch.inference_mode():
             probs = self.policy.probs(gate_inputs(feats, pg))[0]
         self.last_certainty = float(certainty(probs))
+        if self.sample:
+            return bool(self._rng.random() < float(probs[ASK]))
         return bool(probs[ASK] > 0.5)
 
 
@@ -98,7 +108,11 @@ def _number(arg: str | None, gate: str) -> float:
 
 
 def _learned(arg: str | None, config: SimConfig) -> LearnedGate:
-    return LearnedGate(Path(arg) if arg else default_gate_path(0.5))
+    """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``."""
+    greedy = False
+    if arg and (arg == "greedy" or arg.endswith(":greedy")):
+        greedy, arg = True, arg[: -len("greedy")].rstrip(":")
+    return LearnedGate(Path(arg) if arg else default_gate_path(0.5), sample=not greedy)
 
 
 register_gate("learned", _learned)

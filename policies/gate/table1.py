@@ -13,6 +13,7 @@ so that each sweep point targets an interaction rate.
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import math
 from dataclasses import dataclass
@@ -30,9 +31,19 @@ from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from policies.gate.checkpoint import default_gate_path
 from policies.gate.gates import NOVELTY_STATS, NoveltyGate
+from policies.nav.checkpoint import DEFAULT_CHECKPOINT
 
 LAMBDAS = (0.0, 0.5, 1.0)
-TARGET_RATES = (0.1, 0.2, 0.3, 0.45, 0.6)
+TARGET_RATES = (0.1, 0.25, 0.45, 0.7)
+
+
+def _shown(path: Path) -> str:
+    """The checkpoint path relative to the working directory when it is below it, so the
+    committed tables name ``policies/checkpoints/...`` rather than this machine's path."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
 
 
 @dataclass
@@ -45,7 +56,10 @@ class Row:
 def _run(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path) -> Row:
     folder = out / "runs" / name
     spec_file = folder / "spec.json"
-    spec = {"agent": "nav", "gate": gate, "episodes": episodes, "seed": seed}
+    spec = {"agent": "nav", "gate": gate, "episodes": episodes, "seed": seed,
+            "nav_sha1": hashlib.sha1(DEFAULT_CHECKPOINT.read_bytes()).hexdigest()}
+    if gate.startswith("learned:"):  # a retrained checkpoint must not reuse the old run
+        spec["checkpoint_sha1"] = hashlib.sha1(Path(gate.split(":")[1]).read_bytes()).hexdigest()
     if spec_file.exists() and json.loads(spec_file.read_text()) == spec and (folder / "summary.json").exists():
         return Row(name, gate, json.loads((folder / "summary.json").read_text()))
     _, summary = run_many(pool, episodes, seed, RunSpec("nav", gate, SimConfig()), folder, workers=workers)
@@ -111,8 +125,8 @@ def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers
     pool = split_episodes(split)
     baseline = _run("autonomous", "never", pool, episodes, seed, workers, out)
     base_success = baseline.summary["success"]
-    learned = [_run(f"learned-lh{lam:g}", f"learned:{default_gate_path(lam)}", pool, episodes, seed, workers, out)
-               for lam in LAMBDAS]
+    learned = [_run(f"learned-lh{lam:g}", f"learned:{_shown(default_gate_path(lam))}", pool, episodes, seed, workers,
+                    out) for lam in LAMBDAS]
     # -- Table I
     table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,
               "interaction_rate": baseline.summary["interaction_rate"], "xi": ""}]
@@ -141,9 +155,14 @@ def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers
 
 
 def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row]) -> dict:
+    # The comparison at the learned lambda_h = 0.5 gate's own interaction rate comes first.
+    mid = learned[LAMBDAS.index(0.5)].summary
+    rate = mid["interaction_rate"]
+    matched = _run("random-matched", f"random:{rate:.3f}", pool, episodes, seed, workers, out)
     thresholds = calibrate_thresholds()
     (out / "thresholds.json").write_text(json.dumps(thresholds, indent=2) + "\n")
     curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
+    curves["random"].append((matched.summary["interaction_rate"], matched.summary["success"], matched.gate))
     for p in TARGET_RATES:
         r = _run(f"random-{p:g}", f"random:{p:g}", pool, episodes, seed, workers, out)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
@@ -151,10 +170,6 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
         for t in thresholds.get(kind, []):
             r = _run(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out)
             curves[kind].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
-    # The comparison at the learned lambda_h = 0.5 gate's own interaction rate.
-    mid = learned[LAMBDAS.index(0.5)].summary
-    rate = mid["interaction_rate"]
-    matched = _run("random-matched", f"random:{rate:.3f}", pool, episodes, seed, workers, out)
     comparison = {
         "learned_lh0.5": {"interaction_rate": rate, "success": mid["success"]},
         "random_matched": {"gate": matched.gate, "interaction_rate": matched.summary["interaction_rate"],
