@@ -32,6 +32,10 @@ from app.sim.env import PointNavEnv
 
 _MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
 _OPERATOR_LEFT = "operator disconnected"
+_RENDER_AHEAD_AFTER_S = 0.05
+"""Rendering ahead waits this long after a frame is shown: pybullet holds the GIL while it
+renders, so an input that follows the frame at once would otherwise wait for a
+speculative render before its own."""
 RED = (230, 40, 40)  # the robot drives
 BLUE = (40, 110, 255)  # help requested
 
@@ -126,6 +130,7 @@ class ConsoleSession:
         self._frame: np.ndarray | None = None
         self._frame_seq = 0
         self._views: dict[tuple[float, float, float], np.ndarray] = {}
+        self._published_at = 0.0
         self._last_human_action: Action | None = None
         self._operators = 0
         self._operator_seen = False
@@ -337,6 +342,7 @@ class ConsoleSession:
         self._frame = decorate(raw, help_requested, self.settings)
         self._frame_seq += 1
         self._notify()
+        self._published_at = time.monotonic()
 
     def _render_ahead(self) -> bool:
         """While the operator decides, render the view one of their next moves would show
@@ -441,14 +447,15 @@ class ConsoleSession:
                             self._status, self._pause_reason = "paused", _OPERATOR_LEFT
                             self._cv.notify_all()
                             break
-                        if ahead:
+                        grace = self._published_at + _RENDER_AHEAD_AFTER_S - time.monotonic()
+                        if ahead and grace <= 0:
                             self._cv.release()
                             try:
                                 ahead = self._render_ahead()
                             finally:
                                 self._cv.acquire()
                         else:
-                            self._cv.wait(0.1)
+                            self._cv.wait(grace if ahead else 0.1)
                     ticket, self._ticket = self._ticket, None
                     if ticket is not None:
                         self._last_human_action = ticket.action
