@@ -34,7 +34,9 @@ from policies.gate.gates import NOVELTY_STATS, NoveltyGate
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT
 
 LAMBDAS = (0.0, 0.5, 1.0)
-TARGET_RATES = (0.1, 0.25, 0.45, 0.7)
+RANDOM_RATES = (0.1, 0.25, 0.45, 0.7)
+TARGET_RATES = (0.1, 0.3, 0.6)
+"""Interaction rates the entropy and novelty thresholds aim at (set on train episodes)."""
 
 
 def _shown(path: Path) -> str:
@@ -163,7 +165,7 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     (out / "thresholds.json").write_text(json.dumps(thresholds, indent=2) + "\n")
     curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
     curves["random"].append((matched.summary["interaction_rate"], matched.summary["success"], matched.gate))
-    for p in TARGET_RATES:
+    for p in RANDOM_RATES:
         r = _run(f"random-{p:g}", f"random:{p:g}", pool, episodes, seed, workers, out)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     for kind in ("entropy", "novelty"):

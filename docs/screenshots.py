@@ -1,0 +1,50 @@
+"""Make the README's console pictures: the operator page in each state and the coordinator view.
+
+Run from the repository root: ``python docs/screenshots.py``. It starts a real console on the
+bundled default scenario with the shipped policies, opens it in headless Chromium and writes
+docs/console-autonomous.png, docs/console-help.png and docs/coordinator.png.
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from tests.console_harness import browser, console, open_console_page  # noqa: E402
+
+DOCS = Path(__file__).resolve().parent
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory() as d, browser() as b:
+        tmp = Path(d)
+        # the robot driving: the shipped policies on the default scenario, the gate never asking
+        with console(tmp, scenario=None, gate=None, step_rate=4, extra=["--gate", "never"]) as c:
+            page = open_console_page(b, c)
+            c.post("/api/session/start")
+            c.wait_for(lambda s: s.get("steps", 0) >= 6, what="a few autonomous steps")
+            page.wait_for_timeout(400)
+            page.screenshot(path=str(DOCS / "console-autonomous.png"))
+            page.close()
+        # help requested: the same scenario, the gate asking at once
+        with console(tmp, scenario=None, gate=None, step_rate=4, extra=["--gate", "always"]) as c:
+            page = open_console_page(b, c)
+            c.post("/api/session/start")
+            c.wait_for(lambda s: s.get("help_requested"), what="help")
+            for key in ["KeyW", "KeyW", "KeyA", "KeyW"]:
+                page.keyboard.press(key)
+                page.wait_for_timeout(300)
+            page.screenshot(path=str(DOCS / "console-help.png"))
+            # the coordinator view of the same session
+            coord = b.new_page(viewport={"width": 1280, "height": 900})
+            coord.goto(c.url + "/coordinator")
+            coord.wait_for_function("document.getElementById('map').naturalWidth > 0", timeout=20000)
+            coord.wait_for_timeout(1200)
+            coord.screenshot(path=str(DOCS / "coordinator.png"))
+    print("wrote docs/console-autonomous.png, docs/console-help.png, docs/coordinator.png")
+
+
+if __name__ == "__main__":
+    main()
