@@ -373,6 +373,7 @@ class ConsoleSession:
         item = self.plan[self._index]
         agent, gate = self._policies_for(item)
         self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human")
+        self._views = {}  # another scene may share a pose with the last one
         self._attempt = self.store.start_episode(self.session_id, self._index, item.episode.episode_id,
                                                  item.condition, item.block)
         self._help_since = None
