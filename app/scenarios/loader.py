@@ -12,10 +12,10 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
 from pydantic import ValidationError
 
 from app.scenarios.schema import EpisodeSpec, ScenarioFile, SceneSpec
+from app.yaml_files import parse_yaml, read_text
 
 
 class ScenarioError(ValueError):
@@ -98,13 +98,7 @@ def scenario_from_model(model: ScenarioFile, path: Path | None = None) -> Scenar
 
 def parse_scenario(text: str, source: str | Path = "<string>") -> Scenario:
     """Parse YAML text; ``source`` is only used in error messages."""
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise ScenarioError(f"{source}: not valid YAML{where}: {problem}") from None
+    data = parse_yaml(text, source, ScenarioError)
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: expected a mapping with keys format, name, split, scene, episodes")
     if "format" in data and data["format"] != "askhelp-scenario/1":
@@ -118,13 +112,7 @@ def parse_scenario(text: str, source: str | Path = "<string>") -> Scenario:
 
 def load_scenario(path: str | Path) -> Scenario:
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ScenarioError(f"{path}: cannot read: {exc}") from None
-    return parse_scenario(text, path)
+    return parse_scenario(read_text(path, ScenarioError), path)
 
 
 def scenario_files(path: str | Path) -> list[Path]:

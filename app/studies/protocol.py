@@ -16,10 +16,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from app.scenarios.loader import Episode, ScenarioError, _format_location
+from app.yaml_files import parse_yaml, read_text
 
 FORMAT_ID = "askhelp-study/1"
 
@@ -177,12 +177,7 @@ def parse_protocol(text: str, path: Path) -> Protocol:
     from app.runner import select_episodes
     from app.scenarios.bundled import pooled_episodes
 
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise StudyError(f"{path}: not valid YAML{where}: {getattr(exc, 'problem', None) or exc}") from None
+    data = parse_yaml(text, path, StudyError)
     if not isinstance(data, dict):
         raise StudyError(f"{path}: expected a mapping with keys format, name, scenario, episodes, conditions")
     if data.get("format") != FORMAT_ID:
@@ -214,10 +209,4 @@ def parse_protocol(text: str, path: Path) -> Protocol:
 
 def load_protocol(path: str | Path) -> Protocol:
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise StudyError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise StudyError(f"{path}: cannot read: {exc}") from None
-    return parse_protocol(text, path)
+    return parse_protocol(read_text(path, StudyError), path)
