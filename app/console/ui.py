@@ -85,6 +85,8 @@ class ConsoleUI:
             if hud != self._shown_hud:
                 self.hud.content = hud
                 self._shown_hud = hud
+            # Send now rather than at the end of viser's ~16 ms batching window.
+            self.server.flush()
 
     def stop(self) -> None:
         self.server.stop()
