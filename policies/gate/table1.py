@@ -113,6 +113,28 @@ def calibrate_thresholds(episodes: int = 40, seed: int = 1) -> dict[str, list[fl
     return out
 
 
+def _sweep_line(kind: str, rate: float, value: float, pts: list[tuple[float, float, str]]) -> str:
+    if not math.isnan(value):
+        return f"| {kind} (interpolated on its sweep) | {rate:.3f} | {value:.3f} |"
+    lo = min(pts) if pts else None
+    where = f"its sweep spans {lo[0]:.3f}–{max(pts)[0]:.3f}; at {lo[0]:.3f}: {lo[1]:.3f}" if lo else "not swept"
+    return f"| {kind} (does not reach this rate on val) | — | — ({where}) |"
+
+
+def _cached_thresholds(path: Path) -> dict[str, list[float]]:
+    """The thresholds set on train, recomputed only when the nav policy or the novelty
+    statistics they were set with change."""
+    key = {"nav_sha1": hashlib.sha1(DEFAULT_CHECKPOINT.read_bytes()).hexdigest(),
+           "novelty_sha1": hashlib.sha1(NOVELTY_STATS.read_bytes()).hexdigest() if NOVELTY_STATS.exists() else None}
+    if path.exists():
+        saved = json.loads(path.read_text())
+        if saved.get("key") == key:
+            return saved["thresholds"]
+    thresholds = calibrate_thresholds()
+    path.write_text(json.dumps({"key": key, "thresholds": thresholds}, indent=2) + "\n")
+    return thresholds
+
+
 def _interpolate(points: list[tuple[float, float]], rate: float) -> float:
     pts = sorted(points)
     xs, ys = [p[0] for p in pts], [p[1] for p in pts]
@@ -161,8 +183,7 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     mid = learned[LAMBDAS.index(0.5)].summary
     rate = mid["interaction_rate"]
     matched = _run("random-matched", f"random:{rate:.3f}", pool, episodes, seed, workers, out)
-    thresholds = calibrate_thresholds()
-    (out / "thresholds.json").write_text(json.dumps(thresholds, indent=2) + "\n")
+    thresholds = _cached_thresholds(out / "thresholds.json")
     curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
     curves["random"].append((matched.summary["interaction_rate"], matched.summary["success"], matched.gate))
     for p in RANDOM_RATES:
@@ -182,8 +203,8 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     cmd = ["| gate at the learned λ_h=0.5 rate | interaction rate | success |", "|---|---|---|",
            f"| learned λ_h=0.5 | {rate:.3f} | {mid['success']:.3f} |",
            f"| {matched.gate} | {matched.summary['interaction_rate']:.3f} | {matched.summary['success']:.3f} |",
-           f"| entropy (interpolated on its sweep) | {rate:.3f} | {comparison['entropy_interpolated_success']:.3f} |",
-           f"| novelty (interpolated on its sweep) | {rate:.3f} | {comparison['novelty_interpolated_success']:.3f} |"]
+           _sweep_line("entropy", rate, comparison["entropy_interpolated_success"], curves["entropy"]),
+           _sweep_line("novelty", rate, comparison["novelty_interpolated_success"], curves["novelty"])]
     with (out / "pareto.csv").open("w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["family", "gate", "interaction_rate", "success"])
