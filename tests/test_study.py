@@ -153,6 +153,7 @@ def test_closed_browser_pauses_and_reconnect_continues(tmp_path):
         c.wait_for(lambda s: s["operators"] == 1, what="the page to count as the operator")
         c.post("/api/session/start")
         st = c.wait_for(lambda s: s.get("help_requested"), what="help")
+        page.wait_for_function("window.askhelpState.help_requested === true")
         page.keyboard.press("KeyW")
         st = c.wait_for(lambda s: s.get("steps") == 1, what="the operator's step")
         episode, steps = st["episode_id"], st["steps"]
