@@ -108,13 +108,14 @@ def create_coordinator_router(ctx, require_driver: Callable, make_session: Calla
     @r.get("/api/coordinator/progress")
     def progress() -> dict:
         s = ctx.session
-        done = s.store.episodes(s.session_id, statuses=("finished",))
+        rows = s.store.episodes(s.session_id)
+        done = [e for e in rows if e["status"] == "finished"]
         return {"state": s.state(), "finished": len(done), "successes": sum(bool(e.get("success")) for e in done),
                 "success_rate": (sum(bool(e.get("success")) for e in done) / len(done)) if done else None,
                 "episodes": [{k: e.get(k) for k in ("episode_index", "attempt", "episode_id", "condition", "block",
                                                      "status", "success", "spl", "steps", "human_steps",
                                                      "interaction_rate")}
-                             for e in s.store.episodes(s.session_id)]}
+                             for e in rows]}
 
     @r.get("/api/coordinator/map.png", response_class=Response)
     def live_map() -> Response:
