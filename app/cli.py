@@ -371,6 +371,10 @@ def train_gate_cmd(
                                       help="cumulative (Eq. 3 as read), per_step (ablation) or progress_sum"),
     workers: int = typer.Option(2, min=1),
     seed: int = typer.Option(0),
+    lr: Optional[float] = typer.Option(None, min=0.0, help="Adam step size (default: GatePPOConfig's)"),
+    ent_coef: Optional[float] = typer.Option(None, min=0.0, help="entropy bonus (default: GatePPOConfig's)"),
+    update_epochs: Optional[int] = typer.Option(None, min=1, help="PPO epochs per batch (default: GatePPOConfig's)"),
+    minibatch_size: Optional[int] = typer.Option(None, min=1, help="PPO minibatch (default: GatePPOConfig's)"),
     resume: bool = typer.Option(True),
     tiny: bool = typer.Option(False, help="a seconds-long smoke run"),
 ) -> None:
@@ -392,6 +396,8 @@ def train_gate_cmd(
         cfg = GatePPOConfig(lambda_h=lambda_h, total_steps=total_steps, out=str(out), work_dir=str(work_dir),
                             nav_checkpoint=nav_path, workers=workers, seed=seed)
     cfg = dc_replace(cfg, seed=seed, distance_mode=distance_mode)
+    overrides = {"lr": lr, "ent_coef": ent_coef, "update_epochs": update_epochs, "minibatch_size": minibatch_size}
+    cfg = dc_replace(cfg, **{k: v for k, v in overrides.items() if v is not None})
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
     try:
         record = train_gate(cfg, resume=resume, command=command)

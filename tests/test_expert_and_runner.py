@@ -68,6 +68,21 @@ def test_random_gate_rate_and_random_agent_fails():
     assert s["success"] < 0.1 and s["interaction_rate"] == 0.0
 
 
+def test_gate_draws_are_independent_streams_over_the_same_episodes(example_scenario):
+    """``:draw=K`` changes only the gate's coin flips: draw 0 is the stream plain specs use."""
+    eps = list(example_scenario.episodes)
+    plain, _ = run_many(eps, 4, 3, RunSpec("random", "random:0.5"), None)
+    draw0, _ = run_many(eps, 4, 3, RunSpec("random", "random:0.5:draw=0"), None)
+    draw1, _ = run_many(eps, 4, 3, RunSpec("random", "random:0.5:draw=1"), None)
+    assert [r.row() for r in plain] == [r.row() for r in draw0]
+    assert [(r.episode_id, r.seed) for r in draw1] == [(r.episode_id, r.seed) for r in plain]
+    assert [r.human_steps for r in draw1] != [r.human_steps for r in plain]
+    for bad, says in (("random:0.5:draw=x", "whole number"), ("random:0.5:draw=-1", ">= 0"),
+                      ("random:draw=1", "needs a probability")):
+        with pytest.raises(ValueError, match=says):
+            build_gate(bad, SimConfig())
+
+
 def test_selection_cycles_and_is_seeded(example_scenario):
     eps = list(example_scenario.episodes)
     plan = select_episodes(eps, 7, 0)

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from app.gates import register_gate
+from app.gates import draw_seed, register_gate, split_draw
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
@@ -41,15 +41,16 @@ class LearnedGate:
     when P(ask) > P(proceed) instead; measured on val it asks far less and succeeds far
     less (README, "The interaction policy")."""
 
-    def __init__(self, path: Path, sample: bool = True) -> None:
+    def __init__(self, path: Path, sample: bool = True, draw: int = 0) -> None:
         self.policy = load_gate(path)
         self.sample = sample
-        self.name = f"learned:{path.name}" + ("" if sample else ":greedy")
+        self.draw = draw
+        self.name = f"learned:{path.name}" + ("" if sample else ":greedy") + (f":draw={draw}" if draw else "")
         self.last_certainty = float("nan")
         self._rng = np.random.default_rng(0)
 
     def reset(self, episode: Episode, seed: int) -> None:
-        self._rng = np.random.default_rng([seed, 0x6A7E])
+        self._rng = np.random.default_rng(draw_seed(seed, 0x6A7E, self.draw))
 
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
         feats = torch.from_numpy(np.asarray(_need_features(proposal, "learned"), dtype=np.float32))[None]
@@ -108,11 +109,16 @@ def _number(arg: str | None, gate: str) -> float:
 
 
 def _learned(arg: str | None, config: SimConfig) -> LearnedGate:
-    """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``."""
+    """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``; a
+    trailing ``:draw=K`` picks an independent stream of the sampled decisions."""
+    arg, draw = split_draw(arg)
     greedy = False
     if arg and (arg == "greedy" or arg.endswith(":greedy")):
         greedy, arg = True, arg[: -len("greedy")].rstrip(":")
-    return LearnedGate(Path(arg) if arg else default_gate_path(0.5), sample=not greedy)
+    path = Path(arg) if arg else default_gate_path(0.5)
+    if not path.is_file():
+        raise ValueError(f"learned gate checkpoint not found: {path}")
+    return LearnedGate(path, sample=not greedy, draw=draw)
 
 
 register_gate("learned", _learned)

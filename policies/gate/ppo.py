@@ -47,13 +47,17 @@ class GatePPOConfig:
     num_envs: int = 8
     """Environments stepped in lock-step per worker (nav and gate run batched)."""
     episodes_per_iteration: int = 32
-    lr: float = 3e-4
+    # The update settings below replace CleanRL's defaults (3e-4, 4 epochs of 512, entropy
+    # 0.01): with those, ~20 small steps per batch left the clip fraction at 0 and the
+    # entropy near 0.55 nats for the whole 250k-step run, a gate whose asks were spread
+    # like a coin's. Ten epochs of 256 at 5e-4 with a 0.001 bonus let it commit.
+    lr: float = 5e-4
     gamma: float = 0.99
     gae_lambda: float = 0.95
-    update_epochs: int = 4
-    minibatch_size: int = 512
+    update_epochs: int = 10
+    minibatch_size: int = 256
     clip_coef: float = 0.2
-    ent_coef: float = 0.01
+    ent_coef: float = 0.001
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
     distance_mode: str = "cumulative"
@@ -132,9 +136,10 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             n = len(b_act)
             clipfracs, pg_losses, v_losses, entropies = [], [], [], []
             for _ in range(cfg.update_epochs):
+                # Nearly equal chunks rather than fixed slices: a remainder of one sample would
+                # make the per-minibatch advantage std NaN and poison the weights.
                 perm = torch.from_numpy(rng.permutation(n))
-                for start in range(0, n, cfg.minibatch_size):
-                    mb = perm[start:start + cfg.minibatch_size]
+                for mb in torch.tensor_split(perm, max(1, round(n / cfg.minibatch_size))):
                     logits, v = gate(theta[mb])
                     dist = Categorical(logits=logits)
                     logp = dist.log_prob(b_act[mb])

@@ -37,6 +37,11 @@ LAMBDAS = (0.0, 0.5, 1.0)
 RANDOM_RATES = (0.1, 0.25, 0.45, 0.7)
 TARGET_RATES = (0.1, 0.3, 0.6)
 """Interaction rates the entropy and novelty thresholds aim at (set on train episodes)."""
+MATCHED_DRAWS = 3
+"""Independent draws of the gates' own coin flips in the matched comparison: on 200
+episodes one random-gate run's success moves by about 0.05 between draws, as much as
+the margin the comparison is about, so both the learned and the random gate are run
+MATCHED_DRAWS times over the same episodes and seeds and compared on their means."""
 
 
 def _shown(path: Path) -> str:
@@ -178,33 +183,57 @@ def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers
     return result
 
 
+def _mean(rows: list[Row], key: str) -> float:
+    return float(np.mean([r.summary[key] for r in rows]))
+
+
+def _each(rows: list[Row], key: str) -> str:
+    return ", ".join(f"{r.summary[key]:.3f}" for r in rows)
+
+
 def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row]) -> dict:
     # The comparison at the learned lambda_h = 0.5 gate's own interaction rate comes first.
-    mid = learned[LAMBDAS.index(0.5)].summary
-    rate = mid["interaction_rate"]
-    matched = _run("random-matched", f"random:{rate:.3f}", pool, episodes, seed, workers, out)
+    mid_row = learned[LAMBDAS.index(0.5)]
+    learned_draws = [mid_row] + [_run(f"learned-lh0.5-draw{k}", f"{mid_row.gate}:draw={k}", pool, episodes, seed,
+                                      workers, out) for k in range(1, MATCHED_DRAWS)]
+    rate = float(np.mean([r.summary["interaction_rate"] for r in learned_draws]))
+    p = f"{rate:.3f}"
+    random_draws = [_run("random-matched" if k == 0 else f"random-matched-draw{k}",
+                         f"random:{p}" if k == 0 else f"random:{p}:draw={k}", pool, episodes, seed, workers, out)
+                    for k in range(MATCHED_DRAWS)]
     thresholds = _cached_thresholds(out / "thresholds.json")
     curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
-    curves["random"].append((matched.summary["interaction_rate"], matched.summary["success"], matched.gate))
-    for p in RANDOM_RATES:
-        r = _run(f"random-{p:g}", f"random:{p:g}", pool, episodes, seed, workers, out)
+    curves["random"].append((_mean(random_draws, "interaction_rate"), _mean(random_draws, "success"),
+                             f"random:{p} (mean of {MATCHED_DRAWS} draws)"))
+    for p_ in RANDOM_RATES:
+        r = _run(f"random-{p_:g}", f"random:{p_:g}", pool, episodes, seed, workers, out)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     for kind in ("entropy", "novelty"):
         for t in thresholds.get(kind, []):
             r = _run(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out)
             curves[kind].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     comparison = {
-        "learned_lh0.5": {"interaction_rate": rate, "success": mid["success"]},
-        "random_matched": {"gate": matched.gate, "interaction_rate": matched.summary["interaction_rate"],
-                           "success": matched.summary["success"]},
+        "draws": MATCHED_DRAWS,
+        "learned_lh0.5": {"interaction_rate": rate, "success": _mean(learned_draws, "success"),
+                          "draws": [{"gate": r.gate, **{k: r.summary[k] for k in ("interaction_rate", "success")}}
+                                    for r in learned_draws]},
+        "random_matched": {"gate": f"random:{p}", "interaction_rate": _mean(random_draws, "interaction_rate"),
+                           "success": _mean(random_draws, "success"),
+                           "draws": [{"gate": r.gate, **{k: r.summary[k] for k in ("interaction_rate", "success")}}
+                                     for r in random_draws]},
         "entropy_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["entropy"]], rate),
         "novelty_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["novelty"]], rate),
     }
-    cmd = ["| gate at the learned λ_h=0.5 rate | interaction rate | success |", "|---|---|---|",
-           f"| learned λ_h=0.5 | {rate:.3f} | {mid['success']:.3f} |",
-           f"| {matched.gate} | {matched.summary['interaction_rate']:.3f} | {matched.summary['success']:.3f} |",
-           _sweep_line("entropy", rate, comparison["entropy_interpolated_success"], curves["entropy"]),
-           _sweep_line("novelty", rate, comparison["novelty_interpolated_success"], curves["novelty"])]
+    comparison["learned_minus_random"] = comparison["learned_lh0.5"]["success"] - comparison["random_matched"]["success"]
+    n = MATCHED_DRAWS
+    cmd = [f"| gate at the learned λ_h=0.5 rate | interaction rate | success (mean of {n} draws) | each draw |",
+           "|---|---|---|---|",
+           (f"| learned λ_h=0.5 | {rate:.3f} | {comparison['learned_lh0.5']['success']:.3f} | "
+            f"{_each(learned_draws, 'success')} |"),
+           (f"| random:{p} | {comparison['random_matched']['interaction_rate']:.3f} | "
+            f"{comparison['random_matched']['success']:.3f} | {_each(random_draws, 'success')} |"),
+           _sweep_line("entropy", rate, comparison["entropy_interpolated_success"], curves["entropy"]) + " — |",
+           _sweep_line("novelty", rate, comparison["novelty_interpolated_success"], curves["novelty"]) + " — |"]
     with (out / "pareto.csv").open("w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["family", "gate", "interaction_rate", "success"])
@@ -214,6 +243,9 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
         for fam, pts in curves.items():
             for a, b, g in pts:
                 w.writerow([fam, g, a, b])
+        for fam, rows in (("learned_draw", learned_draws), ("random_matched_draw", random_draws)):
+            for r in rows:
+                w.writerow([fam, r.gate, r.summary["interaction_rate"], r.summary["success"]])
     _plot(out / "pareto.png", baseline, learned, curves)
     return {"curves": {k: [(a, b, g) for a, b, g in v] for k, v in curves.items()}, "comparison": comparison,
             "comparison_md": "\n".join(cmd)}
