@@ -47,7 +47,7 @@ class GatePPOConfig:
     num_envs: int = 8
     """Environments stepped in lock-step per worker (nav and gate run batched)."""
     episodes_per_iteration: int = 32
-    # The update settings below replace CleanRL's defaults (3e-4, 4 epochs of 512, entropy
+    # The update settings below replace the first ones tried (3e-4, 4 epochs of 512, entropy
     # 0.01): with those, ~20 small steps per batch left the clip fraction at 0 and the
     # entropy near 0.55 nats for the whole 250k-step run, a gate whose asks were spread
     # like a coin's. Ten epochs of 256 at 5e-4 with a 0.001 bonus let it commit.

@@ -267,8 +267,9 @@ def _plot(path: Path, baseline: Row, learned: list[Row], curves) -> None:
     xs = [r.summary["interaction_rate"] for r in learned]
     ys = [r.summary["success"] for r in learned]
     ax.plot(xs, ys, "*", color="tab:red", markersize=14, label="learned gate")
-    for lam, x, y in zip(LAMBDAS, xs, ys):
-        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(6, -12))
+    for k, (lam, x, y) in enumerate(zip(LAMBDAS, xs, ys)):  # alternate sides: neighbours may sit close
+        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(8, -16) if k % 2 == 0 else (-30, 10),
+                    fontsize=8)
     ax.axhline(baseline.summary["success"], color="k", lw=0.8, ls=":", label="autonomous baseline")
     ax.set_xlabel("interaction rate (human actions / all actions)")
     ax.set_ylabel("success")
