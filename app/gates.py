@@ -1,8 +1,9 @@
 """Help gates: at each step, does the helper act instead of the agent?
 
 ``never`` is the fully autonomous baseline, ``always`` hands every step to the helper,
-``random:P`` asks with probability P (``random:P:draw=K`` for an independent draw). The learned interaction policy and the
-uncertainty baselines register themselves from :mod:`policies.gate`.
+``random:P`` asks with probability P (``random:P:draw=K``: an independent draw). The
+learned interaction policy and the uncertainty baselines register themselves from
+:mod:`policies.gate`.
 """
 
 from __future__ import annotations

@@ -38,8 +38,8 @@ def _need_features(proposal: Proposal, gate: str) -> np.ndarray:
 class LearnedGate:
     """Draws each decision from the policy's distribution, seeded by the episode seed:
     PPO trains a stochastic policy and this is the policy it trained. ``greedy`` asks
-    when P(ask) > P(proceed) instead; measured on val it asks far less and succeeds far
-    less (README, "The interaction policy")."""
+    when P(ask) > P(proceed) instead; measured on val it asks a little less and succeeds
+    far less (README, "The interaction policy")."""
 
     def __init__(self, path: Path, sample: bool = True, draw: int = 0) -> None:
         self.policy = load_gate(path)
@@ -115,10 +115,7 @@ def _learned(arg: str | None, config: SimConfig) -> LearnedGate:
     greedy = False
     if arg and (arg == "greedy" or arg.endswith(":greedy")):
         greedy, arg = True, arg[: -len("greedy")].rstrip(":")
-    path = Path(arg) if arg else default_gate_path(0.5)
-    if not path.is_file():
-        raise ValueError(f"learned gate checkpoint not found: {path}")
-    return LearnedGate(path, sample=not greedy, draw=draw)
+    return LearnedGate(Path(arg) if arg else default_gate_path(0.5), sample=not greedy, draw=draw)
 
 
 register_gate("learned", _learned)

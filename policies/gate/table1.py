@@ -196,8 +196,8 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     mid_row = learned[LAMBDAS.index(0.5)]
     learned_draws = [mid_row] + [_run(f"learned-lh0.5-draw{k}", f"{mid_row.gate}:draw={k}", pool, episodes, seed,
                                       workers, out) for k in range(1, MATCHED_DRAWS)]
-    rate = float(np.mean([r.summary["interaction_rate"] for r in learned_draws]))
-    p = f"{rate:.3f}"
+    rate = _mean(learned_draws, "interaction_rate")
+    p = f"{rate:.3f}"  # the random gate's probability, as its spec and the table print it
     random_draws = [_run("random-matched" if k == 0 else f"random-matched-draw{k}",
                          f"random:{p}" if k == 0 else f"random:{p}:draw={k}", pool, episodes, seed, workers, out)
                     for k in range(MATCHED_DRAWS)]
@@ -205,8 +205,8 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
     curves["random"].append((_mean(random_draws, "interaction_rate"), _mean(random_draws, "success"),
                              f"random:{p} (mean of {MATCHED_DRAWS} draws)"))
-    for p_ in RANDOM_RATES:
-        r = _run(f"random-{p_:g}", f"random:{p_:g}", pool, episodes, seed, workers, out)
+    for q in RANDOM_RATES:
+        r = _run(f"random-{q:g}", f"random:{q:g}", pool, episodes, seed, workers, out)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     for kind in ("entropy", "novelty"):
         for t in thresholds.get(kind, []):
