@@ -191,6 +191,11 @@ def _each(rows: list[Row], key: str) -> str:
     return ", ".join(f"{r.summary[key]:.3f}" for r in rows)
 
 
+def _draw_list(rows: list[Row]) -> list[dict]:
+    return [{"gate": r.gate, "interaction_rate": r.summary["interaction_rate"], "success": r.summary["success"]}
+            for r in rows]
+
+
 def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row]) -> dict:
     # The comparison at the learned lambda_h = 0.5 gate's own interaction rate comes first.
     mid_row = learned[LAMBDAS.index(0.5)]
@@ -215,12 +220,10 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     comparison = {
         "draws": MATCHED_DRAWS,
         "learned_lh0.5": {"interaction_rate": rate, "success": _mean(learned_draws, "success"),
-                          "draws": [{"gate": r.gate, **{k: r.summary[k] for k in ("interaction_rate", "success")}}
-                                    for r in learned_draws]},
+                          "draws": _draw_list(learned_draws)},
         "random_matched": {"gate": f"random:{p}", "interaction_rate": _mean(random_draws, "interaction_rate"),
                            "success": _mean(random_draws, "success"),
-                           "draws": [{"gate": r.gate, **{k: r.summary[k] for k in ("interaction_rate", "success")}}
-                                     for r in random_draws]},
+                           "draws": _draw_list(random_draws)},
         "entropy_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["entropy"]], rate),
         "novelty_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["novelty"]], rate),
     }
