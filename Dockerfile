@@ -6,17 +6,19 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends build-essential \
  && rm -rf /var/lib/apt/lists/*
 
-WORKDIR /opt/askhelp
 # The CPU build of torch first, so nothing pulls a CUDA build.
 RUN pip install --no-cache-dir torch==2.13.0 --index-url https://download.pytorch.org/whl/cpu
+# A plain install: the console's page, the scenarios and the checkpoints ship inside the
+# package, so the sources are not needed once it is installed.
+WORKDIR /tmp/askhelp
 COPY pyproject.toml README.md ./
 COPY app ./app
 COPY policies ./policies
 COPY scenarios ./scenarios
 COPY static ./static
-RUN pip install --no-cache-dir -e .
+RUN pip install --no-cache-dir . && rm -rf /tmp/askhelp
 
-ENV ASKHELP_SCENARIOS=/opt/askhelp/scenarios
+WORKDIR /data
 VOLUME ["/data"]
 EXPOSE 8000 8080
 # The console, reachable from outside the container: it prints the driving token at start.

@@ -8,14 +8,19 @@ non-zero exit, never as a traceback.
 from __future__ import annotations
 
 import json
+import logging
 import sys
 from dataclasses import replace
+from enum import Enum
 from pathlib import Path
 from typing import Optional
 
 import typer
 
+from app.logs import LEVELS, log_file_beside, setup_logging
 from app.scenarios.loader import ScenarioError
+
+log = logging.getLogger(__name__)
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="askhelp: point-goal navigation that learns when to ask a human for help.")
@@ -27,9 +32,21 @@ train_app = typer.Typer(no_args_is_help=True, help="Train the navigation policy 
 app.add_typer(train_app, name="train")
 
 
+LogLevel = Enum("LogLevel", {name: name for name in LEVELS}, type=str)
+
+
 def _fail(message: str, code: int = 2) -> None:
     typer.secho(f"error: {message}", fg=typer.colors.RED, err=True)
     raise typer.Exit(code)
+
+
+@app.callback()
+def _options(
+    log_level: LogLevel = typer.Option("info", "--log-level", case_sensitive=False,
+                                       help="how much to log (stderr; the console: stdout and <db>.log)"),
+) -> None:
+    """askhelp: point-goal navigation that learns when to ask a human for help."""
+    setup_logging(log_level.value)
 
 
 @app.command()
@@ -46,8 +63,7 @@ def run(
     max_steps: int = typer.Option(500, min=1, help="step limit per episode"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
-    from tqdm import tqdm
-
+    from app.progress import episode_progress, progress_bar
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import pooled_episodes, split_path
     from app.sim.config import SimConfig
@@ -63,18 +79,8 @@ def run(
 
         build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
         spec = RunSpec(agent, gate, config)
-        bar = tqdm(total=episodes, unit="ep", desc=f"{agent} / {gate}", file=sys.stderr, dynamic_ncols=True,
-                   disable=None, mininterval=0.5)
-        tally = {"done": 0, "success": 0}
-
-        def progress(rec) -> None:
-            tally["done"] += 1
-            tally["success"] += rec.success
-            bar.update(1)
-            bar.set_postfix(success=f"{tally['success'] / tally['done']:.3f}", refresh=False)
-
-        _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=progress)
-        bar.close()
+        with progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
+            _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar))
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
     shown = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in summary.items() if k != "config"}
@@ -101,8 +107,12 @@ def console(
     protocol: Optional[Path] = typer.Option(None, help="a study protocol (scenarios/studies/*.yaml)"),
     participant: Optional[str] = typer.Option(None, help="participant id (needed with --protocol)"),
     studies: Optional[Path] = typer.Option(None, help="protocols the coordinator offers (default scenarios/studies)"),
+    allow_origin: list[str] = typer.Option([], help="another origin whose pages may drive (a reverse proxy's "
+                                                    "https://host); repeatable"),
+    allow_host: list[str] = typer.Option([], help="another Host name the console answers to; repeatable"),
 ) -> None:
-    """The operator console: watch the robot, drive it when it asks for help."""
+    """The operator console: watch the robot, drive it when it asks for help. It logs to
+    stdout and to a file beside the recording (runs/console.db: runs/console.log)."""
     from app.console.server import ConsoleOptions, serve
     from app.console.session import SessionNotRunning
     from app.console.store import RecordingError
@@ -112,8 +122,9 @@ def console(
     if resume and (scenario or split or protocol):
         _fail("--resume continues a recorded session: it takes no --scenario, --split or --protocol")
     try:
+        setup_logging(stream=sys.stdout, log_file=log_file_beside(db))
         serve(ConsoleOptions(scenario, split, agent, gate, host, port, viser_port, db, episodes, seed, step_rate,
-                             token, resume, protocol, participant, studies))
+                             token, resume, protocol, participant, studies, tuple(allow_origin), tuple(allow_host)))
     except (ScenarioError, ValueError, OSError, SessionNotRunning, RecordingError) as exc:
         _fail(str(exc))
 
@@ -128,13 +139,14 @@ def export(
     steps: bool = typer.Option(False, "--steps", help="one row per step instead of per episode"),
 ) -> None:
     """Write the per-episode (or per-step) CSV of a console recording; the per-episode one
-    is the same file the page downloads."""
+    is the same file the page downloads. The recording is opened read-only, so a live
+    console can keep writing and a copied or archived file is left as it is."""
     from app.console.store import RecordingError, export_csv
 
     try:
         n = export_csv(db, out, session, participant, study, per_step=steps)
     except (FileNotFoundError, ValueError, RecordingError) as exc:
-        _fail(str(exc))
+        _fail(str(exc), code=1)
     typer.echo(f"wrote {out} ({n} {'step' if steps else 'episode'} row(s))")
 
 
@@ -152,12 +164,10 @@ def replay(
     from app.console.replay import ReplayError, load_replay, write_replay
     from app.console.store import RecordingError, SessionStore
 
-    if not db.exists():
-        _fail(f"{db}: no such recording")
     try:
-        store = SessionStore(db)
+        store = SessionStore(db, readonly=True)
     except RecordingError as exc:
-        _fail(str(exc))
+        _fail(str(exc), code=1)
     try:
         rep = load_replay(store, session, episode, attempt)
     except ReplayError as exc:
@@ -188,7 +198,9 @@ def evaluate(
 ) -> None:
     """``run`` over several splits with one agent and gate; a Markdown table and, optionally, the card."""
     from app.agents import build_agent
+    from app.atomic import write_text_atomic
     from app.gates import build_gate
+    from app.progress import episode_progress, progress_bar
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
     from app.sim.config import SimConfig
@@ -200,7 +212,9 @@ def evaluate(
         rows = {}
         for name in names:
             pool = split_episodes(name)
-            _, summary = run_many(pool, episodes, seed, RunSpec(agent, gate, config), out / name, workers=workers)
+            with progress_bar(total=episodes, desc=f"{name}: {agent} / {gate}") as bar:
+                _, summary = run_many(pool, episodes, seed, RunSpec(agent, gate, config), out / name,
+                                      workers=workers, progress=episode_progress(bar))
             rows[name] = summary
             typer.echo(f"{name}: success {summary['success']:.3f}  spl {summary['spl']:.3f}", err=True)
     except (ScenarioError, ValueError) as exc:
@@ -213,7 +227,7 @@ def evaluate(
     cmd = (f"askhelp evaluate --agent {agent} --gate {gate} --splits {','.join(rows)} --episodes {episodes} "
            f"--seed {seed}")
     table = "\n".join(lines)
-    (out / "table.md").write_text(f"{table}\n\n`{cmd}`\n")
+    write_text_atomic(out / "table.md", f"{table}\n\n`{cmd}`\n")
     typer.echo(table)
     if card is not None:
         data = json.loads(card.read_text()) if card.exists() else {}
@@ -222,7 +236,7 @@ def evaluate(
             "per_split": {k: {m: v[m] for m in ("n_episodes", "success", "spl", "interaction_rate",
                                                   "mean_collisions", "mean_steps")} for k, v in rows.items()},
         }
-        card.write_text(json.dumps(data, indent=2) + "\n")
+        write_text_atomic(card, json.dumps(data, indent=2) + "\n")
         typer.echo(f"recorded in {card}")
 
 

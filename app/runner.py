@@ -21,6 +21,7 @@ import numpy as np
 
 from app import metrics
 from app.agents import build_agent
+from app.atomic import atomic_write, write_text_atomic
 from app.episode import EpisodeRecord, run_episode
 from app.gates import build_gate
 from app.helpers import ExpertHelper
@@ -117,8 +118,8 @@ def summarize(records: Sequence[EpisodeRecord], **extra) -> dict:
 
 
 def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as f:
+    """Written atomically: a cached run (``table1``) is trusted by its files' presence."""
+    with atomic_write(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=CSV_COLUMNS, extrasaction="ignore")
         w.writeheader()
         for r in records:
@@ -141,5 +142,5 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         write_csv(records, out / "episodes.csv")
-        (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     return records, summary

@@ -3,9 +3,14 @@
 from __future__ import annotations
 
 import json
+import logging
 from pathlib import Path
 
 import torch
+
+from app.atomic import save_atomic, write_text_atomic
+
+log = logging.getLogger(__name__)
 
 
 class CheckpointError(ValueError):
@@ -27,13 +32,17 @@ def read_tagged(path: Path, fmt: str, hint: str) -> dict:
 
 def write_tagged(path: Path, fmt: str, net: dict, state_dict: dict, record: dict, card_extra: dict) -> None:
     """Weights, architecture and training record, plus the JSON card beside them
-    (existing card fields, such as evaluation results, are kept)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    torch.save({"format": fmt, "net": net, "state_dict": state_dict, "record": record}, path)
+    (existing card fields, such as evaluation results, are kept).
+
+    Both files are replaced atomically: a run killed while saving leaves the previous
+    checkpoint and card, each whole, rather than a truncated file under the shipped name."""
+    ck = {"format": fmt, "net": net, "state_dict": state_dict, "record": record}
+    save_atomic(path, lambda f: torch.save(ck, f))
     card = path.with_suffix(".json")
     data = json.loads(card.read_text()) if card.exists() else {}
     data.update({"checkpoint": path.name, "format": fmt, "network": net, **card_extra, "training": record})
-    card.write_text(json.dumps(data, indent=2) + "\n")
+    write_text_atomic(card, json.dumps(data, indent=2) + "\n")
+    log.info("wrote %s and %s", path, card.name)
 
 
 _REPO = Path(__file__).resolve().parents[1]

@@ -6,7 +6,7 @@
   const cfg = window.ASKHELP || {};
   // The page's inline head script has already pointed viser at its server (?websocket=).
   const params = new URLSearchParams(window.location.search);
-  const token = params.get("token") || cfg.token || "";
+  const token = params.get("token") || "";
   const REPEAT_MS = 250; // a held key or stick repeats one action every 250 ms
   const KEYS = {
     ArrowUp: "move_forward", KeyW: "move_forward",
@@ -23,6 +23,7 @@
   panel.innerHTML = `
     <div id="askhelp-mode" data-mode="idle">connecting…</div>
     <div id="askhelp-note"></div>
+    <div id="askhelp-error" hidden></div>
     <div class="askhelp-row">
       <button id="askhelp-start">Start</button>
       <button id="askhelp-pause">Pause</button>
@@ -54,6 +55,10 @@
       paused: "PAUSED", idle: "READY: press Start", finished: "SESSION FINISHED", stopped: "SESSION STOPPED",
     }[m] || m;
     document.body.dataset.askhelpMode = m;
+    // A failed session loop stays on screen (unlike a note): the session cannot go on.
+    const error = panel.querySelector("#askhelp-error");
+    error.hidden = !state.error;
+    error.textContent = state.error ? `session stopped by an error: ${state.error}` : "";
     if (state.may_drive === false) {
       panel.querySelector("#askhelp-note").textContent = "watching only: open the link with the token to drive";
     }

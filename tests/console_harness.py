@@ -67,7 +67,8 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
     if token:
         cmd += ["--token", token]
     cmd += extra or []
-    log = open(tmp_path / f"console-{port}.log", "w")
+    out = tmp_path / f"console-{port}.out"  # not .log: the console itself logs to <db>.log
+    log = open(out, "w")
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
     c = Console(proc, port, vport, db, token)
     try:
@@ -80,7 +81,7 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
                 pass
             if proc.poll() is not None or time.time() > deadline:
                 log.flush()
-                raise RuntimeError("console did not start:\n" + (tmp_path / f"console-{port}.log").read_text())
+                raise RuntimeError("console did not start:\n" + out.read_text())
             time.sleep(0.2)
         yield c
     finally:

@@ -1,15 +1,24 @@
-"""Hardened inputs: a schema-driven fuzz of the real server's HTTP API (from its own
-OpenAPI document) must never see a 5xx, and a bad WebSocket message must cost only
-its sender an error message."""
+"""Hardened inputs: schemathesis, driven by the real server's own OpenAPI document,
+sends positive and negative cases to every route and runs every one of its checks
+(no 5xx, status codes, content types and bodies as documented, invalid data refused,
+valid data accepted, auth not ignored); a bad WebSocket message costs only its sender
+an error message.
+
+The cases are drawn with hypothesis ``derandomize`` and the test dependencies are pinned
+(``constraints.txt``), so every machine draws the same cases.
+"""
 
 from __future__ import annotations
 
 import json
-from urllib.parse import quote
+from collections import Counter
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+import schemathesis
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis.errors import Unsatisfiable
+from schemathesis import GenerationMode
+from schemathesis.checks import CHECKS, load_all_checks
 
 from tests.console_harness import EXAMPLE, console
 
@@ -22,38 +31,10 @@ conditions: [{{name: a, gate: always, agent: expert}}]
 order: fixed
 """
 
-N_REQUESTS = 600
-
-json_values = st.recursive(
-    st.none() | st.booleans() | st.integers(-2**40, 2**40) | st.floats(allow_nan=False, allow_infinity=False)
-    | st.text(max_size=40),
-    lambda children: st.lists(children, max_size=5) | st.dictionaries(st.text(max_size=10), children, max_size=5),
-    max_leaves=20)
-weird_text = st.one_of(st.text(max_size=60), st.sampled_from(["", "0", "-1", "../../etc/passwd", "%00", "é∂ƒ©",
-                                                               "a" * 5000, "NaN", "1e309", "null", "'; DROP TABLE"]))
-numbers = st.one_of(st.integers(-10**12, 10**12), st.sampled_from(["NaN", "Infinity", "-0", "1e999", "0x10"]))
-
-
-def _schema_body(schema: dict, components: dict):
-    """Bodies shaped like the route's schema, with values at and beyond its edges."""
-    if "$ref" in schema:
-        schema = components[schema["$ref"].split("/")[-1]]
-    props = schema.get("properties", {})
-
-    def field(p: dict):
-        if "enum" in p or "const" in p:
-            return st.sampled_from(p.get("enum", [p.get("const")])) | weird_text
-        t = p.get("type")
-        if t == "number":
-            return st.floats() | st.integers() | weird_text
-        if t == "integer":
-            return st.integers() | weird_text
-        if t == "string":
-            return weird_text
-        return json_values
-
-    return st.fixed_dictionaries({k: field(v) for k, v in props.items()},
-                                 optional={"extra": json_values})
+EXAMPLES_PER_MODE = 100
+"""Per route and generation mode; schemathesis stops early on routes with few distinct
+inputs, and the whole document still gives well over a thousand cases."""
+MIN_CASES = 1000
 
 
 @pytest.fixture(scope="module")
@@ -68,55 +49,59 @@ def fuzz_console(tmp_path_factory):
         yield c
 
 
-def test_fuzzed_http_api_never_answers_5xx(fuzz_console):
+def _all_checks() -> list:
+    load_all_checks()
+    return list(CHECKS.get_all())
+
+
+def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPLES_PER_MODE) -> Counter:
+    """Every operation of the document at ``url``, positive then negative cases, every
+    check; returns the status codes seen. A failed check raises with schemathesis's
+    own account of it."""
+    schema = schemathesis.openapi.from_url(f"{url}/openapi.json")
+    checks = _all_checks()
+    codes: Counter = Counter()
+    for result in schema.get_all_operations():
+        operation = result.ok()
+        for mode in (GenerationMode.POSITIVE, GenerationMode.NEGATIVE):
+            @settings(max_examples=per_mode, derandomize=True, database=None, deadline=None,
+                      phases=[Phase.explicit, Phase.generate], suppress_health_check=list(HealthCheck))
+            @given(case=operation.as_strategy(generation_mode=mode))
+            def one(case) -> None:
+                response = case.call(base_url=url, headers=headers, timeout=15)
+                codes[response.status_code] += 1
+                case.validate_response(response, checks=checks, headers=headers,
+                                       transport_kwargs={"base_url": url, "headers": headers, "timeout": 15})
+
+            try:
+                one()
+            except Unsatisfiable:
+                # A route that takes no input has no invalid input to draw.
+                assert mode is GenerationMode.NEGATIVE, operation.label
+    return codes
+
+
+def test_schemathesis_finds_no_failure_on_the_console_api(fuzz_console):
     c = fuzz_console
-    spec = c.http.get("/openapi.json").json()
-    components = spec.get("components", {}).get("schemas", {})
-    ops = [(m.upper(), path, op) for path, item in spec["paths"].items() for m, op in item.items()]
-    assert len(ops) >= 15, [o[:2] for o in ops]
-    sid = c.state()["session_id"]
-    sent: list[tuple[str, str, int]] = []
-
-    @settings(max_examples=N_REQUESTS, deadline=None, derandomize=True, database=None,
-              suppress_health_check=list(HealthCheck))
-    @given(st.data())
-    def one_request(data):
-        method, template, op = data.draw(st.sampled_from(ops))
-        if data.draw(st.integers(0, 9)) == 0:  # now and then, a method the route does not take
-            method = data.draw(st.sampled_from(["GET", "POST", "PUT", "DELETE", "PATCH"]))
-        path = template
-        for p in op.get("parameters", []):
-            if p["in"] == "path":
-                value = data.draw(st.one_of(st.just(sid), st.integers(-5, 50).map(str), numbers.map(str), weird_text))
-                path = path.replace("{" + p["name"] + "}", quote(str(value), safe="") or "x")
-        query = {p["name"]: data.draw(st.one_of(weird_text, numbers.map(str), st.booleans().map(str)))
-                 for p in op.get("parameters", []) if p["in"] == "query" and data.draw(st.booleans())}
-        if data.draw(st.booleans()):
-            query[data.draw(st.text(min_size=1, max_size=8))] = data.draw(weird_text)
-        kind = data.draw(st.sampled_from(["schema", "json", "raw", "none"]))
-        content = None
-        headers = {"content-type": data.draw(st.sampled_from(["application/json", "text/plain", "application/x-www-"
-                                                              "form-urlencoded", "multipart/form-data"]))}
-        body_schema = op.get("requestBody", {}).get("content", {}).get("application/json", {}).get("schema")
-        if kind == "schema" and body_schema:
-            body = data.draw(_schema_body(body_schema, components))
-            content = json.dumps(body, allow_nan=True).encode()  # NaN / Infinity as bare tokens too
-        elif kind == "json":
-            content = json.dumps(data.draw(json_values)).encode()
-        elif kind == "raw":
-            content = data.draw(st.binary(max_size=300))
-        if data.draw(st.integers(0, 4)) == 0:
-            headers["x-askhelp-token"] = data.draw(st.text(st.characters(min_codepoint=32, max_codepoint=126),
-                                                           max_size=80))
-        r = c.http.request(method, path, params=query, content=content, headers=headers)
-        sent.append((method, path, r.status_code))
-        assert r.status_code < 500, (method, path, query, content, r.status_code, r.text[:500])
-
-    one_request()
-    assert len(sent) >= 500
+    codes = fuzz(c.url)
+    total = sum(codes.values())
+    server_errors = sum(n for code, n in codes.items() if code >= 500)
+    print(f"\nschemathesis: {total} cases, {server_errors} 5xx, status codes {dict(sorted(codes.items()))}")
+    assert server_errors == 0
+    assert total >= MIN_CASES, total
     assert c.http.get("/api/health").status_code == 200  # and the server is still up
-    codes = {code for _, _, code in sent}
-    assert {200, 404, 422} <= codes, codes  # the fuzz reached real handlers, not only the router
+    assert {200, 404, 422} <= set(codes), codes  # the fuzz reached real handlers, not only the router
+
+
+def test_schemathesis_with_the_driving_token(tmp_path):
+    """Bound off loopback the drive routes declare the token (APIKeyHeader): schemathesis
+    checks that a request without it is refused and one with it is not."""
+    token = "fuzz-token-0123456789"
+    with console(tmp_path, gate="always", agent="expert", episodes=1, token=token, host="127.0.0.1") as c:
+        spec = c.http.get("/openapi.json").json()
+        assert "x-askhelp-token" in json.dumps(spec.get("components", {}).get("securitySchemes", {}))
+        codes = fuzz(c.url, headers={"x-askhelp-token": token}, per_mode=10)
+        assert codes and not any(code >= 500 for code in codes)
 
 
 def test_bad_websocket_messages_get_an_error_and_hurt_no_one_else(fuzz_console):
@@ -128,7 +113,7 @@ def test_bad_websocket_messages_get_an_error_and_hurt_no_one_else(fuzz_console):
         json.loads(good.recv())  # the state push
         json.loads(bad.recv())
         replies = []
-        for msg in ["not json", "[1, 2]", json.dumps({"type": "dance"}), "x" * 100_000, b"\x00\x01binary",
+        for msg in ["not json", "[1, 2]", json.dumps({"type": "dance"}), "x" * 10_000, b"\x00\x01binary",
                     json.dumps({"type": "action", "action": "fly"}), "[" * 5000 + "]" * 5000]:
             bad.send(msg)
             while True:
@@ -145,3 +130,25 @@ def test_bad_websocket_messages_get_an_error_and_hurt_no_one_else(fuzz_console):
             if reply.get("type") in ("ack", "ignored", "error"):
                 break
         assert reply["type"] in ("ack", "ignored")
+
+
+def test_oversized_websocket_frame_closes_only_its_sender(fuzz_console):
+    """Frames past the server's ``ws_max_size`` are refused by uvicorn itself (close
+    1009) before any of it is buffered for the app; other clients go on."""
+    from websockets.exceptions import ConnectionClosed
+    from websockets.sync.client import connect
+
+    c = fuzz_console
+    url = f"ws://127.0.0.1:{c.port}/ws"
+    with connect(url, max_size=2**22) as big, connect(url) as other:
+        json.loads(big.recv())
+        json.loads(other.recv())
+        big.send("x" * 1_000_000)
+        with pytest.raises(ConnectionClosed) as closed:
+            for _ in range(100):
+                big.recv(timeout=10)
+        assert closed.value.rcvd is not None and closed.value.rcvd.code == 1009
+        other.send(json.dumps({"type": "dance"}))
+        while json.loads(other.recv(timeout=10)).get("type") != "error":
+            pass
+    assert c.http.get("/api/health").status_code == 200

@@ -10,22 +10,27 @@ import asyncio
 import json
 import secrets
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import viser
-from fastapi import Depends, FastAPI, HTTPException, Request, WebSocket, WebSocketDisconnect
+from fastapi import Depends, FastAPI, HTTPException, Request, Security, WebSocket, WebSocketDisconnect
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import HTMLResponse, JSONResponse, PlainTextResponse, Response
+from fastapi.responses import HTMLResponse, JSONResponse
+from fastapi.security import APIKeyHeader, APIKeyQuery
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field
+from starlette.middleware.trustedhost import TrustedHostMiddleware
 
+from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, Health, csv_response
 from app.console.session import ActionTicket, ConsoleSession, NotInHelpMode, SessionNotRunning
 from app.console.store import episodes_csv
+from app.console.web_guard import LOOPBACK_NAMES, SAFE_METHODS, OriginPolicy
+from app.resources import static_dir
 from app.sim.config import Action
 
-STATIC = Path(__file__).resolve().parents[2] / "static"
+STATIC = static_dir()
 MAX_WS_MESSAGE = 4096
 
 
@@ -39,6 +44,9 @@ class ConsoleContext:
     token: str | None  # None: loopback, no token needed
     on_new_session: Callable[[ConsoleSession], None] | None = None
     operators: int = 0
+    hosts: tuple[str, ...] = LOOPBACK_NAMES
+    """The ``Host`` names served (DNS rebinding guard)."""
+    origins: OriginPolicy = field(default_factory=OriginPolicy)
 
     def replace_session(self, session: ConsoleSession) -> None:
         old = self.session
@@ -65,15 +73,8 @@ class ActionBody(BaseModel):
 
 
 class StepRateBody(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)  # no true-as-1.0
     hz: float = Field(ge=0.2, le=30, allow_inf_nan=False, description="autonomous steps per second")
-
-
-class ActionReceipt(BaseModel):
-    accepted: str
-    recorded: bool = Field(description="the step it caused is committed to the recording")
-    step: int | None = Field(None, description="that step's number in the episode")
-    detail: str = ""
 
 
 ACTION_WAIT_S = 5.0
@@ -95,28 +96,47 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
         return JSONResponse(status_code=422, content={"detail": errors})
     if STATIC.is_dir():
         app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    app.add_middleware(TrustedHostMiddleware, allowed_hosts=list(ctx.hosts))
 
-    def require_driver(request: Request) -> None:
-        if ctx.token is None:
-            return
-        given = request.headers.get("x-askhelp-token") or request.query_params.get("token")
-        if not token_matches(given, ctx.token):
-            raise HTTPException(status_code=401, detail="driving needs the token printed when the console started")
+    def check_origin(request: Request) -> None:
+        if request.method not in SAFE_METHODS and \
+                not ctx.origins.allows(request.headers.get("origin"), request.headers.get("host")):
+            raise HTTPException(status_code=403, detail="refused: this request came from a page of another origin")
+
+    if ctx.token is None:
+        def require_driver(request: Request) -> None:
+            check_origin(request)
+    else:
+        header_key = APIKeyHeader(name="x-askhelp-token", auto_error=False,
+                                  description="the driving token printed when the console started")
+        query_key = APIKeyQuery(name="token", auto_error=False, description="the same token, for links")
+
+        def require_driver(request: Request, header: str | None = Security(header_key),
+                           query: str | None = Security(query_key)) -> None:
+            check_origin(request)
+            if not token_matches(header or query, ctx.token):
+                raise HTTPException(status_code=401,
+                                    detail="driving needs the token printed when the console started")
+
+    guarded = ERRORS(403) if ctx.token is None else ERRORS(401, 403)
+    drive = {"dependencies": [Depends(require_driver)]}
 
     if make_session is not None:
         from app.console.coordinator import STUDIES, create_coordinator_router
 
-        app.include_router(create_coordinator_router(ctx, require_driver, make_session, studies or STUDIES))
+        app.include_router(create_coordinator_router(ctx, require_driver, make_session, studies or STUDIES,
+                                                     ctx.token is not None))
 
-    @app.get("/api/health")
+    @app.get("/api/health", response_model=Health)
     def health() -> dict:
         return {"status": "ok", "session": ctx.session.session_id, "session_status": ctx.session.state()["status"]}
 
-    @app.get("/api/state")
+    @app.get("/api/state", **STATE)
     def state() -> dict:
         return ctx.session.state()
 
-    @app.post("/api/session/start", dependencies=[Depends(require_driver)])
+    @app.post("/api/session/start", **STATE, **drive,
+              responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
     def start() -> dict:
         try:
             ctx.session.start()
@@ -124,33 +144,33 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
             raise HTTPException(status_code=409, detail=str(exc)) from None
         return ctx.session.state()
 
-    @app.post("/api/session/pause", dependencies=[Depends(require_driver)])
+    @app.post("/api/session/pause", **STATE, responses=guarded, **drive)
     def pause() -> dict:
         ctx.session.pause()
         return ctx.session.state()
 
-    @app.post("/api/session/resume", dependencies=[Depends(require_driver)])
+    @app.post("/api/session/resume", **STATE, responses=guarded, **drive)
     def resume() -> dict:
         ctx.session.resume()
         return ctx.session.state()
 
-    @app.post("/api/session/skip", dependencies=[Depends(require_driver)])
+    @app.post("/api/session/skip", **STATE, responses=guarded, **drive)
     def skip() -> dict:
         ctx.session.skip()
         return ctx.session.state()
 
-    @app.post("/api/session/stop", dependencies=[Depends(require_driver)])
+    @app.post("/api/session/stop", **STATE, responses=guarded, **drive)
     def stop() -> dict:
         ctx.session.stop()
         return ctx.session.state()
 
-    @app.put("/api/session/step-rate", dependencies=[Depends(require_driver)])
+    @app.put("/api/session/step-rate", **STATE, responses={**guarded, **ERRORS(400)}, **drive)
     def step_rate(body: StepRateBody) -> dict:
         ctx.session.set_step_rate(body.hz)
         return ctx.session.state()
 
-    @app.post("/api/action", dependencies=[Depends(require_driver)], response_model=ActionReceipt,
-              responses={409: {"description": "help is not requested: the robot drives"}})
+    @app.post("/api/action", response_model=ActionReceipt, **drive,
+              responses={**guarded, **ERRORS(400, 409, e409="help is not requested: the robot drives")})
     def action(body: ActionBody) -> ActionReceipt:
         """Answers once the step is taken and committed to the recording (or the input was
         dropped: the session paused, skipped or got a newer input first)."""
@@ -161,23 +181,28 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
         ticket.done.wait(ACTION_WAIT_S)
         return _receipt(ticket)
 
-    @app.get("/api/episodes")
+    @app.get("/api/episodes", response_model=list[dict[str, Any]])
     def episodes() -> list[dict]:
         return ctx.session.store.episodes(ctx.session.session_id)
 
-    @app.get("/api/episodes.csv", response_class=PlainTextResponse)
-    def episodes_csv_route() -> Response:
+    @app.get("/api/episodes.csv", response_class=CSVResponse)
+    def episodes_csv_route() -> CSVResponse:
+        """The session's per-episode CSV, the same file ``askhelp export`` writes."""
         text = episodes_csv(ctx.session.store.episodes(ctx.session.session_id))
-        return Response(text, media_type="text/csv",
-                        headers={"content-disposition": f"attachment; filename=askhelp-{ctx.session.session_id}.csv"})
+        return csv_response(text, f"askhelp-{ctx.session.session_id}.csv")
 
-    @app.get("/", response_class=HTMLResponse)
-    def page(request: Request) -> HTMLResponse:
-        return HTMLResponse(console_page(request, ctx))
+    @app.get("/", response_class=HTMLResponse, include_in_schema=False)
+    def page() -> HTMLResponse:
+        return HTMLResponse(console_page(ctx))
 
     @app.websocket("/ws")
     async def ws(socket: WebSocket) -> None:
-        """State pushed on change; operator actions in, ``{"type": "action", "action": ...}``."""
+        """State pushed on change; operator actions in, ``{"type": "action", "action": ...}``.
+        A handshake from a page of another origin is refused (HTTP 403) before anything
+        is sent or received."""
+        if not ctx.origins.allows(socket.headers.get("origin"), socket.headers.get("host")):
+            await socket.close(code=1008)
+            return
         await socket.accept()
         token = socket.query_params.get("token")
         may_drive = ctx.token is None or token_matches(token, ctx.token)
@@ -259,16 +284,18 @@ def _receipt(ticket: ActionTicket) -> ActionReceipt:
 _VISER_INDEX = Path(viser.__file__).parent / "client" / "build" / "index.html"
 
 
-def console_page(request: Request, ctx: ConsoleContext) -> str:
-    """viser's own client page with askhelp's input and control script added."""
+def console_page(ctx: ConsoleContext) -> str:
+    """viser's own client page with askhelp's input and control script added. Nothing
+    from the request is written into it: the script reads the token from the page's own
+    URL, and the viser address is built in the browser from the page's location, so it
+    follows the page's scheme (``wss://`` behind HTTPS) and host."""
     html = _VISER_INDEX.read_text(encoding="utf-8")
-    host = request.url.hostname or "127.0.0.1"
-    token = request.query_params.get("token", "")
-    cfg = json.dumps({"viserUrl": f"ws://{host}:{ctx.viser_port}", "token": token})
+    cfg = json.dumps({"viserPort": int(ctx.viser_port)}).replace("<", "\\u003c")
     # The inline part runs before viser's bundle: it points the viser client at its own
     # server (``?websocket=``) before that client reads the URL.
-    redirect = ("(function(){var p=new URLSearchParams(location.search);if(!p.has('websocket')){"
-                "p.set('websocket',window.ASKHELP.viserUrl);location.replace(location.pathname+'?'+p.toString());}})();")
+    redirect = ("(function(){var a=window.ASKHELP,l=window.location,p=new URLSearchParams(l.search);"
+                "a.viserUrl=(l.protocol==='https:'?'wss://':'ws://')+l.hostname+':'+a.viserPort;"
+                "if(!p.has('websocket')){p.set('websocket',a.viserUrl);l.replace(l.pathname+'?'+p.toString());}})();")
     inject = (f'<link rel="stylesheet" href="/static/console.css">'
               f'<script>window.ASKHELP = {cfg};{redirect}</script><script src="/static/console.js" defer></script>')
     return html.replace("</head>", inject + "</head>", 1)

@@ -8,25 +8,32 @@ page. Every route needs the driving token when the server is bound off loopback.
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import cv2
 from fastapi import APIRouter, Depends, HTTPException, Query
 from fastapi import Path as PathParam
-from fastapi.responses import FileResponse, Response
+from fastapi.responses import FileResponse
 from pydantic import BaseModel, ConfigDict, Field
 
+from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
 from app.console.session import ConsoleSession, SessionNotRunning
 from app.console.store import episodes_csv, steps_csv
 from app.console.topdown import draw_map
+from app.resources import static_dir
 from app.scenarios.bundled import scenarios_root
 from app.studies.protocol import StudyError, load_protocol
 
 STUDIES = scenarios_root() / "studies"
-STATIC = Path(__file__).resolve().parents[2] / "static"
-_ID = r"^[A-Za-z0-9_.-]+$"
+STATIC = static_dir()
+_ID = r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$"
+"""Ids, names and participants: no path separators, and never ``.`` or ``..``."""
+REPLAY_CACHE = 4
+"""Replays kept open at once: each holds a simulator."""
 
 
 class StartBody(BaseModel):
@@ -36,9 +43,9 @@ class StartBody(BaseModel):
     participant: str = Field(min_length=1, max_length=64, pattern=_ID)
 
 
-def _png(img) -> Response:
+def _png(img) -> PNGResponse:
     ok, buf = cv2.imencode(".png", img[:, :, ::-1])
-    return Response(buf.tobytes(), media_type="image/png")
+    return PNGResponse(buf.tobytes())
 
 
 def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
@@ -46,30 +53,34 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
 
 
 def create_coordinator_router(ctx, require_driver: Callable, make_session: Callable[[Path, str], ConsoleSession],
-                              studies: Path = STUDIES) -> APIRouter:
-    r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"])
-    replays: dict[tuple[str, int, int | None], tuple[Replay, FrameRenderer]] = {}
+                              studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
+    """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
+    r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],
+                  responses=ERRORS(401) if needs_token else {})
+    replays: OrderedDict[tuple[str, int, int | None], tuple[Replay, FrameRenderer]] = OrderedDict()
     lock = threading.Lock()
 
     def replay_for(session_id: str, index: int, attempt: int | None) -> tuple[Replay, FrameRenderer]:
         key = (session_id, index, attempt)
         with lock:
-            if key not in replays:
-                try:
-                    rep = load_replay(ctx.session.store, session_id, index, attempt)
-                except ReplayError as exc:
-                    raise HTTPException(status_code=404, detail=str(exc)) from None
-                if len(replays) >= 4:  # a few simulators at most
-                    _, (_, old) = replays.popitem()
-                    old.close()
-                replays[key] = (rep, FrameRenderer(rep))
+            if key in replays:
+                replays.move_to_end(key)
+                return replays[key]
+            try:
+                rep = load_replay(ctx.session.store, session_id, index, attempt)
+            except ReplayError as exc:
+                raise HTTPException(status_code=404, detail=str(exc)) from None
+            while len(replays) >= REPLAY_CACHE:  # the least recently used goes
+                _, (_, old) = replays.popitem(last=False)
+                old.close()
+            replays[key] = (rep, FrameRenderer(rep))
             return replays[key]
 
     @r.get("/coordinator", include_in_schema=False)
     def page() -> FileResponse:
         return FileResponse(STATIC / "coordinator.html")
 
-    @r.get("/api/coordinator/protocols")
+    @r.get("/api/coordinator/protocols", response_model=list[dict[str, Any]])
     def protocols() -> list[dict]:
         out = []
         for name, path in protocol_files(studies).items():
@@ -83,9 +94,8 @@ def create_coordinator_router(ctx, require_driver: Callable, make_session: Calla
                 out.append({"name": name, "error": str(exc)})
         return out
 
-    @r.post("/api/coordinator/session", responses={409: {"description": "a session is still running"},
-                                                  404: {"description": "no such protocol"},
-                                                  422: {"description": "invalid protocol or participant"}})
+    @r.post("/api/coordinator/session", **STATE,
+            responses=ERRORS(400, 403, 404, 409, e404="no such protocol", e409="a session is still running"))
     def start_session(body: StartBody) -> dict:
         path = protocol_files(studies).get(body.protocol)
         if path is None:
@@ -100,12 +110,12 @@ def create_coordinator_router(ctx, require_driver: Callable, make_session: Calla
         ctx.replace_session(session)
         return session.state()
 
-    @r.post("/api/coordinator/end")
+    @r.post("/api/coordinator/end", **STATE, responses=ERRORS(403))
     def end_session() -> dict:
         ctx.session.stop()
         return ctx.session.state()
 
-    @r.get("/api/coordinator/progress")
+    @r.get("/api/coordinator/progress", response_model=dict[str, Any])
     def progress() -> dict:
         s = ctx.session
         rows = s.store.episodes(s.session_id)
@@ -117,58 +127,61 @@ def create_coordinator_router(ctx, require_driver: Callable, make_session: Calla
                                                      "interaction_rate")}
                              for e in rows]}
 
-    @r.get("/api/coordinator/map.png", response_class=Response)
-    def live_map() -> Response:
+    @r.get("/api/coordinator/map.png", response_class=PNGResponse,
+           responses=ERRORS(409, e409="no episode is being played"))
+    def live_map() -> PNGResponse:
         s = ctx.session
         item = s.current_item()
         if item is None:
             raise HTTPException(status_code=409, detail="no episode is being played")
         return _png(draw_map(item.episode, s.trajectory()))
 
-    @r.get("/api/sessions")
+    @r.get("/api/sessions", response_model=list[dict[str, Any]])
     def sessions() -> list[dict]:
         return [{k: v for k, v in row.items() if k != "plan_json"} for row in ctx.session.store.sessions()]
 
-    @r.get("/api/sessions/{session_id}/episodes")
+    @r.get("/api/sessions/{session_id}/episodes", response_model=list[dict[str, Any]])
     def session_episodes(session_id: str = PathParam(..., max_length=64, pattern=_ID)) -> list[dict]:
         return ctx.session.store.episodes(session_id)
 
-    @r.get("/api/export.csv", response_class=Response)
+    @r.get("/api/export.csv", response_class=CSVResponse)
     def export(session: str | None = Query(None, max_length=64, pattern=_ID),
                participant: str | None = Query(None, max_length=64, pattern=_ID),
                study: str | None = Query(None, max_length=64, pattern=_ID),
-               steps: bool = False) -> Response:
+               steps: bool = False) -> CSVResponse:
         """Per-episode (or, with ``steps``, per-step) CSV of a session, a participant or a study."""
         store = ctx.session.store
         text = steps_csv(store.step_rows(session, participant, study)) if steps else \
             episodes_csv(store.episodes(session, participant, study))
-        return Response(text, media_type="text/csv",
-                        headers={"content-disposition": "attachment; filename=askhelp-export.csv"})
+        return csv_response(text, "askhelp-export.csv")
 
-    @r.get("/api/replay/{session_id}/{index}")
+    @r.get("/api/replay/{session_id}/{index}", response_model=dict[str, Any],
+           responses=ERRORS(404, e404="no such recorded episode"))
     def replay(session_id: str = PathParam(..., max_length=64, pattern=_ID),
                index: int = PathParam(..., ge=0, le=100000),
                attempt: int | None = Query(None, ge=1, le=1000)) -> dict:
         rep, _ = replay_for(session_id, index, attempt)
         return rep.summary()
 
-    @r.get("/api/replay/{session_id}/{index}/map.png", response_class=Response)
+    @r.get("/api/replay/{session_id}/{index}/map.png", response_class=PNGResponse,
+           responses=ERRORS(404, e404="no such recorded episode"))
     def replay_map_png(session_id: str = PathParam(..., max_length=64, pattern=_ID),
                        index: int = PathParam(..., ge=0, le=100000),
-                       attempt: int | None = Query(None, ge=1, le=1000)) -> Response:
+                       attempt: int | None = Query(None, ge=1, le=1000)) -> PNGResponse:
         rep, _ = replay_for(session_id, index, attempt)
         return _png(replay_map(rep))
 
-    @r.get("/api/replay/{session_id}/{index}/frame/{k}.jpg", response_class=Response)
+    @r.get("/api/replay/{session_id}/{index}/frame/{k}.jpg", response_class=JPEGResponse,
+           responses=ERRORS(404, e404="no such recorded episode or frame"))
     def replay_frame(session_id: str = PathParam(..., max_length=64, pattern=_ID),
                      index: int = PathParam(..., ge=0, le=100000), k: int = PathParam(..., ge=0, le=100000),
-                     attempt: int | None = Query(None, ge=1, le=1000)) -> Response:
+                     attempt: int | None = Query(None, ge=1, le=1000)) -> JPEGResponse:
         rep, renderer = replay_for(session_id, index, attempt)
         if k > len(rep.steps):
             raise HTTPException(status_code=404, detail=f"frame {k} is outside 0..{len(rep.steps)}")
         with lock:
             img = renderer.frame(k)
         ok, buf = cv2.imencode(".jpg", img[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, 85])
-        return Response(buf.tobytes(), media_type="image/jpeg")
+        return JPEGResponse(buf.tobytes())
 
     return r

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import ipaddress
+import logging
 import secrets
 import socket
 from dataclasses import dataclass, replace
@@ -14,10 +14,15 @@ from app.console.api import ConsoleContext, create_app
 from app.console.session import ConsoleSession, ConsoleSettings, SessionNotRunning, plain_plan
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI
+from app.console.web_guard import OriginPolicy, default_hosts, is_loopback
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.studies.protocol import StudyError, load_protocol
 
 DEFAULT_SCENARIO = "transfer/stata-fixed.yaml"  # the paper puts its human on the Stata Center episodes
+log = logging.getLogger(__name__)
+WS_MAX_BYTES = 64 * 1024
+"""Largest WebSocket frame uvicorn takes (its default is 16 MiB); operator messages are
+a few dozen bytes, and anything past ``MAX_WS_MESSAGE`` is refused anyway."""
 
 
 @dataclass
@@ -40,15 +45,10 @@ class ConsoleOptions:
     participant: str | None = None
     studies: Path | None = None
     """The folder of protocols the coordinator view offers (default scenarios/studies)."""
-
-
-def is_loopback(host: str) -> bool:
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
+    allow_origin: tuple[str, ...] = ()
+    """Origins besides the console's own whose pages may drive (a reverse proxy)."""
+    allow_host: tuple[str, ...] = ()
+    """Host names besides loopback and the bind address that the console answers to."""
 
 
 def default_policies() -> tuple[str, str]:
@@ -96,7 +96,9 @@ def build_console(opts: ConsoleOptions) -> tuple[ConsoleSession, ConsoleUI, Cons
         raise
     ui = ConsoleUI(opts.host, opts.viser_port)
     ui.attach(session)
-    ctx = ConsoleContext(session, ui.port, token, on_new_session=ui.attach)
+    ctx = ConsoleContext(session, ui.port, token, on_new_session=ui.attach,
+                         hosts=tuple(default_hosts(opts.host, opts.allow_host)),
+                         origins=OriginPolicy(opts.allow_origin))
     return session, ui, ctx
 
 
@@ -114,20 +116,23 @@ def serve(opts: ConsoleOptions) -> None:
     app = create_app(ctx, study_session_factory(opts, session.store), opts.studies)
     shown = opts.host if opts.host not in ("0.0.0.0", "::") else socket.gethostname()
     url = f"http://{shown}:{opts.port}/" + (f"?token={ctx.token}" if ctx.token else "")
-    print(f"askhelp console: open {url}", flush=True)
+    # The start-up lines are INFO records: on stdout at the default level, and in the log file.
+    log.info("askhelp console: open %s", url)
     st = session.state()
     what = f"participant {session.participant}, protocol {session.protocol}, " if session.protocol else ""
-    print(f"  {what}agent {st['agent']}, gate {st['gate']}, {len(session.plan)} episode(s), "
-          f"session {session.session_id}, recording to {opts.db}", flush=True)
+    log.info("  %sagent %s, gate %s, %d episode(s), session %s, recording to %s", what, st["agent"], st["gate"],
+             len(session.plan), session.session_id, opts.db)
     if session.interrupted:
-        print(f"  resumed: interrupted attempt(s) {session.interrupted} marked; their episodes are played again",
-              flush=True)
+        log.info("  resumed: interrupted attempt(s) %s marked; their episodes are played again", session.interrupted)
     if ctx.token:
-        print(f"  driving token: {ctx.token} (pages without it can watch but not drive)", flush=True)
-    print(f"  coordinator view: http://{shown}:{opts.port}/coordinator" + (f"?token={ctx.token}" if ctx.token else ""),
-          flush=True)
+        log.info("  driving token: %s (pages without it can watch but not drive)", ctx.token)
+    log.info("  coordinator view: http://%s:%d/coordinator%s", shown, opts.port,
+             f"?token={ctx.token}" if ctx.token else "")
     try:
-        uvicorn.run(app, host=opts.host, port=opts.port, log_level="warning")
+        # log_config=None: uvicorn's own records (a failing request's traceback among them)
+        # go through askhelp's handlers, so they reach the console's log file too.
+        uvicorn.run(app, host=opts.host, port=opts.port, log_config=None,
+                    log_level="debug" if log.isEnabledFor(logging.DEBUG) else "warning", ws_max_size=WS_MAX_BYTES)
     finally:
         ctx.session.close()
         ui.stop()

@@ -10,6 +10,7 @@ the HTTP routes and the viser page stay thin. It knows nothing of HTTP.
 from __future__ import annotations
 
 import json
+import logging
 import math
 import threading
 import time
@@ -29,6 +30,8 @@ from app.scenarios.loader import Episode
 from app.studies.protocol import PlanItem
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
+
+log = logging.getLogger(__name__)
 
 _MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
 _OPERATOR_LEFT = "operator disconnected"
@@ -135,6 +138,7 @@ class ConsoleSession:
         self._operators = 0
         self._operator_seen = False
         self._listeners: list[Callable[[], None]] = []
+        self._broken_listeners: set[int] = set()
         self._thread: threading.Thread | None = None
         self._error: str | None = None
         self.interrupted: list[tuple[int, int]] = []
@@ -317,11 +321,19 @@ class ConsoleSession:
 
     # -- the loop ----------------------------------------------------------------------
     def _notify(self) -> None:
+        """Tell the listeners; a broken one must not stop the robot. Its first failure is
+        logged with the traceback; repeats (it is called on every frame) only at DEBUG,
+        so one broken page cannot fill the log."""
         for fn in list(self._listeners):
             try:
                 fn()
-            except Exception:  # a broken listener must not stop the robot
-                pass
+            except Exception:
+                if id(fn) in self._broken_listeners:
+                    log.debug("session %s: listener %r failed again", self.session_id, fn, exc_info=True)
+                else:
+                    self._broken_listeners.add(id(fn))
+                    log.exception("session %s: listener %r failed (further failures are logged at DEBUG)",
+                                  self.session_id, fn)
 
     def _pose(self) -> tuple[float, float, float]:
         sim = self.env.sim
@@ -376,6 +388,8 @@ class ConsoleSession:
         self._views = {}  # another scene may share a pose with the last one
         self._attempt = self.store.start_episode(self.session_id, self._index, item.episode.episode_id,
                                                  item.condition, item.block)
+        log.debug("session %s: episode %d/%d (%s, attempt %d), agent %s, gate %s", self.session_id, self._index + 1,
+                  len(self.plan), item.episode.episode_id, self._attempt, item.agent, item.gate)
         self._help_since = None
         return True
 
@@ -386,11 +400,16 @@ class ConsoleSession:
         self._last_summary = {**{k: v for k, v in run.record.row().items()
                                  if k in ("episode_id", "success", "spl", "steps", "human_steps",
                                           "interaction_rate", "help_requests")}, "status": status}
+        log.info("session %s: episode %d/%d %s %s: success %s, %d steps (%d by the operator)", self.session_id,
+                 self._index + 1, len(self.plan), run.episode.episode_id, status, run.record.success,
+                 run.record.steps, run.record.human_steps)
 
     def _loop(self) -> None:
         try:
             self._loop_body()
         except Exception as exc:  # keep the server alive; show the operator what broke
+            log.exception("session %s stopped: the session loop failed in episode %d (attempt %d)",
+                          self.session_id, self._index + 1, self._attempt)
             with self._cv:
                 self._error = f"{exc.__class__.__name__}: {exc}"
                 self._status = "stopped"

@@ -8,7 +8,14 @@ dropped and nothing is counted twice.
 
 The per-episode CSV has the headless runner's columns plus the session, participant,
 condition, block, attempt, timestamps and the operator's response times to help
-requests; the per-step CSV has every recorded step.
+requests; the per-step CSV has every recorded step. Timestamps are stored as epoch
+seconds and exported as ISO 8601 UTC (``2026-12-13T08:25:54.123456+00:00``), which
+every spreadsheet and ``datetime.fromisoformat`` reads without a guess at the time
+zone; the epoch seconds follow as ``*_unix`` columns at the end of the row.
+
+Export and replay open the file read-only (:meth:`SessionStore.open_readonly`): they
+run no schema statements and cannot change a recording a console is still writing,
+or one kept as study data.
 """
 
 from __future__ import annotations
@@ -16,16 +23,22 @@ from __future__ import annotations
 import csv
 import io
 import json
+import logging
 import sqlite3
 import threading
 import time
 from collections.abc import Iterable
+from datetime import UTC, datetime
 from pathlib import Path
 
+from app.atomic import write_text_atomic
 from app.episode import EpisodeRecord, StepRecord
 from app.runner import CSV_COLUMNS
 
+log = logging.getLogger(__name__)
+
 SCHEMA_VERSION = 2
+TABLES = frozenset({"sessions", "episodes", "steps"})
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS sessions (
@@ -54,11 +67,14 @@ ENDED = ("finished", "skipped", "interrupted")
 
 CONSOLE_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt"] + [
     c for c in CSV_COLUMNS] + ["status", "started_at", "ended_at", "mean_response_s", "max_response_s",
-                               "help_responses"]
+                               "help_responses", "started_at_unix", "ended_at_unix"]
 
 STEP_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt",
                 "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested", "collided",
-                "distance_to_goal", "response_s"]
+                "distance_to_goal", "response_s", "t_unix"]
+
+_TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix"}
+"""Timestamp columns (ISO 8601 UTC in the CSV) and the epoch-seconds column each gets."""
 
 
 class RecordingError(RuntimeError):
@@ -66,12 +82,20 @@ class RecordingError(RuntimeError):
 
 
 class SessionStore:
-    """Thread-safe writer/reader of one recording file."""
+    """Thread-safe writer/reader of one recording file.
 
-    def __init__(self, path: str | Path) -> None:
+    ``readonly=True`` opens an existing recording for reading only (SQLite's
+    ``mode=ro``): nothing is created, no schema statement runs, and every write raises
+    :class:`RecordingError`."""
+
+    def __init__(self, path: str | Path, readonly: bool = False) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.readonly = readonly
         self._lock = threading.Lock()
+        if readonly:
+            self._db = self._connect_readonly()
+            return
+        self.path.parent.mkdir(parents=True, exist_ok=True)
         self._db = sqlite3.connect(self.path, check_same_thread=False, isolation_level=None)
         try:
             self._db.execute("PRAGMA journal_mode=WAL")
@@ -90,10 +114,58 @@ class SessionStore:
         self._db.executescript(SCHEMA)
         self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
 
+    @classmethod
+    def open_readonly(cls, path: str | Path) -> SessionStore:
+        return cls(path, readonly=True)
+
+    def _connect_readonly(self) -> sqlite3.Connection:
+        """A ``mode=ro`` connection, checked to be an askhelp recording of this version.
+
+        A WAL-mode file read this way needs its ``-shm`` file writable, or creatable in
+        the folder; SQLite then reads the committed rows still in ``-wal`` (a console
+        that was killed leaves them there). In a folder this process cannot write, a
+        file with no ``-wal`` holds every committed row itself and is read as immutable;
+        one with a ``-wal`` cannot be read without losing rows, so that is an error."""
+        if not self.path.is_file():
+            raise RecordingError(f"{self.path}: no such recording")
+        uri = self.path.resolve().as_uri()
+        wal = self.path.with_name(self.path.name + "-wal")
+        attempts = [f"{uri}?mode=ro"] + ([] if wal.exists() else [f"{uri}?mode=ro&immutable=1"])
+        reason = ""
+        for target in attempts:
+            db = None
+            try:
+                db = sqlite3.connect(target, uri=True, check_same_thread=False, isolation_level=None)
+                version = db.execute("PRAGMA user_version").fetchone()[0]
+                tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+            except sqlite3.DatabaseError as exc:
+                if db is not None:
+                    db.close()
+                reason = str(exc)
+                if isinstance(exc, sqlite3.OperationalError) and "readonly" in reason:
+                    continue  # no writable -shm: try the immutable form, if it is safe
+                raise RecordingError(f"{self.path}: not an askhelp recording ({exc})") from None
+            if not TABLES <= tables:
+                db.close()
+                raise RecordingError(f"{self.path}: not an askhelp recording (it has no sessions, episodes and "
+                                     f"steps tables)")
+            if version != SCHEMA_VERSION:
+                db.close()
+                raise RecordingError(f"{self.path}: recording format {version}, this askhelp reads {SCHEMA_VERSION}")
+            log.debug("opened %s read-only (%s)", self.path, target.split("?", 1)[1])
+            return db
+        raise RecordingError(f"{self.path}: cannot be read without write access to its folder: it was not closed "
+                             f"cleanly and {wal.name} holds committed rows ({reason})")
+
     def journal_mode(self) -> str:
         return self._db.execute("PRAGMA journal_mode").fetchone()[0]
 
+    def _writable(self) -> None:
+        if self.readonly:
+            raise RecordingError(f"{self.path}: opened read-only; nothing can be written to it")
+
     def _write(self, sql: str, args: tuple) -> None:
+        self._writable()
         with self._lock:
             self._db.execute("BEGIN IMMEDIATE")
             try:
@@ -143,6 +215,7 @@ class SessionStore:
     def start_episode(self, session_id: str, index: int, episode_id: str, condition: str = "", block: int = 0
                       ) -> int:
         """Open a new attempt at episode ``index``; returns its attempt number (1, 2, ...)."""
+        self._writable()
         with self._lock:
             self._db.execute("BEGIN IMMEDIATE")
             try:
@@ -257,11 +330,19 @@ class SessionStore:
                 q += f" AND {col} = ?"
                 args.append(val)
         q += " ORDER BY s.started_at, t.episode_index, t.attempt, t.step"
-        return [dict(zip(STEP_COLUMNS, r)) for r in self._read(q, tuple(args))]
+        columns = [c for c in STEP_COLUMNS if c not in _TIME_COLUMNS.values()]
+        return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
 
     def close(self) -> None:
         with self._lock:
             self._db.close()
+
+
+def iso_utc(t: float | None) -> str | None:
+    """Epoch seconds as ISO 8601 UTC with its offset, to the microsecond."""
+    if t is None:
+        return None
+    return datetime.fromtimestamp(t, UTC).isoformat(timespec="microseconds")
 
 
 def _csv(rows: list[dict], columns: list[str]) -> str:
@@ -269,6 +350,10 @@ def _csv(rows: list[dict], columns: list[str]) -> str:
     w = csv.DictWriter(buf, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
     for r in rows:
+        r = dict(r)
+        for col, unix in _TIME_COLUMNS.items():
+            if col in columns and col in r:
+                r[unix], r[col] = r[col], iso_utc(r[col])
         w.writerow({k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items()})
     return buf.getvalue()
 
@@ -285,10 +370,7 @@ def steps_csv(rows: list[dict]) -> str:
 def export_csv(db_path: str | Path, out: str | Path, session_id: str | None = None, participant: str | None = None,
                protocol: str | None = None, per_step: bool = False) -> int:
     """``askhelp export``: write the per-episode (or per-step) CSV; returns the row count."""
-    path = Path(db_path)
-    if not path.exists():
-        raise FileNotFoundError(f"{path}: no such recording")
-    store = SessionStore(path)
+    store = SessionStore.open_readonly(db_path)
     try:
         if per_step:
             rows = store.step_rows(session_id, participant, protocol)
@@ -298,5 +380,5 @@ def export_csv(db_path: str | Path, out: str | Path, session_id: str | None = No
             text = episodes_csv(rows)
     finally:
         store.close()
-    Path(out).write_text(text)
+    write_text_atomic(out, text)
     return len(rows)

@@ -5,16 +5,17 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from app.resources import scenarios_dir
 from app.scenarios.loader import Episode, ScenarioError, load_scenarios
 
 
 def scenarios_root() -> Path:
-    """``$ASKHELP_SCENARIOS`` if set, else the repository's ``scenarios/`` folder."""
+    """``$ASKHELP_SCENARIOS`` if set (another set of splits), else the scenarios that
+    ship with askhelp, wherever it is installed."""
     env = os.environ.get("ASKHELP_SCENARIOS")
     if env:
         return Path(env)
-    here = Path(__file__).resolve().parents[2] / "scenarios"
-    return here if here.is_dir() else Path.cwd() / "scenarios"
+    return scenarios_dir()
 
 
 def split_path(split: str) -> Path:

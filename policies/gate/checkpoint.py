@@ -6,9 +6,9 @@ from pathlib import Path
 
 from policies.checkpoint_io import CheckpointError, read_tagged, write_tagged
 from policies.gate.network import GateNetConfig, GatePolicy
+from policies.resources import CHECKPOINTS
 
 FORMAT = "askhelp-gate/1"
-CHECKPOINTS = Path(__file__).resolve().parents[2] / "policies" / "checkpoints"
 GateCheckpointError = CheckpointError
 
 

@@ -19,14 +19,16 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from app.atomic import save_atomic, write_text_atomic
 from app.gates import draw_seed, register_gate, split_draw
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
 from policies.gate.checkpoint import default_gate_path, load_gate
 from policies.gate.network import ASK, certainty, gate_inputs
+from policies.resources import CHECKPOINTS
 
-NOVELTY_STATS = Path(__file__).resolve().parents[2] / "policies" / "checkpoints" / "novelty-stats.npz"
+NOVELTY_STATS = CHECKPOINTS / "novelty-stats.npz"
 
 
 def _need_features(proposal: Proposal, gate: str) -> np.ndarray:
@@ -130,8 +132,8 @@ def fit_novelty_stats(features: np.ndarray, out: Path = NOVELTY_STATS, shrinkage
     cov = np.cov(features, rowvar=False)
     cov = (1 - shrinkage) * cov + shrinkage * np.diag(np.diag(cov)) + 1e-6 * np.eye(cov.shape[0])
     precision = np.linalg.inv(cov)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(out, mean=mean.astype(np.float64), precision=precision.astype(np.float64))
+    save_atomic(out, lambda f: np.savez_compressed(f, mean=mean.astype(np.float64),
+                                                   precision=precision.astype(np.float64)))
     meta = {"samples": int(len(features)), "dim": int(features.shape[1]), "shrinkage": shrinkage}
-    out.with_suffix(".json").write_text(json.dumps(meta, indent=2) + "\n")
+    write_text_atomic(out.with_suffix(".json"), json.dumps(meta, indent=2) + "\n")
     return meta

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
+from app.atomic import write_text_atomic
 from app.episode import EpisodeRun
 from app.policy_api import Observation, Proposal, StepContext
+from app.progress import progress_bar
 from app.runner import select_episodes
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
@@ -38,14 +42,17 @@ def fit_from_train_split(episodes: int = 150, seed: int = 0, stride: int = 3, na
     agent = build_nav_agent(nav, cfg)
     gate = _RecordingGate(stride)
     env = PointNavEnv(split_episodes("train")[:1], cfg)
-    for ep, s in select_episodes(split_episodes("train"), episodes, seed):
-        run = EpisodeRun(env, ep, s, agent, gate)
-        while not run.done:
-            run.decide()
-            run.execute(None)
+    with progress_bar(select_episodes(split_episodes("train"), episodes, seed), total=episodes,
+                      desc="novelty: train-split episodes") as bar:
+        for ep, s in bar:
+            run = EpisodeRun(env, ep, s, agent, gate)
+            while not run.done:
+                run.decide()
+                run.execute(None)
+            bar.set_postfix(embeddings=len(gate.features), refresh=False)
     env.close()
     meta = fit_novelty_stats(np.stack(gate.features), NOVELTY_STATS)
     meta.update({"episodes": episodes, "seed": seed, "stride": stride,
                  "command": f"askhelp train novelty --episodes {episodes} --seed {seed}"})
-    NOVELTY_STATS.with_suffix(".json").write_text(__import__("json").dumps(meta, indent=2) + "\n")
+    write_text_atomic(NOVELTY_STATS.with_suffix(".json"), json.dumps(meta, indent=2) + "\n")
     return meta

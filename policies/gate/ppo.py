@@ -17,8 +17,9 @@ from pathlib import Path
 import numpy as np
 import torch
 from torch.distributions import Categorical
-from tqdm import tqdm
 
+from app.atomic import save_atomic
+from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
 from app.sim.config import SimConfig
 from policies.checkpoint_io import jsonable
@@ -109,8 +110,8 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
     episodes = split_episodes(cfg.split)
     pool = GateRolloutPool(cfg.workers)
     t0 = time.time() - state["wall_s"]
-    bar = tqdm(total=cfg.total_steps, initial=state["steps"], unit="step", desc=f"gate lambda_h={cfg.lambda_h}",
-               disable=None, mininterval=5)
+    bar = progress_bar(total=cfg.total_steps, initial=state["steps"], unit="step", desc=f"gate lambda_h={cfg.lambda_h}",
+                       mininterval=5)
     try:
         while state["steps"] < cfg.total_steps:
             # -- rollouts
@@ -172,8 +173,9 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             state["history"].append(log)
             print(json.dumps(log), flush=True)
             bar.update(n)
-            torch.save({"gate": gate.state_dict(), "opt": opt.state_dict(), "rng": rng.bit_generator.state,
-                        "state": state}, ckpt)
+            resume_ck = {"gate": gate.state_dict(), "opt": opt.state_dict(), "rng": rng.bit_generator.state,
+                         "state": state}
+            save_atomic(ckpt, lambda f, ck=resume_ck: torch.save(ck, f))
     finally:
         bar.close()
         pool.close()

@@ -15,15 +15,19 @@ from __future__ import annotations
 import csv
 import hashlib
 import json
+import logging
 import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 from app import metrics
+from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.episode import EpisodeRun
 from app.policy_api import Observation, Proposal, StepContext
+from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many, select_episodes
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
@@ -32,6 +36,8 @@ from app.sim.env import PointNavEnv
 from policies.gate.checkpoint import default_gate_path
 from policies.gate.gates import NOVELTY_STATS, NoveltyGate
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+
+log = logging.getLogger(__name__)
 
 LAMBDAS = (0.0, 0.5, 1.0)
 RANDOM_RATES = (0.1, 0.25, 0.45, 0.7)
@@ -60,19 +66,28 @@ class Row:
     summary: dict
 
 
-def _run(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path) -> Row:
+def _run(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path,
+         bar: tqdm) -> Row:
+    """One row's run, or its cached result; ``bar`` (the bar over all the table's runs)
+    ticks either way."""
     folder = out / "runs" / name
     spec_file = folder / "spec.json"
     spec = {"agent": "nav", "gate": gate, "episodes": episodes, "seed": seed,
             "nav_sha1": hashlib.sha1(DEFAULT_CHECKPOINT.read_bytes()).hexdigest()}
     if gate.startswith("learned:"):  # a retrained checkpoint must not reuse the old run
         spec["checkpoint_sha1"] = hashlib.sha1(Path(gate.split(":")[1]).read_bytes()).hexdigest()
+    bar.set_postfix_str(name, refresh=False)
     if spec_file.exists() and json.loads(spec_file.read_text()) == spec and (folder / "summary.json").exists():
+        log.debug("%s: cached in %s", name, folder)
+        bar.update(1)
         return Row(name, gate, json.loads((folder / "summary.json").read_text()))
-    _, summary = run_many(pool, episodes, seed, RunSpec("nav", gate, SimConfig()), folder, workers=workers)
-    spec_file.write_text(json.dumps(spec))
-    print(f"{name:>24}  success {summary['success']:.3f}  spl {summary['spl']:.3f}  "
-          f"interaction {summary['interaction_rate']:.3f}", flush=True)
+    with progress_bar(total=episodes, desc=name, leave=False) as episodes_bar:
+        _, summary = run_many(pool, episodes, seed, RunSpec("nav", gate, SimConfig()), folder, workers=workers,
+                              progress=episode_progress(episodes_bar))
+    write_text_atomic(spec_file, json.dumps(spec))  # last: it marks the run as complete
+    log.info(f"{name:>24}  success {summary['success']:.3f}  spl {summary['spl']:.3f}  "
+             f"interaction {summary['interaction_rate']:.3f}")
+    bar.update(1)
     return Row(name, gate, summary)
 
 
@@ -136,7 +151,7 @@ def _cached_thresholds(path: Path) -> dict[str, list[float]]:
         if saved.get("key") == key:
             return saved["thresholds"]
     thresholds = calibrate_thresholds()
-    path.write_text(json.dumps({"key": key, "thresholds": thresholds}, indent=2) + "\n")
+    write_text_atomic(path, json.dumps({"key": key, "thresholds": thresholds}, indent=2) + "\n")
     return thresholds
 
 
@@ -148,14 +163,26 @@ def _interpolate(points: list[tuple[float, float]], rate: float) -> float:
     return float(np.interp(rate, xs, ys))
 
 
+def _run_count(sweeps: bool) -> int:
+    """How many runs the table makes (the sweeps assume every threshold family is set)."""
+    if not sweeps:
+        return 1 + len(LAMBDAS)
+    return 1 + len(LAMBDAS) + (MATCHED_DRAWS - 1) + MATCHED_DRAWS + len(RANDOM_RATES) + 2 * len(TARGET_RATES)
+
+
 def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), sweeps: bool = True) -> dict:
+    with progress_bar(total=_run_count(sweeps), desc="table1 runs", unit="run") as bar:
+        return _build_table1(split, episodes, seed, workers, out, sweeps, bar)
+
+
+def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path, sweeps: bool, bar: tqdm) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     pool = split_episodes(split)
-    baseline = _run("autonomous", "never", pool, episodes, seed, workers, out)
+    baseline = _run("autonomous", "never", pool, episodes, seed, workers, out, bar)
     base_success = baseline.summary["success"]
     learned = [_run(f"learned-lh{lam:g}", f"learned:{_shown(default_gate_path(lam))}", pool, episodes, seed, workers,
-                    out) for lam in LAMBDAS]
+                    out, bar) for lam in LAMBDAS]
     # -- Table I
     table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,
               "interaction_rate": baseline.summary["interaction_rate"], "xi": ""}]
@@ -164,7 +191,7 @@ def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers
         table.append({"lambda_h": lam, "spl": s["spl"], "success": s["success"],
                       "interaction_rate": s["interaction_rate"],
                       "xi": metrics.efficiency(s["success"], base_success, s["interaction_rate"])})
-    with (out / "table1.csv").open("w", newline="") as f:
+    with atomic_write(out / "table1.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=["lambda_h", "spl", "success", "interaction_rate", "xi"])
         w.writeheader()
         for r in table:
@@ -177,9 +204,9 @@ def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers
               f"{table[0]['interaction_rate']:.3f} | — |")
     result = {"split": split, "episodes": episodes, "seed": seed, "table": table, "table_md": "\n".join(md)}
     if sweeps:
-        result.update(_pareto(pool, episodes, seed, workers, out, baseline, learned))
-    (out / "table1.md").write_text(result["table_md"] + "\n\n" + result.get("comparison_md", "") + "\n")
-    (out / "table1.json").write_text(json.dumps(result, indent=2, default=float) + "\n")
+        result.update(_pareto(pool, episodes, seed, workers, out, baseline, learned, bar))
+    write_text_atomic(out / "table1.md", result["table_md"] + "\n\n" + result.get("comparison_md", "") + "\n")
+    write_text_atomic(out / "table1.json", json.dumps(result, indent=2, default=float) + "\n")
     return result
 
 
@@ -196,26 +223,28 @@ def _draw_list(rows: list[Row]) -> list[dict]:
             for r in rows]
 
 
-def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row]) -> dict:
+def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row], bar: tqdm) -> dict:
     # The comparison at the learned lambda_h = 0.5 gate's own interaction rate comes first.
     mid_row = learned[LAMBDAS.index(0.5)]
     learned_draws = [mid_row] + [_run(f"learned-lh0.5-draw{k}", f"{mid_row.gate}:draw={k}", pool, episodes, seed,
-                                      workers, out) for k in range(1, MATCHED_DRAWS)]
+                                      workers, out, bar) for k in range(1, MATCHED_DRAWS)]
     rate = _mean(learned_draws, "interaction_rate")
     p = f"{rate:.3f}"  # the random gate's probability, as its spec and the table print it
     random_draws = [_run("random-matched" if k == 0 else f"random-matched-draw{k}",
-                         f"random:{p}" if k == 0 else f"random:{p}:draw={k}", pool, episodes, seed, workers, out)
+                         f"random:{p}" if k == 0 else f"random:{p}:draw={k}", pool, episodes, seed, workers, out, bar)
                     for k in range(MATCHED_DRAWS)]
     thresholds = _cached_thresholds(out / "thresholds.json")
+    bar.total -= 2 * len(TARGET_RATES) - sum(len(v) for v in thresholds.values())  # novelty may be unset
+    bar.refresh()
     curves: dict[str, list[tuple[float, float, str]]] = {"random": [], "entropy": [], "novelty": []}
     curves["random"].append((_mean(random_draws, "interaction_rate"), _mean(random_draws, "success"),
                              f"random:{p} (mean of {MATCHED_DRAWS} draws)"))
     for q in RANDOM_RATES:
-        r = _run(f"random-{q:g}", f"random:{q:g}", pool, episodes, seed, workers, out)
+        r = _run(f"random-{q:g}", f"random:{q:g}", pool, episodes, seed, workers, out, bar)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     for kind in ("entropy", "novelty"):
         for t in thresholds.get(kind, []):
-            r = _run(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out)
+            r = _run(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out, bar)
             curves[kind].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     comparison = {
         "draws": MATCHED_DRAWS,
@@ -237,7 +266,7 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
             f"{comparison['random_matched']['success']:.3f} | {_each(random_draws, 'success')} |"),
            _sweep_line("entropy", rate, comparison["entropy_interpolated_success"], curves["entropy"]) + " — |",
            _sweep_line("novelty", rate, comparison["novelty_interpolated_success"], curves["novelty"]) + " — |"]
-    with (out / "pareto.csv").open("w", newline="") as f:
+    with atomic_write(out / "pareto.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["family", "gate", "interaction_rate", "success"])
         w.writerow(["autonomous", "never", baseline.summary["interaction_rate"], baseline.summary["success"]])
@@ -282,5 +311,5 @@ def _plot(path: Path, baseline: Row, learned: list[Row], curves) -> None:
     ax.legend(loc="lower right", fontsize=8)
     ax.set_title("Success against interaction rate (val)")
     fig.tight_layout()
-    fig.savefig(path)
+    save_atomic(path, lambda f: fig.savefig(f, format="png"))
     plt.close(fig)

@@ -12,10 +12,10 @@ from pathlib import Path
 
 from policies.checkpoint_io import CheckpointError, read_tagged, write_tagged
 from policies.nav.network import NavNetConfig, NavPolicy
+from policies.resources import CHECKPOINTS
 
 FORMAT = "askhelp-nav/1"
-REPO = Path(__file__).resolve().parents[2]
-DEFAULT_CHECKPOINT = REPO / "policies" / "checkpoints" / "nav.pt"
+DEFAULT_CHECKPOINT = CHECKPOINTS / "nav.pt"
 
 __all__ = ["CheckpointError", "DEFAULT_CHECKPOINT", "load_checkpoint", "save_checkpoint"]
 

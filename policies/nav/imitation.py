@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 import torch
 from torch.nn import functional as F
-from tqdm import tqdm
 
+from app.atomic import save_atomic, write_text_atomic
+from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
 from app.sim.config import SimConfig
 from policies.checkpoint_io import jsonable
@@ -147,7 +148,7 @@ def train_epochs(policy: NavPolicy, opt: torch.optim.Optimizer, data: list[Traje
     for epoch in range(epochs):
         batches = _batches(data, cfg.frames_per_batch, rng)
         losses, accs = [], []
-        bar = tqdm(batches, desc=f"{label} epoch {epoch + 1}/{epochs}", unit="batch", disable=None, mininterval=2)
+        bar = progress_bar(batches, desc=f"{label} epoch {epoch + 1}/{epochs}", unit="batch", mininterval=2)
         for idx in bar:
             batch = _pad([data[i] for i in idx])
             batch = (photometric_augment(batch[0], rng, cfg.augment),) + batch[1:]
@@ -169,7 +170,7 @@ def train_epochs(policy: NavPolicy, opt: torch.optim.Optimizer, data: list[Traje
 
 def _rollouts(policy, episodes, beta, cfg: ImitationConfig, rng, label: str) -> list[Trajectory]:
     seeds = [int(s) for s in rng.integers(0, 2**31 - 1, len(episodes))]
-    bar = tqdm(total=len(episodes), desc=label, unit="ep", disable=None, mininterval=2)
+    bar = progress_bar(total=len(episodes), desc=label, unit="ep", mininterval=2)
     trajs = collect(episodes, seeds, policy, beta, cfg.sim, cfg.max_rollout_steps, cfg.workers, cfg.num_envs,
                     progress=bar.update)
     bar.close()
@@ -195,13 +196,14 @@ def run_imitation(cfg: ImitationConfig, resume: bool = True, stage: str = "all",
     wall_before = state.get("wall_s", 0.0)
 
     def save_stage(name: str, data: list[Trajectory]) -> None:
-        torch.save({"policy": policy.state_dict(), "opt": opt.state_dict(), "rng": rng.bit_generator.state},
-                   work / f"{name}.pt")
-        with (work / "dataset.pkl").open("wb") as f:
-            pickle.dump(data, f, protocol=pickle.HIGHEST_PROTOCOL)
+        # Each file is replaced atomically and state.json last: a run killed while saving
+        # resumes from the previous stage's complete files.
+        stage_ck = {"policy": policy.state_dict(), "opt": opt.state_dict(), "rng": rng.bit_generator.state}
+        save_atomic(work / f"{name}.pt", lambda f: torch.save(stage_ck, f))
+        save_atomic(work / "dataset.pkl", lambda f: pickle.dump(data, f, protocol=pickle.HIGHEST_PROTOCOL))
         state["done"].append(name)
         state["wall_s"] = wall_before + time.time() - t_start
-        state_path.write_text(json.dumps(state, indent=2))
+        write_text_atomic(state_path, json.dumps(state, indent=2))
 
     def load_stage(name: str) -> list[Trajectory]:
         ck = torch.load(work / f"{name}.pt", weights_only=False)

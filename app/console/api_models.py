@@ -1,0 +1,100 @@
+"""What the console's routes answer, declared so the OpenAPI document tells the truth.
+
+Generated clients and tools such as schemathesis trust the document: every status code
+and content type a route can answer is listed here once and attached to the routes.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi.responses import Response
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class ActionReceipt(BaseModel):
+    accepted: str
+    recorded: bool = Field(description="the step it caused is committed to the recording")
+    step: int | None = Field(None, description="that step's number in the episode")
+    detail: str = ""
+
+
+class Health(BaseModel):
+    status: str
+    session: str
+    session_status: str
+
+
+class ConsoleState(BaseModel):
+    """The live session as the page sees it (the WebSocket pushes the same object). The
+    episode fields are present only while an episode is being played."""
+
+    model_config = ConfigDict(extra="allow")
+    session_id: str
+    status: str = Field(description="idle, running, paused, finished or stopped")
+    pause_reason: str | None = None
+    mode: str = Field(description="help or autonomous")
+    help_requested: bool
+    episode_number: int
+    episodes_total: int
+    participant: str
+    protocol: str
+    condition: str
+    block: int
+    attempt: int
+    agent: str
+    gate: str
+    operators: int
+    step_rate_hz: float
+    frame_seq: int
+    last_episode: dict[str, Any] | None = None
+    error: str | None = None
+    episode_id: str | None = None
+    position: list[float] | None = Field(None, description="metres, world frame")
+    heading_deg: float | None = None
+    goal: list[float] | None = Field(None, description="metres, world frame")
+    distance_to_goal: float | None = Field(None, description="metres, from the robot's GPS+compass sensor")
+    steps: int | None = None
+    human_steps: int | None = None
+    interaction_rate: float | None = None
+
+
+class CSVResponse(Response):
+    media_type = "text/csv"
+
+
+class PNGResponse(Response):
+    media_type = "image/png"
+
+
+class JPEGResponse(Response):
+    media_type = "image/jpeg"
+
+
+_ERROR_TEXT = {
+    400: "the request body could not be read",
+    401: "driving needs the token printed when the console started",
+    403: "the request came from a page of another origin",
+    404: "no such resource",
+    409: "the session is not in a state that allows this",
+}
+
+
+_ERROR_BODY = {"application/json": {"schema": {"title": "ErrorDetail", "type": "object", "required": ["detail"],
+                                              "properties": {"detail": {"type": "string"}}}}}
+
+
+def ERRORS(*codes: int, **texts: str) -> dict[int | str, dict[str, Any]]:
+    """``responses=`` for a route: each code with its JSON error body, whatever the
+    route's own media type (an image route's 404 is still JSON); ``texts``
+    (``e409="..."``) override the default description."""
+    return {code: {"description": texts.get(f"e{code}", _ERROR_TEXT[code]), "content": _ERROR_BODY}
+            for code in codes}
+
+
+def csv_response(text: str, filename: str) -> CSVResponse:
+    return CSVResponse(text, headers={"content-disposition": f"attachment; filename={filename}"})
+
+
+STATE: dict[str, Any] = {"response_model": ConsoleState, "response_model_exclude_unset": True}
+"""Route arguments for answering the state: keys the session does not report stay absent."""
