@@ -446,7 +446,7 @@ def table1(
     sweeps: bool = typer.Option(True, help="also sweep the random, entropy and novelty gates (Pareto plot)"),
 ) -> None:
     """The paper's Table I from the committed checkpoints, plus the Pareto plot."""
-    from policies.gate.table1 import build_table1
+    from app.experiments.table1 import build_table1
 
     try:
         result = build_table1(split, episodes, seed, workers, out, sweeps)

@@ -10,63 +10,14 @@ drive the very same code.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass
 
 from app import metrics
 from app.policy_api import Agent, Helper, HelpGate, Observation, Proposal, StepContext
+from app.records import EpisodeRecord, StepRecord
 from app.scenarios.loader import Episode
 from app.sim.config import Action
 from app.sim.env import PointNavEnv
-
-
-@dataclass(frozen=True)
-class StepRecord:
-    step: int
-    x: float
-    y: float
-    heading: float
-    action: str
-    actor: str  # "agent" or "human" (the helper, scripted or real)
-    help_requested: bool
-    collided: bool
-    distance_to_goal: float
-    reward: float
-
-
-@dataclass
-class EpisodeRecord:
-    """One finished episode, with every per-episode metric the runner writes."""
-
-    episode_id: str
-    scenario: str
-    split: str
-    seed: int
-    agent: str
-    gate: str
-    helper: str
-    success: bool = False
-    spl: float = 0.0
-    steps: int = 0
-    agent_steps: int = 0
-    human_steps: int = 0
-    interaction_rate: float = 0.0
-    help_requests: int = 0
-    geodesic_distance: float = 0.0
-    path_length: float = 0.0
-    final_distance: float = 0.0
-    collisions: int = 0
-    called_stop: bool = False
-    start_x: float = 0.0
-    start_y: float = 0.0
-    goal_x: float = 0.0
-    goal_y: float = 0.0
-    trajectory: list[StepRecord] = field(default_factory=list, repr=False)
-
-    def row(self) -> dict:
-        """The CSV row: every field but the per-step trajectory."""
-        d = asdict(self)
-        d.pop("trajectory")
-        return d
 
 
 @dataclass(frozen=True)

@@ -7,9 +7,10 @@ which feeds its actions into the same step loop.
 
 from __future__ import annotations
 
-from app.expert import ShortestPathExpert, navgrid_for
+from app.expert import ShortestPathExpert
 from app.policy_api import Observation, StepContext
 from app.scenarios.loader import Episode
+from app.scenarios.navgrid import navgrid_for
 from app.sim.config import Action, SimConfig
 
 

@@ -17,42 +17,17 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-import numpy as np
-
 from app import metrics
 from app.agents import build_agent
 from app.atomic import atomic_write, write_text_atomic
-from app.episode import EpisodeRecord, run_episode
+from app.episode import run_episode
 from app.gates import build_gate
 from app.helpers import ExpertHelper
-from app.scenarios.loader import Episode, ScenarioError
+from app.records import CSV_COLUMNS, EpisodeRecord
+from app.scenarios.loader import Episode
+from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
-
-CSV_COLUMNS = [
-    "episode_id", "scenario", "split", "success", "spl", "steps", "agent_steps", "human_steps",
-    "interaction_rate", "help_requests", "geodesic_distance", "path_length", "final_distance",
-    "collisions", "called_stop", "gate", "agent", "helper", "seed",
-    "start_x", "start_y", "goal_x", "goal_y",
-]
-
-
-def select_episodes(episodes: Sequence[Episode], n: int, seed: int) -> list[tuple[Episode, int]]:
-    """``n`` (episode, episode seed) pairs: a seeded shuffle, cycled if ``n`` exceeds the pool."""
-    if not episodes:
-        raise ScenarioError("no episodes to run")
-    rng = np.random.default_rng(seed)
-    out: list[tuple[Episode, int]] = []
-    while len(out) < n:
-        for idx in rng.permutation(len(episodes)):
-            if len(out) == n:
-                break
-            out.append((episodes[idx], len(out)))
-    return [(ep, episode_seed(seed, i)) for ep, i in out]
-
-
-def episode_seed(run_seed: int, index: int) -> int:
-    return int(np.random.SeedSequence([run_seed, index]).generate_state(1)[0])
 
 
 @dataclass(frozen=True)

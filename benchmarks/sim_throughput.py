@@ -24,8 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
-from app.expert import ShortestPathExpert, navgrid_for
+from app.expert import ShortestPathExpert
 from app.scenarios.bundled import pooled_episodes, split_path
+from app.scenarios.navgrid import navgrid_for
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 

@@ -137,7 +137,8 @@ class ScriptedOperator:
         self.receipts: list[dict] = []
 
     def _expert(self, episode_id: str):
-        from app.expert import ShortestPathExpert, navgrid_for
+        from app.expert import ShortestPathExpert
+        from app.scenarios.navgrid import navgrid_for
         from app.sim.config import SimConfig
 
         if episode_id not in self._experts:

@@ -12,8 +12,10 @@ from app.agents import build_agent
 from app.episode import EpisodeRun, run_episode
 from app.gates import build_gate
 from app.helpers import ExpertHelper
-from app.runner import CSV_COLUMNS, RunSpec, run_many, select_episodes
+from app.records import CSV_COLUMNS
+from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes, split_path
+from app.scenarios.sampling import select_episodes
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 

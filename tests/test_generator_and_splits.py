@@ -7,10 +7,10 @@ import math
 import gymnasium as gym
 import pytest
 
-from app.expert.navgrid import NavGrid
 from app.scenarios.bundled import split_episodes, split_path
 from app.scenarios.generator import generate_split
 from app.scenarios.loader import load_scenarios
+from app.scenarios.navgrid import NavGrid
 from app.scenarios.validate import validate_path
 
 

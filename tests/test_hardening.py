@@ -89,7 +89,7 @@ import sys
 import time
 
 from app.console.store import SessionStore
-from app.episode import EpisodeRecord, StepRecord
+from app.records import EpisodeRecord, StepRecord
 
 store = SessionStore(sys.argv[1])
 store.start_session("s1", "small-flat", "expert", "always", participant="p1")
@@ -234,8 +234,8 @@ starts it, as a scenario edited by hand can."""
 
 
 def test_session_loop_error_is_logged_with_traceback_and_shown(tmp_path):
-    from app.runner import select_episodes
     from app.scenarios.loader import load_scenario
+    from app.scenarios.sampling import select_episodes
 
     scenario = tmp_path / "walled-goal.yaml"
     scenario.write_text(BROKEN)

@@ -10,7 +10,7 @@ import shutil
 
 import pytest
 
-from policies.gate.table1 import LAMBDAS, MATCHED_DRAWS, build_table1
+from app.experiments.table1 import LAMBDAS, MATCHED_DRAWS, build_table1
 
 
 @pytest.fixture(scope="module")

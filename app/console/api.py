@@ -10,7 +10,6 @@ import asyncio
 import json
 import secrets
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
@@ -24,46 +23,15 @@ from pydantic import BaseModel, ConfigDict, Field
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, Health, csv_response
+from app.console.context import ConsoleContext
 from app.console.session import ActionTicket, ConsoleSession, NotInHelpMode, SessionNotRunning
 from app.console.store import episodes_csv
-from app.console.web_guard import LOOPBACK_NAMES, SAFE_METHODS, OriginPolicy
+from app.console.web_guard import SAFE_METHODS
 from app.resources import static_dir
 from app.sim.config import Action
 
 STATIC = static_dir()
 MAX_WS_MESSAGE = 4096
-
-
-@dataclass
-class ConsoleContext:
-    """What the routes share: the live session (the coordinator may replace it), the
-    viser port for the page, and the driving token."""
-
-    session: ConsoleSession
-    viser_port: int
-    token: str | None  # None: loopback, no token needed
-    on_new_session: Callable[[ConsoleSession], None] | None = None
-    operators: int = 0
-    hosts: tuple[str, ...] = LOOPBACK_NAMES
-    """The ``Host`` names served (DNS rebinding guard)."""
-    origins: OriginPolicy = field(default_factory=OriginPolicy)
-
-    def replace_session(self, session: ConsoleSession) -> None:
-        old = self.session
-        for _ in range(self.operators):
-            session.operator_joined()
-        self.session = session
-        if self.on_new_session:
-            self.on_new_session(session)
-        old.close()
-
-    def operator_joined(self) -> None:
-        self.operators += 1
-        self.session.operator_joined()
-
-    def operator_left(self) -> None:
-        self.operators = max(0, self.operators - 1)
-        self.session.operator_left()
 
 
 class ActionBody(BaseModel):

@@ -20,6 +20,7 @@ from fastapi.responses import FileResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
+from app.console.context import ConsoleContext
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
 from app.console.session import ConsoleSession, SessionNotRunning
 from app.console.store import episodes_csv, steps_csv
@@ -52,7 +53,7 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
     return {p.stem: p for p in sorted(folder.glob("*.yaml"))} if folder.is_dir() else {}
 
 
-def create_coordinator_router(ctx, require_driver: Callable, make_session: Callable[[Path, str], ConsoleSession],
+def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable, make_session: Callable[[Path, str], ConsoleSession],
                               studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
     """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
     r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],

@@ -10,7 +10,8 @@ from pathlib import Path
 
 import uvicorn
 
-from app.console.api import ConsoleContext, create_app
+from app.console.api import create_app
+from app.console.context import ConsoleContext
 from app.console.session import ConsoleSession, ConsoleSettings, SessionNotRunning, plain_plan
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI

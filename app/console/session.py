@@ -23,13 +23,14 @@ import numpy as np
 
 from app.agents import build_agent
 from app.console.store import SessionStore
-from app.episode import EpisodeRun, StepRecord
+from app.episode import EpisodeRun
 from app.gates import build_gate
-from app.runner import select_episodes
+from app.records import StepRecord
 from app.scenarios.loader import Episode
-from app.studies.protocol import PlanItem
+from app.scenarios.sampling import select_episodes
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
+from app.studies.protocol import PlanItem
 
 log = logging.getLogger(__name__)
 

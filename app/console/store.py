@@ -32,8 +32,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from app.atomic import write_text_atomic
-from app.episode import EpisodeRecord, StepRecord
-from app.runner import CSV_COLUMNS
+from app.records import CSV_COLUMNS, EpisodeRecord, StepRecord
 
 log = logging.getLogger(__name__)
 

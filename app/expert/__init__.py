@@ -1,6 +1,6 @@
-"""Geodesic planning on an occupancy grid, and the shortest-path expert built on it."""
+"""The shortest-path expert (the paper's simulated human), planning on the scene's
+geodesic grid (:mod:`app.scenarios.navgrid`)."""
 
-from app.expert.navgrid import GeodesicField, NavGrid, navgrid_for
 from app.expert.shortest_path import ShortestPathExpert
 
-__all__ = ["GeodesicField", "NavGrid", "ShortestPathExpert", "navgrid_for"]
+__all__ = ["ShortestPathExpert"]

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from app.expert.navgrid import GeodesicField, NavGrid
+from app.scenarios.navgrid import GeodesicField, NavGrid
 from app.sim.config import Action, SimConfig
 
 _FORWARD_TOLERANCE = 0.01  # prefer going straight unless turning wins by more than this (cost units ~ metres)

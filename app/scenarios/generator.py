@@ -22,9 +22,9 @@ import numpy as np
 import yaml
 from scipy.ndimage import label
 
-from app.expert.navgrid import NavGrid
 from app.scenarios.geometry import Circle, Rect, obstacle_footprint
 from app.scenarios.loader import parse_scenario
+from app.scenarios.navgrid import NavGrid
 from app.scenarios.schema import FORMAT_ID, SceneSpec
 from app.scenarios.styles import STYLES, Style
 

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
-from app.expert.navgrid import NavGrid
 from app.scenarios.geometry import scene_footprints
 from app.scenarios.loader import Scenario, ScenarioError, load_scenario, scenario_files
+from app.scenarios.navgrid import NavGrid
 
 
 def _blocker(scenario: Scenario, point: tuple[float, float]) -> str:

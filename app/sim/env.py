@@ -19,8 +19,8 @@ import numpy as np
 from gymnasium import spaces
 
 from app import metrics
-from app.expert.navgrid import GeodesicField, NavGrid, navgrid_for
 from app.scenarios.loader import Episode, ScenarioError
+from app.scenarios.navgrid import GeodesicField, NavGrid, navgrid_for
 from app.sim.config import Action, SimConfig
 from app.sim.simulator import Simulator
 

@@ -174,8 +174,8 @@ def _check_specs(path: Path, model: ProtocolFile) -> None:
 
 
 def parse_protocol(text: str, path: Path) -> Protocol:
-    from app.runner import select_episodes
     from app.scenarios.bundled import pooled_episodes
+    from app.scenarios.sampling import select_episodes
 
     data = parse_yaml(text, path, StudyError)
     if not isinstance(data, dict):
@@ -201,7 +201,7 @@ def parse_protocol(text: str, path: Path) -> Protocol:
         missing = [i for i in model.episodes if i not in by_id]
         if missing:
             raise StudyError(f"{path}: episodes: not in {model.scenario}: {', '.join(missing)}")
-        from app.runner import episode_seed
+        from app.scenarios.sampling import episode_seed
 
         chosen = [(by_id[i], episode_seed(model.seed, k)) for k, i in enumerate(model.episodes)]
     return Protocol(model, path, scenario_path, tuple(chosen))

@@ -10,9 +10,9 @@ from app.atomic import write_text_atomic
 from app.episode import EpisodeRun
 from app.policy_api import Observation, Proposal, StepContext
 from app.progress import progress_bar
-from app.runner import select_episodes
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
+from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from policies.gate.gates import NOVELTY_STATS, fit_novelty_stats

@@ -18,8 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from app.expert import ShortestPathExpert, navgrid_for
+from app.expert import ShortestPathExpert
 from app.scenarios.loader import Episode
+from app.scenarios.navgrid import navgrid_for
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 from policies.nav.network import NUM_ACTIONS, NavNetConfig, NavPolicy

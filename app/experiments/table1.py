@@ -28,9 +28,10 @@ from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.episode import EpisodeRun
 from app.policy_api import Observation, Proposal, StepContext
 from app.progress import episode_progress, progress_bar
-from app.runner import RunSpec, run_many, select_episodes
+from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
+from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from policies.gate.checkpoint import default_gate_path

@@ -1,0 +1,72 @@
+"""What one episode leaves behind: its per-step and per-episode records.
+
+These are plain data with no simulator or policy attached, so the recording store,
+the CSV writers and the tables read them without importing the step loop.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import ClassVar
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    step: int
+    x: float
+    y: float
+    heading: float
+    action: str
+    actor: str  # "agent" or "human" (the helper, scripted or real)
+    help_requested: bool
+    collided: bool
+    distance_to_goal: float
+    reward: float
+
+
+@dataclass
+class EpisodeRecord:
+    """One finished episode, with every per-episode metric the runner writes."""
+
+    episode_id: str
+    scenario: str
+    split: str
+    seed: int
+    agent: str
+    gate: str
+    helper: str
+    success: bool = False
+    spl: float = 0.0
+    steps: int = 0
+    agent_steps: int = 0
+    human_steps: int = 0
+    interaction_rate: float = 0.0
+    help_requests: int = 0
+    geodesic_distance: float = 0.0
+    path_length: float = 0.0
+    final_distance: float = 0.0
+    collisions: int = 0
+    called_stop: bool = False
+    start_x: float = 0.0
+    start_y: float = 0.0
+    goal_x: float = 0.0
+    goal_y: float = 0.0
+    trajectory: list[StepRecord] = field(default_factory=list, repr=False)
+
+    CSV_COLUMNS: ClassVar[tuple[str, ...]] = (
+        "episode_id", "scenario", "split", "success", "spl", "steps", "agent_steps", "human_steps",
+        "interaction_rate", "help_requests", "geodesic_distance", "path_length", "final_distance",
+        "collisions", "called_stop", "gate", "agent", "helper", "seed",
+        "start_x", "start_y", "goal_x", "goal_y",
+    )
+    """The per-episode CSV's columns, in order: every field but the trajectory. The
+    runner's ``episodes.csv``, the console's export and the tables all write these."""
+
+    def row(self) -> dict:
+        """The CSV row: every field but the per-step trajectory."""
+        d = asdict(self)
+        d.pop("trajectory")
+        return d
+
+
+CSV_COLUMNS: list[str] = list(EpisodeRecord.CSV_COLUMNS)
