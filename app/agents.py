@@ -1,17 +1,17 @@
 """Autonomous agents for the headless runner, and the registry that builds them by name.
 
-The learned navigation policy registers itself here from :mod:`policies.nav` when
-it is available, so ``askhelp run --agent nav`` needs no special case.
+The built-ins (``random``, ``expert``) register here; the learned navigation policy is an
+``askhelp.agents`` entry point declared by :mod:`policies` (``nav``), so
+``askhelp run --agent nav`` needs no special case and this module never imports it.
 """
 
 from __future__ import annotations
-
-from collections.abc import Callable
 
 import numpy as np
 
 from app.helpers import ExpertHelper
 from app.policy_api import Agent, Observation, Proposal, StepContext
+from app.registry import Registry
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 
@@ -53,34 +53,15 @@ class ExpertAgent:
         pass
 
 
-AgentFactory = Callable[[str | None, SimConfig], Agent]
-_AGENTS: dict[str, AgentFactory] = {
-    "random": lambda arg, cfg: RandomAgent(cfg),
-    "expert": lambda arg, cfg: ExpertAgent(cfg),
-}
-
-
-def register_agent(name: str, factory: AgentFactory) -> None:
-    _AGENTS[name] = factory
+AGENTS: Registry[SimConfig, Agent] = Registry("agent", "askhelp.agents")
+AGENTS.register("random", lambda arg, cfg: RandomAgent(cfg))
+AGENTS.register("expert", lambda arg, cfg: ExpertAgent(cfg))
 
 
 def agent_names() -> list[str]:
-    _load_plugins()
-    return sorted(_AGENTS)
-
-
-def _load_plugins() -> None:
-    try:  # the learned navigation policy, when the policies package provides it
-        import policies.nav.agent  # noqa: F401
-    except ImportError:
-        pass
+    return AGENTS.names()
 
 
 def build_agent(spec: str, config: SimConfig) -> Agent:
     """Build an agent from ``NAME`` or ``NAME:ARG`` (e.g. ``nav:path/to/ckpt.pt``)."""
-    name, _, arg = spec.partition(":")
-    if name not in _AGENTS:
-        _load_plugins()
-    if name not in _AGENTS:
-        raise ValueError(f"unknown agent {spec!r}; choose from {', '.join(agent_names())}")
-    return _AGENTS[name](arg or None, config)
+    return AGENTS.build(spec, config)

@@ -17,8 +17,13 @@ from typing import Optional
 
 import typer
 
+from app.cli_options import Given, options_from
+from app.console.settings import ConsoleOptions
 from app.logs import LEVELS, log_file_beside, setup_logging
 from app.scenarios.loader import ScenarioError
+from app.sim.config import SimConfig
+from policies.gate.ppo_config import GatePPOConfig
+from policies.nav.imitation_config import ImitationConfig
 
 log = logging.getLogger(__name__)
 
@@ -54,19 +59,22 @@ def run(
     split: Optional[str] = typer.Option(None, help="bundled split: train, val or transfer"),
     scenario: Optional[Path] = typer.Option(None, help="a scenario file or folder (instead of --split)"),
     agent: str = typer.Option("expert", help="expert, random, nav[:CKPT]"),
-    gate: str = typer.Option("never", help="never, always, random:P, and the learned/uncertainty gates"),
+    gate: str = typer.Option("never", help="never, always, random:P, stuck:K, the learned/uncertainty gates, "
+                                           "or default (the console's gate with its takeover settings)"),
+    takeover: Optional[str] = typer.Option(None, help="per-step (the paper's; default) or "
+                                                      "sustained[:min=N,after=K,match=M]"),
     episodes: int = typer.Option(100, min=1, help="how many episodes (the pool is cycled if smaller)"),
     seed: int = typer.Option(0, help="same seed, same episodes and same randomness"),
     out: Optional[Path] = typer.Option(None, help="folder for episodes.csv and summary.json"),
     workers: int = typer.Option(1, min=1, help="processes to spread episodes over"),
-    rgb_size: int = typer.Option(64, min=16, max=512, help="policy camera resolution (square)"),
-    max_steps: int = typer.Option(500, min=1, help="step limit per episode"),
+    rgb_size: int = typer.Option(SimConfig.rgb_width, min=16, max=512, help="policy camera resolution (square)"),
+    max_steps: int = typer.Option(SimConfig.max_episode_steps, min=1, help="step limit per episode"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from app.progress import episode_progress, progress_bar
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import pooled_episodes, split_path
-    from app.sim.config import SimConfig
+    from app.takeover import TakeoverConfig
 
     if (split is None) == (scenario is None):
         _fail("give exactly one of --split NAME or --scenario PATH")
@@ -77,8 +85,13 @@ def run(
         from app.agents import build_agent
         from app.gates import build_gate
 
+        if gate == "default":
+            from app.console.settings import default_policies
+
+            _, gate, default_takeover = default_policies()
+            takeover = takeover or default_takeover
         build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
-        spec = RunSpec(agent, gate, config)
+        spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"))
         with progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
             _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar))
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
@@ -90,41 +103,22 @@ def run(
 
 
 @app.command()
-def console(
-    scenario: Optional[Path] = typer.Option(None, help="scenario file or folder (default: the 14 fixed transfer episodes)"),
-    split: Optional[str] = typer.Option(None, help="a bundled split instead of --scenario"),
-    agent: Optional[str] = typer.Option(None, help="default: the shipped nav policy (expert if none)"),
-    gate: Optional[str] = typer.Option(None, help="default: the learned gate (random:0.3 if none)"),
-    host: str = typer.Option("127.0.0.1", help="bind address of both servers; non-loopback needs a token to drive"),
-    port: int = typer.Option(8000, help="FastAPI port (open this one)"),
-    viser_port: int = typer.Option(8080, help="viser port"),
-    db: Path = typer.Option(Path("runs/console.db"), help="SQLite recording"),
-    episodes: Optional[int] = typer.Option(None, min=1, help="how many episodes (default: all in the scenario)"),
-    seed: int = typer.Option(0),
-    step_rate: float = typer.Option(4.0, min=0.2, max=30, help="autonomous steps per second"),
-    token: Optional[str] = typer.Option(None, help="driving token (generated when bound off loopback)"),
-    resume: Optional[str] = typer.Option(None, help="continue a recorded session: its id, or 'latest'"),
-    protocol: Optional[Path] = typer.Option(None, help="a study protocol (scenarios/studies/*.yaml)"),
-    participant: Optional[str] = typer.Option(None, help="participant id (needed with --protocol)"),
-    studies: Optional[Path] = typer.Option(None, help="protocols the coordinator offers (default scenarios/studies)"),
-    allow_origin: list[str] = typer.Option([], help="another origin whose pages may drive (a reverse proxy's "
-                                                    "https://host); repeatable"),
-    allow_host: list[str] = typer.Option([], help="another Host name the console answers to; repeatable"),
-) -> None:
+@options_from(ConsoleOptions, flags={"step_rate_hz": "--step-rate"})
+def console(given: Given[ConsoleOptions]) -> None:
     """The operator console: watch the robot, drive it when it asks for help. It logs to
     stdout and to a file beside the recording (runs/console.db: runs/console.log)."""
-    from app.console.server import ConsoleOptions, serve
+    from app.console.server import serve
     from app.console.session import SessionNotRunning
     from app.console.store import RecordingError
 
-    if scenario is not None and split is not None:
+    opts = given.over(ConsoleOptions())
+    if opts.scenario is not None and opts.split is not None:
         _fail("give at most one of --scenario and --split")
-    if resume and (scenario or split or protocol):
+    if opts.resume and (opts.scenario or opts.split or opts.protocol):
         _fail("--resume continues a recorded session: it takes no --scenario, --split or --protocol")
     try:
-        setup_logging(stream=sys.stdout, log_file=log_file_beside(db))
-        serve(ConsoleOptions(scenario, split, agent, gate, host, port, viser_port, db, episodes, seed, step_rate,
-                             token, resume, protocol, participant, studies, tuple(allow_origin), tuple(allow_host)))
+        setup_logging(stream=sys.stdout, log_file=log_file_beside(opts.db))
+        serve(opts)
     except (ScenarioError, ValueError, OSError, SessionNotRunning, RecordingError) as exc:
         _fail(str(exc))
 
@@ -203,7 +197,6 @@ def evaluate(
     from app.progress import episode_progress, progress_bar
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
-    from app.sim.config import SimConfig
 
     config = SimConfig()
     try:
@@ -243,12 +236,13 @@ def evaluate(
 @scenarios_app.command("validate")
 def scenarios_validate(
     path: Path = typer.Argument(..., help="a scenario file or a folder of them"),
-    agent_radius: float = typer.Option(0.18, help="agent radius used for navigability"),
+    agent_radius: float = typer.Option(SimConfig.agent_radius_m, help="agent radius used for navigability"),
 ) -> None:
     """Check files: format, fields, navigable starts and goals, reachability."""
     from app.scenarios.validate import validate_path
 
-    problems, n_files, n_episodes = validate_path(path, agent_radius)
+    nav = {**SimConfig().navigability(), "agent_radius": agent_radius}
+    problems, n_files, n_episodes = validate_path(path, **nav)
     if problems:
         for p in problems:
             typer.secho(p, fg=typer.colors.RED, err=True)
@@ -269,7 +263,7 @@ def study_validate(
         proto = load_protocol(path)
     except StudyError as exc:
         _fail(str(exc))
-    problems, _, _ = validate_path(proto.scenario_path)
+    problems, _, _ = validate_path(proto.scenario_path, **SimConfig().navigability())
     if problems:
         for p in problems:
             typer.secho(p, fg=typer.colors.RED, err=True)
@@ -296,7 +290,8 @@ def scenarios_generate(
 
     if style not in STYLES:
         _fail(f"unknown style {style!r}; choose from {', '.join(STYLES)}")
-    written = generate_split(style, out, scenes, episodes_per_scene, seed, split_label=split)
+    written = generate_split(style, out, scenes, episodes_per_scene, seed, split_label=split,
+                             **SimConfig().navigability())
     typer.echo(f"wrote {len(written)} scenario file(s) to {out}")
 
 
@@ -305,7 +300,7 @@ def scenarios_bundle(root: Path = typer.Option(Path("scenarios"), help="where th
     """Regenerate the committed train/val/transfer splits exactly as shipped."""
     from app.scenarios.generator import build_bundled_splits
 
-    for name, files in build_bundled_splits(root).items():
+    for name, files in build_bundled_splits(root, **SimConfig().navigability()).items():
         typer.echo(f"{name}: {len(files)} file(s)")
 
 
@@ -314,8 +309,8 @@ def scenarios_snapshot(
     path: Path = typer.Argument(..., help="a scenario file or folder"),
     out: Path = typer.Option(..., help="PNG to write"),
     episode: int = typer.Option(0, min=0, help="index into the pooled episodes"),
-    width: int = typer.Option(640, min=16),
-    height: int = typer.Option(480, min=16),
+    width: int = typer.Option(SimConfig.display_width, min=16),
+    height: int = typer.Option(SimConfig.display_height, min=16),
 ) -> None:
     """Render the egocentric frame at an episode's start (for docs and eyeballing styles)."""
     import math
@@ -341,77 +336,48 @@ def scenarios_snapshot(
 
 
 @train_app.command("nav")
+@options_from(ImitationConfig)
 def train_nav(
-    out: Path = typer.Option(Path("policies/checkpoints/nav.pt"), help="final checkpoint (card written beside it)"),
-    work_dir: Path = typer.Option(Path("runs/train-nav"), help="datasets and per-stage checkpoints"),
+    given: Given[ImitationConfig],
     stage: str = typer.Option("all", help="bc (behaviour cloning only) or all (bc, then the DAgger rounds)"),
     resume: bool = typer.Option(True, help="skip stages already finished in --work-dir"),
-    seed: int = typer.Option(0),
-    workers: int = typer.Option(2, min=1, help="rollout processes"),
-    bc_episodes: int = typer.Option(900, min=1),
-    bc_epochs: int = typer.Option(8, min=1),
-    dagger_rounds: int = typer.Option(2, min=0),
-    dagger_episodes: int = typer.Option(450, min=1),
-    dagger_epochs: int = typer.Option(2, min=1),
-    tiny: bool = typer.Option(False, help="a seconds-long smoke run (tests use it)"),
+    tiny: bool = typer.Option(False, help="a seconds-long smoke run (tests use it); other options still apply"),
 ) -> None:
     """Imitation-learn the navigation policy on the train split (BC, then DAgger)."""
-    from dataclasses import replace as dc_replace
-
-    from policies.nav.imitation import ImitationConfig, run_imitation, tiny_config
+    from policies.nav.imitation import run_imitation, tiny_config
 
     if stage not in ("bc", "all"):
         _fail("--stage must be bc or all")
-    if tiny:
-        cfg = dc_replace(tiny_config(str(work_dir), str(out)), seed=seed)
-    else:
-        cfg = ImitationConfig(out=str(out), work_dir=str(work_dir), seed=seed, workers=workers,
-                              bc_episodes=bc_episodes, bc_epochs=bc_epochs, dagger_rounds=dagger_rounds,
-                              dagger_episodes=dagger_episodes, dagger_epochs=dagger_epochs)
+    base = ImitationConfig()
+    cfg = given.over(tiny_config(base.work_dir, base.out) if tiny else base)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
     record = run_imitation(cfg, resume=resume, stage=stage, command=command)
-    typer.echo(json.dumps({"checkpoint": str(out), "stages": record["stages"],
+    typer.echo(json.dumps({"checkpoint": cfg.out, "stages": record["stages"],
                            "wall_time_s": record["wall_time_s"], "dataset_frames": record["dataset_frames"]}))
 
 
 @train_app.command("gate")
+@options_from(GatePPOConfig, flags={"nav_checkpoint": "--nav"})
 def train_gate_cmd(
-    lambda_h: float = typer.Option(0.5, "--lambda-h", help="interaction penalty weight (Eq. 4)"),
-    total_steps: int = typer.Option(250_000, min=1),
+    given: Given[GatePPOConfig],
     out: Optional[Path] = typer.Option(None, help="default policies/checkpoints/gate-lh<L>.pt"),
     work_dir: Optional[Path] = typer.Option(None, help="default runs/train-gate-lh<L>"),
-    nav: Optional[Path] = typer.Option(None, help="frozen nav checkpoint (default: the shipped one)"),
-    distance_mode: str = typer.Option("cumulative",
-                                      help="cumulative (Eq. 3 as read), per_step (ablation) or progress_sum"),
-    workers: int = typer.Option(2, min=1),
-    seed: int = typer.Option(0),
-    lr: Optional[float] = typer.Option(None, min=0.0, help="Adam step size (default: GatePPOConfig's)"),
-    ent_coef: Optional[float] = typer.Option(None, min=0.0, help="entropy bonus (default: GatePPOConfig's)"),
-    update_epochs: Optional[int] = typer.Option(None, min=1, help="PPO epochs per batch (default: GatePPOConfig's)"),
-    minibatch_size: Optional[int] = typer.Option(None, min=1, help="PPO minibatch (default: GatePPOConfig's)"),
-    resume: bool = typer.Option(True),
-    tiny: bool = typer.Option(False, help="a seconds-long smoke run"),
+    resume: bool = typer.Option(True, help="continue from the last iteration in --work-dir"),
+    tiny: bool = typer.Option(False, help="a seconds-long smoke run; other options still apply"),
 ) -> None:
     """PPO on the paper's reward: learn when to ask for help (train split)."""
-    from dataclasses import replace as dc_replace
-
     from policies.gate.checkpoint import default_gate_path
-    from policies.gate.ppo import GatePPOConfig, tiny_gate_config, train_gate
-    from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+    from policies.gate.ppo import tiny_gate_config, train_gate
 
-    if distance_mode not in ("cumulative", "per_step", "progress_sum"):
+    cfg = given.over(GatePPOConfig())
+    if cfg.distance_mode not in ("cumulative", "per_step", "progress_sum"):
         _fail("--distance-mode must be cumulative, per_step or progress_sum")
-    out = out or default_gate_path(lambda_h)
-    work_dir = work_dir or Path(f"runs/train-gate-lh{lambda_h:g}")
-    nav_path = str(nav or DEFAULT_CHECKPOINT)
+    out = out or default_gate_path(cfg.lambda_h)
+    work_dir = work_dir or Path(f"runs/train-gate-lh{cfg.lambda_h:g}")
     if tiny:
-        cfg = tiny_gate_config(lambda_h, str(work_dir), str(out), nav_path)
+        cfg = given.over(tiny_gate_config(cfg.lambda_h, str(work_dir), str(out), cfg.nav_checkpoint))
     else:
-        cfg = GatePPOConfig(lambda_h=lambda_h, total_steps=total_steps, out=str(out), work_dir=str(work_dir),
-                            nav_checkpoint=nav_path, workers=workers, seed=seed)
-    cfg = dc_replace(cfg, seed=seed, distance_mode=distance_mode)
-    overrides = {"lr": lr, "ent_coef": ent_coef, "update_epochs": update_epochs, "minibatch_size": minibatch_size}
-    cfg = dc_replace(cfg, **{k: v for k, v in overrides.items() if v is not None})
+        cfg = replace(cfg, out=str(out), work_dir=str(work_dir))
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
     try:
         record = train_gate(cfg, resume=resume, command=command)

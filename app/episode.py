@@ -3,8 +3,13 @@
 Each step: the agent proposes, the gate decides whether to ask for help, then
 either the agent's action or the helper's is executed. :class:`EpisodeRun` exposes
 that loop one decision at a time, so the headless runner (helper = expert, called
-inline) and the console (helper = a person, whose action arrives later over HTTP)
-drive the very same code.
+inline), the console (helper = a person, whose action arrives later over HTTP) and
+the gate's PPO rollouts drive the very same code.
+
+With sustained takeovers (:mod:`app.takeover`) a request opens a takeover in which the
+helper acts every step until the helper or the gate hands control back; the agent
+still proposes every step (its memory follows what happened, and the release rule
+compares its proposals with the helper's actions).
 """
 
 from __future__ import annotations
@@ -14,10 +19,12 @@ from dataclasses import dataclass
 
 from app import metrics
 from app.policy_api import Agent, Helper, HelpGate, Observation, Proposal, StepContext
+from app.recent_progress import RecentProgress
 from app.records import EpisodeRecord, StepRecord
 from app.scenarios.loader import Episode
 from app.sim.config import Action
 from app.sim.env import PointNavEnv
+from app.takeover import Takeover, TakeoverConfig
 
 
 @dataclass(frozen=True)
@@ -30,9 +37,14 @@ class EpisodeRun:
     """One episode in progress. Call :meth:`decide`, then :meth:`execute`, until :attr:`done`."""
 
     def __init__(self, env: PointNavEnv, episode: Episode, seed: int, agent: Agent, gate: HelpGate,
-                 helper_name: str = "expert") -> None:
+                 helper_name: str = "expert", takeover: TakeoverConfig | None = None,
+                 scripted_helper: bool = True) -> None:
+        """``scripted_helper``: the helper's release rule applies (headless); a person
+        hands back with :meth:`hand_back` instead."""
         self.env, self.episode, self.seed = env, episode, seed
         self.agent, self.gate = agent, gate
+        self.takeover_config = takeover or TakeoverConfig()
+        self.scripted_helper = scripted_helper
         self.observation: Observation
         self.observation, self.info = env.reset(seed=seed, options={"episode": episode})
         agent.reset(episode, seed)
@@ -41,15 +53,23 @@ class EpisodeRun:
         assert st is not None
         self.record = EpisodeRecord(
             episode_id=episode.episode_id, scenario=episode.scenario, split=episode.split, seed=seed,
-            agent=agent.name, gate=gate.name, helper=helper_name, geodesic_distance=st.geodesic_start,
+            agent=agent.name, gate=gate.name, helper=helper_name, takeover=self.takeover_config.spec(),
+            geodesic_distance=st.geodesic_start,
             start_x=episode.start[0], start_y=episode.start[1], goal_x=episode.goal[0], goal_y=episode.goal[1],
         )
         self._pending: Decision | None = None
         self._previous_asked = False
+        self.recent = RecentProgress()
+        self.recent.start(self.observation["pointgoal_with_gps_compass"])
+        self.open_takeover: Takeover | None = None
+        self.last_released_by: str | None = None
+        """Who ended the most recent takeover (see :data:`app.takeover.RELEASERS`)."""
         self.done = False
 
     def context(self) -> StepContext:
-        return StepContext(self.episode, self.env.config, self.record.steps, self.env.sim.position, self.env.sim.heading)
+        take = self.open_takeover
+        return StepContext(self.episode, self.env.config, self.record.steps, self.env.sim.position,
+                           self.env.sim.heading, recent=self.recent, takeover_steps=take.steps if take else 0)
 
     def decide(self) -> Decision:
         """The agent's proposal and the gate's verdict for the current step (idempotent
@@ -59,9 +79,58 @@ class EpisodeRun:
         if self._pending is None:
             ctx = self.context()
             proposal = self.agent.propose(self.observation, ctx)
-            asked = bool(self.gate.ask(self.observation, proposal, ctx))
+            if not self.takeover_config.sustained:
+                asked = bool(self.gate.ask(self.observation, proposal, ctx))
+            elif self.open_takeover is not None:
+                asked = not self._released(proposal, ctx)
+            else:
+                asked = bool(self.gate.ask(self.observation, proposal, ctx))
+                if asked:
+                    self.open_takeover = Takeover(opened_at=self.record.steps + 1)
             self._pending = Decision(proposal, asked)
         return self._pending
+
+    def _released(self, proposal: Proposal, ctx: StepContext) -> bool:
+        """Whether the open takeover ends before this step (the robot then drives it):
+        the scripted helper's rule first, then the gate's release decision."""
+        take = self.open_takeover
+        assert take is not None
+        cfg = self.takeover_config
+        if self.scripted_helper and take.rule_releases(cfg):
+            self._close_takeover("helper")
+            return True
+        release = getattr(self.gate, "release", None)
+        if release is not None and take.may_release(cfg) and release(self.observation, proposal, ctx):
+            self._close_takeover("gate")
+            return True
+        return False
+
+    def _close_takeover(self, by: str) -> None:
+        rec = self.record
+        if by == "gate":
+            rec.released_by_gate += 1
+        elif by == "helper":
+            rec.released_by_helper += 1
+        else:
+            rec.released_by_end += 1
+        self.open_takeover = None
+        self.last_released_by = by
+
+    def hand_back(self) -> str | None:
+        """The helper hands control back before the next step (the operator's key).
+        Returns why it cannot, or None when it did: the robot drives the next step."""
+        if self.done:
+            return "the episode is over"
+        take = self.open_takeover
+        if take is None:
+            return "no takeover is open: the robot is driving" if self.takeover_config.sustained else \
+                "help is decided step by step here: there is no takeover to hand back"
+        if not take.may_release(self.takeover_config):
+            return f"a takeover lasts at least {self.takeover_config.min_steps} steps"
+        self._close_takeover("helper")
+        if self._pending is not None:  # keep the proposal: the agent must not propose twice
+            self._pending = Decision(self._pending.proposal, False)
+        return None
 
     def execute(self, action: Action | None = None) -> StepRecord:
         """Run the step: the agent's proposal, or ``action`` from the helper when help
@@ -77,14 +146,20 @@ class EpisodeRun:
                 raise ValueError("help was not requested: the agent acts this step")
             taken, actor = decision.proposal.action, "agent"
         self._pending = None
+        if self.open_takeover is not None and actor == "human":
+            self.open_takeover.record(int(taken), int(decision.proposal.action))
         obs, reward, terminated, truncated, info = self.env.step(int(taken))
         self.agent.observe(taken, by_helper=actor == "human")
+        self.recent.update(obs["pointgoal_with_gps_compass"], taken)
         rec = self.record
         rec.steps += 1
         rec.human_steps += actor == "human"
         rec.agent_steps += actor == "agent"
         rec.help_requests += decision.help_requested and not self._previous_asked
+        if not self.takeover_config.sustained and self._previous_asked and not decision.help_requested:
+            self._close_takeover("gate")  # per step: the gate stopped asking
         self._previous_asked = decision.help_requested
+        self._update_rates()
         x, y = info["position"]
         srec = StepRecord(rec.steps, x, y, info["heading"], taken.name.lower(), actor, decision.help_requested,
                           bool(info["collided"]), float(info["distance_to_goal"]), reward)
@@ -105,19 +180,30 @@ class EpisodeRun:
         x, y = self.env.sim.position
         rec.final_distance = math.hypot(self.episode.goal[0] - x, self.episode.goal[1] - y)
         rec.spl = metrics.spl(rec.success, rec.geodesic_distance, rec.path_length)
-        rec.interaction_rate = metrics.interaction_rate(rec.human_steps, rec.steps)
+        if self.open_takeover is not None or (not self.takeover_config.sustained and self._previous_asked):
+            self._close_takeover("end")
+        self._update_rates()
         self.done = True
+
+    def _update_rates(self) -> None:
+        """The per-episode rates, kept current after every step so that an episode ended
+        early (skipped in the console) is recorded with them too."""
+        rec = self.record
+        rec.interaction_rate = metrics.interaction_rate(rec.human_steps, rec.steps)
+        rec.mean_takeover_length = metrics.mean_takeover_length(rec.human_steps, rec.help_requests)
+        rec.operator_seconds = metrics.operator_seconds(rec.help_requests, rec.human_steps)
 
 
 def run_episode(env: PointNavEnv, episode: Episode, seed: int, agent: Agent, gate: HelpGate,
-                helper: Helper, keep_trajectory: bool = False) -> EpisodeRecord:
+                helper: Helper, keep_trajectory: bool = False,
+                takeover: TakeoverConfig | None = None) -> EpisodeRecord:
     """Play one episode to the end with an inline helper.
 
     Given the same episode, seed and policies the result is the same: every source of
     randomness is seeded from ``seed`` at reset.
     """
     helper.reset(episode, seed)
-    run = EpisodeRun(env, episode, seed, agent, gate, helper_name=helper.name)
+    run = EpisodeRun(env, episode, seed, agent, gate, helper_name=helper.name, takeover=takeover)
     while not run.done:
         decision = run.decide()
         run.execute(helper.act(run.observation, run.context()) if decision.help_requested else None)

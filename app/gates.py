@@ -2,8 +2,9 @@
 
 ``never`` is the fully autonomous baseline, ``always`` hands every step to the helper,
 ``random:P`` asks with probability P (``random:P:draw=K``: an independent draw). The
-learned interaction policy and the uncertainty baselines register themselves from
-:mod:`policies.gate`.
+learned interaction policy and the uncertainty baselines are ``askhelp.gates`` entry
+points declared by :mod:`policies` (``learned``, ``entropy``, ``novelty``); this module
+never imports them.
 """
 
 from __future__ import annotations
@@ -13,28 +14,38 @@ from collections.abc import Callable
 import numpy as np
 
 from app.policy_api import HelpGate, Observation, Proposal, StepContext
+from app.registry import Registry
 from app.scenarios.loader import Episode
+from app.seeds import RANDOM_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
 
 
-class NeverGate:
-    name = "never"
+class DecidedGate:
+    """A gate whose decision is made outside it, and which can record what it is shown.
+
+    ``never`` and ``always`` are this gate with a fixed decision. Batched rollouts
+    decide for every slot in one forward pass and set each slot's ``decision`` before
+    its step; calibration and fitting runs drive autonomous episodes and need every
+    proposal the agent makes, which ``record`` is called with at each step."""
+
+    def __init__(self, name: str = "never", decision: bool = False,
+                 record: Callable[[Proposal], None] | None = None) -> None:
+        self.name = name
+        self.decision = decision
+        self.record = record
 
     def reset(self, episode: Episode, seed: int) -> None:
         pass
 
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
-        return False
+        if self.record is not None:
+            self.record(proposal)
+        return self.decision
 
-
-class AlwaysGate:
-    name = "always"
-
-    def reset(self, episode: Episode, seed: int) -> None:
-        pass
-
-    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
-        return True
+    def release(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        """Under sustained takeovers the same decision read the other way: keep the
+        helper driving, or hand back."""
+        return not self.decision
 
 
 class RandomGate:
@@ -53,16 +64,43 @@ class RandomGate:
         self._rng = np.random.default_rng(0)
 
     def reset(self, episode: Episode, seed: int) -> None:
-        # Offset the seed so the gate's draws are independent of a random agent's.
-        self._rng = np.random.default_rng(draw_seed(seed, 0x9A7E, self.draw))
+        self._rng = np.random.default_rng(draw_seed(seed, RANDOM_GATE_SALT, self.draw))
 
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
         return bool(self._rng.random() < self.p)
 
 
-def draw_seed(seed: int, salt: int, draw: int) -> list[int]:
-    """The per-episode seed of a stochastic gate; draw 0 keeps the two-part seed of old runs."""
-    return [seed, salt] if draw == 0 else [seed, salt, draw]
+class StuckGate:
+    """Asks once the robot has been stuck: its GPS distance to the goal fell by less than
+    ``fell_m`` over the last ``window`` steps (sensed, not privileged). The plain
+    baseline a learned gate must beat; it never releases, so with sustained takeovers
+    the helper's rule hands back."""
+
+    def __init__(self, window: int = 10, fell_m: float = 0.25) -> None:
+        if window < 1:
+            raise ValueError(f"the stuck gate's window must be >= 1 step, got {window}")
+        self.window, self.fell_m = window, fell_m
+        self.name = f"stuck:{window}" + (f":{fell_m:g}" if fell_m != 0.25 else "")
+
+    def reset(self, episode: Episode, seed: int) -> None:
+        pass
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        if ctx.recent is None:
+            raise ValueError("the stuck gate reads the step loop's recent progress")
+        fell = ctx.recent.distance_fell(self.window)
+        return fell is not None and fell < self.fell_m
+
+
+def _stuck_gate(arg: str | None, config: SimConfig) -> HelpGate:
+    """``stuck:K`` or ``stuck:K:METRES`` (default 10 steps, 0.25 m)."""
+    parts = (arg or "10").split(":")
+    try:
+        window = int(parts[0])
+        fell = float(parts[1]) if len(parts) > 1 else 0.25
+    except ValueError:
+        raise ValueError(f"stuck gate: expected stuck:STEPS[:METRES], got stuck:{arg}") from None
+    return StuckGate(window, fell)
 
 
 def split_draw(arg: str | None) -> tuple[str | None, int]:
@@ -81,9 +119,6 @@ def split_draw(arg: str | None) -> tuple[str | None, int]:
     return (head or None), draw
 
 
-GateFactory = Callable[[str | None, SimConfig], HelpGate]
-
-
 def _random_gate(arg: str | None, config: SimConfig) -> HelpGate:
     """``random:P`` or ``random:P:draw=K``."""
     arg, draw = split_draw(arg)
@@ -96,34 +131,17 @@ def _random_gate(arg: str | None, config: SimConfig) -> HelpGate:
     return RandomGate(p, draw)
 
 
-_GATES: dict[str, GateFactory] = {
-    "never": lambda arg, cfg: NeverGate(),
-    "always": lambda arg, cfg: AlwaysGate(),
-    "random": _random_gate,
-}
-
-
-def register_gate(name: str, factory: GateFactory) -> None:
-    _GATES[name] = factory
-
-
-def _load_plugins() -> None:
-    try:
-        import policies.gate.gates  # noqa: F401
-    except ImportError:
-        pass
+GATES: Registry[SimConfig, HelpGate] = Registry("gate", "askhelp.gates")
+GATES.register("never", lambda arg, cfg: DecidedGate("never", False))
+GATES.register("always", lambda arg, cfg: DecidedGate("always", True))
+GATES.register("random", _random_gate)
+GATES.register("stuck", _stuck_gate)
 
 
 def gate_names() -> list[str]:
-    _load_plugins()
-    return sorted(_GATES)
+    return GATES.names()
 
 
 def build_gate(spec: str, config: SimConfig) -> HelpGate:
     """Build a gate from ``NAME`` or ``NAME:ARG`` (e.g. ``random:0.3``)."""
-    name, _, arg = spec.partition(":")
-    if name not in _GATES:
-        _load_plugins()
-    if name not in _GATES:
-        raise ValueError(f"unknown gate {spec!r}; choose from {', '.join(gate_names())}")
-    return _GATES[name](arg or None, config)
+    return GATES.build(spec, config)

@@ -8,12 +8,21 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
 
 
 def success(called_stop: bool, euclidean_distance_to_goal: float, success_distance: float = 0.25) -> bool:
     """PointNav success (Anderson et al. 2018; the paper's Results, item 2): the agent
     executes ``stop`` less than ``success_distance`` metres from the goal."""
     return bool(called_stop and euclidean_distance_to_goal <= success_distance)
+
+
+def success_rate(successes: Iterable[bool]) -> float:
+    """The fraction of episodes that succeeded (the paper's "Success" column, over
+    :func:`success` per episode); nan when there are none."""
+    return mean(float(bool(s)) for s in successes)
 
 
 def spl(succeeded: bool, geodesic_distance: float, path_length: float) -> float:
@@ -34,6 +43,15 @@ def interaction_rate(human_actions: int, total_actions: int) -> float:
     return human_actions / total_actions
 
 
+def action_entropy(probs: Iterable[float] | np.ndarray) -> float:
+    """Shannon entropy H(p) = -sum p ln p, in nats, of the navigation policy's action
+    distribution: the explicit-uncertainty criterion of the entropy gate (a baseline from
+    the paper's related work), at most ln 4 = 1.386 over the four actions. Probabilities
+    are clipped to [1e-12, 1] so that an impossible action adds (almost) nothing."""
+    p = np.clip(np.asarray(probs, dtype=np.float64), 1e-12, 1.0)
+    return float(-(p * np.log(p)).sum())
+
+
 def efficiency(success_rate: float, baseline_success_rate: float, mean_interaction_rate: float) -> float:
     """The paper's efficiency xi: the gain in success over the autonomous baseline divided
     by the rate of human contribution. Undefined (nan) when nobody ever helped."""
@@ -43,5 +61,43 @@ def efficiency(success_rate: float, baseline_success_rate: float, mean_interacti
 
 
 def mean(values: Iterable[float]) -> float:
+    """The arithmetic mean, summed in order, so that every caller gets the same last digit
+    (numpy sums long arrays pairwise); nan for no values."""
     vals = list(values)
     return float(sum(vals) / len(vals)) if vals else math.nan
+
+
+# -- what help costs a person ---------------------------------------------------------------
+
+@dataclass(frozen=True)
+class OperatorModel:
+    """Seconds a person spends on help: a context switch for every handover (notice the
+    request, orient in the frame, get hands to the keys) and a press for every action.
+
+    The defaults come from the Keystroke-Level Model (Card, Moran and Newell, "The
+    Keystroke-Level Model for User Performance Time with Interactive Systems", CACM
+    1980): a switch is M + H + R, mental preparation 1.35 s, homing onto the keys
+    0.4 s, and reading a new egocentric frame before the first press (taken as another
+    M, 1.35 s); an action is K + a glance at the moved view, an average typist's
+    keystroke 0.28 s plus the 0.25 s the console's held keys repeat at. ``askhelp
+    operator-model --db FILE`` fits both from a real operator's recording, so results
+    can be recomputed with that person's figures."""
+
+    t_switch_s: float = 3.1
+    t_action_s: float = 0.53
+
+
+OPERATOR = OperatorModel()
+
+
+def mean_takeover_length(human_actions: int, handovers: int) -> float:
+    """Helper actions per handover: how long each summons of the helper lasts (0 when
+    the helper was never summoned)."""
+    return human_actions / handovers if handovers > 0 else 0.0
+
+
+def operator_seconds(handovers: int, human_actions: int, model: OperatorModel = OPERATOR) -> float:
+    """Operator time = handovers x T_switch + human actions x T_action. The paper's
+    interaction rate counts actions only; this also charges every context switch, which
+    is what makes many short summonses expensive for a person."""
+    return handovers * model.t_switch_s + human_actions * model.t_action_s

@@ -17,6 +17,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from app.recent_progress import RecentProgress
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 
@@ -36,6 +37,10 @@ class StepContext:
     step: int
     position: tuple[float, float]
     heading: float
+    recent: RecentProgress | None = None
+    """The robot's sensed recent progress (GPS distance trend, bumps), kept by the loop."""
+    takeover_steps: int = 0
+    """Helper steps so far in the open takeover (0: the robot is driving)."""
 
 
 @dataclass(frozen=True)

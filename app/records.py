@@ -51,13 +51,25 @@ class EpisodeRecord:
     start_y: float = 0.0
     goal_x: float = 0.0
     goal_y: float = 0.0
+    takeover: str = "per-step"
+    """How help was given: the paper's per-step decisions, or sustained takeovers with their rules."""
+    mean_takeover_length: float = 0.0
+    """Helper steps per handover (``help_requests`` counts the handovers)."""
+    released_by_gate: int = 0
+    released_by_helper: int = 0
+    """Takeovers the helper ended: the operator's key in the console, the scripted rule headless."""
+    released_by_end: int = 0
+    """Takeovers still open when the episode ended."""
+    operator_seconds: float = 0.0
+    """Modelled operator time: handovers x T_switch + helper actions x T_action (app.metrics)."""
     trajectory: list[StepRecord] = field(default_factory=list, repr=False)
 
     CSV_COLUMNS: ClassVar[tuple[str, ...]] = (
         "episode_id", "scenario", "split", "success", "spl", "steps", "agent_steps", "human_steps",
         "interaction_rate", "help_requests", "geodesic_distance", "path_length", "final_distance",
         "collisions", "called_stop", "gate", "agent", "helper", "seed",
-        "start_x", "start_y", "goal_x", "goal_y",
+        "start_x", "start_y", "goal_x", "goal_y", "takeover", "mean_takeover_length", "released_by_gate",
+        "released_by_helper", "released_by_end", "operator_seconds",
     )
     """The per-episode CSV's columns, in order: every field but the trajectory. The
     runner's ``episodes.csv``, the console's export and the tables all write these."""

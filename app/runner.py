@@ -28,6 +28,7 @@ from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
+from app.takeover import RELEASERS, TakeoverConfig
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,8 @@ class RunSpec:
     agent: str
     gate: str
     config: SimConfig = SimConfig()
+    takeover: TakeoverConfig = TakeoverConfig()
+    """Per-step help (the paper's, the default) or sustained takeovers."""
 
 
 # One environment and one set of policies per process, reused across episodes.
@@ -56,7 +59,8 @@ def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
     parts = _worker_parts(spec)
     if parts["env"] is None:
         parts["env"] = PointNavEnv([episode], spec.config)
-    return run_episode(parts["env"], episode, seed, parts["agent"], parts["gate"], parts["helper"])
+    return run_episode(parts["env"], episode, seed, parts["agent"], parts["gate"], parts["helper"],
+                       takeover=spec.takeover)
 
 
 def _run_star(args: tuple[Episode, int, RunSpec]) -> EpisodeRecord:
@@ -79,15 +83,22 @@ def summarize(records: Sequence[EpisodeRecord], **extra) -> dict:
     total_steps = sum(r.steps for r in records)
     return {
         "n_episodes": n,
-        "success": metrics.mean(float(r.success) for r in records),
+        "success": metrics.success_rate(r.success for r in records),
         "spl": metrics.mean(r.spl for r in records),
         # The paper's interaction rate is a per-episode ratio, averaged over episodes.
         "interaction_rate": metrics.mean(r.interaction_rate for r in records),
         # Pooled: all human actions over all actions, the figure a help budget is set in.
-        "interaction_rate_pooled": (sum(r.human_steps for r in records) / total_steps) if total_steps else math.nan,
+        "interaction_rate_pooled": (metrics.interaction_rate(sum(r.human_steps for r in records), total_steps)
+                                    if total_steps else math.nan),
         "mean_steps": metrics.mean(r.steps for r in records),
         "mean_collisions": metrics.mean(r.collisions for r in records),
         "help_requests_per_episode": metrics.mean(r.help_requests for r in records),
+        # What a person pays: how often they are summoned, for how long, in modelled seconds.
+        "handovers_per_episode": metrics.mean(r.help_requests for r in records),
+        "mean_takeover_length": metrics.mean_takeover_length(sum(r.human_steps for r in records),
+                                                             sum(r.help_requests for r in records)),
+        "operator_seconds_per_episode": metrics.mean(r.operator_seconds for r in records),
+        "released_by": {who: sum(getattr(r, f"released_by_{who}") for r in records) for who in RELEASERS},
         **extra,
     }
 
@@ -113,7 +124,8 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
         records.append(rec)
         if progress:
             progress(rec)
-    summary = summarize(records, agent=spec.agent, gate=spec.gate, seed=seed, config=asdict(spec.config))
+    summary = summarize(records, agent=spec.agent, gate=spec.gate, seed=seed, takeover=spec.takeover.spec(),
+                        config=asdict(spec.config))
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         write_csv(records, out / "episodes.csv")

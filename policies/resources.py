@@ -6,3 +6,6 @@ from __future__ import annotations
 from pathlib import Path
 
 CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
+NAV_CHECKPOINT = CHECKPOINTS / "nav.pt"
+"""The shipped navigation policy (here, not beside its loader, so that settings naming it
+need not import torch)."""

@@ -7,13 +7,17 @@
   // The page's inline head script has already pointed viser at its server (?websocket=).
   const params = new URLSearchParams(window.location.search);
   const token = params.get("token") || "";
-  const REPEAT_MS = 250; // a held key or stick repeats one action every 250 ms
-  const KEYS = {
-    ArrowUp: "move_forward", KeyW: "move_forward",
-    ArrowLeft: "turn_left", KeyA: "turn_left",
-    ArrowRight: "turn_right", KeyD: "turn_right",
-    Space: "stop", Enter: "stop",
-  };
+  // The key map and the step-rate bounds are the server's (app/console/keymap.py and
+  // app/console/settings.py), served in window.ASKHELP: the side panel's key table and
+  // the API's limits come from the same definitions.
+  const KEYMAP = cfg.keymap;
+  const RATE = cfg.stepRate;
+  const REPEAT_MS = KEYMAP.repeatMs; // a held key or stick repeats its action this often
+  const KEYS = {};
+  for (const binding of KEYMAP.bindings) for (const code of binding.keys) KEYS[code] = binding.action;
+  const HAND_BACK = "hand_back";
+  for (const code of KEYMAP.handBack.keys) KEYS[code] = HAND_BACK;
+  let takeoverSince = null; // when the open takeover began, by this page's clock
   let state = {};
   let socket = null;
 
@@ -29,13 +33,18 @@
       <button id="askhelp-pause">Pause</button>
       <button id="askhelp-resume">Resume</button>
       <button id="askhelp-skip">Next episode</button>
+      <button id="askhelp-handback">Hand back (R)</button>
     </div>
     <label class="askhelp-row">autonomous rate
-      <input id="askhelp-rate" type="range" min="0.5" max="15" step="0.5" value="4">
-      <span id="askhelp-rate-value">4</span>/s
+      <input id="askhelp-rate" type="range">
+      <span id="askhelp-rate-value"></span>/s
     </label>
     <div class="askhelp-row"><a id="askhelp-csv" href="/api/episodes.csv" download>Download episodes CSV</a></div>
     <div id="askhelp-summary"></div>`;
+  const rateInput = panel.querySelector("#askhelp-rate");
+  // min and max before the value: a range input clamps its value to the bounds it has then.
+  Object.assign(rateInput, { min: RATE.min, max: RATE.max, step: RATE.step, value: RATE.default });
+  panel.querySelector("#askhelp-rate-value").textContent = RATE.default;
   document.addEventListener("DOMContentLoaded", () => document.body.appendChild(panel));
 
   function note(text) {
@@ -49,9 +58,15 @@
     const mode = panel.querySelector("#askhelp-mode");
     const m = state.status === "running" ? (state.help_requested ? "help" : "autonomous") : (state.status || "idle");
     mode.dataset.mode = m;
+    const take = state.takeover || {};
+    const sustained = take.mode && take.mode !== "per-step";
+    if (take.open && takeoverSince === null) takeoverSince = performance.now() - 1000 * (take.seconds || 0);
+    if (!take.open) takeoverSince = null;
+    const held = takeoverSince === null ? "" : ` · ${((performance.now() - takeoverSince) / 1000).toFixed(0)} s`;
+    const ended = take.last_released_by ? ` (last takeover ended by the ${take.last_released_by})` : "";
     mode.textContent = {
-      help: "HELP REQUESTED: you drive",
-      autonomous: "ROBOT DRIVING: input is ignored",
+      help: sustained ? `HELP REQUESTED — you drive · R hands back${held}` : "HELP REQUESTED: you drive",
+      autonomous: "ROBOT DRIVING: input is ignored" + (sustained ? ended : ""),
       paused: "PAUSED", idle: "READY: press Start", finished: "SESSION FINISHED", stopped: "SESSION STOPPED",
     }[m] || m;
     document.body.dataset.askhelpMode = m;
@@ -80,9 +95,10 @@
     socket = new WebSocket(`${proto}://${window.location.host}/ws` + (token ? `?token=${encodeURIComponent(token)}` : ""));
     socket.onmessage = (ev) => {
       const msg = JSON.parse(ev.data);
-      if (msg.type === "ignored") { note("input ignored: the robot is driving"); return; }
+      if (msg.type === "ignored") { note(msg.detail || "input ignored: the robot is driving"); return; }
       if (msg.type === "error") { note(msg.detail); return; }
       if (msg.type === "ack") return;
+      if (msg.type === "handed_back") { note("control handed back to the robot"); return; }
       state = msg;
       window.askhelpState = state;
       render();
@@ -103,6 +119,7 @@
     if (id === "askhelp-pause") call("POST", "/api/session/pause");
     if (id === "askhelp-resume") call("POST", "/api/session/resume");
     if (id === "askhelp-skip") call("POST", "/api/session/skip");
+    if (id === "askhelp-handback") send(HAND_BACK);
   });
   panel.addEventListener("change", (ev) => {
     if (ev.target.id === "askhelp-rate") {
@@ -112,9 +129,16 @@
   });
 
   function send(action) {
+    if (action === HAND_BACK) {
+      if (!(state.takeover && state.takeover.open)) { note("nothing to hand back: no takeover is open"); return; }
+      if (socket && socket.readyState === 1) socket.send(JSON.stringify({ type: "hand_back" }));
+      return;
+    }
     if (!state.help_requested) { note("input ignored: the robot is driving"); return; }
     if (socket && socket.readyState === 1) socket.send(JSON.stringify({ type: "action", action }));
   }
+  // The takeover's running time, between the server's pushes.
+  setInterval(() => { if (takeoverSince !== null) render(); }, 500);
 
   // -- keyboard: one action per press, repeating while held ------------------------------
   const held = {};
@@ -124,6 +148,7 @@
     ev.preventDefault();
     if (ev.repeat || held[ev.code]) return;
     send(action);
+    if (action === HAND_BACK) return; // once per press: handing back twice means nothing
     held[ev.code] = setInterval(() => send(action), REPEAT_MS);
   }, true);
   window.addEventListener("keyup", (ev) => {
@@ -131,15 +156,16 @@
   }, true);
   window.addEventListener("blur", () => { for (const k in held) { clearInterval(held[k]); delete held[k]; } });
 
-  // -- gamepad (standard mapping): d-pad / left stick, button 0 for stop ---------------------
+  // -- gamepad (standard mapping): the served buttons and left-stick directions ----------------
   const padLast = {};
   function padAction(pad) {
-    const b = (i) => pad.buttons[i] && pad.buttons[i].pressed;
-    const ax = pad.axes[0] || 0, ay = pad.axes[1] || 0;
-    if (b(0)) return "stop";
-    if (b(12) || ay < -0.5) return "move_forward";
-    if (b(14) || ax < -0.5) return "turn_left";
-    if (b(15) || ax > 0.5) return "turn_right";
+    if (KEYMAP.handBack.buttons.some((i) => pad.buttons[i] && pad.buttons[i].pressed)) return HAND_BACK;
+    // Bindings come in precedence order: the first one given wins.
+    for (const binding of KEYMAP.bindings) {
+      if (binding.buttons.some((i) => pad.buttons[i] && pad.buttons[i].pressed)) return binding.action;
+      const stick = binding.stick;
+      if (stick && stick.direction * (pad.axes[stick.axis] || 0) > KEYMAP.stickThreshold) return binding.action;
+    }
     return null;
   }
   function pollPads() {
@@ -149,7 +175,8 @@
       const action = padAction(pad);
       const last = padLast[pad.index] || { action: null, at: 0 };
       const now = performance.now();
-      if (action && (action !== last.action || now - last.at >= REPEAT_MS)) {
+      const repeats = action !== HAND_BACK;
+      if (action && (action !== last.action || (repeats && now - last.at >= REPEAT_MS))) {
         send(action);
         padLast[pad.index] = { action, at: now };
       } else if (!action) {

@@ -84,6 +84,31 @@ def test_gamepad_drives_when_help_is_requested(tmp_path):
         assert st2["human_steps"] >= 1 and st2["position"] != st["position"]
 
 
+def test_page_takes_step_rate_bounds_and_keys_from_the_server(tmp_path):
+    """The slider's range is the one the API enforces, and the page drives with the key
+    map the server hands it (the one the side panel's table is rendered from)."""
+    from app.console import keymap
+    from app.console.settings import STEP_RATE
+
+    with console(tmp_path, gate="always") as c, browser() as b:
+        page = open_console_page(b, c)
+        hz = c.http.get("/openapi.json").json()["components"]["schemas"]["StepRateBody"]["properties"]["hz"]
+        slider = page.eval_on_selector("#askhelp-rate", "e => [parseFloat(e.min), parseFloat(e.max)]")
+        assert slider == [hz["minimum"], hz["maximum"]] == [STEP_RATE.min_hz, STEP_RATE.max_hz]
+        for edge, code in ((STEP_RATE.max_hz, 200), (STEP_RATE.max_hz + 0.1, 422), (STEP_RATE.min_hz, 200)):
+            assert c.http.put("/api/session/step-rate", json={"hz": edge}).status_code == code, edge
+        served = page.evaluate("window.ASKHELP.keymap")
+        assert served == keymap.for_page()
+        turn_right = next(b for b in served["bindings"] if b["action"] == "turn_right")
+        c.post("/api/session/start")
+        st = c.wait_for(lambda s: s.get("help_requested"), what="help request")
+        page.wait_for_function("window.askhelpState.help_requested === true")
+        page.keyboard.press(turn_right["keys"][-1])
+        st2 = c.wait_for(lambda s: s["steps"] == st["steps"] + 1, what="a human step")
+        assert st2["human_steps"] == 1
+        assert abs(((st2["heading_deg"] - st["heading_deg"]) + 180) % 360 - 180 + 10) < 1e-6
+
+
 def test_csv_identical_from_page_api_and_cli(tmp_path):
     with console(tmp_path, gate="always", episodes=2) as c, browser() as b:
         page = open_console_page(b, c)

@@ -85,7 +85,7 @@ def test_collision_slides_along_wall_and_is_counted(room_env):
         collisions += info["collided"]
     x, y = info["position"]
     assert collisions >= 1 and info["collisions"] == collisions
-    assert y >= 0.075 + 0.18 - 1e-3, "the agent must never enter the wall"
+    assert y >= 0.075 + SimConfig.agent_radius_m - 1e-3, "the agent must never enter the wall"
     assert x > 1.3, "Habitat-style sliding carries the agent along the wall"
 
 
@@ -95,7 +95,7 @@ def test_blocking_without_sliding():
     env.reset(options={"episode_index": 0})
     env.sim.set_pose(2.5, 1.0, 0.0)  # facing the partition at x = 2.8
     _, _, _, _, info = env.step(int(Action.MOVE_FORWARD))
-    assert info["collided"] and info["position"][0] <= 2.8 - 0.18 + 1e-6
+    assert info["collided"] and info["position"][0] <= 2.8 - SimConfig.agent_radius_m + 1e-6
     env.close()
 
 

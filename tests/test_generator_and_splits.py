@@ -12,16 +12,19 @@ from app.scenarios.generator import generate_split
 from app.scenarios.loader import load_scenarios
 from app.scenarios.navgrid import NavGrid
 from app.scenarios.validate import validate_path
+from app.sim.config import SimConfig
+
+NAV = SimConfig().navigability()
 
 
 @pytest.mark.parametrize("style", ["train", "val", "transfer"])
 def test_generated_files_validate_and_follow_habitat_filters(tmp_path, style):
-    files = generate_split(style, tmp_path, scenes=1, episodes_per_scene=8, seed=5)
-    problems, n_files, n_eps = validate_path(tmp_path)
+    files = generate_split(style, tmp_path, scenes=1, episodes_per_scene=8, seed=5, **NAV)
+    problems, n_files, n_eps = validate_path(tmp_path, **NAV)
     assert problems == [] and n_files == 1 and n_eps == 8
     sc = load_scenarios(tmp_path)[0]
     assert sc.scene.walls and sc.split == style
-    grid = NavGrid(sc.scene, 0.18)
+    grid = NavGrid(sc.scene, **NAV)
     for ep in sc.episodes:
         geo = grid.geodesic_distance(ep.start, ep.goal)
         assert geo >= 1.0 and math.isfinite(geo)
@@ -29,9 +32,9 @@ def test_generated_files_validate_and_follow_habitat_filters(tmp_path, style):
 
 
 def test_generator_is_deterministic(tmp_path):
-    a = generate_split("val", tmp_path / "a", 1, 4, seed=9)[0].read_text()
-    b = generate_split("val", tmp_path / "b", 1, 4, seed=9)[0].read_text()
-    c = generate_split("val", tmp_path / "c", 1, 4, seed=10)[0].read_text()
+    a = generate_split("val", tmp_path / "a", 1, 4, seed=9, **NAV)[0].read_text()
+    b = generate_split("val", tmp_path / "b", 1, 4, seed=9, **NAV)[0].read_text()
+    c = generate_split("val", tmp_path / "c", 1, 4, seed=10, **NAV)[0].read_text()
     assert a == b and a != c
 
 
@@ -55,7 +58,7 @@ def test_most_episodes_are_not_straight_lines(split):
     eps = split_episodes(split)[::5]
     ratios = []
     for ep in eps:
-        grid = NavGrid(ep.scene, 0.18)
+        grid = NavGrid(ep.scene, **NAV)
         ratios.append(grid.geodesic_distance(ep.start, ep.goal) / math.dist(ep.start, ep.goal))
     assert sum(r >= 1.1 for r in ratios) / len(ratios) >= 0.9
 

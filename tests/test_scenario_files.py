@@ -11,6 +11,9 @@ import pytest
 
 from app.scenarios.loader import ScenarioError, load_scenario
 from app.scenarios.validate import validate_path
+from app.sim.config import SimConfig
+
+NAV = SimConfig().navigability()
 
 GOOD = textwrap.dedent(
     """\
@@ -54,7 +57,7 @@ def test_documented_example_loads(example_scenario):
 
 
 def test_good_file_validates(tmp_path):
-    problems, n_files, n_eps = validate_path(write(tmp_path, GOOD))
+    problems, n_files, n_eps = validate_path(write(tmp_path, GOOD), **NAV)
     assert problems == [] and (n_files, n_eps) == (1, 1)
 
 
@@ -84,14 +87,14 @@ def test_damaged_file_names_file_field_reason(tmp_path, desc, damage, needle):
 
 def test_start_inside_obstacle_is_reported(tmp_path):
     path = write(tmp_path, GOOD.replace("start: [1.0, 1.0]", "start: [1.5, 3.0]"))
-    problems, _, _ = validate_path(path)
+    problems, _, _ = validate_path(path, **NAV)
     assert len(problems) == 1
     assert "episodes[0]" in problems[0] and "start" in problems[0] and "inside obstacles[0]" in problems[0]
 
 
 def test_unreachable_goal_is_reported(tmp_path):
     sealed = GOOD.replace("- [[3, 0], [3, 2.8]]", "- [[3, 0], [3, 4]]")
-    problems, _, _ = validate_path(write(tmp_path, sealed))
+    problems, _, _ = validate_path(write(tmp_path, sealed), **NAV)
     assert len(problems) == 1 and "unreachable" in problems[0] and "episodes[0]" in problems[0]
 
 

@@ -22,9 +22,11 @@ from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 
-from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, Health, csv_response
+from app.console import keymap
+from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, HandBackReceipt, Health, csv_response
 from app.console.context import ConsoleContext
 from app.console.session import ActionTicket, ConsoleSession, NotInHelpMode, SessionNotRunning
+from app.console.settings import STEP_RATE
 from app.console.store import episodes_csv
 from app.console.web_guard import SAFE_METHODS
 from app.resources import static_dir
@@ -42,7 +44,8 @@ class ActionBody(BaseModel):
 
 class StepRateBody(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)  # no true-as-1.0
-    hz: float = Field(ge=0.2, le=30, allow_inf_nan=False, description="autonomous steps per second")
+    hz: float = Field(ge=STEP_RATE.min_hz, le=STEP_RATE.max_hz, allow_inf_nan=False,
+                      description="autonomous steps per second")
 
 
 ACTION_WAIT_S = 5.0
@@ -149,6 +152,15 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
         ticket.done.wait(ACTION_WAIT_S)
         return _receipt(ticket)
 
+    @app.post("/api/hand-back", response_model=HandBackReceipt, **drive,
+              responses={**guarded, **ERRORS(409, e409="no takeover is open, or it is shorter than its minimum")})
+    def hand_back() -> HandBackReceipt:
+        """The operator ends the open takeover (the page's R key): the robot drives the next step."""
+        why = ctx.session.hand_back()
+        if why is not None:
+            raise HTTPException(status_code=409, detail=why)
+        return HandBackReceipt(handed_back=True)
+
     @app.get("/api/episodes", response_model=list[dict[str, Any]])
     def episodes() -> list[dict]:
         return ctx.session.store.episodes(ctx.session.session_id)
@@ -208,11 +220,16 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
                 except (ValueError, AttributeError, RecursionError):
                     await socket.send_text(json.dumps({"type": "error", "detail": "malformed message"}))
                     continue
-                if kind != "action":
+                if kind not in ("action", "hand_back"):
                     await socket.send_text(json.dumps({"type": "error", "detail": f"unknown message type {kind!r}"}))
                     continue
                 if not may_drive:
                     await socket.send_text(json.dumps({"type": "error", "detail": "watching only: no token"}))
+                    continue
+                if kind == "hand_back":
+                    why = ctx.session.hand_back()
+                    reply = {"type": "handed_back"} if why is None else {"type": "ignored", "detail": why}
+                    await socket.send_text(json.dumps(reply))
                     continue
                 try:
                     ticket = ctx.session.submit_action(Action.parse(str(msg.get("action", ""))))
@@ -256,9 +273,12 @@ def console_page(ctx: ConsoleContext) -> str:
     """viser's own client page with askhelp's input and control script added. Nothing
     from the request is written into it: the script reads the token from the page's own
     URL, and the viser address is built in the browser from the page's location, so it
-    follows the page's scheme (``wss://`` behind HTTPS) and host."""
+    follows the page's scheme (``wss://`` behind HTTPS) and host. The step-rate bounds
+    and the key map come from the server too, so the page cannot disagree with the API
+    or with the side panel's key table."""
     html = _VISER_INDEX.read_text(encoding="utf-8")
-    cfg = json.dumps({"viserPort": int(ctx.viser_port)}).replace("<", "\\u003c")
+    cfg = json.dumps({"viserPort": int(ctx.viser_port), "stepRate": STEP_RATE.for_page(),
+                      "keymap": keymap.for_page()}).replace("<", "\\u003c")
     # The inline part runs before viser's bundle: it points the viser client at its own
     # server (``?websocket=``) before that client reads the URL.
     redirect = ("(function(){var a=window.ASKHELP,l=window.location,p=new URLSearchParams(l.search);"

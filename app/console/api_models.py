@@ -19,6 +19,10 @@ class ActionReceipt(BaseModel):
     detail: str = ""
 
 
+class HandBackReceipt(BaseModel):
+    handed_back: bool = Field(description="the takeover ends before the next step; the robot drives it")
+
+
 class Health(BaseModel):
     status: str
     session: str
@@ -49,6 +53,8 @@ class ConsoleState(BaseModel):
     frame_seq: int
     last_episode: dict[str, Any] | None = None
     error: str | None = None
+    takeover: dict[str, Any] | None = Field(None, description="how help is given (mode), whether a takeover is "
+                                                              "open, its steps and seconds, who ended the last")
     episode_id: str | None = None
     position: list[float] | None = Field(None, description="metres, world frame")
     heading_deg: float | None = None

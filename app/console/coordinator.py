@@ -19,6 +19,7 @@ from fastapi import Path as PathParam
 from fastapi.responses import FileResponse
 from pydantic import BaseModel, ConfigDict, Field
 
+from app import metrics
 from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
 from app.console.context import ConsoleContext
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
@@ -53,7 +54,8 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
     return {p.stem: p for p in sorted(folder.glob("*.yaml"))} if folder.is_dir() else {}
 
 
-def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable, make_session: Callable[[Path, str], ConsoleSession],
+def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
+                              make_session: Callable[[Path, str], ConsoleSession],
                               studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
     """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
     r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],
@@ -122,7 +124,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable, mak
         rows = s.store.episodes(s.session_id)
         done = [e for e in rows if e["status"] == "finished"]
         return {"state": s.state(), "finished": len(done), "successes": sum(bool(e.get("success")) for e in done),
-                "success_rate": (sum(bool(e.get("success")) for e in done) / len(done)) if done else None,
+                "success_rate": metrics.success_rate(bool(e.get("success")) for e in done) if done else None,
                 "episodes": [{k: e.get(k) for k in ("episode_index", "attempt", "episode_id", "condition", "block",
                                                      "status", "success", "spl", "steps", "human_steps",
                                                      "interaction_rate")}

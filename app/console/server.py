@@ -5,7 +5,7 @@ from __future__ import annotations
 import logging
 import secrets
 import socket
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import uvicorn
@@ -13,6 +13,7 @@ import uvicorn
 from app.console.api import create_app
 from app.console.context import ConsoleContext
 from app.console.session import ConsoleSession, ConsoleSettings, SessionNotRunning, plain_plan
+from app.console.settings import ConsoleOptions, default_policies
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI
 from app.console.web_guard import OriginPolicy, default_hosts, is_loopback
@@ -24,43 +25,6 @@ log = logging.getLogger(__name__)
 WS_MAX_BYTES = 64 * 1024
 """Largest WebSocket frame uvicorn takes (its default is 16 MiB); operator messages are
 a few dozen bytes, and anything past ``MAX_WS_MESSAGE`` is refused anyway."""
-
-
-@dataclass
-class ConsoleOptions:
-    scenario: Path | None = None
-    split: str | None = None
-    agent: str | None = None
-    gate: str | None = None
-    host: str = "127.0.0.1"
-    port: int = 8000
-    viser_port: int = 8080
-    db: Path = Path("runs/console.db")
-    episodes: int | None = None
-    seed: int = 0
-    step_rate_hz: float = 4.0
-    token: str | None = None
-    resume: str | None = None
-    """A recorded session to continue: its id, or "latest" (the newest unfinished one)."""
-    protocol: Path | None = None
-    participant: str | None = None
-    studies: Path | None = None
-    """The folder of protocols the coordinator view offers (default scenarios/studies)."""
-    allow_origin: tuple[str, ...] = ()
-    """Origins besides the console's own whose pages may drive (a reverse proxy)."""
-    allow_host: tuple[str, ...] = ()
-    """Host names besides loopback and the bind address that the console answers to."""
-
-
-def default_policies() -> tuple[str, str]:
-    """The shipped nav policy and learned gate when their checkpoints exist; otherwise the
-    expert drives and a random gate asks, so the console works before any training."""
-    from policies.gate.checkpoint import default_gate_path
-    from policies.nav.checkpoint import DEFAULT_CHECKPOINT
-
-    agent = "nav" if DEFAULT_CHECKPOINT.exists() else "expert"
-    gate = "learned" if (agent == "nav" and default_gate_path(0.5).exists()) else "random:0.3"
-    return agent, gate
 
 
 def new_session(opts: ConsoleOptions, store: SessionStore) -> ConsoleSession:
@@ -79,8 +43,11 @@ def new_session(opts: ConsoleOptions, store: SessionStore) -> ConsoleSession:
         return ConsoleSession(proto.plan(opts.participant), store, scenario=str(proto.scenario_path),
                               settings=settings, participant=opts.participant, protocol=proto.name)
     path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
-    agent, gate = default_policies()
-    plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, opts.gate or gate)
+    agent, gate, takeover = default_policies()
+    if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
+        gate, takeover = opts.gate, "per-step"
+    plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
+                      opts.takeover or takeover)
     return ConsoleSession(plan, store, scenario=str(Path(path).resolve()), settings=settings,
                           participant=opts.participant or "")
 

@@ -21,7 +21,9 @@ from dataclasses import dataclass, field, replace
 import cv2
 import numpy as np
 
+from app import metrics
 from app.agents import build_agent
+from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
 from app.episode import EpisodeRun
 from app.gates import build_gate
@@ -31,6 +33,7 @@ from app.scenarios.sampling import select_episodes
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 from app.studies.protocol import PlanItem
+from app.takeover import TakeoverConfig
 
 log = logging.getLogger(__name__)
 
@@ -54,13 +57,13 @@ class SessionNotRunning(RuntimeError):
 
 @dataclass
 class ConsoleSettings:
-    step_rate_hz: float = 4.0
+    step_rate_hz: float = STEP_RATE.default_hz
     """Autonomous steps per second (the operator can follow what the robot does)."""
     render_width: int = 320
     render_height: int = 240
     """The display is rendered at this size and scaled up: pybullet's TinyRenderer takes
     ~180 ms at 640x480 but ~45 ms at 320x240, which keeps input-to-frame latency low."""
-    display_height: int = 480
+    display_height: int = SimConfig.display_height
     border_px: int = 14
 
 
@@ -95,9 +98,12 @@ class ActionTicket:
         self.done.set()
 
 
-def plain_plan(episodes: Sequence[Episode], n: int | None, seed: int, agent: str, gate: str) -> list[PlanItem]:
+def plain_plan(episodes: Sequence[Episode], n: int | None, seed: int, agent: str, gate: str,
+               takeover: str = "per-step") -> list[PlanItem]:
     """A session without a protocol: ``n`` episodes drawn with ``seed``, one condition."""
-    return [PlanItem(ep, s, agent, gate) for ep, s in select_episodes(list(episodes), n or len(episodes), seed)]
+    TakeoverConfig.parse(takeover)  # a bad spec fails here, before the session starts
+    return [PlanItem(ep, s, agent, gate, takeover=takeover)
+            for ep, s in select_episodes(list(episodes), n or len(episodes), seed)]
 
 
 class ConsoleSession:
@@ -130,6 +136,7 @@ class ConsoleSession:
         self._help_since: float | None = None
         self._first_response_pending = False
         self._skip = False
+        self._hand_back = False
         self._last_summary: dict | None = None
         self._frame: np.ndarray | None = None
         self._frame_seq = 0
@@ -168,7 +175,8 @@ class ConsoleSession:
         missing = sorted({s["episode_id"] for s in specs} - set(by_id))
         if missing:
             raise SessionNotRunning(f"session {session_id}: episodes not in {row['scenario']}: {', '.join(missing)}")
-        plan = [PlanItem(by_id[s["episode_id"]], int(s["seed"]), s["agent"], s["gate"], s["condition"], s["block"])
+        plan = [PlanItem(by_id[s["episode_id"]], int(s["seed"]), s["agent"], s["gate"], s["condition"], s["block"],
+                         s.get("takeover", "per-step"))
                 for s in specs]
         return cls(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
                    protocol=row["protocol"], resume=True, **kwargs)
@@ -211,6 +219,23 @@ class ConsoleSession:
             self._drop_ticket()
             self._cv.notify_all()
 
+    def hand_back(self) -> str | None:
+        """The operator hands control back to the robot (their ``R`` key). Returns why
+        not, or None once the session loop has been told: it ends the takeover before
+        the next step, and the robot drives that step."""
+        with self._cv:
+            run = self._run
+            if run is None or self._status != "running" or not self.help_requested:
+                return "no takeover to hand back: the robot is driving"
+            take = run.open_takeover
+            if take is None:
+                return run.hand_back()  # the reason: per-step help has no takeover
+            if not take.may_release(run.takeover_config):
+                return f"a takeover lasts at least {run.takeover_config.min_steps} steps"
+            self._hand_back = True
+            self._cv.notify_all()
+        return None
+
     def stop(self) -> None:
         with self._cv:
             was = self._status
@@ -225,10 +250,9 @@ class ConsoleSession:
         self._notify()
 
     def set_step_rate(self, hz: float) -> None:
-        if not (0.2 <= hz <= 30):
-            raise ValueError("step rate must be between 0.2 and 30 steps per second")
+        hz = STEP_RATE.check(hz)
         with self._cv:
-            self.settings = replace(self.settings, step_rate_hz=float(hz))
+            self.settings = replace(self.settings, step_rate_hz=hz)
             self._cv.notify_all()
 
     def submit_action(self, action: Action | str | int) -> ActionTicket:
@@ -308,7 +332,8 @@ class ConsoleSession:
                   "attempt": self._attempt, "agent": item.agent if item else self.plan[0].agent,
                   "gate": item.gate if item else self.plan[0].gate, "operators": self._operators,
                   "step_rate_hz": self.settings.step_rate_hz, "frame_seq": self._frame_seq,
-                  "last_episode": self._last_summary, "error": self._error}
+                  "last_episode": self._last_summary, "error": self._error,
+                  "takeover": self._takeover_state(run, item)}
             if run is not None:
                 rec = run.record
                 x, y = self.env.sim.position
@@ -317,7 +342,7 @@ class ConsoleSession:
                            "goal": list(run.episode.goal),
                            "distance_to_goal": round(float(run.observation["pointgoal_with_gps_compass"][0]), 3),
                            "steps": rec.steps, "human_steps": rec.human_steps,
-                           "interaction_rate": round(rec.human_steps / rec.steps, 3) if rec.steps else 0.0})
+                           "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
             return st
 
     # -- the loop ----------------------------------------------------------------------
@@ -377,6 +402,15 @@ class ConsoleSession:
             self._policies[key] = (build_agent(item.agent, self.config), build_gate(item.gate, self.config))
         return self._policies[key]
 
+    def _takeover_state(self, run: EpisodeRun | None, item: PlanItem | None) -> dict:
+        """How help is given in this episode, and the takeover the operator is in."""
+        take = run.open_takeover if run is not None else None
+        last = run.last_released_by if run is not None else None
+        return {"mode": (item or self.plan[0]).takeover,
+                "open": take is not None, "steps": take.steps if take else 0,
+                "seconds": round(time.monotonic() - self._help_since, 1) if take and self._help_since else 0.0,
+                "last_released_by": {"helper": "operator"}.get(last, last)}
+
     def _begin_next(self) -> bool:
         self._index += 1
         while self._index in self._completed:
@@ -385,7 +419,9 @@ class ConsoleSession:
             return False
         item = self.plan[self._index]
         agent, gate = self._policies_for(item)
-        self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human")
+        self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
+                               takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
+        self._hand_back = False
         self._views = {}  # another scene may share a pose with the last one
         self._attempt = self.store.start_episode(self.session_id, self._index, item.episode.episode_id,
                                                  item.condition, item.block)
@@ -461,7 +497,8 @@ class ConsoleSession:
                     self._publish(True)
                 ahead = True
                 with self._cv:
-                    while self._ticket is None and self._status == "running" and not self._skip:
+                    while self._ticket is None and self._status == "running" and not self._skip \
+                            and not self._hand_back:
                         if self._operator_missing():
                             # The operator's page dropped while the robot needs them: wait for
                             # them rather than let anything else drive.
@@ -477,6 +514,11 @@ class ConsoleSession:
                                 self._cv.acquire()
                         else:
                             self._cv.wait(grace if ahead else 0.1)
+                    if self._hand_back and self._ticket is None:
+                        self._hand_back = False
+                        if run.hand_back() is None:
+                            self._help_since = None
+                            self._first_response_pending = False
                     ticket, self._ticket = self._ticket, None
                     if ticket is not None:
                         self._last_human_action = ticket.action

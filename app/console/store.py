@@ -31,6 +31,7 @@ from collections.abc import Iterable
 from datetime import UTC, datetime
 from pathlib import Path
 
+from app import metrics
 from app.atomic import write_text_atomic
 from app.records import CSV_COLUMNS, EpisodeRecord, StepRecord
 
@@ -260,7 +261,7 @@ class SessionStore:
                               (session_id, index, attempt))
             human = sum(1 for r in rows if r[0] == "human")
             partial = {"steps": len(rows), "human_steps": human, "agent_steps": len(rows) - human,
-                       "interaction_rate": human / len(rows) if rows else 0.0,
+                       "interaction_rate": metrics.interaction_rate(human, len(rows)),
                        "collisions": sum(r[2] for r in rows), "success": False, "spl": 0.0,
                        "final_distance": rows[-1][5] if rows else None}
             responses = self._responses(session_id, index, attempt)

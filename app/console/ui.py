@@ -13,18 +13,9 @@ import threading
 import numpy as np
 import viser
 
+from app.console.keymap import help_markdown
 from app.console.session import ConsoleSession
-
-KEYMAP_MD = """**Keys while help is requested** (one action per press; held keys repeat)
-
-| action | keyboard | gamepad |
-|---|---|---|
-| move forward | ↑ or W | d-pad up / left stick up |
-| turn left | ← or A | d-pad left / left stick left |
-| turn right | → or D | d-pad right / left stick right |
-| stop (declare arrival) | Space or Enter | A (button 0) |
-
-Input while the robot drives is ignored."""
+from app.sim.config import SimConfig
 
 
 def _hud(state: dict) -> str:
@@ -54,10 +45,10 @@ class ConsoleUI:
     def __init__(self, host: str, port: int) -> None:
         self.server = viser.ViserServer(host=host, port=port, label="askhelp console", verbose=False)
         self.server.gui.configure_theme(control_width="large", dark_mode=False, show_logo=False)
-        blank = np.zeros((480, 640, 3), np.uint8)
+        blank = np.zeros((SimConfig.display_height, SimConfig.display_width, 3), np.uint8)
         self.image = self.server.gui.add_image(blank, format="jpeg", jpeg_quality=85, label=None)
         self.hud = self.server.gui.add_markdown("**Ready.**")
-        self.keymap = self.server.gui.add_markdown(KEYMAP_MD)
+        self.keymap = self.server.gui.add_markdown(help_markdown())
         self._session: ConsoleSession | None = None
         self._lock = threading.Lock()
         self._shown_seq = -1

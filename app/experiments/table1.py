@@ -26,7 +26,8 @@ from tqdm import tqdm
 from app import metrics
 from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.episode import EpisodeRun
-from app.policy_api import Observation, Proposal, StepContext
+from app.gates import DecidedGate
+from app.policy_api import Proposal
 from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
@@ -92,34 +93,22 @@ def _run(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, wo
     return Row(name, gate, summary)
 
 
-class _ScoreRecorder:
-    """Never asks; records the entropy and novelty scores the baselines would threshold."""
-
-    name = "never"
-
-    def __init__(self, novelty: NoveltyGate | None) -> None:
-        self.novelty = novelty
-        self.entropy: list[float] = []
-        self.novel: list[float] = []
-
-    def reset(self, episode: Episode, seed: int) -> None:
-        pass
-
-    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
-        p = np.clip(np.asarray(proposal.action_probs, dtype=np.float64), 1e-12, 1.0)
-        self.entropy.append(float(-(p * np.log(p)).sum()))
-        if self.novelty is not None:
-            self.novel.append(self.novelty.score(proposal.features))
-        return False
-
-
 def calibrate_thresholds(episodes: int = 40, seed: int = 1) -> dict[str, list[float]]:
     """Thresholds at the (1 - r) quantiles of train-split scores, r in TARGET_RATES."""
     from policies.nav.agent import build_nav_agent
 
     cfg = SimConfig()
     agent = build_nav_agent(None, cfg)
-    rec = _ScoreRecorder(NoveltyGate(1.0) if NOVELTY_STATS.exists() else None)
+    novelty = NoveltyGate(1.0) if NOVELTY_STATS.exists() else None
+    entropy_scores: list[float] = []
+    novelty_scores: list[float] = []
+
+    def score(proposal: Proposal) -> None:  # what the baselines would threshold, while never asking
+        entropy_scores.append(metrics.action_entropy(proposal.action_probs))
+        if novelty is not None:
+            novelty_scores.append(novelty.score(proposal.features))
+
+    rec = DecidedGate(record=score)
     pool = split_episodes("train")
     env = PointNavEnv(pool[:1], cfg)
     for ep, s in select_episodes(pool, episodes, seed):
@@ -128,9 +117,9 @@ def calibrate_thresholds(episodes: int = 40, seed: int = 1) -> dict[str, list[fl
             run.decide()
             run.execute(None)
     env.close()
-    out = {"entropy": [round(float(np.quantile(rec.entropy, 1 - r)), 4) for r in TARGET_RATES]}
-    if rec.novel:
-        out["novelty"] = [round(float(np.quantile(rec.novel, 1 - r)), 4) for r in TARGET_RATES]
+    out = {"entropy": [round(float(np.quantile(entropy_scores, 1 - r)), 4) for r in TARGET_RATES]}
+    if novelty_scores:
+        out["novelty"] = [round(float(np.quantile(novelty_scores, 1 - r)), 4) for r in TARGET_RATES]
     return out
 
 
@@ -212,7 +201,7 @@ def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path,
 
 
 def _mean(rows: list[Row], key: str) -> float:
-    return float(np.mean([r.summary[key] for r in rows]))
+    return metrics.mean(r.summary[key] for r in rows)
 
 
 def _each(rows: list[Row], key: str) -> str:

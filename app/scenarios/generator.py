@@ -10,6 +10,9 @@ Episodes are sampled like Habitat's PointNav datasets: start and goal on the sam
 navigable island, geodesic distance in the style's range (>= 1 m), and pairs whose
 geodesic/Euclidean ratio is under 1.1 mostly rejected, so most episodes need more
 than walking straight.
+
+Navigability is judged for the agent radius and grid resolution the caller passes: the
+simulator's (``SimConfig``), which this layer, below the simulator, does not import.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from app.scenarios.navgrid import NavGrid
 from app.scenarios.schema import FORMAT_ID, SceneSpec
 from app.scenarios.styles import STYLES, Style
 
-AGENT_RADIUS = 0.18
+_POINT_MARGIN_M = 0.05  # starts and goals keep this much clearance beyond the agent's radius
 _DOOR_MARGIN = 0.3  # door edge to the nearest wall corner
 _DOOR_CLEARANCE = 0.8  # no furniture this close to a door's centre
 _FURNITURE_GAP = 0.5  # free space between pieces of furniture (>= agent diameter)
@@ -355,7 +358,8 @@ def _main_island(grid: NavGrid) -> np.ndarray:
     return labels == int(np.argmax(counts))
 
 
-def generate_scene(style: Style, rng: np.random.Generator) -> tuple[dict, NavGrid, np.ndarray]:
+def generate_scene(style: Style, rng: np.random.Generator, *, agent_radius: float,
+                   resolution: float) -> tuple[dict, NavGrid, np.ndarray]:
     """A scene dict (the file's ``scene:`` block), its grid and its main navigable island."""
     for _attempt in range(20):
         w = round(rng.uniform(*style.width_range), 1)
@@ -379,7 +383,7 @@ def generate_scene(style: Style, rng: np.random.Generator) -> tuple[dict, NavGri
         scene["walls"] = walls
         for density in (1.0, 0.7, 0.4, 0.0):
             scene["obstacles"] = _furnish(rng, style, layout, density)
-            grid = NavGrid(SceneSpec.model_validate(scene), AGENT_RADIUS)
+            grid = NavGrid(SceneSpec.model_validate(scene), agent_radius, resolution)
             island = _main_island(grid)
             # Every door must stay passable and the island must hold nearly all free space.
             doors_ok = all(island[grid.cell(*door.center)] for door in layout.doors)
@@ -391,7 +395,7 @@ def generate_scene(style: Style, rng: np.random.Generator) -> tuple[dict, NavGri
 def sample_episodes(grid: NavGrid, island: np.ndarray, n: int, rng: np.random.Generator, style: Style,
                     prefix: str) -> list[dict]:
     """Habitat-style PointNav episodes on one island of the grid."""
-    i, j = np.nonzero(island & (grid.clearance >= AGENT_RADIUS + 0.05))
+    i, j = np.nonzero(island & (grid.clearance >= grid.agent_radius + _POINT_MARGIN_M))
     pts = np.stack([(j + 0.5) * grid.resolution, (i + 0.5) * grid.resolution], axis=1)
     lo, hi = style.geodesic_range
     episodes: list[dict] = []
@@ -429,7 +433,8 @@ def scenario_document(name: str, split: str, scene: dict, episodes: list[dict], 
 
 
 def generate_split(style_name: str, out: str | Path, scenes: int, episodes_per_scene: int, seed: int,
-                   split_label: str | None = None, name_prefix: str | None = None) -> list[Path]:
+                   split_label: str | None = None, name_prefix: str | None = None, *, agent_radius: float,
+                   resolution: float) -> list[Path]:
     style = STYLES[style_name]
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -438,7 +443,7 @@ def generate_split(style_name: str, out: str | Path, scenes: int, episodes_per_s
     written = []
     for k in range(scenes):
         rng = np.random.default_rng([seed, k, sum(map(ord, style_name))])
-        scene, grid, island = generate_scene(style, rng)
+        scene, grid, island = generate_scene(style, rng, agent_radius=agent_radius, resolution=resolution)
         name = f"{prefix}-{k:03d}"
         eps = sample_episodes(grid, island, episodes_per_scene, rng, style, name)
         path = out / f"{name}.yaml"
@@ -449,23 +454,26 @@ def generate_split(style_name: str, out: str | Path, scenes: int, episodes_per_s
     return written
 
 
-def build_bundled_splits(root: str | Path) -> dict[str, list[Path]]:
-    """The committed splits, exactly: ``askhelp scenarios bundle`` rewrites them."""
+def build_bundled_splits(root: str | Path, *, agent_radius: float, resolution: float) -> dict[str, list[Path]]:
+    """The committed splits, exactly: ``askhelp scenarios bundle`` rewrites them (for
+    the simulator's agent radius and grid, which the files depend on)."""
     root = Path(root)
+    agent = {"agent_radius": agent_radius, "resolution": resolution}
     out = {
-        "train": generate_split("train", root / "train", 36, 25, seed=101),
-        "val": generate_split("val", root / "val", 12, 20, seed=202),
+        "train": generate_split("train", root / "train", 36, 25, seed=101, **agent),
+        "val": generate_split("val", root / "val", 12, 20, seed=202, **agent),
     }
     # Transfer: one office floor carries the 14 fixed test episodes (long routes, like the
     # paper's hand-picked Stata Center set); two more floors carry the larger pool.
     style = STYLES["transfer"]
     rng = np.random.default_rng([303, 0])
-    scene, grid, island = generate_scene(style, rng)
+    scene, grid, island = generate_scene(style, rng, **agent)
     long_style = Style(**{**style.__dict__, "geodesic_range": (10.0, 35.0)})
     fixed = sample_episodes(grid, island, 14, rng, long_style, "stata-fixed")
     (root / "transfer").mkdir(parents=True, exist_ok=True)
     p = root / "transfer" / "stata-fixed.yaml"
     p.write_text(scenario_document("stata-fixed", "transfer", scene, fixed,
                                    "the 14 fixed transfer episodes (askhelp scenarios bundle)"))
-    out["transfer"] = [p] + generate_split("transfer", root / "transfer", 2, 55, seed=303, name_prefix="stata-floor")
+    out["transfer"] = [p] + generate_split("transfer", root / "transfer", 2, 55, seed=303, name_prefix="stata-floor",
+                                        **agent)
     return out

@@ -15,8 +15,19 @@ import numpy as np
 from app.scenarios.schema import BoxObstacle, CylinderObstacle, SceneSpec
 
 
+class _Footprint:
+    """A shape known by its signed distance; being inside is a distance of at most 0,
+    so the grid and the physics agree on the boundary."""
+
+    def signed_distance(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        return self.signed_distance(x, y) <= 0
+
+
 @dataclass(frozen=True)
-class Rect:
+class Rect(_Footprint):
     """An oriented rectangle: centre, half extents along its own axes, yaw (radians)."""
 
     cx: float
@@ -25,9 +36,6 @@ class Rect:
     hy: float
     yaw: float
     height: float
-
-    def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return self.signed_distance(x, y) <= 0
 
     def signed_distance(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Distance to the rectangle's boundary: positive outside, negative inside."""
@@ -41,14 +49,11 @@ class Rect:
 
 
 @dataclass(frozen=True)
-class Circle:
+class Circle(_Footprint):
     cx: float
     cy: float
     r: float
     height: float
-
-    def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return self.signed_distance(x, y) <= 0
 
     def signed_distance(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         return np.hypot(x - self.cx, y - self.cy) - self.r

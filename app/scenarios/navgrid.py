@@ -85,7 +85,7 @@ def _bilinear(grid: np.ndarray, resolution: float, x, y, inf_as: float | None = 
 class NavGrid:
     """Navigability of a scene for an agent of a given radius."""
 
-    def __init__(self, scene: SceneSpec, agent_radius: float, resolution: float = 0.05) -> None:
+    def __init__(self, scene: SceneSpec, agent_radius: float, resolution: float) -> None:
         self.scene = scene
         self.agent_radius = agent_radius
         self.resolution = resolution
@@ -179,7 +179,7 @@ _GRID_CACHE: dict[tuple[str, float, float], NavGrid] = {}
 _GRID_CACHE_SIZE = 16
 
 
-def navgrid_for(scene: SceneSpec, key: str, agent_radius: float, resolution: float = 0.05) -> NavGrid:
+def navgrid_for(scene: SceneSpec, key: str, agent_radius: float, resolution: float) -> NavGrid:
     """A small per-process cache of grids keyed by the scene's content hash, because
     consecutive episodes usually share a scene and rasterising it costs ~50 ms."""
     ck = (key, agent_radius, resolution)

@@ -2,7 +2,8 @@
 
 The schema catches missing and mistyped fields; this module catches what only the
 geometry can tell: a start or goal inside (or too close to) a wall or obstacle, and
-a goal that cannot be reached from its start.
+a goal that cannot be reached from its start. Navigability is judged for the agent
+radius and grid resolution the caller passes (the simulator's, ``SimConfig``).
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ def _blocker(scenario: Scenario, point: tuple[float, float]) -> str:
     return f"{dists[k]:.2f} m from {name}"
 
 
-def check_scenario(scenario: Scenario, agent_radius: float = 0.18, resolution: float = 0.05) -> list[str]:
+def check_scenario(scenario: Scenario, *, agent_radius: float, resolution: float) -> list[str]:
     """Every geometric problem of one scenario, as messages naming file and episode."""
     src = scenario.path or scenario.name
     grid = NavGrid(scenario.scene, agent_radius, resolution)
@@ -58,7 +59,7 @@ def check_scenario(scenario: Scenario, agent_radius: float = 0.18, resolution: f
     return problems
 
 
-def validate_path(path: str | Path, agent_radius: float = 0.18) -> tuple[list[str], int, int]:
+def validate_path(path: str | Path, *, agent_radius: float, resolution: float) -> tuple[list[str], int, int]:
     """(problems, files checked, episodes checked) for a file or folder."""
     problems: list[str] = []
     try:
@@ -77,5 +78,5 @@ def validate_path(path: str | Path, agent_radius: float = 0.18) -> tuple[list[st
             problems.append(f"{f}: name {sc.name!r} is already used by {names[sc.name]}")
         names[sc.name] = f
         n_eps += len(sc.episodes)
-        problems.extend(check_scenario(sc, agent_radius))
+        problems.extend(check_scenario(sc, agent_radius=agent_radius, resolution=resolution))
     return problems, len(files), n_eps

@@ -50,3 +50,9 @@ class SimConfig:
     success_reward: float = 2.5
     slack_reward: float = -0.01
     light_direction: tuple[float, float, float] = field(default=(0.4, 0.6, 1.0))
+
+    def navigability(self) -> dict[str, float]:
+        """The agent radius and grid resolution as the scenario layer's checks take them
+        (``validate_path``, the generator): that layer sits below the simulator, so it is
+        handed them instead of reading this config."""
+        return {"agent_radius": self.agent_radius_m, "resolution": self.grid_resolution_m}

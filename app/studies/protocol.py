@@ -36,6 +36,8 @@ class Condition(_Strict):
     name: str = Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")
     gate: str = Field(min_length=1, description="a gate spec as for `askhelp run --gate`")
     agent: str = Field("nav", min_length=1, description="an agent spec as for `askhelp run --agent`")
+    takeover: str = Field("per-step", min_length=1,
+                          description="per-step, or sustained[:min=N]: how long help lasts once asked")
 
 
 class ProtocolFile(_Strict):
@@ -91,11 +93,13 @@ class PlanItem:
     gate: str
     condition: str = ""
     block: int = 0
+    takeover: str = "per-step"
+    """How help is given: per-step decisions, or sustained takeovers (app.takeover)."""
 
     def spec(self) -> dict:
         """What the recording keeps to rebuild the item on resume."""
         return {"episode_id": self.episode.episode_id, "seed": self.seed, "agent": self.agent, "gate": self.gate,
-                "condition": self.condition, "block": self.block}
+                "condition": self.condition, "block": self.block, "takeover": self.takeover}
 
 
 @dataclass(frozen=True)
@@ -128,7 +132,8 @@ class Protocol:
         out = []
         for block in range(self.model.blocks):
             for cond in self.condition_order(participant):
-                out += [PlanItem(ep, seed, cond.agent, cond.gate, cond.name, block) for ep, seed in self.episodes]
+                out += [PlanItem(ep, seed, cond.agent, cond.gate, cond.name, block, cond.takeover)
+                        for ep, seed in self.episodes]
         return out
 
 

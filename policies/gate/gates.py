@@ -1,5 +1,6 @@
 """Gates that read the navigation policy: the learned interaction policy and two
-uncertainty baselines from the paper's related work. Registered into app.gates.
+uncertainty baselines from the paper's related work: the ``askhelp.gates`` entry points
+this package declares (pyproject.toml), which :mod:`app.gates` builds by name.
 
 - ``learned[:CKPT][:greedy]``: the PPO-trained MLP; asks with probability P(a_h | theta_t),
   drawn per step as in training (``greedy``: asks when P(a_h) > P(a_r)).
@@ -19,13 +20,15 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from app import metrics
 from app.atomic import save_atomic, write_text_atomic
-from app.gates import draw_seed, register_gate, split_draw
+from app.gates import split_draw
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
+from app.seeds import LEARNED_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
 from policies.gate.checkpoint import default_gate_path, load_gate
-from policies.gate.network import ASK, certainty, gate_inputs
+from policies.gate.network import ASK, certainty, theta_for
 from policies.resources import CHECKPOINTS
 
 NOVELTY_STATS = CHECKPOINTS / "novelty-stats.npz"
@@ -40,44 +43,85 @@ def _need_features(proposal: Proposal, gate: str) -> np.ndarray:
 class LearnedGate:
     """Draws each decision from the policy's distribution, seeded by the episode seed:
     PPO trains a stochastic policy and this is the policy it trained. ``greedy`` asks
-    when P(ask) > P(proceed) instead; measured on val it asks a little less and succeeds
-    far less (README, "The interaction policy")."""
+    when P(ask) > ``ask_above`` (0.5: P(ask) > P(proceed)) instead; measured on val the
+    paper's gate then asks a little less and succeeds far less (README, "The
+    interaction policy").
 
-    def __init__(self, path: Path, sample: bool = True, draw: int = 0) -> None:
+    Under sustained takeovers a gate trained for them (its net reads the takeover state)
+    decides the release as it was trained to: each step of a takeover it draws whether
+    the helper keeps driving. Greedy, ``release_below`` adds hysteresis: a takeover
+    opened above ``ask_above`` ends once P(ask) falls below it. A gate with neither
+    leaves the release to the helper."""
+
+    def __init__(self, path: Path, sample: bool = True, draw: int = 0, ask_above: float = 0.5,
+                 release_below: float | None = None) -> None:
         self.policy = load_gate(path)
         self.sample = sample
         self.draw = draw
-        self.name = f"learned:{path.name}" + ("" if sample else ":greedy") + (f":draw={draw}" if draw else "")
+        self.ask_above, self.release_below = ask_above, release_below
+        if release_below is not None and (sample or release_below > ask_above):
+            raise ValueError("release=P needs greedy decisions and P at most the ask threshold")
+        knobs = ("" if ask_above == 0.5 else f":ask={ask_above:g}") + \
+            ("" if release_below is None else f":release={release_below:g}")
+        self.name = f"learned:{path.name}" + ("" if sample else ":greedy") + knobs + (f":draw={draw}" if draw else "")
         self.last_certainty = float("nan")
         self._rng = np.random.default_rng(0)
 
     def reset(self, episode: Episode, seed: int) -> None:
-        self._rng = np.random.default_rng(draw_seed(seed, 0x6A7E, self.draw))
+        self._rng = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT, self.draw))
 
-    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+    def p_help(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> float:
+        """P(the helper drives this step | theta_t), with the memory inputs the net reads."""
+        cfg = self.policy.cfg
         feats = torch.from_numpy(np.asarray(_need_features(proposal, "learned"), dtype=np.float32))[None]
         pg = torch.from_numpy(np.asarray(observation["pointgoal_with_gps_compass"], dtype=np.float32))[None]
+        recent = torch.from_numpy(ctx.recent.features())[None] if cfg.recent and ctx.recent else None
+        hidden = proposal.extras.get("hidden")
+        hidden = torch.from_numpy(np.asarray(hidden, dtype=np.float32))[None] if hidden is not None else None
+        steps = torch.tensor([ctx.takeover_steps])
         with torch.inference_mode():
-            probs = self.policy.probs(gate_inputs(feats, pg))[0]
+            probs = self.policy.probs(theta_for(cfg, feats, pg, recent, hidden, steps))[0]
         self.last_certainty = float(certainty(probs))
+        return float(probs[ASK])
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        p = self.p_help(observation, proposal, ctx)
         if self.sample:
-            return bool(self._rng.random() < float(probs[ASK]))
-        return bool(probs[ASK] > 0.5)
+            return bool(self._rng.random() < p)
+        return bool(p > self.ask_above)
+
+    def release(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        if self.policy.cfg.takeover:
+            return not self.ask(observation, proposal, ctx)
+        if self.release_below is not None:
+            return self.p_help(observation, proposal, ctx) < self.release_below
+        return False
 
 
 class EntropyGate:
-    def __init__(self, threshold: float) -> None:
-        self.threshold = threshold
-        self.name = f"entropy:{threshold:g}"
+    """Asks when the nav policy's action entropy exceeds ``threshold`` nats. With
+    ``release`` (hysteresis, for sustained takeovers) a takeover ends once the entropy
+    falls below that lower threshold; without it the helper decides when to hand back."""
+
+    def __init__(self, threshold: float, release: float | None = None) -> None:
+        if release is not None and release > threshold:
+            raise ValueError(f"entropy release threshold {release:g} must not exceed the ask threshold {threshold:g}")
+        self.threshold, self.release_threshold = threshold, release
+        self.name = f"entropy:{threshold:g}" + ("" if release is None else f":{release:g}")
 
     def reset(self, episode: Episode, seed: int) -> None:
         pass
 
-    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+    def _entropy(self, proposal: Proposal) -> float:
         if proposal.action_probs is None:
             raise ValueError("the entropy gate reads the agent's action distribution: use it with --agent nav")
-        p = np.clip(np.asarray(proposal.action_probs, dtype=np.float64), 1e-12, 1.0)
-        return bool(-(p * np.log(p)).sum() > self.threshold)
+        return metrics.action_entropy(proposal.action_probs)
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        return bool(self._entropy(proposal) > self.threshold)
+
+    def release(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        return self.release_threshold is not None and self._entropy(proposal) < self.release_threshold
 
 
 class NoveltyGate:
@@ -110,19 +154,34 @@ def _number(arg: str | None, gate: str) -> float:
         raise ValueError(f"{gate} gate threshold must be a number, got {arg!r}") from None
 
 
-def _learned(arg: str | None, config: SimConfig) -> LearnedGate:
-    """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``; a
+def build_learned_gate(arg: str | None, config: SimConfig) -> LearnedGate:
+    """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``, greedy
+    optionally with ``:ask=P`` (ask above P) and ``:release=Q`` (hand back below Q); a
     trailing ``:draw=K`` picks an independent stream of the sampled decisions."""
     arg, draw = split_draw(arg)
-    greedy = False
-    if arg and (arg == "greedy" or arg.endswith(":greedy")):
-        greedy, arg = True, arg[: -len("greedy")].rstrip(":")
-    return LearnedGate(Path(arg) if arg else default_gate_path(0.5), sample=not greedy, draw=draw)
+    parts = [p for p in (arg or "").split(":") if p]
+    knobs = {k: float(v) for k, _, v in (p.partition("=") for p in parts if p.startswith(("ask=", "release=")))}
+    parts = [p for p in parts if not p.startswith(("ask=", "release="))]
+    greedy = "greedy" in parts
+    paths = [p for p in parts if p != "greedy"]
+    if len(paths) > 1:
+        raise ValueError(f"learned gate: expected learned[:CKPT][:greedy[:ask=P][:release=Q]], got learned:{arg}")
+    if knobs and not greedy:
+        raise ValueError("learned gate: ask= and release= thresholds need :greedy")
+    path = Path(paths[0]) if paths else default_gate_path(0.5)
+    return LearnedGate(path, sample=not greedy, draw=draw, ask_above=knobs.get("ask", 0.5),
+                       release_below=knobs.get("release"))
 
 
-register_gate("learned", _learned)
-register_gate("entropy", lambda arg, cfg: EntropyGate(_number(arg, "entropy")))
-register_gate("novelty", lambda arg, cfg: NoveltyGate(_number(arg, "novelty")))
+def build_entropy_gate(arg: str | None, config: SimConfig) -> EntropyGate:
+    """``entropy:T`` or ``entropy:T:R`` (ask above T nats, hand back below R)."""
+    head, _, release = (arg or "").partition(":")
+    return EntropyGate(_number(head or None, "entropy"), _number(release, "entropy") if release else None)
+
+
+def build_novelty_gate(arg: str | None, config: SimConfig) -> NoveltyGate:
+    """``novelty:T``."""
+    return NoveltyGate(_number(arg, "novelty"))
 
 
 def fit_novelty_stats(features: np.ndarray, out: Path = NOVELTY_STATS, shrinkage: float = 0.1) -> dict:

@@ -4,14 +4,14 @@ Each iteration plays whole episodes on the train split with the current gate
 (sampling its decisions), turns them into the paper's rewards (policies.gate.reward),
 computes GAE advantages per episode, and takes a few epochs of clipped-objective
 minibatch updates. A checkpoint is written every iteration; ``resume`` continues from
-the last one.
+the last one. The settings, ``GatePPOConfig``, are in policies.gate.ppo_config.
 """
 
 from __future__ import annotations
 
 import json
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -22,55 +22,14 @@ from app.atomic import save_atomic
 from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
 from app.sim.config import SimConfig
+from app.takeover import TakeoverConfig
 from policies.checkpoint_io import jsonable
 from policies.gate.checkpoint import save_gate
-from policies.gate.network import GateNetConfig, GatePolicy
-from policies.gate.reward import RewardConfig, interaction_rewards
+from policies.gate.network import GatePolicy
+from policies.gate.ppo_config import GatePPOConfig
+from policies.gate.reward import interaction_rewards
 from policies.gate.rollouts import GateEpisode, GateRolloutPool
-from policies.nav.checkpoint import DEFAULT_CHECKPOINT
-
-
-@dataclass
-class GatePPOConfig:
-    """Every setting of ``askhelp train gate``."""
-
-    lambda_h: float = 0.5
-    """Interaction penalty weight (Eq. 4)."""
-    total_steps: int = 250_000
-    """Environment steps of training (the paper's budget)."""
-    split: str = "train"
-    nav_checkpoint: str = str(DEFAULT_CHECKPOINT)
-    """The frozen navigation policy whose features the gate reads."""
-    out: str = "policies/checkpoints/gate-lh0.5.pt"
-    work_dir: str = "runs/train-gate-lh0.5"
-    seed: int = 0
-    workers: int = 2
-    num_envs: int = 8
-    """Environments stepped in lock-step per worker (nav and gate run batched)."""
-    episodes_per_iteration: int = 32
-    # The update settings below replace the first ones tried (3e-4, 4 epochs of 512, entropy
-    # 0.01): with those, ~20 small steps per batch left the clip fraction at 0 and the
-    # entropy near 0.55 nats for the whole 250k-step run, a gate whose asks were spread
-    # like a coin's. Ten epochs of 256 at 5e-4 with a 0.001 bonus let it commit.
-    lr: float = 5e-4
-    gamma: float = 0.99
-    gae_lambda: float = 0.95
-    update_epochs: int = 10
-    minibatch_size: int = 256
-    clip_coef: float = 0.2
-    ent_coef: float = 0.001
-    vf_coef: float = 0.5
-    max_grad_norm: float = 0.5
-    distance_mode: str = "cumulative"
-    """Eq. 3 as read in policies.gate.reward, or "per_step" (ablation)."""
-    success_reward: float = 2.5
-    lambda_d: float = 0.9
-    net: GateNetConfig = field(default_factory=GateNetConfig)
-    sim: SimConfig = field(default_factory=SimConfig)
-
-    def reward(self) -> RewardConfig:
-        return RewardConfig(self.success_reward, self.lambda_d, self.lambda_h, self.distance_mode)
-
+from policies.nav.checkpoint import load_checkpoint
 
 # -- advantages ----------------------------------------------------------------------------
 
@@ -97,7 +56,9 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
     rng = np.random.default_rng(cfg.seed)
     work = Path(cfg.work_dir)
     work.mkdir(parents=True, exist_ok=True)
-    gate = GatePolicy(cfg.net)
+    takeover = TakeoverConfig.parse(cfg.takeover)
+    nav_hidden = load_checkpoint(cfg.nav_checkpoint).cfg.hidden_dim if cfg.read_nav_hidden else 0
+    gate = GatePolicy(cfg.net_config(nav_hidden))
     opt = torch.optim.Adam(gate.parameters(), lr=cfg.lr, eps=1e-5)
     state = {"steps": 0, "episodes": 0, "iteration": 0, "history": [], "wall_s": 0.0}
     ckpt = work / "last.pt"
@@ -118,7 +79,7 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             idx = rng.integers(len(episodes), size=cfg.episodes_per_iteration)
             seeds = rng.integers(0, 2**31 - 1, size=cfg.episodes_per_iteration)
             eps = pool.play([episodes[i] for i in idx], [int(s) for s in seeds], gate, cfg.nav_checkpoint, cfg.sim,
-                            cfg.num_envs)
+                            cfg.num_envs, takeover=takeover)
             # -- advantages
             theta = torch.from_numpy(np.concatenate([e.theta for e in eps]))
             with torch.no_grad():
@@ -133,6 +94,10 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             b_ret = torch.from_numpy(np.concatenate(rets)).float()
             b_act = torch.from_numpy(np.concatenate([e.action for e in eps]))
             b_logp = torch.from_numpy(np.concatenate([e.logprob for e in eps]))
+            # Steps a takeover's minimum forced on the helper are no decision of the gate's:
+            # they shape the values and advantages but not the policy.
+            b_mask = torch.from_numpy(np.concatenate([e.decision_mask() for e in eps])).float() \
+                if takeover.sustained else None
             # -- PPO update
             n = len(b_act)
             clipfracs, pg_losses, v_losses, entropies = [], [], [], []
@@ -147,9 +112,14 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
                     ratio = torch.exp(logp - b_logp[mb])
                     adv = b_adv[mb]
                     adv = (adv - adv.mean()) / (adv.std() + 1e-8)
-                    pg_loss = torch.max(-adv * ratio, -adv * ratio.clamp(1 - cfg.clip_coef, 1 + cfg.clip_coef)).mean()
+                    pg_terms = torch.max(-adv * ratio, -adv * ratio.clamp(1 - cfg.clip_coef, 1 + cfg.clip_coef))
+                    if b_mask is None:
+                        pg_loss, ent = pg_terms.mean(), dist.entropy().mean()
+                    else:
+                        m = b_mask[mb]
+                        denom = m.sum().clamp(min=1.0)
+                        pg_loss, ent = (pg_terms * m).sum() / denom, (dist.entropy() * m).sum() / denom
                     v_loss = 0.5 * ((v - b_ret[mb]) ** 2).mean()
-                    ent = dist.entropy().mean()
                     loss = pg_loss - cfg.ent_coef * ent + cfg.vf_coef * v_loss
                     opt.zero_grad()
                     loss.backward()
@@ -170,6 +140,11 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
                    "mean_return": float(np.mean([r[0] for r in rets])), "pg_loss": float(np.mean(pg_losses)),
                    "v_loss": float(np.mean(v_losses)), "entropy": float(np.mean(entropies)),
                    "clipfrac": float(np.mean(clipfracs)), "wall_s": round(state["wall_s"], 1)}
+            if takeover.sustained or cfg.lambda_s:
+                log["handovers_per_episode"] = float(np.mean([e.handovers for e in eps]))
+                # How readily it opens a takeover: handovers per step the robot drove.
+                robot_steps = sum(int((e.action != 1).sum()) for e in eps)
+                log["open_rate"] = sum(e.handovers for e in eps) / max(1, robot_steps)
             state["history"].append(log)
             print(json.dumps(log), flush=True)
             bar.update(n)

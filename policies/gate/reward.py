@@ -27,6 +27,16 @@ an episode, where the frozen policy tends to get lost, is worth more.) This is
 
 h_t and a_t are the human and agent action counts up to and including step t, and c_t
 the certainty of the gate's own distribution when it acted (computed at collection).
+
+Help a person gives (sustained takeovers, :mod:`app.takeover`) also costs a context
+switch each time control passes to them, which Eq. 4 does not see: a gate that asks
+for 30 one-step takeovers pays the same as one that asks for three of ten steps. The
+extension charges a per-handover cost lambda_s at the step a takeover opens:
+
+    r*_t = s * [goal reached at t] + d*_t - lambda*_t - lambda_s * o_t        (Eq. 2, extended)
+    o_t  = 1 if the helper drives at t and did not at t-1, else 0
+
+(lambda_s = 0 is the paper's reward.)
 """
 
 from __future__ import annotations
@@ -46,6 +56,8 @@ class RewardConfig:
     """Weight of the interaction penalty (the paper's Table I: 0, 0.5, 1)."""
     distance_mode: str = "cumulative"
     """"cumulative" (Eq. 3 as read above), "per_step" (the ablation) or "progress_sum"."""
+    lambda_s: float = 0.0
+    """Cost of each handover (a takeover opening), the extension above; 0: the paper's reward."""
 
 
 def interaction_rewards(progress: np.ndarray, asked: np.ndarray, certainty: np.ndarray, success: bool,
@@ -72,6 +84,9 @@ def interaction_rewards(progress: np.ndarray, asked: np.ndarray, certainty: np.n
     ratio = h / i  # h_t / (h_t + a_t)
     penalty = np.where(asked, cfg.lambda_h * (1.0 - np.asarray(certainty, dtype=np.float64)) * ratio, 0.0)
     reward = d_star - penalty
+    if cfg.lambda_s:
+        opened = asked & ~np.concatenate([[False], asked[:-1]])  # o_t
+        reward = reward - cfg.lambda_s * opened
     if success and T:
         reward[-1] += cfg.success_reward
     return reward

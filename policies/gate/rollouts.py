@@ -19,13 +19,16 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from app import metrics
 from app.episode import EpisodeRun
+from app.gates import DecidedGate
 from app.helpers import ExpertHelper
-from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
+from app.seeds import LEARNED_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
-from policies.gate.network import ASK, GateNetConfig, GatePolicy, gate_inputs
+from app.takeover import TakeoverConfig
+from policies.gate.network import ASK, GateNetConfig, GatePolicy, theta_for
 from policies.nav.batched import BatchedNav
 from policies.nav.checkpoint import load_checkpoint
 
@@ -40,28 +43,26 @@ class GateEpisode:
     progress: np.ndarray  # (T,) float32: geodesic metres gained at each step
     success: bool
     spl: float
+    decided: np.ndarray | None = None
+    """(T,) bool: steps whose action the gate chose (None: all). Under sustained takeovers
+    the first ``min_steps`` of a takeover are the helper's, whatever the gate says, so
+    they carry no gate decision to learn from."""
+
+    def decision_mask(self) -> np.ndarray:
+        return np.ones(len(self), dtype=bool) if self.decided is None else self.decided
 
     def __len__(self) -> int:
         return len(self.action)
 
     @property
+    def handovers(self) -> int:
+        """Times control passed to the helper (a step asked after one that did not)."""
+        asked = self.action == ASK
+        return int(asked[0]) + int((asked[1:] & ~asked[:-1]).sum()) if len(asked) else 0
+
+    @property
     def interaction_rate(self) -> float:
-        return float(self.action.mean()) if len(self) else 0.0
-
-
-class _SlotGate:
-    """The gate's decision for one slot, computed in the batched forward pass."""
-
-    name = "learned"
-
-    def __init__(self) -> None:
-        self.decision = False
-
-    def reset(self, episode: Episode, seed: int) -> None:
-        pass
-
-    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
-        return self.decision
+        return metrics.interaction_rate(int((self.action == ASK).sum()), len(self))
 
 
 _WORKER: dict = {}
@@ -76,7 +77,7 @@ def _nav(path: str) -> torch.nn.Module:
 
 def play_chunk(args) -> list[GateEpisode]:
     """Play (episode, seed) jobs to the end; pure in its arguments."""
-    jobs, gate_state, gate_cfg, nav_path, sim_cfg, num_envs, greedy_gate = args
+    jobs, gate_state, gate_cfg, nav_path, sim_cfg, num_envs, greedy_gate, takeover = args
     nav = _nav(nav_path)
     gate = GatePolicy(GateNetConfig(**gate_cfg))
     gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
@@ -85,7 +86,7 @@ def play_chunk(args) -> list[GateEpisode]:
     batch = BatchedNav(nav, n)
     envs = [PointNavEnv([jobs[0][0]], sim_cfg) for _ in range(n)]
     helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
-    gates = [_SlotGate() for _ in range(n)]
+    gates = [DecidedGate("learned") for _ in range(n)]  # each slot's decision comes from the batched forward
     pending = list(jobs)
     runs: list[EpisodeRun | None] = [None] * n
     logs: list[dict] = [{} for _ in range(n)]
@@ -98,9 +99,11 @@ def play_chunk(args) -> list[GateEpisode]:
             return
         ep, seed = pending.pop(0)
         helpers[i].reset(ep, seed)
-        runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert")
-        rngs[i] = np.random.default_rng([seed, 0x6A7E])
-        logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "dist": [runs[i].record.geodesic_distance]}
+        runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert", takeover=takeover,
+                             scripted_helper=False)  # ask and release are the gate's to learn
+        rngs[i] = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT))
+        logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "decided": [],
+                   "dist": [runs[i].record.geodesic_distance]}
 
     for i in range(n):
         start(i)
@@ -110,14 +113,21 @@ def play_chunk(args) -> list[GateEpisode]:
         batch.forward(active, obs)
         feats = torch.from_numpy(np.stack([batch.pending[i].features for i in active]))
         pg = torch.from_numpy(np.stack([o["pointgoal_with_gps_compass"] for o in obs]).astype(np.float32))
-        theta = gate_inputs(feats, pg)
+        recent = torch.from_numpy(np.stack([runs[i].recent.features() for i in active])) if gate.cfg.recent else None
+        hidden = torch.from_numpy(np.stack([batch.pending[i].extras["hidden"] for i in active])) \
+            if gate.cfg.nav_hidden_dim else None
+        take_steps = [runs[i].open_takeover.steps if runs[i].open_takeover else 0 for i in active]
+        theta = theta_for(gate.cfg, feats, pg, recent, hidden, torch.tensor(take_steps))
         with torch.inference_mode():
             probs = gate.probs(theta).numpy().astype(np.float64)
         for k, i in enumerate(active):
             p = probs[k] / probs[k].sum()
             a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
-            gates[i].decision = a == ASK
             run = runs[i]
+            forced = run.open_takeover is not None and not run.open_takeover.may_release(takeover)
+            if forced:
+                a = ASK
+            gates[i].decision = a == ASK
             decision = run.decide()
             step = run.execute(helpers[i].act(run.observation, run.context()) if decision.help_requested else None)
             log = logs[i]
@@ -125,6 +135,7 @@ def play_chunk(args) -> list[GateEpisode]:
             log["action"].append(a)
             log["logprob"].append(float(np.log(max(p[a], 1e-12))))
             log["probs"].append(p.astype(np.float32))
+            log["decided"].append(not forced)
             log["dist"].append(step.distance_to_goal)
             if run.done:
                 d = np.array(log["dist"], dtype=np.float64)
@@ -133,7 +144,8 @@ def play_chunk(args) -> list[GateEpisode]:
                 out.append(GateEpisode(run.episode.episode_id, np.stack(log["theta"]).astype(np.float32),
                                        np.array(log["action"], dtype=np.int64),
                                        np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
-                                       progress.astype(np.float32), run.record.success, run.record.spl))
+                                       progress.astype(np.float32), run.record.success, run.record.spl,
+                                       None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
                 start(i)
     for env in envs:
         env.close()
@@ -149,13 +161,16 @@ class GateRolloutPool:
             if workers > 1 else None
 
     def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, nav_path: str,
-             sim_cfg: SimConfig, num_envs: int, greedy_gate: bool = False) -> list[GateEpisode]:
+             sim_cfg: SimConfig, num_envs: int, greedy_gate: bool = False,
+             takeover: TakeoverConfig | None = None) -> list[GateEpisode]:
         buf = io.BytesIO()
         torch.save(gate.state_dict(), buf)
         jobs = list(zip(episodes, seeds))
         per = max(1, -(-len(jobs) // max(1, self.workers)))
         chunks = [jobs[i:i + per] for i in range(0, len(jobs), per)]
-        args = [(c, buf.getvalue(), gate.config_dict(), nav_path, sim_cfg, num_envs, greedy_gate) for c in chunks]
+        take = takeover or TakeoverConfig()
+        args = [(c, buf.getvalue(), gate.config_dict(), nav_path, sim_cfg, num_envs, greedy_gate, take)
+                for c in chunks]
         if self._pool is None:
             return [e for a in args for e in play_chunk(a)]
         return [e for res in self._pool.map(play_chunk, args) for e in res]

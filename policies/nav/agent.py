@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from app.agents import register_agent
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
+from app.seeds import NAV_AGENT_SALT, draw_seed
 from app.sim.config import Action, SimConfig
 from policies.nav.checkpoint import load_checkpoint
 from policies.nav.network import NavPolicy
@@ -38,7 +38,7 @@ class NavAgent:
     def reset(self, episode: Episode, seed: int) -> None:
         self._hidden = self.policy.initial_hidden(1)
         self._prev = START_ACTION
-        self._rng = np.random.default_rng([seed, 0x4E41])
+        self._rng = np.random.default_rng(draw_seed(seed, NAV_AGENT_SALT))
 
     def propose(self, observation: Observation, ctx: StepContext) -> Proposal:
         rgb = torch.from_numpy(np.ascontiguousarray(observation["rgb"]))[None]
@@ -50,7 +50,7 @@ class NavAgent:
         probs /= probs.sum()
         action = int(np.argmax(probs)) if self.greedy else int(self._rng.choice(len(probs), p=probs))
         return Proposal(Action(action), action_probs=probs, features=out.visual[0].numpy(),
-                        extras={"value": float(out.value[0])})
+                        extras={"value": float(out.value[0]), "hidden": out.hidden[:, 0].reshape(-1).numpy()})
 
     def observe(self, action: Action, by_helper: bool) -> None:
         self._prev = int(action)
@@ -69,5 +69,3 @@ def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
     return NavAgent(_CACHE[key], name="nav" + (f":{path}" if path else "") + ("" if greedy else ":sample"),
                     greedy=greedy)
 
-
-register_agent("nav", build_nav_agent)

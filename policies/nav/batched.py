@@ -15,6 +15,7 @@ import torch
 
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
+from app.seeds import NAV_AGENT_SALT, draw_seed
 from app.sim.config import Action
 from policies.nav.network import NavPolicy
 from policies.nav.rollouts import START_ACTION
@@ -32,7 +33,7 @@ class BatchedNav:
     def begin(self, slot: int, seed: int) -> None:
         self.hidden[:, slot] = 0.0
         self.prev[slot] = START_ACTION
-        self.rng[slot] = np.random.default_rng([seed, 0x4E41])  # the same stream NavAgent uses
+        self.rng[slot] = np.random.default_rng(draw_seed(seed, NAV_AGENT_SALT))  # the same stream NavAgent uses
         self.pending[slot] = None
 
     def forward(self, slots: list[int], observations: list[Observation]) -> None:
@@ -43,10 +44,12 @@ class BatchedNav:
         self.hidden[:, slots] = out.hidden
         probs = out.probs.numpy().astype(np.float64)
         visual = out.visual.numpy()
+        hidden = out.hidden.permute(1, 0, 2).reshape(len(slots), -1).numpy()  # (B, layers * dim)
         for k, s in enumerate(slots):
             p = probs[k] / probs[k].sum()
             a = int(np.argmax(p)) if self.greedy else int(self.rng[s].choice(len(p), p=p))
-            self.pending[s] = Proposal(Action(a), action_probs=p, features=visual[k])
+            self.pending[s] = Proposal(Action(a), action_probs=p, features=visual[k],
+                                       extras={"hidden": hidden[k]})
 
     def agent(self, slot: int) -> "SlotAgent":
         return SlotAgent(self, slot)

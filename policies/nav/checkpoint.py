@@ -12,10 +12,10 @@ from pathlib import Path
 
 from policies.checkpoint_io import CheckpointError, read_tagged, write_tagged
 from policies.nav.network import NavNetConfig, NavPolicy
-from policies.resources import CHECKPOINTS
+from policies.resources import NAV_CHECKPOINT
 
 FORMAT = "askhelp-nav/1"
-DEFAULT_CHECKPOINT = CHECKPOINTS / "nav.pt"
+DEFAULT_CHECKPOINT = NAV_CHECKPOINT
 
 __all__ = ["CheckpointError", "DEFAULT_CHECKPOINT", "load_checkpoint", "save_checkpoint"]
 

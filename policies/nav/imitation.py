@@ -2,7 +2,8 @@
 behaviour cloning on shortest-path expert episodes, then DAgger rounds in which the
 learner drives and the expert labels the states it reaches.
 
-Read top to bottom: config, data, loss, the training loop in running order.
+Read top to bottom: data, loss, the training loop in running order (the config,
+``ImitationConfig``, is in policies.nav.imitation_config).
 Every stage writes a checkpoint into ``work_dir``; ``resume=True`` skips stages that
 are already done, so an interrupted run continues where it stopped.
 """
@@ -12,7 +13,7 @@ from __future__ import annotations
 import json
 import pickle
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -22,53 +23,11 @@ from torch.nn import functional as F
 from app.atomic import save_atomic, write_text_atomic
 from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
-from app.sim.config import SimConfig
 from policies.checkpoint_io import jsonable
 from policies.nav.checkpoint import save_checkpoint
-from policies.nav.network import NavNetConfig, NavPolicy
+from policies.nav.imitation_config import ImitationConfig
+from policies.nav.network import NavPolicy
 from policies.nav.rollouts import Trajectory, collect
-
-
-@dataclass
-class ImitationConfig:
-    """Every setting of ``askhelp train nav``."""
-
-    split: str = "train"
-    """Scenes to learn from. Only the train split: val and transfer stay unseen."""
-    out: str = "policies/checkpoints/nav.pt"
-    """Where the final checkpoint goes (its card is written beside it)."""
-    work_dir: str = "runs/train-nav"
-    """Datasets and per-stage checkpoints, for resume."""
-    seed: int = 0
-    workers: int = 2
-    """Rollout processes."""
-    num_envs: int = 8
-    """Environments stepped in lock-step per rollout process (the learner runs batched)."""
-    bc_episodes: int = 900
-    """Expert-driven episodes for behaviour cloning (900 = every train episode once)."""
-    bc_epochs: int = 8
-    dagger_rounds: int = 2
-    dagger_episodes: int = 450
-    """Learner-driven, expert-labelled episodes per DAgger round."""
-    dagger_betas: tuple[float, ...] = (0.3, 0.1, 0.0)
-    """Per round, the chance that the expert's action is executed instead of the learner's."""
-    dagger_epochs: int = 2
-    """Epochs over the aggregated dataset after each round."""
-    max_rollout_steps: int = 300
-    """Rollouts are cut here (evaluation allows 500) so a lost learner does not flood the data."""
-    frames_per_batch: int = 2048
-    """Whole episodes are packed into a batch up to about this many frames."""
-    lr: float = 3e-4
-    weight_decay: float = 1e-5
-    inflection_weight: float = 3.0
-    """Loss weight on steps where the expert's action changes (Wijmans et al., EmbodiedQA),
-    so rare turns and stops are not drowned out by long runs of move_forward."""
-    augment: float = 1.0
-    """Strength of the per-episode colour jitter (0 turns it off)."""
-    threads: int = 2
-    net: NavNetConfig = field(default_factory=NavNetConfig)
-    sim: SimConfig = field(default_factory=SimConfig)
-
 
 # -- data -------------------------------------------------------------------------------
 

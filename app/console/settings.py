@@ -1,0 +1,90 @@
+"""The console's settings, each written once: the options of ``askhelp console`` (their
+defaults, help and limits) and the bounds of the autonomous step rate.
+
+The command line derives its options from :class:`ConsoleOptions`; the API's body
+model, the session's check and the page's slider all read :data:`STEP_RATE`, so none
+of them can accept a rate another refuses. The module imports nothing heavy, so the
+command line can read it before it decides to start any server.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from app.setting_field import setting
+
+
+@dataclass(frozen=True)
+class StepRateRange:
+    """Autonomous steps per second the operator may choose."""
+
+    min_hz: float = 0.2
+    max_hz: float = 30.0
+    default_hz: float = 4.0
+    slider_step_hz: float = 0.2
+    """The page's slider moves in these steps (min, default and max lie on them)."""
+
+    def check(self, hz: float) -> float:
+        if not (self.min_hz <= hz <= self.max_hz):
+            raise ValueError(f"step rate must be between {self.min_hz:g} and {self.max_hz:g} steps per second")
+        return float(hz)
+
+    def for_page(self) -> dict[str, float]:
+        """What the page's slider needs, in its script's spelling."""
+        return {"min": self.min_hz, "max": self.max_hz, "step": self.slider_step_hz, "default": self.default_hz}
+
+
+STEP_RATE = StepRateRange()
+
+HANDOVER_GATE = "gate-ho.pt"
+"""The shipped handover-aware gate (policies/checkpoints), trained under sustained takeovers."""
+CONSOLE_TAKEOVER = "sustained:min=4"
+"""How help lasts in the console with that gate: a takeover holds at least 4 steps, then
+the gate (or the operator's hand-back key) ends it."""
+STUCK_TAKEOVER = "sustained:min=4,after=8"
+"""Without a trained gate: the stuck heuristic asks, and headless the helper hands back after 8 steps."""
+
+
+def default_policies() -> tuple[str, str, str]:
+    """(agent, gate, takeover) the console uses unless told otherwise, and that
+    ``askhelp run --gate default`` means: the shipped nav policy with the handover-aware
+    gate and the console's takeover settings, so headless runs measure what an operator
+    gets. Before those checkpoints exist: the nav policy with the stuck heuristic, or
+    the expert with ``random:0.3``, so the console works before any training."""
+    from policies.resources import CHECKPOINTS, NAV_CHECKPOINT
+
+    if not NAV_CHECKPOINT.exists():
+        return "expert", "random:0.3", "per-step"
+    gate = CHECKPOINTS / HANDOVER_GATE
+    if gate.exists():
+        return "nav", f"learned:{gate}", CONSOLE_TAKEOVER
+    return "nav", "stuck:10", STUCK_TAKEOVER
+
+
+@dataclass
+class ConsoleOptions:
+    """Every option of ``askhelp console``."""
+
+    scenario: Path | None = setting(None, "scenario file or folder (default: the 14 fixed transfer episodes)")
+    split: str | None = setting(None, "a bundled split instead of --scenario")
+    agent: str | None = setting(None, "default: the shipped nav policy (expert if none)")
+    gate: str | None = setting(None, "default: the shipped handover-aware gate (see README)")
+    takeover: str | None = setting(None, "per-step, or sustained[:min=N]: how long help lasts once asked "
+                                         "(default: the default gate's)")
+    host: str = setting("127.0.0.1", "bind address of both servers; non-loopback needs a token to drive")
+    port: int = setting(8000, "FastAPI port (open this one)")
+    viser_port: int = setting(8080, "viser port")
+    db: Path = setting(Path("runs/console.db"), "SQLite recording")
+    episodes: int | None = setting(None, "how many episodes (default: all in the scenario)", min=1)
+    seed: int = setting(0, "same seed, same episodes and same randomness")
+    step_rate_hz: float = setting(STEP_RATE.default_hz, "autonomous steps per second",
+                                  min=STEP_RATE.min_hz, max=STEP_RATE.max_hz)
+    token: str | None = setting(None, "driving token (generated when bound off loopback)")
+    resume: str | None = setting(None, "continue a recorded session: its id, or 'latest' (the newest unfinished)")
+    protocol: Path | None = setting(None, "a study protocol (scenarios/studies/*.yaml)")
+    participant: str | None = setting(None, "participant id (needed with --protocol)")
+    studies: Path | None = setting(None, "protocols the coordinator offers (default scenarios/studies)")
+    allow_origin: tuple[str, ...] = setting((), "another origin whose pages may drive (a reverse proxy's "
+                                                "https://host); repeatable")
+    allow_host: tuple[str, ...] = setting((), "another Host name the console answers to; repeatable")

@@ -1,0 +1,65 @@
+"""The architecture contracts in ``.importlinter`` hold, and would catch a breach.
+
+The contracts (layers from the command line down to the metrics, a world that knows
+nothing of torch or the web, policies that know nothing of the console, no cycles)
+are checked by import-linter on the real source tree; a scratch copy with a deliberate
+cycle or a forbidden import shows that each kind of breach makes ``lint-imports`` fail.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+LINT = Path(sys.executable).with_name("lint-imports")
+
+
+def lint(root: Path) -> subprocess.CompletedProcess:
+    """``lint-imports`` on the packages under ``root`` (first on the path, so a scratch
+    copy is analysed instead of the installed checkout)."""
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    return subprocess.run([str(LINT), "--no-cache"], cwd=root, env=env, capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_contracts_hold_on_the_source_tree():
+    result = lint(REPO)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "BROKEN" not in result.stdout
+    assert result.stdout.count("KEPT") == 4, result.stdout
+
+
+@pytest.fixture()
+def scratch(tmp_path: Path) -> Path:
+    for name in ("app", "policies"):
+        shutil.copytree(REPO / name, tmp_path / name, ignore=shutil.ignore_patterns("__pycache__", "checkpoints"))
+    shutil.copy(REPO / ".importlinter", tmp_path / ".importlinter")
+    return tmp_path
+
+
+def _append(path: Path, line: str) -> None:
+    path.write_text(path.read_text() + f"\n{line}\n")
+
+
+@pytest.mark.parametrize(("module", "line", "broken"), [
+    # a low layer reaching up closes a cycle through the layers
+    ("app/metrics.py", "import app.runner  # noqa", "From the command line down to the metrics"),
+    # the simulator must not need torch or the web stack
+    ("app/sim/config.py", "import torch  # noqa", "know nothing of torch or the web"),
+    ("app/scenarios/schema.py", "import fastapi  # noqa", "know nothing of torch or the web"),
+    # the policies must not reach into the console
+    ("policies/gate/network.py", "import app.console.store  # noqa", "The policies know nothing of the console"),
+    # two siblings importing each other
+    ("app/console/topdown.py", "import app.console.replay  # noqa", "No import cycles between sibling modules"),
+])
+def test_a_breach_in_a_scratch_copy_fails(scratch: Path, module: str, line: str, broken: str):
+    _append(scratch / module, line)
+    result = lint(scratch)
+    assert result.returncode != 0, result.stdout
+    assert f"{broken}" in result.stdout and "BROKEN" in result.stdout, result.stdout
