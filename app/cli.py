@@ -144,6 +144,25 @@ def export(
     typer.echo(f"wrote {out} ({n} {'step' if steps else 'episode'} row(s))")
 
 
+@app.command("operator-model")
+def operator_model(
+    db: Path = typer.Option(..., help="a console recording with an operator's help in it"),
+    session: Optional[str] = typer.Option(None, help="one session id (default: all)"),
+    participant: Optional[str] = typer.Option(None, help="only this participant's sessions"),
+    study: Optional[str] = typer.Option(None, help="only sessions under this protocol name"),
+) -> None:
+    """Fit the operator-time model (T_switch per handover, T_action per helper action) to
+    a real operator's recording, and print it beside the defaults."""
+    from app.console.operator_model import fit_operator_model
+    from app.console.store import RecordingError
+
+    try:
+        fit = fit_operator_model(db, session, participant, study)
+    except (ValueError, RecordingError) as exc:
+        _fail(str(exc), code=1)
+    typer.echo(json.dumps(fit.summary(), indent=2))
+
+
 @app.command()
 def replay(
     db: Path = typer.Option(..., help="the console's SQLite recording"),
@@ -421,6 +440,26 @@ def table1(
     typer.echo(result["table_md"])
     if "comparison_md" in result:
         typer.echo("\n" + result["comparison_md"])
+
+
+@app.command()
+def table2(
+    split: str = typer.Option("val"),
+    episodes: int = typer.Option(200, min=1),
+    seed: int = typer.Option(0),
+    workers: int = typer.Option(2, min=1),
+    out: Path = typer.Option(Path("results"), help="table2.md/.csv/.json, operator-pareto.png, runs/"),
+) -> None:
+    """Table II: every gate swept over its knob, compared at matched operator time."""
+    from app.experiments.table2 import build_table2
+
+    try:
+        result = build_table2(split, episodes, seed, workers, out)
+    except ValueError as exc:
+        _fail(str(exc))
+    suffix = "" if split == "val" else f"-{split}"
+    typer.echo((out / f"table2{suffix}.md").read_text())
+    typer.echo(json.dumps(result["families"], indent=2))
 
 
 def main() -> None:

@@ -276,3 +276,10 @@ def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
         assert int(rows[0]["released_by_helper"]) >= 3
         assert float(rows[0]["operator_seconds"]) > 0 and float(rows[0]["mean_takeover_length"]) >= 2
         assert st["takeover"]["mode"] == "sustained:min=2"
+        # the operator-time model, fitted to this operator's recording
+        res = subprocess.run([sys.executable, "-m", "app.cli", "operator-model", "--db", str(c.db)],
+                             capture_output=True, text=True, timeout=60)
+        assert res.returncode == 0, res.stderr
+        fit = json.loads(res.stdout)
+        assert fit["requests"] >= 3 and fit["action_intervals"] >= 3
+        assert 0 < fit["t_switch_s"] < 60 and 0 < fit["t_action_s"] < 10

@@ -56,9 +56,8 @@ def default_policies() -> tuple[str, str, str]:
 
     if not NAV_CHECKPOINT.exists():
         return "expert", "random:0.3", "per-step"
-    gate = CHECKPOINTS / HANDOVER_GATE
-    if gate.exists():
-        return "nav", f"learned:{gate}", CONSOLE_TAKEOVER
+    if (CHECKPOINTS / HANDOVER_GATE).exists():
+        return "nav", f"learned:{HANDOVER_GATE}", CONSOLE_TAKEOVER
     return "nav", "stuck:10", STUCK_TAKEOVER
 
 

@@ -26,7 +26,7 @@ from tqdm import tqdm
 from app import metrics
 from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.episode import EpisodeRun
-from app.gates import DecidedGate
+from app.gates import DecidedGate, build_gate
 from app.policy_api import Proposal
 from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many
@@ -35,6 +35,7 @@ from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
+from app.takeover import TakeoverConfig
 from policies.gate.checkpoint import default_gate_path
 from policies.gate.gates import NOVELTY_STATS, NoveltyGate
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT
@@ -68,23 +69,27 @@ class Row:
     summary: dict
 
 
-def _run(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path,
-         bar: tqdm) -> Row:
+def run_cached(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path,
+               bar: tqdm, takeover: str = "per-step") -> Row:
     """One row's run, or its cached result; ``bar`` (the bar over all the table's runs)
-    ticks either way."""
+    ticks either way. The spec that keys the cache names the takeover rules only when
+    they are not the paper's per-step help, so Table I's cached runs stay valid."""
     folder = out / "runs" / name
     spec_file = folder / "spec.json"
     spec = {"agent": "nav", "gate": gate, "episodes": episodes, "seed": seed,
             "nav_sha1": hashlib.sha1(DEFAULT_CHECKPOINT.read_bytes()).hexdigest()}
     if gate.startswith("learned:"):  # a retrained checkpoint must not reuse the old run
-        spec["checkpoint_sha1"] = hashlib.sha1(Path(gate.split(":")[1]).read_bytes()).hexdigest()
+        spec["checkpoint_sha1"] = hashlib.sha1(build_gate(gate, SimConfig()).path.read_bytes()).hexdigest()
+    if takeover != "per-step":
+        spec["takeover"] = takeover
     bar.set_postfix_str(name, refresh=False)
     if spec_file.exists() and json.loads(spec_file.read_text()) == spec and (folder / "summary.json").exists():
         log.debug("%s: cached in %s", name, folder)
         bar.update(1)
         return Row(name, gate, json.loads((folder / "summary.json").read_text()))
     with progress_bar(total=episodes, desc=name, leave=False) as episodes_bar:
-        _, summary = run_many(pool, episodes, seed, RunSpec("nav", gate, SimConfig()), folder, workers=workers,
+        spec_run = RunSpec("nav", gate, SimConfig(), TakeoverConfig.parse(takeover))
+        _, summary = run_many(pool, episodes, seed, spec_run, folder, workers=workers,
                               progress=episode_progress(episodes_bar))
     write_text_atomic(spec_file, json.dumps(spec))  # last: it marks the run as complete
     log.info(f"{name:>24}  success {summary['success']:.3f}  spl {summary['spl']:.3f}  "
@@ -169,10 +174,10 @@ def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers
 def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path, sweeps: bool, bar: tqdm) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     pool = split_episodes(split)
-    baseline = _run("autonomous", "never", pool, episodes, seed, workers, out, bar)
+    baseline = run_cached("autonomous", "never", pool, episodes, seed, workers, out, bar)
     base_success = baseline.summary["success"]
-    learned = [_run(f"learned-lh{lam:g}", f"learned:{_shown(default_gate_path(lam))}", pool, episodes, seed, workers,
-                    out, bar) for lam in LAMBDAS]
+    learned = [run_cached(f"learned-lh{lam:g}", f"learned:{_shown(default_gate_path(lam))}", pool, episodes, seed,
+                          workers, out, bar) for lam in LAMBDAS]
     # -- Table I
     table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,
               "interaction_rate": baseline.summary["interaction_rate"], "xi": ""}]
@@ -216,11 +221,11 @@ def _draw_list(rows: list[Row]) -> list[dict]:
 def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row], bar: tqdm) -> dict:
     # The comparison at the learned lambda_h = 0.5 gate's own interaction rate comes first.
     mid_row = learned[LAMBDAS.index(0.5)]
-    learned_draws = [mid_row] + [_run(f"learned-lh0.5-draw{k}", f"{mid_row.gate}:draw={k}", pool, episodes, seed,
-                                      workers, out, bar) for k in range(1, MATCHED_DRAWS)]
+    learned_draws = [mid_row] + [run_cached(f"learned-lh0.5-draw{k}", f"{mid_row.gate}:draw={k}", pool, episodes,
+                                            seed, workers, out, bar) for k in range(1, MATCHED_DRAWS)]
     rate = _mean(learned_draws, "interaction_rate")
     p = f"{rate:.3f}"  # the random gate's probability, as its spec and the table print it
-    random_draws = [_run("random-matched" if k == 0 else f"random-matched-draw{k}",
+    random_draws = [run_cached("random-matched" if k == 0 else f"random-matched-draw{k}",
                          f"random:{p}" if k == 0 else f"random:{p}:draw={k}", pool, episodes, seed, workers, out, bar)
                     for k in range(MATCHED_DRAWS)]
     thresholds = _cached_thresholds(out / "thresholds.json")
@@ -230,11 +235,11 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
     curves["random"].append((_mean(random_draws, "interaction_rate"), _mean(random_draws, "success"),
                              f"random:{p} (mean of {MATCHED_DRAWS} draws)"))
     for q in RANDOM_RATES:
-        r = _run(f"random-{q:g}", f"random:{q:g}", pool, episodes, seed, workers, out, bar)
+        r = run_cached(f"random-{q:g}", f"random:{q:g}", pool, episodes, seed, workers, out, bar)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     for kind in ("entropy", "novelty"):
         for t in thresholds.get(kind, []):
-            r = _run(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out, bar)
+            r = run_cached(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out, bar)
             curves[kind].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
     comparison = {
         "draws": MATCHED_DRAWS,

@@ -56,6 +56,7 @@ class LearnedGate:
     def __init__(self, path: Path, sample: bool = True, draw: int = 0, ask_above: float = 0.5,
                  release_below: float | None = None) -> None:
         self.policy = load_gate(path)
+        self.path = path
         self.sample = sample
         self.draw = draw
         self.ask_above, self.release_below = ask_above, release_below
@@ -154,6 +155,15 @@ def _number(arg: str | None, gate: str) -> float:
         raise ValueError(f"{gate} gate threshold must be a number, got {arg!r}") from None
 
 
+def _checkpoint_path(given: str) -> Path:
+    """A path as given, or a bare file name of a shipped checkpoint (``gate-ho.pt``), so a
+    spec reads the same on every machine and in an installed package."""
+    path = Path(given)
+    if not path.exists() and path.name == given and (CHECKPOINTS / given).exists():
+        return CHECKPOINTS / given
+    return path
+
+
 def build_learned_gate(arg: str | None, config: SimConfig) -> LearnedGate:
     """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``, greedy
     optionally with ``:ask=P`` (ask above P) and ``:release=Q`` (hand back below Q); a
@@ -168,7 +178,7 @@ def build_learned_gate(arg: str | None, config: SimConfig) -> LearnedGate:
         raise ValueError(f"learned gate: expected learned[:CKPT][:greedy[:ask=P][:release=Q]], got learned:{arg}")
     if knobs and not greedy:
         raise ValueError("learned gate: ask= and release= thresholds need :greedy")
-    path = Path(paths[0]) if paths else default_gate_path(0.5)
+    path = _checkpoint_path(paths[0]) if paths else default_gate_path(0.5)
     return LearnedGate(path, sample=not greedy, draw=draw, ask_above=knobs.get("ask", 0.5),
                        release_below=knobs.get("release"))
 

@@ -1,0 +1,199 @@
+"""Table II: the gates at matched *operator time*, the cost a person pays for help.
+
+Table I compares gates by the interaction rate, which counts actions only. A person
+also pays a context switch for every handover, so here every gate is swept over its
+own knob and compared on success against operator time (``app.metrics``: handovers x
+T_switch + helper actions x T_action), under the takeover rules it would be used with:
+
+- the paper's learned gates, per step (Table I's runs, reused from its cache);
+- the handover-aware learned gate (``gate-ho.pt``, trained under sustained takeovers
+  with a per-handover cost), sampled as trained (3 draws) and greedy at three thresholds;
+- the stuck heuristic and the entropy gate with hysteresis, released by the helper's
+  LazyDAgger rule or their own lower threshold;
+- random opening with a fixed takeover length (3 draws per point), the control.
+
+Every run is cached like Table I's (same episodes, same seeds, keyed by its spec), so an
+interrupted table resumes, and a finished one is rebuilt from its files. The operator
+figures are computed from each run's ``episodes.csv`` (handovers and helper actions), so
+they can be recomputed with another operator's T_switch and T_action.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+
+from app import metrics
+from app.atomic import save_atomic, write_text_atomic
+from app.experiments.table1 import run_cached
+from app.progress import progress_bar
+from app.scenarios.bundled import split_episodes
+
+log = logging.getLogger(__name__)
+
+DRAWS = 3
+HELPER_RULE = "sustained:min=4,match=3,after=32"
+"""Takeovers a heuristic opens: at least 4 steps, handed back once the robot has agreed
+with the expert 3 steps running (LazyDAgger's idea), at most 32."""
+GATE_RELEASES = "sustained:min=4"
+"""Takeovers a gate with its own release decision holds: at least 4 steps, then the gate."""
+FIXED_LENGTH = 8
+"""Random opening's takeover length: the length that matched the learned gate's success
+with a fifth of its handovers in the first measurement (the takeovers issue)."""
+
+
+@dataclass(frozen=True)
+class Point:
+    family: str
+    name: str
+    gate: str
+    takeover: str
+    knob: float
+    draws: int = 1
+
+
+def sweep() -> list[Point]:
+    """Every run of Table II, family by family, knob by knob."""
+    pts = [Point("learned (paper, per step)", f"learned-lh{lam:g}", f"learned:policies/checkpoints/gate-lh{lam:g}.pt",
+                 "per-step", lam) for lam in (0.0, 0.5, 1.0)]
+    pts.append(Point("learned, handover-aware", "ho-sampled", "learned:gate-ho.pt", GATE_RELEASES, -1.0, DRAWS))
+    pts += [Point("learned, handover-aware", f"ho-greedy-{t:g}", f"learned:gate-ho.pt:greedy:ask={t:g}",
+                  GATE_RELEASES, t) for t in (0.3, 0.5, 0.7)]
+    pts += [Point("stuck heuristic", f"stuck-{k}", f"stuck:{k}", HELPER_RULE, k) for k in (5, 10, 20)]
+    pts += [Point("entropy + hysteresis", f"entropy-h{t:g}", f"entropy:{t:g}:{t - 0.3:g}", GATE_RELEASES, t)
+            for t in (0.8, 1.0, 1.2)]
+    pts += [Point(f"random, {FIXED_LENGTH}-step takeovers", f"random-l{FIXED_LENGTH}-{p:g}", f"random:{p:g}",
+                  f"sustained:min={FIXED_LENGTH},after={FIXED_LENGTH}", p, DRAWS) for p in (0.02, 0.045, 0.1)]
+    return pts
+
+
+def operator_figures(folder: Path, model: metrics.OperatorModel = metrics.OPERATOR) -> dict:
+    """The table's figures from one run's per-episode CSV."""
+    with (folder / "episodes.csv").open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    hand = [int(r["help_requests"]) for r in rows]
+    human = [int(r["human_steps"]) for r in rows]
+    secs = [metrics.operator_seconds(h, a, model) for h, a in zip(hand, human, strict=True)]
+    return {"episodes": len(rows), "success": metrics.success_rate(r["success"] == "True" for r in rows),
+            "spl": metrics.mean(float(r["spl"]) for r in rows),
+            "interaction_rate": metrics.mean(float(r["interaction_rate"]) for r in rows),
+            "handovers_per_episode": metrics.mean(hand),
+            "mean_takeover_length": metrics.mean_takeover_length(sum(human), sum(hand)),
+            "operator_minutes_per_100": 100 * metrics.mean(secs) / 60}
+
+
+def _mean_of(figs: list[dict]) -> dict:
+    return {k: metrics.mean(f[k] for f in figs) for k in figs[0]}
+
+
+def interpolate_at(points: list[tuple[float, float]], x_key_y: float) -> float | None:
+    """x at which the piecewise-linear curve through ``points`` (x, y), sorted by x,
+    first reaches y; None if it never does."""
+    pts = sorted(points)
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:], strict=False):
+        if y0 >= x_key_y:
+            return x0
+        if y0 < x_key_y <= y1:
+            return x0 + (x_key_y - y0) * (x1 - x0) / (y1 - y0)
+    return pts[-1][0] if pts and pts[-1][1] >= x_key_y else None
+
+
+def success_at(points: list[tuple[float, float]], x: float) -> float | None:
+    """The curve's success at operator time ``x`` (None outside the swept range)."""
+    pts = sorted(points)
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:], strict=False):
+        if x0 <= x <= x1:
+            return y0 + (x - x0) * (y1 - y0) / (x1 - x0) if x1 > x0 else max(y0, y1)
+    return None
+
+
+def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
+                 out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = 0.70) -> dict:
+    """Run (or read from the cache) every point of :func:`sweep`, then write
+    ``OUT/table2[-SPLIT].{md,csv,json}`` and ``OUT/operator-pareto[-SPLIT].png``."""
+    pool = split_episodes(split)
+    suffix = "" if split == "val" else f"-{split}"
+    runs_out = out if split == "val" else out / split
+    points = sweep()
+    rows: list[dict] = []
+    with progress_bar(total=sum(p.draws for p in points), desc="table2 runs", unit="run") as bar:
+        for p in points:
+            figs = []
+            for k in range(p.draws):
+                gate = p.gate + (f":draw={k}" if k else "")
+                name = p.name + (f"-draw{k}" if k else "")
+                run_cached(name, gate, pool, episodes, seed, workers, runs_out, bar, takeover=p.takeover)
+                figs.append(operator_figures(runs_out / "runs" / name))
+            rows.append({"family": p.family, "name": p.name, "gate": p.gate, "takeover": p.takeover,
+                         "knob": p.knob, "draws": p.draws, **_mean_of(figs)})
+    families = list(dict.fromkeys(r["family"] for r in rows))
+    curves = {f: [(r["operator_minutes_per_100"], r["success"]) for r in rows if r["family"] == f] for f in families}
+    random_family = next(f for f in families if f.startswith("random"))
+    scarce = interpolate_at(curves[random_family], scarce_random_success)
+    summary = {f: {"operator_minutes_to_target": interpolate_at(curves[f], target),
+                   "success_at_scarce_budget": None if scarce is None else success_at(curves[f], scarce)}
+               for f in families}
+    result = {"split": split, "episodes": episodes, "seed": seed, "target_success": target,
+              "scarce_budget_operator_minutes": scarce, "operator_model": vars(metrics.OPERATOR),
+              "rows": rows, "families": summary}
+    write_text_atomic(out / f"table2{suffix}.json", json.dumps(result, indent=2) + "\n")
+    write_text_atomic(out / f"table2{suffix}.md", _markdown(result))
+    _csv(out / f"table2{suffix}.csv", rows)
+    _plot(out / f"operator-pareto{suffix}.png", curves, split)
+    return result
+
+
+def _fmt(v: float | None, digits: int = 3) -> str:
+    return "—" if v is None else f"{v:.{digits}f}"
+
+
+def _markdown(res: dict) -> str:
+    lines = ["| gate | knob | takeovers | success | SPL | interaction rate | handovers / ep | takeover length | "
+             "operator min / 100 ep |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in res["rows"]:
+        knob = "sampled" if r["knob"] == -1.0 else f"{r['knob']:g}"
+        if r["draws"] > 1:
+            knob += f" ({r['draws']} draws)"
+        lines.append(f"| {r['family']} | {knob} | "
+                     f"`{r['takeover']}` | {r['success']:.3f} | {r['spl']:.3f} | {r['interaction_rate']:.3f} | "
+                     f"{r['handovers_per_episode']:.2f} | {r['mean_takeover_length']:.1f} | "
+                     f"{r['operator_minutes_per_100']:.1f} |")
+    lines += ["", f"| gate | operator min / 100 ep to success {res['target_success']:.2f} | success at "
+              f"{_fmt(res['scarce_budget_operator_minutes'], 1)} operator min / 100 ep |", "|---|---|---|"]
+    for fam, s in res["families"].items():
+        lines.append(f"| {fam} | {_fmt(s['operator_minutes_to_target'], 1)} | {_fmt(s['success_at_scarce_budget'])} |")
+    return "\n".join(lines) + "\n"
+
+
+def _csv(path: Path, rows: list[dict]) -> None:
+    import io
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(rows[0]))
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: round(v, 6) if isinstance(v, float) else v for k, v in r.items()})
+    write_text_atomic(path, buf.getvalue())
+
+
+def _plot(path: Path, curves: dict[str, list[tuple[float, float]]], split: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+    for fam, pts in curves.items():
+        xs, ys = zip(*sorted(pts), strict=True)
+        ax.plot(xs, ys, marker="o", label=fam)
+    ax.set_xlabel("operator minutes per 100 episodes (handovers × T_switch + actions × T_action)")
+    ax.set_ylabel("success")
+    ax.set_title(f"success against operator time ({split})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save_atomic(path, lambda f: fig.savefig(f, format="png", metadata={"Software": None}))
+    plt.close(fig)
