@@ -42,9 +42,13 @@ class EpisodeRecord:
     human_steps: int = 0
     interaction_rate: float = 0.0
     help_requests: int = 0
+    """Handovers: times control passed to the helper (consecutive asked steps count once)."""
     geodesic_distance: float = 0.0
+    """Metres: the shortest navigable path from start to goal (SPL's l)."""
     path_length: float = 0.0
+    """Metres travelled (SPL's p)."""
     final_distance: float = 0.0
+    """Metres, straight line, from the final position to the goal."""
     collisions: int = 0
     called_stop: bool = False
     start_x: float = 0.0

@@ -5,7 +5,8 @@ Two modes, both writing ``benchmarks/results/gate_training.json``:
 - ``python benchmarks/gate_training.py --steps 250000`` runs a full training (2 rollout
   workers, the shipped nav policy) into a scratch folder and times it;
 - ``python benchmarks/gate_training.py --from-cards`` records the wall times that the
-  committed checkpoints' own training runs measured (``policies/checkpoints/gate-lh*.json``).
+  committed checkpoints' own training runs measured (``policies/checkpoints/gate-*.json``,
+  the handover-aware ones included).
 
 Either way the figure is seconds on this machine for the whole run, rollouts and
 updates together.
@@ -28,7 +29,7 @@ CHECKPOINTS = Path(__file__).resolve().parents[1] / "policies" / "checkpoints"
 
 def from_cards() -> dict:
     runs = {}
-    for card in sorted(CHECKPOINTS.glob("gate-lh*.json")):
+    for card in sorted(CHECKPOINTS.glob("gate-*.json")):
         t = json.loads(card.read_text())["training"]
         runs[card.stem] = {"steps": t["steps"], "wall_time_s": t["wall_time_s"],
                            "steps_per_s": round(t["steps"] / t["wall_time_s"], 1), "command": t.get("command")}

@@ -81,12 +81,13 @@ def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPL
     return codes
 
 
-def test_schemathesis_finds_no_failure_on_the_console_api(fuzz_console):
+def test_schemathesis_finds_no_failure_on_the_console_api(fuzz_console, capsys):
     c = fuzz_console
     codes = fuzz(c.url)
     total = sum(codes.values())
     server_errors = sum(n for code, n in codes.items() if code >= 500)
-    print(f"\nschemathesis: {total} cases, {server_errors} 5xx, status codes {dict(sorted(codes.items()))}")
+    with capsys.disabled():  # in the suite's output: the same count on every machine
+        print(f"\nschemathesis: {total} cases, {server_errors} 5xx, status codes {dict(sorted(codes.items()))}")
     assert server_errors == 0
     assert total >= MIN_CASES, total
     assert c.http.get("/api/health").status_code == 200  # and the server is still up

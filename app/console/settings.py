@@ -37,8 +37,6 @@ class StepRateRange:
 
 STEP_RATE = StepRateRange()
 
-HANDOVER_GATE = "gate-ho.pt"
-"""The shipped handover-aware gate (policies/checkpoints), trained under sustained takeovers."""
 CONSOLE_TAKEOVER = "sustained:min=4"
 """How help lasts in the console with that gate: a takeover holds at least 4 steps, then
 the gate (or the operator's hand-back key) ends it."""
@@ -52,7 +50,7 @@ def default_policies() -> tuple[str, str, str]:
     gate and the console's takeover settings, so headless runs measure what an operator
     gets. Before those checkpoints exist: the nav policy with the stuck heuristic, or
     the expert with ``random:0.3``, so the console works before any training."""
-    from policies.resources import CHECKPOINTS, NAV_CHECKPOINT
+    from policies.resources import CHECKPOINTS, HANDOVER_GATE, NAV_CHECKPOINT
 
     if not NAV_CHECKPOINT.exists():
         return "expert", "random:0.3", "per-step"

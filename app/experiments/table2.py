@@ -6,8 +6,9 @@ own knob and compared on success against operator time (``app.metrics``: handove
 T_switch + helper actions x T_action), under the takeover rules it would be used with:
 
 - the paper's learned gates, per step (Table I's runs, reused from its cache);
-- the handover-aware learned gate (``gate-ho.pt``, trained under sustained takeovers
-  with a per-handover cost), sampled as trained (3 draws) and greedy at three thresholds;
+- the shipped handover-aware learned gate (``policies.resources.HANDOVER_GATE``, trained
+  under sustained takeovers with a per-handover cost), sampled as trained (3 draws) and
+  greedy at three thresholds;
 - the stuck heuristic and the entropy gate with hysteresis, released by the helper's
   LazyDAgger rule or their own lower threshold;
 - random opening with a fixed takeover length (3 draws per point), the control.
@@ -31,6 +32,7 @@ from app.atomic import save_atomic, write_text_atomic
 from app.experiments.table1 import run_cached
 from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
+from policies.resources import HANDOVER_GATE
 
 log = logging.getLogger(__name__)
 
@@ -59,8 +61,10 @@ def sweep() -> list[Point]:
     """Every run of Table II, family by family, knob by knob."""
     pts = [Point("learned (paper, per step)", f"learned-lh{lam:g}", f"learned:policies/checkpoints/gate-lh{lam:g}.pt",
                  "per-step", lam) for lam in (0.0, 0.5, 1.0)]
-    pts.append(Point("learned, handover-aware", "ho-sampled", "learned:gate-ho.pt", GATE_RELEASES, -1.0, DRAWS))
-    pts += [Point("learned, handover-aware", f"ho-greedy-{t:g}", f"learned:gate-ho.pt:greedy:ask={t:g}",
+    ho = Path(HANDOVER_GATE).stem
+    pts.append(Point("learned, handover-aware", f"{ho}-sampled", f"learned:{HANDOVER_GATE}", GATE_RELEASES, -1.0,
+                     DRAWS))
+    pts += [Point("learned, handover-aware", f"{ho}-greedy-{t:g}", f"learned:{HANDOVER_GATE}:greedy:ask={t:g}",
                   GATE_RELEASES, t) for t in (0.3, 0.5, 0.7)]
     pts += [Point("stuck heuristic", f"stuck-{k}", f"stuck:{k}", HELPER_RULE, k) for k in (5, 10, 20)]
     pts += [Point("entropy + hysteresis", f"entropy-h{t:g}", f"entropy:{t:g}:{t - 0.3:g}", GATE_RELEASES, t)
