@@ -10,6 +10,7 @@ The cases are drawn with hypothesis ``derandomize`` and the test dependencies ar
 
 from __future__ import annotations
 
+import hashlib
 import json
 from collections import Counter
 
@@ -54,13 +55,16 @@ def _all_checks() -> list:
     return list(CHECKS.get_all())
 
 
-def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPLES_PER_MODE) -> Counter:
+def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPLES_PER_MODE) -> tuple[Counter, str]:
     """Every operation of the document at ``url``, positive then negative cases, every
-    check; returns the status codes seen. A failed check raises with schemathesis's
-    own account of it."""
+    check; returns the status codes seen and a digest of every case sent (the same on
+    every machine; the status codes need not be, since some answers depend on where the
+    live session happens to be when the request lands). A failed check raises with
+    schemathesis's own account of it."""
     schema = schemathesis.openapi.from_url(f"{url}/openapi.json")
     checks = _all_checks()
     codes: Counter = Counter()
+    digest = hashlib.sha256()
     for result in schema.get_all_operations():
         operation = result.ok()
         for mode in (GenerationMode.POSITIVE, GenerationMode.NEGATIVE):
@@ -68,6 +72,11 @@ def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPL
                       phases=[Phase.explicit, Phase.generate], suppress_health_check=list(HealthCheck))
             @given(case=operation.as_strategy(generation_mode=mode))
             def one(case) -> None:
+                sent_headers = {k: v for k, v in (case.headers or {}).items()
+                                if not k.lower().startswith("x-schemathesis")}  # its per-run case ids
+                digest.update(json.dumps([case.method, case.formatted_path, case.path_parameters, case.query,
+                                          sent_headers, case.body], sort_keys=True,
+                                         default=lambda o: type(o).__name__).encode())  # no addresses
                 response = case.call(base_url=url, headers=headers, timeout=15)
                 codes[response.status_code] += 1
                 case.validate_response(response, checks=checks, headers=headers,
@@ -78,16 +87,17 @@ def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPL
             except Unsatisfiable:
                 # A route that takes no input has no invalid input to draw.
                 assert mode is GenerationMode.NEGATIVE, operation.label
-    return codes
+    return codes, digest.hexdigest()[:16]
 
 
 def test_schemathesis_finds_no_failure_on_the_console_api(fuzz_console, capsys):
     c = fuzz_console
-    codes = fuzz(c.url)
+    codes, cases = fuzz(c.url)
     total = sum(codes.values())
     server_errors = sum(n for code, n in codes.items() if code >= 500)
-    with capsys.disabled():  # in the suite's output: the same count on every machine
-        print(f"\nschemathesis: {total} cases, {server_errors} 5xx, status codes {dict(sorted(codes.items()))}")
+    with capsys.disabled():  # in the suite's output: the same count and digest on every machine
+        print(f"\nschemathesis: {total} cases (digest {cases}), {server_errors} 5xx, "
+              f"status codes {dict(sorted(codes.items()))}")
     assert server_errors == 0
     assert total >= MIN_CASES, total
     assert c.http.get("/api/health").status_code == 200  # and the server is still up
@@ -101,7 +111,7 @@ def test_schemathesis_with_the_driving_token(tmp_path):
     with console(tmp_path, gate="always", agent="expert", episodes=1, token=token, host="127.0.0.1") as c:
         spec = c.http.get("/openapi.json").json()
         assert "x-askhelp-token" in json.dumps(spec.get("components", {}).get("securitySchemes", {}))
-        codes = fuzz(c.url, headers={"x-askhelp-token": token}, per_mode=10)
+        codes, _ = fuzz(c.url, headers={"x-askhelp-token": token}, per_mode=10)
         assert codes and not any(code >= 500 for code in codes)
 
 
