@@ -20,6 +20,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis.errors import Unsatisfiable
 from schemathesis import GenerationMode
 from schemathesis.checks import CHECKS, load_all_checks
+from schemathesis.generation.feedback import NO_FEEDBACK
 
 from tests.console_harness import EXAMPLE, console
 
@@ -70,7 +71,9 @@ def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPL
         for mode in (GenerationMode.POSITIVE, GenerationMode.NEGATIVE):
             @settings(max_examples=per_mode, derandomize=True, database=None, deadline=None,
                       phases=[Phase.explicit, Phase.generate], suppress_health_check=list(HealthCheck))
-            @given(case=operation.as_strategy(generation_mode=mode))
+            # No feedback: cases come from the document and the seed alone, not from
+            # constants schemathesis gathers at run time, so every machine draws the same.
+            @given(case=operation.as_strategy(generation_mode=mode, feedback=NO_FEEDBACK))
             def one(case) -> None:
                 sent_headers = {k: v for k, v in (case.headers or {}).items()
                                 if not k.lower().startswith("x-schemathesis")}  # its per-run case ids
