@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -20,3 +22,14 @@ def example_scenario():
 @pytest.fixture(scope="session")
 def repo_root() -> Path:
     return REPO
+
+
+@pytest.fixture(scope="session")
+def tiny_nav(tmp_path_factory) -> Path:
+    """A nav checkpoint trained for seconds (``train nav --tiny``), for the gate-training tests."""
+    d = tmp_path_factory.mktemp("tiny-nav")
+    res = subprocess.run([sys.executable, "-m", "app.cli", "train", "nav", "--tiny", "--no-resume",
+                          "--work-dir", str(d / "w"), "--out", str(d / "nav.pt")], capture_output=True, text=True,
+                         timeout=600)
+    assert res.returncode == 0, res.stderr[-2000:]
+    return d / "nav.pt"

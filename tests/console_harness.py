@@ -18,6 +18,13 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLE = REPO / "scenarios" / "examples" / "small-flat.yaml"
+FAKE_GAMEPAD = """
+    window.__pad = {index: 0, id: 'test pad', connected: true, mapping: 'standard', axes: [0, 0, 0, 0],
+                    buttons: Array.from({length: 17}, () => ({pressed: false, value: 0}))};
+    navigator.getGamepads = () => [window.__pad];
+"""
+"""A standard-mapping gamepad a test presses by setting ``window.__pad.buttons[i]`` (an
+init script, so the page's own polling sees it from the start)."""
 
 
 def free_port() -> int:

@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from tests.console_harness import border_color, browser, console, open_console_page
+from tests.console_harness import FAKE_GAMEPAD, border_color, browser, console, open_console_page
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -67,11 +67,7 @@ def test_gamepad_drives_when_help_is_requested(tmp_path):
     with console(tmp_path, gate="always") as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 800})
         # A fake standard-mapping gamepad whose d-pad "up" (button 12) the test can press.
-        page.add_init_script("""
-            window.__pad = {index: 0, id: 'test pad', connected: true, mapping: 'standard', axes: [0, 0, 0, 0],
-                            buttons: Array.from({length: 17}, () => ({pressed: false, value: 0}))};
-            navigator.getGamepads = () => [window.__pad];
-        """)
+        page.add_init_script(FAKE_GAMEPAD)
         page.goto(c.url + "/")
         page.wait_for_function("window.askhelpState !== undefined", timeout=30000)
         c.post("/api/session/start")

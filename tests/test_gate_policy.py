@@ -54,16 +54,6 @@ def test_gate_network_outputs():
     assert logits.shape == (5, 2) and v.shape == (5,)
 
 
-@pytest.fixture(scope="module")
-def tiny_nav(tmp_path_factory):
-    d = tmp_path_factory.mktemp("gate-nav")
-    res = subprocess.run([sys.executable, "-m", "app.cli", "train", "nav", "--tiny", "--no-resume",
-                          "--work-dir", str(d / "w"), "--out", str(d / "nav.pt")], capture_output=True, text=True,
-                         timeout=600)
-    assert res.returncode == 0, res.stderr[-2000:]
-    return d / "nav.pt"
-
-
 def _train(tiny_nav, tmp_path, lam, mode="cumulative"):
     out = tmp_path / f"gate-{lam}.pt"
     res = subprocess.run([sys.executable, "-m", "app.cli", "train", "gate", "--tiny", "--no-resume",

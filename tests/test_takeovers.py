@@ -184,16 +184,6 @@ def test_per_handover_cost_is_charged_when_a_takeover_opens():
     assert np.allclose(costly - base, [0, -2, 0, 0, -2, 0])
 
 
-@pytest.fixture(scope="module")
-def tiny_nav(tmp_path_factory):
-    d = tmp_path_factory.mktemp("ho-nav")
-    res = subprocess.run([sys.executable, "-m", "app.cli", "train", "nav", "--tiny", "--no-resume",
-                          "--work-dir", str(d / "w"), "--out", str(d / "nav.pt")], capture_output=True, text=True,
-                         timeout=600)
-    assert res.returncode == 0, res.stderr[-2000:]
-    return d / "nav.pt"
-
-
 def _train(tiny_nav, tmp_path, lambda_s: float) -> dict:
     out = tmp_path / f"gate-ls{lambda_s}.pt"
     res = subprocess.run([sys.executable, "-m", "app.cli", "train", "gate", "--tiny", "--no-resume",
@@ -227,16 +217,12 @@ def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
     import csv
     import io
 
-    from tests.console_harness import browser, console, open_console_page
+    from tests.console_harness import FAKE_GAMEPAD, browser, console
 
     with console(tmp_path, gate="always", episodes=1, step_rate=10,
                  extra=["--takeover", "sustained:min=2"]) as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 800})
-        page.add_init_script("""
-            window.__pad = {index: 0, id: 'test pad', connected: true, mapping: 'standard', axes: [0, 0, 0, 0],
-                            buttons: Array.from({length: 17}, () => ({pressed: false, value: 0}))};
-            navigator.getGamepads = () => [window.__pad];
-        """)
+        page.add_init_script(FAKE_GAMEPAD)
         page.goto(c.url + "/")
         page.wait_for_function("window.askhelpState !== undefined", timeout=30000)
         # outside a takeover the key is ignored, with a message

@@ -8,6 +8,7 @@ the agent enter.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,11 +17,11 @@ from app.scenarios.schema import BoxObstacle, CylinderObstacle, SceneSpec
 
 
 class _Footprint:
-    """A shape known by its signed distance; being inside is a distance of at most 0,
-    so the grid and the physics agree on the boundary."""
+    """A shape known by its signed distance (each shape defines ``signed_distance``);
+    being inside is a distance of at most 0, so the grid and the physics agree on the
+    boundary."""
 
-    def signed_distance(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
+    signed_distance: Callable[[np.ndarray, np.ndarray], np.ndarray]
 
     def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         return self.signed_distance(x, y) <= 0
