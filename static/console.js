@@ -60,7 +60,7 @@
     mode.dataset.mode = m;
     const take = state.takeover || {};
     const sustained = take.mode && take.mode !== "per-step";
-    if (take.open && takeoverSince === null) takeoverSince = performance.now() - 1000 * (take.seconds || 0);
+    if (take.open && takeoverSince === null) takeoverSince = performance.now();
     if (!take.open) takeoverSince = null;
     const held = takeoverSince === null ? "" : ` · ${((performance.now() - takeoverSince) / 1000).toFixed(0)} s`;
     const ended = take.last_released_by ? ` (last takeover ended by the ${take.last_released_by})` : "";

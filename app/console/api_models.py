@@ -54,7 +54,7 @@ class ConsoleState(BaseModel):
     last_episode: dict[str, Any] | None = None
     error: str | None = None
     takeover: dict[str, Any] | None = Field(None, description="how help is given (mode), whether a takeover is "
-                                                              "open, its steps and seconds, who ended the last")
+                                                              "open and its steps so far, who ended the last")
     episode_id: str | None = None
     position: list[float] | None = Field(None, description="metres, world frame")
     heading_deg: float | None = None

@@ -408,8 +408,9 @@ class ConsoleSession:
         last = run.last_released_by if run is not None else None
         return {"mode": (item or self.plan[0]).takeover,
                 "open": take is not None, "steps": take.steps if take else 0,
-                "seconds": round(time.monotonic() - self._help_since, 1) if take and self._help_since else 0.0,
                 "last_released_by": {"helper": "operator"}.get(last, last)}
+        # No running time here: the state is pushed whenever it changes, and a clock would
+        # change it every tenth of a second; the page keeps the takeover's time itself.
 
     def _begin_next(self) -> bool:
         self._index += 1
