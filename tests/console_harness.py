@@ -79,25 +79,32 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
     c = Console(proc, port, vport, db, token)
     try:
-        deadline = time.time() + 60
-        while True:
-            try:
-                if c.http.get("/api/health").status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            if proc.poll() is not None or time.time() > deadline:
-                log.flush()
-                raise RuntimeError("console did not start:\n" + out.read_text())
-            time.sleep(0.2)
+        wait_until_up(proc, c.http, out)
         yield c
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        stop_process(proc)
         log.close()
+
+
+def wait_until_up(proc: subprocess.Popen, http: httpx.Client, output: Path, timeout: float = 60.0) -> None:
+    """Until the console answers ``/api/health``; its output in the error if it dies or never does."""
+    deadline = time.time() + timeout
+    while True:
+        with contextlib.suppress(httpx.HTTPError):
+            if http.get("/api/health").status_code == 200:
+                return
+        if proc.poll() is not None or time.time() > deadline:
+            raise RuntimeError("console did not start:\n" + output.read_text())
+        time.sleep(0.2)
+
+
+def stop_process(proc: subprocess.Popen, timeout: float = 15.0) -> None:
+    proc.terminate()
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 @contextlib.contextmanager

@@ -11,7 +11,6 @@ import shutil
 import subprocess
 import sys
 import textwrap
-import time
 import zipfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -20,7 +19,7 @@ import httpx
 import pytest
 
 from app.sim.config import SimConfig
-from tests.console_harness import free_port
+from tests.console_harness import free_port, stop_process, wait_until_up
 
 REPO = Path(__file__).resolve().parent.parent
 SOURCES = ["pyproject.toml", "README.md", "app", "policies", "scenarios", "static"]
@@ -132,23 +131,11 @@ def _console(site: Path, cwd: Path) -> Iterator[httpx.Client]:
         proc = subprocess.Popen(cmd, cwd=cwd, env=_env_for(site), stdout=log, stderr=subprocess.STDOUT)
     http = httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=10)
     try:
-        deadline = time.time() + 60
-        while True:
-            assert proc.poll() is None, (cwd / "console.log").read_text()
-            with contextlib.suppress(httpx.HTTPError):
-                if http.get("/api/health").status_code == 200:
-                    break
-            assert time.time() < deadline, "the console did not come up: " + (cwd / "console.log").read_text()
-            time.sleep(0.2)
+        wait_until_up(proc, http, cwd / "console.log")
         yield http
     finally:
         http.close()
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        stop_process(proc)
 
 
 def test_installed_console_serves_its_page_and_the_shipped_policies(installed, elsewhere, source):
