@@ -11,7 +11,7 @@ RUN pip install --no-cache-dir torch==2.13.0 --index-url https://download.pytorc
 # A plain install: the console's page, the scenarios and the checkpoints ship inside the
 # package, so the sources are not needed once it is installed.
 WORKDIR /tmp/askhelp
-COPY pyproject.toml README.md ./
+COPY pyproject.toml setup.py README.md ./
 COPY app ./app
 COPY policies ./policies
 COPY scenarios ./scenarios

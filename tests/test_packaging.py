@@ -22,7 +22,7 @@ from app.sim.config import SimConfig
 from tests.console_harness import free_port, stop_process, wait_until_up
 
 REPO = Path(__file__).resolve().parent.parent
-SOURCES = ["pyproject.toml", "README.md", "app", "policies", "scenarios", "static"]
+SOURCES = ["pyproject.toml", "setup.py", "README.md", "app", "policies", "scenarios", "static"]
 """What a wheel is built from (the Dockerfile copies the same)."""
 
 
@@ -92,6 +92,8 @@ def test_wheel_holds_code_page_scenarios_and_checkpoints(wheel, source):
     entry_points = zipfile.ZipFile(wheel).read(ep_file).decode()
     assert "[gymnasium.envs]\naskhelp = app.sim:register_envs" in entry_points
     assert "askhelp = app.cli:main" in entry_points
+    assert zipfile.ZipFile(wheel).read("askhelp-gymnasium.pth").decode() == \
+        "import app.gym_plugin; app.gym_plugin.install()\n"
 
 
 def test_installed_package_finds_its_files_outside_the_checkout(installed, elsewhere):
@@ -152,25 +154,40 @@ def test_installed_console_serves_its_page_and_the_shipped_policies(installed, e
 
 GYM_PROBE = """
 import gymnasium as gym
-from gymnasium.envs.registration import registry
 from gymnasium.utils.env_checker import check_env
-from importlib.metadata import entry_points
 
-assert "askhelp/PointNav-v0" not in registry
-env = gym.make("app.sim:askhelp/PointNav-v0", split="val")
+env = gym.make("askhelp/PointNav-v0", split="val")  # no import of askhelp first
 check_env(env.unwrapped)
 obs, info = env.reset(seed=0)
 assert info["episode_id"].startswith("val-")
-(plugin,) = {ep.value: ep for ep in entry_points(group="gymnasium.envs") if ep.name == "askhelp"}.values()
-plugin.load()()
-plugin.load()()
+import app.sim  # registers again: must be a no-op (the probe runs with -W error)
 print(gym.spec("askhelp/PointNav-v0").max_episode_steps)
 """
 
 
 def test_gym_make_and_check_env_in_a_fresh_interpreter(elsewhere):
-    # -W error: registering again (import plus entry point) and check_env must not warn.
+    """The bare id in a fresh interpreter of the environment askhelp is installed in
+    (Gymnasium 1.x reads no plugin entry points: the installed ``.pth`` does)."""
     res = subprocess.run([sys.executable, "-W", "error", "-c", GYM_PROBE], cwd=elsewhere,
                          capture_output=True, text=True, check=False, timeout=120)
     assert res.returncode == 0, res.stderr[-3000:]
     assert int(res.stdout.strip()) == SimConfig().max_episode_steps
+    # askhelp imported first (its import pulls gymnasium in): registered once, nothing logged
+    res = subprocess.run([sys.executable, "-W", "error", "-c", "import app.sim\n" + GYM_PROBE], cwd=elsewhere,
+                         capture_output=True, text=True, check=False, timeout=120)
+    assert res.returncode == 0 and res.stderr == "", res.stderr[-3000:]
+
+
+def test_the_wheels_pth_alone_registers_the_env(installed, elsewhere):
+    """The installed wheel's ``.pth``, processed as its site directory would be, and
+    nothing else: ``-S`` skips this environment's own ``.pth`` files, whose hook would
+    otherwise do the work, so only the wheel's line can register the id."""
+    import gymnasium
+
+    probe = (f"import sys, site; sys.path.append({str(Path(gymnasium.__file__).parents[1])!r}); "
+             f"site.addsitedir({str(installed)!r})\n" + GYM_PROBE)
+    res = subprocess.run([sys.executable, "-S", "-W", "error", "-c", probe], cwd=elsewhere,
+                         env={k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "ASKHELP_SCENARIOS")},
+                         capture_output=True, text=True, check=False, timeout=120)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert int(res.stdout.strip().splitlines()[-1]) == SimConfig().max_episode_steps

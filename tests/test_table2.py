@@ -10,7 +10,8 @@ import json
 import pytest
 
 from app import metrics
-from app.experiments.table2 import DRAWS, build_table2, interpolate_at, operator_figures, success_at, sweep
+from app.experiments.table2 import (DRAWS, LENGTHS, build_table2, frontier, interpolate_at, operator_figures,
+                                    success_at, sweep)
 
 
 def test_interpolation_on_a_sweep():
@@ -18,7 +19,17 @@ def test_interpolation_on_a_sweep():
     assert interpolate_at(pts, 0.9) == pytest.approx(20 + 0.1 / 0.15 * 20)
     assert interpolate_at(pts, 0.5) == 10.0  # reached at the cheapest point already
     assert interpolate_at(pts, 0.99) is None  # never reached on the sweep
-    assert success_at(pts, 15.0) == pytest.approx(0.7) and success_at(pts, 50.0) is None
+    assert success_at(pts, 15.0) == pytest.approx(0.7) and success_at(pts, 5.0) is None
+    assert success_at(pts, 50.0) == 0.95  # more time than the sweep's dearest point
+
+
+def test_dominated_points_are_off_the_curve():
+    """A knob value that costs more time for less success is never what a budget buys:
+    through it, the curve would reach 0.90 only at 55.6, not at 53.1."""
+    pts = [(50.5, 0.885), (54.8, 0.800), (55.7, 0.915), (59.5, 0.755)]
+    assert frontier(pts) == [(50.5, 0.885), (55.7, 0.915)]
+    assert interpolate_at(pts, 0.90) == pytest.approx(50.5 + 0.015 / 0.030 * 5.2)
+    assert success_at(pts, 54.8) == pytest.approx(0.885 + 4.3 / 5.2 * 0.030)
 
 
 @pytest.fixture(scope="module")
@@ -30,7 +41,7 @@ def tiny_table2(tmp_path_factory):
 def test_every_family_is_swept_and_written(tiny_table2):
     out, result = tiny_table2
     families = {p.family for p in sweep()}
-    assert set(result["families"]) == families and len(families) == 5
+    assert set(result["families"]) == families and len(families) == 9
     with (out / "table2.csv").open() as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == len(sweep())
@@ -41,6 +52,15 @@ def test_every_family_is_swept_and_written(tiny_table2):
     for p in stochastic:  # each draw is its own cached run
         assert all((out / "runs" / (p.name + (f"-draw{k}" if k else "")) / "episodes.csv").exists()
                    for k in range(DRAWS))
+
+
+def test_takeover_length_is_chosen_on_train(tiny_table2):
+    out, result = tiny_table2
+    selection = json.loads((out / "takeovers" / "random-length-train" / "selection.json").read_text())
+    assert selection["split"] == "train" and set(selection["runs"]) == {str(n) for n in LENGTHS}
+    assert result["random_takeover_length"] == selection["chosen_length"] in LENGTHS
+    chosen = [p for p in sweep(selection["chosen_length"]) if p.family.startswith("random")]
+    assert {p.takeover for p in chosen} == {f"sustained:min={selection['chosen_length']},after={selection['chosen_length']}"}
 
 
 def test_operator_figures_come_from_the_csv(tiny_table2):

@@ -8,10 +8,11 @@ T_switch + helper actions x T_action), under the takeover rules it would be used
 - the paper's learned gates, per step (Table I's runs, reused from its cache);
 - the shipped handover-aware learned gate (``policies.resources.HANDOVER_GATE``, trained
   under sustained takeovers with a per-handover cost), sampled as trained (3 draws) and
-  greedy at three thresholds;
-- the stuck heuristic and the entropy gate with hysteresis, released by the helper's
-  LazyDAgger rule or their own lower threshold;
-- random opening with a fixed takeover length (3 draws per point), the control.
+  greedy over its ask threshold; and its memory ablations (each input alone, neither);
+- the stuck heuristic, the novelty gate and the entropy gate with hysteresis, released
+  by the helper's LazyDAgger rule or their own lower threshold;
+- random opening with a fixed takeover length (3 draws per point), the control, at the
+  length that does best on train.
 
 Every run is cached like Table I's (same episodes, same seeds, keyed by its spec), so an
 interrupted table resumes, and a finished one is rebuilt from its files. The operator
@@ -25,6 +26,7 @@ import csv
 import json
 import logging
 from dataclasses import dataclass
+from itertools import pairwise
 from pathlib import Path
 
 from app import metrics
@@ -42,9 +44,21 @@ HELPER_RULE = "sustained:min=4,match=3,after=32"
 with the expert 3 steps running (LazyDAgger's idea), at most 32."""
 GATE_RELEASES = "sustained:min=4"
 """Takeovers a gate with its own release decision holds: at least 4 steps, then the gate."""
-FIXED_LENGTH = 8
-"""Random opening's takeover length: the length that matched the learned gate's success
-with a fifth of its handovers in the first measurement (the takeovers issue)."""
+LENGTHS = (4, 8, 16)
+"""Random opening's fixed takeover lengths; the one Table II uses is chosen on train."""
+OPENINGS = (0.08, 0.16, 0.28, 0.36, 0.8)
+"""Random opening's sweep, as opening probability x takeover length (about the share of
+steps a takeover would cover if they never overlapped), so every length is swept over
+the same amounts of help: p = c / L."""
+SELECT_EPISODES, SELECT_SEED = 100, 1
+"""The train-split draw the takeover length is chosen on (never the split reported)."""
+ABLATIONS = (("recent-progress features only", "gate-ho-lh1-recent.pt"),
+             ("nav memory only", "gate-ho-lh1-navmem.pt"),
+             ("no memory", "gate-ho-lh1-nomem.pt"))
+"""The handover-aware gate trained with each memory input alone, and with neither (same
+PPO settings, reward and takeovers as the shipped gate; their cards hold the commands)."""
+NOVELTY_THRESHOLDS = (0.4193, 0.5556, 0.7842)
+"""Table I's novelty thresholds (set on train episodes, ``results/thresholds.json``)."""
 
 
 @dataclass(frozen=True)
@@ -57,21 +71,67 @@ class Point:
     draws: int = 1
 
 
-def sweep() -> list[Point]:
-    """Every run of Table II, family by family, knob by knob."""
+def fixed_length_name(length: int) -> str:
+    return f"random, {length}-step takeovers"
+
+
+def random_points(length: int, family: str | None = None) -> list[Point]:
+    """Random opening with takeovers of exactly ``length`` steps, over :data:`OPENINGS`."""
+    return [Point(family or fixed_length_name(length), f"random-l{length}-{c / length:g}", f"random:{c / length:g}",
+                  f"sustained:min={length},after={length}", c / length, DRAWS) for c in OPENINGS]
+
+
+def _learned_points(family: str, checkpoint: str, thresholds: tuple[float, ...]) -> list[Point]:
+    stem = Path(checkpoint).stem
+    pts = [Point(family, f"{stem}-sampled", f"learned:{checkpoint}", GATE_RELEASES, -1.0, DRAWS)]
+    return pts + [Point(family, f"{stem}-greedy-{t:g}", f"learned:{checkpoint}:greedy:ask={t:g}", GATE_RELEASES, t)
+                  for t in thresholds]
+
+
+def sweep(length: int = 8) -> list[Point]:
+    """Every run of Table II, family by family, knob by knob; ``length`` is random
+    opening's takeover length (:func:`select_length` chooses it on train)."""
     pts = [Point("learned (paper, per step)", f"learned-lh{lam:g}", f"learned:policies/checkpoints/gate-lh{lam:g}.pt",
                  "per-step", lam) for lam in (0.0, 0.5, 1.0)]
-    ho = Path(HANDOVER_GATE).stem
-    pts.append(Point("learned, handover-aware", f"{ho}-sampled", f"learned:{HANDOVER_GATE}", GATE_RELEASES, -1.0,
-                     DRAWS))
-    pts += [Point("learned, handover-aware", f"{ho}-greedy-{t:g}", f"learned:{HANDOVER_GATE}:greedy:ask={t:g}",
-                  GATE_RELEASES, t) for t in (0.3, 0.5, 0.7)]
-    pts += [Point("stuck heuristic", f"stuck-{k}", f"stuck:{k}", HELPER_RULE, k) for k in (5, 10, 20)]
+    pts += _learned_points("learned, handover-aware", HANDOVER_GATE, (0.1, 0.2, 0.3, 0.5, 0.7))
+    for what, checkpoint in ABLATIONS:
+        pts += _learned_points(f"learned, handover-aware: {what}", checkpoint, (0.2, 0.3))
+    pts += [Point("stuck heuristic", f"stuck-{k}", f"stuck:{k}", HELPER_RULE, k) for k in (5, 10, 20, 30, 40)]
     pts += [Point("entropy + hysteresis", f"entropy-h{t:g}", f"entropy:{t:g}:{t - 0.3:g}", GATE_RELEASES, t)
-            for t in (0.8, 1.0, 1.2)]
-    pts += [Point(f"random, {FIXED_LENGTH}-step takeovers", f"random-l{FIXED_LENGTH}-{p:g}", f"random:{p:g}",
-                  f"sustained:min={FIXED_LENGTH},after={FIXED_LENGTH}", p, DRAWS) for p in (0.02, 0.045, 0.1)]
+            for t in (0.8, 0.9, 1.0, 1.2)]
+    pts += [Point("novelty", f"novelty-h-{t:g}", f"novelty:{t:g}", HELPER_RULE, t) for t in NOVELTY_THRESHOLDS]
+    pts += random_points(length, f"random, {length}-step takeovers (length chosen on train)")
     return pts
+
+
+def select_length(workers: int = 2, out: Path = Path("results"), target: float = 0.90,
+                  episodes: int = SELECT_EPISODES) -> dict:
+    """Random opening's best fixed takeover length, chosen on train (100 episodes, seed
+    1): the length whose sweep reaches ``target`` success with the least operator time
+    (ties: the shorter). Random opening is the control Table II measures the learned gate
+    against, so it gets its best length, and that choice is made where nothing is
+    reported. Cached in ``OUT/takeovers/random-length-train/`` with its ``selection.json``."""
+    folder = out / "takeovers" / "random-length-train"
+    pool = split_episodes("train")
+    pts = [p for length in LENGTHS for p in random_points(length)]
+    figures: dict[int, list[dict]] = {}
+    with progress_bar(total=len(pts), desc="takeover length (train)", unit="run") as bar:
+        for p in pts:  # one draw each: a choice, not a reported figure
+            run_cached(p.name, p.gate, pool, episodes, SELECT_SEED, workers, folder, bar, takeover=p.takeover)
+            figures.setdefault(int(p.takeover.rsplit("=", 1)[1]), []).append(
+                {"p": p.knob, **operator_figures(folder / "runs" / p.name)})
+    to_target = {length: interpolate_at([(f["operator_minutes_per_100"], f["success"]) for f in figs], target)
+                 for length, figs in figures.items()}
+    reached = {k: v for k, v in to_target.items() if v is not None}
+    if not reached:
+        raise ValueError(f"no takeover length reaches success {target:.2f} on train: widen OPENINGS")
+    chosen = min(reached, key=lambda k: (reached[k], k))
+    result = {"split": "train", "episodes": episodes, "seed": SELECT_SEED, "target_success": target,
+              "rule": "least operator time to the target success (frontier interpolation); ties: shorter",
+              "operator_minutes_to_target": {str(k): v for k, v in to_target.items()},
+              "runs": {str(k): v for k, v in figures.items()}, "chosen_length": chosen}
+    write_text_atomic(folder / "selection.json", json.dumps(result, indent=2) + "\n")
+    return result
 
 
 def operator_figures(folder: Path, model: metrics.OperatorModel = metrics.OPERATOR) -> dict:
@@ -93,35 +153,54 @@ def _mean_of(figs: list[dict]) -> dict:
     return {k: metrics.mean(f[k] for f in figs) for k in figs[0]}
 
 
-def interpolate_at(points: list[tuple[float, float]], x_key_y: float) -> float | None:
-    """x at which the piecewise-linear curve through ``points`` (x, y), sorted by x,
-    first reaches y; None if it never does."""
-    pts = sorted(points)
-    for (x0, y0), (x1, y1) in zip(pts, pts[1:], strict=False):
-        if y0 >= x_key_y:
-            return x0
-        if y0 < x_key_y <= y1:
-            return x0 + (x_key_y - y0) * (x1 - x0) / (y1 - y0)
-    return pts[-1][0] if pts and pts[-1][1] >= x_key_y else None
+def frontier(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The gate's operating curve: its points sorted by operator time, without the ones
+    another point beats on both axes (less or equal time, higher success). Whoever uses
+    the gate picks the knob value that does best for the time they have, so a dominated
+    point is never what a budget buys, and interpolating through it would let a gate's
+    worse settings pull its curve down."""
+    out: list[tuple[float, float]] = []
+    for x, y in sorted(points, key=lambda p: (p[0], -p[1])):
+        if not out or y > out[-1][1]:
+            out.append((x, y))
+    return out
+
+
+def interpolate_at(points: list[tuple[float, float]], target: float) -> float | None:
+    """Operator time at which the gate's :func:`frontier` first reaches ``target``
+    success (linear between its points); None if it never does. Reached at its cheapest
+    point already, that point's time (an upper bound: the sweep goes no lower)."""
+    pts = frontier(points)
+    if pts and pts[0][1] >= target:
+        return pts[0][0]
+    for (x0, y0), (x1, y1) in pairwise(pts):
+        if y0 < target <= y1:
+            return x0 + (target - y0) * (x1 - x0) / (y1 - y0)
+    return None
 
 
 def success_at(points: list[tuple[float, float]], x: float) -> float | None:
-    """The curve's success at operator time ``x`` (None outside the swept range)."""
-    pts = sorted(points)
-    for (x0, y0), (x1, y1) in zip(pts, pts[1:], strict=False):
+    """The frontier's success at operator time ``x`` (None outside the swept range)."""
+    pts = frontier(points)
+    for (x0, y0), (x1, y1) in pairwise(pts):
         if x0 <= x <= x1:
             return y0 + (x - x0) * (y1 - y0) / (x1 - x0) if x1 > x0 else max(y0, y1)
+    if pts and x >= pts[-1][0]:
+        return pts[-1][1]  # more time than the sweep's most expensive point buys no less
     return None
 
 
 def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = 0.70) -> dict:
-    """Run (or read from the cache) every point of :func:`sweep`, then write
-    ``OUT/table2[-SPLIT].{md,csv,json}`` and ``OUT/operator-pareto[-SPLIT].png``."""
+    """Choose random opening's takeover length on train (:func:`select_length`), run (or
+    read from the cache) every point of :func:`sweep`, then write
+    ``OUT/table2[-SPLIT].{md,csv,json}`` and ``OUT/operator-pareto[-SPLIT].png``. The
+    summary interpolates each family on its :func:`frontier`."""
+    length = select_length(workers, out, target)["chosen_length"]
     pool = split_episodes(split)
     suffix = "" if split == "val" else f"-{split}"
     runs_out = out if split == "val" else out / split
-    points = sweep()
+    points = sweep(length)
     rows: list[dict] = []
     with progress_bar(total=sum(p.draws for p in points), desc="table2 runs", unit="run") as bar:
         for p in points:
@@ -141,6 +220,7 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
                    "success_at_scarce_budget": None if scarce is None else success_at(curves[f], scarce)}
                for f in families}
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": target,
+              "random_takeover_length": length,
               "scarce_budget_operator_minutes": scarce, "operator_model": vars(metrics.OPERATOR),
               "rows": rows, "families": summary}
     write_text_atomic(out / f"table2{suffix}.json", json.dumps(result, indent=2) + "\n")
