@@ -293,6 +293,40 @@ def study_validate(
     for who in m.participants or ["(every participant)"]:
         order = proto.condition_order(who) if m.participants else proto.conditions
         typer.echo(f"  {who}: {' -> '.join(c.name for c in order)}")
+    for cond in proto.conditions:
+        typer.echo(f"  operator aids under {cond.name}: {', '.join(proto.aids(cond).on()) or 'none'}")
+
+
+@study_app.command("report")
+def study_report(
+    db: Path = typer.Option(..., help="the console's SQLite recording"),
+    study: str = typer.Option(..., help="the study's protocol name (what export --study takes)"),
+    out: Path = typer.Option(..., help="folder for report.html and summary.csv"),
+    protocol: Optional[Path] = typer.Option(None, help="the protocol file, to list who has not started "
+                                                       "(default: scenarios/studies/<study>.yaml if there)"),
+) -> None:
+    """A study's results: per condition with intervals over participants, paired tests,
+    order effects and response times, in DIR/report.html and DIR/summary.csv. A study in
+    progress gets a report on what is recorded, with what is missing."""
+    from app.console.store import RecordingError, SessionStore
+    from app.scenarios.bundled import scenarios_root
+    from app.studies.protocol import StudyError, load_protocol
+    from app.studies.report import ReportError, build_report, protocol_for, write_report
+
+    try:
+        proto, note = (load_protocol(protocol), "") if protocol else protocol_for(study, scenarios_root() / "studies")
+        store = SessionStore.open_readonly(db)
+    except (StudyError, RecordingError) as exc:
+        _fail(str(exc), code=1)
+    try:
+        report = build_report(store, study, proto, note)
+        page, table = write_report(report, out)
+    except (ReportError, OSError) as exc:
+        _fail(str(exc), code=1)
+    finally:
+        store.close()
+    typer.echo(report.headline())
+    typer.echo(f"wrote {page} and {table}")
 
 
 @scenarios_app.command("generate")

@@ -7,6 +7,12 @@
   operator's pace (each press ``--gap-ms`` after the previous frame appeared; 250 ms
   is the page's own repeat interval for a held key), and back to back (the next press
   the instant the frame appears, so no view can have been rendered ahead);
+- the same paced measurement with every operator aid on (the goal-bearing dial drawn on
+  each frame, the chime, the tab title, notifications) and with every aid off, side by
+  side: two consoles under two protocols that differ only in ``operator_aids``, one page
+  each, the trials interleaved (on, off, off, on, ...) with the same seeded key on both, so
+  the robots take the same path and the machine's load falls on both alike; medians, their
+  ratio with a bootstrap 95 % interval over the pairs, and the median paired difference;
 - frames per second shown while the robot drives (``never`` gate, 15 steps/s asked).
 
 Writes ``benchmarks/results/console_latency.json``.
@@ -16,6 +22,7 @@ Run: ``python benchmarks/console_latency.py [--trials 60]``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import statistics
 import sys
@@ -23,8 +30,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from tests.console_harness import browser, console, open_console_page  # noqa: E402
+from app.studies.aids import OperatorAids  # noqa: E402
+from tests.console_harness import EXAMPLE, browser, console, open_console_page  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "console_latency.json"
 
@@ -37,29 +47,121 @@ for (const img of document.querySelectorAll('img[src^="blob:"]')) watch(img);
 """
 
 
+WARM_UP = 3
+"""Presses before the measured ones: the first renders of a scene are slower."""
+KEYS = ["KeyW", "KeyA", "KeyD"]  # never stop: that would end the episode
+
+
+def _help_page(b, c):
+    """The console's page, once help is requested and the frame observer is in place."""
+    page = open_console_page(b, c)
+    c.post("/api/session/start")
+    c.wait_for(lambda s: s.get("help_requested"), what="help")
+    page.wait_for_function("window.askhelpState.help_requested === true")
+    page.evaluate(OBSERVER)
+    return page
+
+
+def _press(page, key: str) -> float | None:
+    """Milliseconds from the key press to the next frame shown; None when the step was taken
+    but showed nothing new (a step straight into a wall leaves the view as it was, and viser
+    sends no unchanged image)."""
+    n = page.evaluate("window.__frames.length")
+    steps = page.evaluate("window.askhelpState.steps")
+    t0 = page.evaluate("performance.now()")
+    page.keyboard.press(key)
+    page.wait_for_function(f"window.__frames.length > {n} || window.askhelpState.steps > {steps}", timeout=10000)
+    try:  # the state may arrive first; the frame follows within a few ms, unless the view is unchanged
+        page.wait_for_function(f"window.__frames.length > {n}", timeout=1000)
+    except PlaywrightTimeout:
+        return None
+    return page.evaluate(f"window.__frames[{n}]") - t0
+
+
 def key_to_frame(trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> list[float]:
     import random
 
     rng = random.Random(seed)
     out = []
     with console(tmp, gate="always", episodes=50) as c, browser() as b:
-        page = open_console_page(b, c)
-        c.post("/api/session/start")
-        c.wait_for(lambda s: s.get("help_requested"), what="help")
-        page.wait_for_function("window.askhelpState.help_requested === true")
-        page.evaluate(OBSERVER)
-        for k in range(trials + 3):
-            key = rng.choice(["KeyW", "KeyA", "KeyD"])  # never stop: that would end the episode
-            n = page.evaluate("window.__frames.length")
-            t0 = page.evaluate("performance.now()")
-            page.keyboard.press(key)
-            page.wait_for_function(f"window.__frames.length > {n}", timeout=10000)
-            t1 = page.evaluate(f"window.__frames[{n}]")
-            if k >= 3:  # warm-up
-                out.append(t1 - t0)
+        page = _help_page(b, c)
+        for k in range(trials + WARM_UP):
+            lat = _press(page, rng.choice(KEYS))
+            if k >= WARM_UP and lat is not None:
+                out.append(lat)
             if gap_ms:
                 page.wait_for_timeout(gap_ms)
     return out
+
+
+def _protocol(tmp: Path, name: str, aids: OperatorAids) -> Path:
+    """A one-participant protocol whose only condition is the expert with the ``always`` gate, on
+    the episode the plain measurement starts with (so the seeded keys take the same path, clear
+    of the walls: a blocked step shows no new frame)."""
+    path = tmp / f"{name}.yaml"
+    path.write_text(f"format: askhelp-study/1\nname: {name}\nscenario: {EXAMPLE}\nepisodes: [small-flat/002]\n"
+                    f"conditions:\n  - {{name: {name}, gate: always, agent: expert}}\norder: fixed\n"
+                    f"participants: [p1]\noperator_aids: {aids.model_dump_json()}\n")
+    return path
+
+
+AIDS = {"aids_on": OperatorAids(**{n: True for n in OperatorAids.model_fields}), "aids_off": OperatorAids.none()}
+
+
+def key_to_frame_aids_on_vs_off(trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> dict[str, list[float]]:
+    """Paced key-to-frame latency with every aid on and every aid off, interleaved trial by
+    trial, in two rounds of ``trials / 2`` pairs: the second starts the two consoles in the
+    other order, so that neither configuration always has the first process and page."""
+    out: dict[str, list[float]] = {name: [] for name in AIDS}
+    for first in AIDS:
+        names = [first] + [n for n in AIDS if n != first]
+        for name, lat in _aids_round(names, trials // 2, tmp, gap_ms, seed).items():
+            out[name] += lat
+    return out
+
+
+def _aids_round(names: list[str], trials: int, tmp: Path, gap_ms: int, seed: int) -> dict[str, list[float]]:
+    import random
+
+    rng = random.Random(seed)
+    out: dict[str, list[float]] = {name: [] for name in names}
+    with contextlib.ExitStack() as stack:
+        b = stack.enter_context(browser())
+        pages = {}
+        for name in names:
+            path = _protocol(tmp, name.replace("_", "-"), AIDS[name])
+            c = stack.enter_context(console(tmp, scenario=None, extra=["--protocol", str(path), "--participant", "p1"]))
+            pages[name] = _help_page(b, c)
+        assert pages["aids_on"].evaluate("window.askhelpState.operator_aids") == AIDS["aids_on"].model_dump()
+        assert pages["aids_off"].evaluate("window.askhelpState.operator_aids") == AIDS["aids_off"].model_dump()
+        for k in range(trials + WARM_UP):
+            key = rng.choice(KEYS)  # the same key on both: the two robots take the same path
+            pair = {}
+            for name in (names if k % 2 == 0 else names[::-1]):
+                page = pages[name]
+                page.bring_to_front()
+                pair[name] = _press(page, key)
+                if gap_ms:
+                    page.wait_for_timeout(gap_ms)
+            if k >= WARM_UP and None not in pair.values():  # a blocked step is blocked on both
+                for name, lat in pair.items():
+                    out[name].append(lat)
+    return out
+
+
+def _paired(on: list[float], off: list[float], seed: int = 0, resamples: int = 2000) -> dict:
+    """The ratio of the medians (on / off) with a bootstrap 95 % interval that resamples the
+    trial pairs, and the median of the paired differences: on a shared machine the load
+    drifts, and a pair (adjacent in time, the same key) sees the same load."""
+    import numpy as np
+
+    a, b = np.asarray(on), np.asarray(off)
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(a), size=(resamples, len(a)))
+    ratios = np.median(a[idx], axis=1) / np.median(b[idx], axis=1)
+    return {"p50_ratio_on_over_off": round(float(np.median(a) / np.median(b)), 3),
+            "p50_ratio_95ci": [round(float(q), 3) for q in np.percentile(ratios, [2.5, 97.5])],
+            "paired_difference_p50_ms": round(float(np.median(a - b)), 1)}
 
 
 def _stats(lat: list[float]) -> dict:
@@ -85,17 +187,28 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=60)
     ap.add_argument("--gap-ms", type=int, default=250, help="operator pace: ms from a frame to the next press")
+    ap.add_argument("--aids-trials", type=int, default=300,
+                    help="trials per configuration for aids on against off (a few-percent difference needs many)")
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         paced = key_to_frame(args.trials, Path(d), args.gap_ms)
         back_to_back = key_to_frame(args.trials, Path(d), 0)
+        aids = key_to_frame_aids_on_vs_off(args.aids_trials, Path(d), args.gap_ms)
         fps = driving_fps(8.0, Path(d))
     extra = (f" --trials {args.trials}" if args.trials != 60 else "") + (
-        f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "")
+        f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "") + (
+        f" --aids-trials {args.aids_trials}" if args.aids_trials != 300 else "")
     res = {"command": "python benchmarks/console_latency.py" + extra,
            "key_to_frame_ms": {**_stats(paced), "gap_ms": args.gap_ms},
            "key_to_frame_back_to_back_ms": _stats(back_to_back),
+           "key_to_frame_aids_on_vs_off_ms": {
+               "aids_on": _stats(aids["aids_on"]), "aids_off": _stats(aids["aids_off"]),
+               **_paired(aids["aids_on"], aids["aids_off"]),
+               "gap_ms": args.gap_ms, "aids": list(OperatorAids.model_fields),
+               "order": "interleaved: on, off, off, on, ... (the same key on both); two rounds, the consoles "
+                        "started in the other order in the second",
+           },
            "frames_per_s_while_driving": round(fps, 2), "asked_step_rate_hz": 15}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(res, indent=2) + "\n")

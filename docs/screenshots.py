@@ -1,8 +1,10 @@
-"""Make the README's console pictures: the operator page in each state and the coordinator view.
+"""Make the README's console pictures: the operator page in each state, its aids, and the coordinator view.
 
 Run from the repository root: ``python docs/screenshots.py``. It starts a real console on the
 bundled default scenario with the shipped policies, opens it in headless Chromium and writes
-docs/console-autonomous.png, docs/console-help.png and docs/coordinator.png.
+docs/console-autonomous.png, docs/console-help.png, docs/coordinator.png, docs/console-aids.png
+(a takeover: the goal-bearing dial on the frame, the takeover's running time) and
+docs/console-keys.png (the keys overlay, ``?``).
 """
 
 from __future__ import annotations
@@ -43,7 +45,23 @@ def main() -> None:
             coord.wait_for_function("document.getElementById('map').naturalWidth > 0", timeout=20000)
             coord.wait_for_timeout(1200)
             coord.screenshot(path=str(DOCS / "coordinator.png"))
-    print("wrote docs/console-autonomous.png, docs/console-help.png, docs/coordinator.png")
+        # a sustained takeover: the operator drives towards the goal the dial points at
+        with console(tmp, scenario=None, gate=None, step_rate=4,
+                     extra=["--gate", "always", "--takeover", "sustained:min=4"]) as c:
+            page = open_console_page(b, c)
+            c.post("/api/session/start")
+            c.wait_for(lambda s: s.get("help_requested"), what="help")
+            for key in ["KeyD", "KeyD", "KeyD", "KeyD", "KeyD", "KeyW"]:
+                page.keyboard.press(key)
+                page.wait_for_timeout(300)
+            page.wait_for_timeout(2200)  # the takeover's running time shows whole seconds
+            frame_and_panel = {"x": 0, "y": 0, "width": 680, "height": 760}
+            page.screenshot(path=str(DOCS / "console-aids.png"), clip=frame_and_panel)
+            page.keyboard.press("?")
+            page.wait_for_timeout(200)
+            page.screenshot(path=str(DOCS / "console-keys.png"), clip=frame_and_panel)
+    print("wrote docs/console-autonomous.png, docs/console-help.png, docs/coordinator.png, docs/console-aids.png, "
+          "docs/console-keys.png")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,6 @@
-// askhelp console: operator input (keyboard, gamepad) and session controls.
+// askhelp console: operator input (keyboard, gamepad), session controls, and the aids
+// that make a help request noticed (a chime, the tab's title and icon, a desktop
+// notification; which are on comes with the state: the protocol's operator_aids).
 // The viser page shows the frame and HUD; this script talks to the FastAPI server,
 // which checks the driving token and refuses input unless help is requested.
 (function () {
@@ -34,6 +36,8 @@
       <button id="askhelp-resume">Resume</button>
       <button id="askhelp-skip">Next episode</button>
       <button id="askhelp-handback">Hand back (R)</button>
+      <button id="askhelp-mute" hidden></button>
+      <button id="askhelp-keys-button" title="show the keys (?)">Keys (?)</button>
     </div>
     <label class="askhelp-row">autonomous rate
       <input id="askhelp-rate" type="range">
@@ -87,6 +91,198 @@
       panel.querySelector("#askhelp-rate-value").textContent = state.step_rate_hz;
     }
     if (token) panel.querySelector("#askhelp-csv").href = "/api/episodes.csv?token=" + encodeURIComponent(token);
+    // Written only when it changes: render() runs on every pushed state, just as a new
+    // frame arrives, and a rewritten label makes the browser lay the panel out again.
+    const mute = panel.querySelector("#askhelp-mute");
+    const muteLabel = chime.muted ? "Sound: muted (M)" : "Sound: on (M)";
+    if (mute.hidden !== !aid("sound")) mute.hidden = !aid("sound");
+    if (mute.textContent !== muteLabel) mute.textContent = muteLabel;
+    noticeRequest();
+  }
+
+  // -- noticing a help request: chime, tab title and icon, desktop notification --------------
+  // Each runs only if the episode's operator aids have it on, and only on a page that may
+  // drive: a watcher cannot answer.
+  const CHIME_REPEAT_MS = 4000; // an unanswered request chimes again this often
+  const QUIET_AFTER_ANSWER_MS = 3000; // a request this soon after the operator acted does not chime:
+  // they are at the keys (per-step help asks again right after each answer)
+  const HELP_TITLE = "(!) HELP REQUESTED · askhelp console";
+  const HELP_ICON = "data:image/svg+xml," + encodeURIComponent(
+    "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 32 32'><circle cx='16' cy='16' r='15' fill='rgb(40,110,255)'/>" +
+    "<rect x='14' y='6' width='4' height='13' rx='2' fill='white'/><circle cx='16' cy='24.5' r='2.5' fill='white'/></svg>");
+  // The operator's choices are kept in the browser; a page that may not store (a sandboxed
+  // frame, some private modes) still works, it only forgets them.
+  const stored = (key) => { try { return window.localStorage.getItem(key); } catch (e) { return null; } };
+  const store = (key, value) => { try { window.localStorage.setItem(key, value); } catch (e) { /* forgotten */ } };
+  const chime = { ctx: null, voices: [], repeat: null, muted: stored("askhelp-muted") === "1" };
+  const request = { pending: false, answered: false, lastAnswer: -Infinity, calm: null, blink: null, notice: null };
+
+  function aid(name) { return !!(state.operator_aids && state.operator_aids[name]) && state.may_drive !== false; }
+
+  function audio() {
+    // Browsers let a page's audio start only after the person interacted with it: the
+    // context is made on the first press or click and may play from then on. It is kept
+    // suspended between chimes: a running context keeps an audio thread busy, which on a
+    // loaded machine is time taken from the frames.
+    const AC = window.AudioContext || window.webkitAudioContext;
+    if (!AC) return null;
+    if (!chime.ctx) {
+      chime.ctx = new AC();
+      chime.ctx.suspend().catch(() => {});
+    }
+    return chime.ctx;
+  }
+  function playChime() {
+    const ctx = audio();
+    if (!ctx || chime.muted) return;
+    const go = () => { if (ctx.state === "running" && !chime.muted && request.pending) sound(ctx); };
+    if (ctx.state === "running") go(); else ctx.resume().then(go, () => {});
+  }
+  function sound(ctx) {
+    const t = ctx.currentTime;
+    for (const [freq, at] of [[880, 0], [1320, 0.15]]) { // a rising two-tone, 0.45 s
+      const osc = ctx.createOscillator(), gain = ctx.createGain();
+      osc.type = "sine";
+      osc.frequency.value = freq;
+      gain.gain.setValueAtTime(0.0001, t + at);
+      gain.gain.exponentialRampToValueAtTime(0.3, t + at + 0.02);
+      gain.gain.exponentialRampToValueAtTime(0.0001, t + at + 0.3);
+      osc.connect(gain).connect(ctx.destination);
+      osc.onended = () => {
+        chime.voices = chime.voices.filter((v) => v !== osc);
+        if (!chime.voices.length && ctx.state === "running") ctx.suspend().catch(() => {});
+      };
+      osc.start(t + at);
+      osc.stop(t + at + 0.32);
+      chime.voices.push(osc);
+    }
+  }
+  function silence() {
+    clearInterval(chime.repeat);
+    chime.repeat = null;
+    for (const osc of chime.voices) { try { osc.stop(); } catch (e) { /* not started yet */ } }
+    chime.voices = [];
+  }
+
+  function iconLink() {
+    let link = document.querySelector("link[rel~='icon']");
+    if (!link) { link = document.createElement("link"); link.rel = "icon"; document.head.appendChild(link); }
+    return link;
+  }
+  function titleOn() {
+    if (request.calm === null) request.calm = { title: document.title, icon: iconLink().href };
+    document.title = HELP_TITLE;
+    iconLink().href = HELP_ICON;
+    // In a tab strip a changing title catches the eye where a steady one does not.
+    clearInterval(request.blink);
+    request.blink = setInterval(() => {
+      document.title = document.hidden && document.title === HELP_TITLE ? request.calm.title : HELP_TITLE;
+    }, 1000);
+  }
+  function titleOff() {
+    clearInterval(request.blink);
+    request.blink = null;
+    if (request.calm === null) return;
+    document.title = request.calm.title;
+    iconLink().href = request.calm.icon;
+    request.calm = null;
+  }
+
+  function askNotificationOnce() {
+    // The browser's permission prompt, at most once per browser: after that the choice is the operator's.
+    if (!aid("notification") || !("Notification" in window) || Notification.permission !== "default") return;
+    if (stored("askhelp-notification-asked")) return;
+    store("askhelp-notification-asked", "1");
+    Notification.requestPermission().catch(() => {});
+  }
+  function notifyOn() {
+    if (!("Notification" in window) || Notification.permission !== "granted") return;
+    if (!document.hidden && document.hasFocus()) return; // the page itself is in front of the operator
+    const n = new Notification("askhelp: help requested", {
+      body: `The robot asks you to drive (episode ${+state.episode_number || 0} of ${+state.episodes_total || 0}).`,
+      tag: "askhelp-help", requireInteraction: true });
+    n.onclick = () => { window.focus(); n.close(); };
+    request.notice = n;
+  }
+  function notifyOff() {
+    if (request.notice) request.notice.close();
+    request.notice = null;
+  }
+
+  function noticeRequest() {
+    const pending = state.status === "running" && !!state.help_requested && state.may_drive !== false;
+    if (pending === request.pending) return;
+    request.pending = pending;
+    if (pending) {
+      request.answered = false;
+      if (aid("sound") && performance.now() - request.lastAnswer > QUIET_AFTER_ANSWER_MS) {
+        playChime();
+        chime.repeat = setInterval(() => { if (!request.answered) playChime(); }, CHIME_REPEAT_MS);
+      }
+      if (aid("title")) titleOn();
+      if (aid("notification")) notifyOn();
+    } else {
+      silence();
+      titleOff();
+      notifyOff();
+    }
+  }
+  function answered() {
+    request.answered = true;
+    request.lastAnswer = performance.now();
+    clearInterval(chime.repeat);
+    chime.repeat = null;
+  }
+  function toggleMute() {
+    chime.muted = !chime.muted;
+    store("askhelp-muted", chime.muted ? "1" : "0");
+    if (chime.muted) for (const osc of chime.voices) { try { osc.stop(); } catch (e) { /* not started */ } }
+    note(chime.muted ? "help chime muted" : "help chime on");
+    render();
+  }
+  // The first press or click anywhere unlocks the page's audio and asks for notifications (once).
+  for (const type of ["pointerdown", "keydown"]) {
+    window.addEventListener(type, () => { if (aid("sound")) audio(); askNotificationOnce(); }, true);
+  }
+
+  // -- the keys overlay (?) -------------------------------------------------------------------
+  const overlay = document.createElement("div");
+  overlay.id = "askhelp-keys";
+  overlay.hidden = true;
+  (function buildOverlay() {
+    // Built from the served key map with textContent only: nothing is parsed as HTML.
+    const add = (parent, tag, text, cls) => {
+      const el = document.createElement(tag);
+      if (text !== undefined) el.textContent = text;
+      if (cls) el.className = cls;
+      parent.appendChild(el);
+      return el;
+    };
+    add(overlay, "h2", "Keys");
+    add(overlay, "p", `While help is requested: one action per press; held keys repeat every ${REPEAT_MS} ms.`);
+    const table = add(overlay, "table");
+    const head = add(table, "tr");
+    for (const h of ["", "keyboard", "gamepad"]) add(head, "th", h);
+    const rows = KEYMAP.bindings.concat([KEYMAP.handBack]);
+    for (const b of rows) {
+      const tr = add(table, "tr");
+      add(tr, "td", b.label);
+      add(tr, "td", b.keyNames.join(" or "), "askhelp-key");
+      add(tr, "td", b.gamepadNames.join(" / "));
+    }
+    const more = [["mute the help chime", KEYMAP.mute.keyNames.join(" or ")], ["show or hide these keys", KEYMAP.overlayKey]];
+    for (const [label, keys] of more) {
+      const tr = add(table, "tr");
+      add(tr, "td", label);
+      add(tr, "td", keys, "askhelp-key");
+      add(tr, "td", "");
+    }
+    add(overlay, "p", `${KEYMAP.overlayKey} or Esc closes this.`, "askhelp-keys-foot");
+  })();
+  document.addEventListener("DOMContentLoaded", () => document.body.appendChild(overlay));
+  function toggleKeys(show) {
+    overlay.hidden = show === undefined ? !overlay.hidden : !show;
+    document.body.dataset.askhelpKeys = overlay.hidden ? "hidden" : "shown";
   }
 
   // -- server ---------------------------------------------------------------------
@@ -120,6 +316,8 @@
     if (id === "askhelp-resume") call("POST", "/api/session/resume");
     if (id === "askhelp-skip") call("POST", "/api/session/skip");
     if (id === "askhelp-handback") send(HAND_BACK);
+    if (id === "askhelp-mute") toggleMute();
+    if (id === "askhelp-keys-button") toggleKeys();
   });
   panel.addEventListener("change", (ev) => {
     if (ev.target.id === "askhelp-rate") {
@@ -135,14 +333,21 @@
       return;
     }
     if (!state.help_requested) { note("input ignored: the robot is driving"); return; }
-    if (socket && socket.readyState === 1) socket.send(JSON.stringify({ type: "action", action }));
+    if (socket && socket.readyState === 1) {
+      socket.send(JSON.stringify({ type: "action", action }));
+      answered();
+    }
   }
   // The takeover's running time, between the server's pushes.
   setInterval(() => { if (takeoverSince !== null) render(); }, 500);
 
   // -- keyboard: one action per press, repeating while held ------------------------------
   const held = {};
+  const MUTE = new Set(KEYMAP.mute.keys);
   window.addEventListener("keydown", (ev) => {
+    if (ev.key === KEYMAP.overlayKey) { ev.preventDefault(); if (!ev.repeat) toggleKeys(); return; }
+    if (ev.key === "Escape" && !overlay.hidden) { toggleKeys(false); return; }
+    if (MUTE.has(ev.code)) { ev.preventDefault(); if (!ev.repeat) toggleMute(); return; }
     const action = KEYS[ev.code];
     if (!action) return;
     ev.preventDefault();

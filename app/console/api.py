@@ -286,4 +286,6 @@ def console_page(ctx: ConsoleContext) -> str:
                 "if(!p.has('websocket')){p.set('websocket',a.viserUrl);l.replace(l.pathname+'?'+p.toString());}})();")
     inject = (f'<link rel="stylesheet" href="/static/console.css">'
               f'<script>window.ASKHELP = {cfg};{redirect}</script><script src="/static/console.js" defer></script>')
+    # The tab's own name (viser's page calls itself "Viser"); the help-request aid changes it.
+    html = html.replace("<title>Viser</title>", "<title>askhelp console</title>", 1)
     return html.replace("</head>", inject + "</head>", 1)

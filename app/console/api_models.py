@@ -55,11 +55,16 @@ class ConsoleState(BaseModel):
     error: str | None = None
     takeover: dict[str, Any] | None = Field(None, description="how help is given (mode), whether a takeover is "
                                                               "open and its steps so far, who ended the last")
+    operator_aids: dict[str, bool] | None = Field(None, description="the operator aids of the episode being "
+                                                                    "played (before the start: of the first)")
     episode_id: str | None = None
     position: list[float] | None = Field(None, description="metres, world frame")
     heading_deg: float | None = None
     goal: list[float] | None = Field(None, description="metres, world frame")
     distance_to_goal: float | None = Field(None, description="metres, from the robot's GPS+compass sensor")
+    goal_angle_deg: float | None = Field(None, description="degrees, the goal's direction from the robot's heading, "
+                                                           "counter-clockwise (positive: to the left), from the same "
+                                                           "sensor")
     steps: int | None = None
     human_steps: int | None = None
     interaction_rate: float | None = None

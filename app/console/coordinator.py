@@ -16,7 +16,7 @@ from typing import Any
 import cv2
 from fastapi import APIRouter, Depends, HTTPException, Query
 from fastapi import Path as PathParam
-from fastapi.responses import FileResponse
+from fastapi.responses import FileResponse, HTMLResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from app import metrics
@@ -29,6 +29,7 @@ from app.console.topdown import draw_map
 from app.resources import static_dir
 from app.scenarios.bundled import scenarios_root
 from app.studies.protocol import StudyError, load_protocol
+from app.studies.report import ReportError, StudyNotRecorded, build_report, protocol_for
 
 STUDIES = scenarios_root() / "studies"
 STATIC = static_dir()
@@ -62,6 +63,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                   responses=ERRORS(401) if needs_token else {})
     replays: OrderedDict[tuple[str, int, int | None], tuple[Replay, FrameRenderer]] = OrderedDict()
     lock = threading.Lock()
+    report_lock = threading.Lock()
 
     def replay_for(session_id: str, index: int, attempt: int | None) -> tuple[Replay, FrameRenderer]:
         key = (session_id, index, attempt)
@@ -92,7 +94,8 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                 m = proto.model
                 out.append({"name": name, "participants": m.participants,
                             "conditions": [c.name for c in m.conditions], "episodes": len(proto.episodes),
-                            "blocks": m.blocks})
+                            "blocks": m.blocks,
+                            "operator_aids": {c.name: proto.aids(c).on() for c in m.conditions}})
             except StudyError as exc:
                 out.append({"name": name, "error": str(exc)})
         return out
@@ -157,6 +160,22 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
         text = steps_csv(store.step_rows(session, participant, study)) if steps else \
             episodes_csv(store.episodes(session, participant, study))
         return csv_response(text, "askhelp-export.csv")
+
+    @r.get("/api/studies/{name}/report", response_class=HTMLResponse,
+           responses=ERRORS(404, 409, e404="no session of this study is recorded",
+                            e409="the recording cannot be read for a report"))
+    def study_report(name: str = PathParam(..., max_length=64, pattern=_ID)) -> HTMLResponse:
+        """The study's report, the page ``askhelp study report`` writes as report.html, made
+        from the recording as it is now: a study in progress gets one on what exists."""
+        proto, note = protocol_for(name, studies)
+        with report_lock:  # one at a time: fits and plots are CPU-bound, and the session loop needs the CPU
+            try:
+                report = build_report(ctx.session.store, name, proto, note)
+            except StudyNotRecorded as exc:
+                raise HTTPException(status_code=404, detail=str(exc)) from None
+            except ReportError as exc:
+                raise HTTPException(status_code=409, detail=str(exc)) from None
+        return HTMLResponse(report.html)
 
     @r.get("/api/replay/{session_id}/{index}", response_model=dict[str, Any],
            responses=ERRORS(404, e404="no such recorded episode"))

@@ -1,8 +1,9 @@
 """The operator's controls: which keys and gamepad inputs give which action.
 
-Written once, here. The viser side panel's help table is rendered from it and the
-page's script (static/console.js) receives it in its ``window.ASKHELP`` config, so the
-keys the operator reads about are the keys the page listens to.
+Written once, here. The viser side panel's help table and the page's keys overlay are
+rendered from it, and the page's script (static/console.js) receives it in its
+``window.ASKHELP`` config, so the keys the operator reads about are the keys the page
+listens to.
 """
 
 from __future__ import annotations
@@ -45,6 +46,13 @@ HAND_BACK_KEYS = ("KeyR",)
 HAND_BACK_BUTTONS = (1,)
 """The operator ends a sustained takeover: R, or gamepad button 1 (B). It moves nothing
 itself; the robot drives the next step."""
+HAND_BACK_LABEL = "hand control back (a takeover)"
+
+KEYS_OVERLAY_KEY = "?"
+"""Shows and hides the keys overlay. A ``KeyboardEvent.key`` value, not a code: ``?`` sits
+on a different key in every layout, and the operator looks for the character."""
+MUTE_KEYS = ("KeyM",)
+"""Mutes and unmutes the help-request chime (the sound aid)."""
 
 _KEY_NAMES = {"ArrowUp": "↑", "ArrowDown": "↓", "ArrowLeft": "←", "ArrowRight": "→"}
 _BUTTON_NAMES = {0: "A (button 0)", 1: "B (button 1)", 12: "d-pad up", 13: "d-pad down", 14: "d-pad left",
@@ -64,6 +72,10 @@ def gamepad_names(binding: Binding) -> list[str]:
     return names
 
 
+def hand_back_gamepad_names() -> list[str]:
+    return [_BUTTON_NAMES.get(b, f"button {b}") for b in HAND_BACK_BUTTONS]
+
+
 def help_markdown() -> str:
     """The key table for the viser side panel."""
     rows = [f"| {b.label} | {' or '.join(key_name(k) for k in b.keys)} | {' / '.join(gamepad_names(b))} |"
@@ -71,15 +83,23 @@ def help_markdown() -> str:
     return "\n".join([
         f"**Keys while help is requested** (one action per press; held keys repeat every {REPEAT_MS} ms)", "",
         "| action | keyboard | gamepad |", "|---|---|---|", *rows,
-        f"| hand control back (a takeover) | {' or '.join(key_name(k) for k in HAND_BACK_KEYS)} | "
-        f"{' / '.join(_BUTTON_NAMES.get(b, f'button {b}') for b in HAND_BACK_BUTTONS)} |", "",
-        "Input while the robot drives is ignored."])
+        (f"| {HAND_BACK_LABEL} | {' or '.join(key_name(k) for k in HAND_BACK_KEYS)} | "
+         f"{' / '.join(hand_back_gamepad_names())} |"), "",
+        (f"Input while the robot drives is ignored. {KEYS_OVERLAY_KEY} shows these keys over the frame; "
+         f"{' or '.join(key_name(k) for k in MUTE_KEYS)} mutes the help chime.")])
 
 
 def for_page() -> dict:
-    """The map as the page's script reads it: action names as the API spells them."""
+    """The map as the page's script reads it: action names as the API spells them, and
+    the names the keys overlay shows."""
     return {"repeatMs": REPEAT_MS, "stickThreshold": STICK_THRESHOLD,
-            "bindings": [{"action": b.action.name.lower(), "keys": list(b.keys), "buttons": list(b.buttons),
+            "bindings": [{"action": b.action.name.lower(), "label": b.label, "keys": list(b.keys),
+                          "keyNames": [key_name(k) for k in b.keys], "buttons": list(b.buttons),
+                          "gamepadNames": gamepad_names(b),
                           "stick": None if b.stick is None else {"axis": b.stick[0], "direction": b.stick[1]}}
                          for b in BINDINGS],
-            "handBack": {"keys": list(HAND_BACK_KEYS), "buttons": list(HAND_BACK_BUTTONS)}}
+            "handBack": {"label": HAND_BACK_LABEL, "keys": list(HAND_BACK_KEYS),
+                         "keyNames": [key_name(k) for k in HAND_BACK_KEYS], "buttons": list(HAND_BACK_BUTTONS),
+                         "gamepadNames": hand_back_gamepad_names()},
+            "overlayKey": KEYS_OVERLAY_KEY,
+            "mute": {"keys": list(MUTE_KEYS), "keyNames": [key_name(k) for k in MUTE_KEYS]}}

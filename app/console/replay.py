@@ -4,25 +4,26 @@ The recording keeps poses and actions, not images. A replay plays the recorded a
 again from the episode's start in a fresh simulator and checks that every position comes
 out equal to the recorded one (the simulator is deterministic), so what a coordinator
 watches is provably the episode that happened; frames are re-rendered from the recorded
-poses with the border of who acted.
+poses with the border of who acted and the operator aids the episode was played with.
 """
 
 from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from app.console.session import ConsoleSettings, decorate
+from app.console.frame import FrameSettings, decorate
 from app.console.store import SessionStore
 from app.console.topdown import draw_map
 from app.scenarios.bundled import pooled_episodes
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
+from app.studies.aids import OperatorAids
 
 
 class ReplayError(LookupError):
@@ -38,6 +39,8 @@ class Replay:
     seed: int
     steps: list[dict]  # the recorded steps, in order
     replayed: list[tuple[float, float, float]]  # (x, y, heading) after each step, re-simulated
+    aids: OperatorAids = field(default_factory=OperatorAids.none)
+    """What the operator was shown (none for recordings from before the aids existed)."""
 
     @property
     def recorded(self) -> list[tuple[float, float, float]]:
@@ -98,25 +101,33 @@ def load_replay(store: SessionStore, session_id: str, index: int, attempt: int |
             replayed.append((*env.sim.position, env.sim.heading))
     finally:
         env.close()
-    return Replay(session_id, index, attempt, episode, int(spec["seed"]), steps, replayed)
+    aids = store.episode_aids(session_id, index, attempt) or OperatorAids.none()
+    return Replay(session_id, index, attempt, episode, int(spec["seed"]), steps, replayed, aids)
 
 
 class FrameRenderer:
     """Re-renders a replay's egocentric frames (one simulator, reused)."""
 
-    def __init__(self, replay: Replay, settings: ConsoleSettings | None = None) -> None:
+    def __init__(self, replay: Replay, settings: FrameSettings | None = None) -> None:
         self.replay = replay
-        self.settings = settings or ConsoleSettings()
+        self.settings = settings or FrameSettings()
         self.env = PointNavEnv([replay.episode], SimConfig())
         self.env.reset(seed=replay.seed, options={"episode": replay.episode})
 
     def frame(self, k: int) -> np.ndarray:
-        """The view before step k + 1, blue-bordered if the operator was asked for that step."""
+        """The view before step k + 1, blue-bordered if the operator was asked for that step,
+        with the goal's bearing as the sensor read it there if the operator was shown it."""
         if not 0 <= k <= len(self.replay.steps):
             raise ReplayError(f"frame {k} is outside 0..{len(self.replay.steps)}")
-        raw = self.env.sim.render(self.settings.render_width, self.settings.render_height, pose=self.replay.pose(k))
+        pose = self.replay.pose(k)
+        raw = self.env.sim.render(self.settings.render_width, self.settings.render_height, pose=pose)
         asked = k < len(self.replay.steps) and bool(self.replay.steps[k]["help_requested"])
-        return decorate(raw, asked, self.settings)
+        bearing = None
+        if self.replay.aids.bearing:
+            self.env.sim.set_pose(*pose)
+            distance, angle = self.env.pointgoal()
+            bearing = (float(distance), float(angle))
+        return decorate(raw, "help" if asked else "autonomous", self.settings, bearing)
 
     def close(self) -> None:
         self.env.close()

@@ -18,20 +18,21 @@ import uuid
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
-import cv2
 import numpy as np
 
 from app import metrics
 from app.agents import build_agent
+from app.console.frame import FrameMode, FrameSettings, decorate
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
 from app.episode import EpisodeRun
 from app.gates import build_gate
 from app.records import StepRecord
-from app.scenarios.loader import Episode
+from app.scenarios.loader import Episode, ScenarioError
 from app.scenarios.sampling import select_episodes
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
+from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem
 from app.takeover import TakeoverConfig
 
@@ -43,8 +44,6 @@ _RENDER_AHEAD_AFTER_S = 0.05
 """Rendering ahead waits this long after a frame is shown: pybullet holds the GIL while it
 renders, so an input that follows the frame at once would otherwise wait for a
 speculative render before its own."""
-RED = (230, 40, 40)  # the robot drives
-BLUE = (40, 110, 255)  # help requested
 
 
 class NotInHelpMode(RuntimeError):
@@ -59,27 +58,8 @@ class SessionNotRunning(RuntimeError):
 class ConsoleSettings:
     step_rate_hz: float = STEP_RATE.default_hz
     """Autonomous steps per second (the operator can follow what the robot does)."""
-    render_width: int = 320
-    render_height: int = 240
-    """The display is rendered at this size and scaled up: pybullet's TinyRenderer takes
-    ~180 ms at 640x480 but ~45 ms at 320x240, which keeps input-to-frame latency low."""
-    display_height: int = SimConfig.display_height
-    border_px: int = 14
-
-
-def decorate(frame: np.ndarray, help_requested: bool, settings: ConsoleSettings) -> np.ndarray:
-    """Scale to the display size and draw the border (and the help banner) into the pixels."""
-    h = settings.display_height
-    w = int(round(frame.shape[1] * h / frame.shape[0]))
-    img = cv2.resize(frame, (w, h), interpolation=cv2.INTER_LINEAR)
-    color = BLUE if help_requested else RED
-    b = settings.border_px
-    img[:b], img[-b:], img[:, :b], img[:, -b:] = color, color, color, color
-    if help_requested:
-        cv2.rectangle(img, (b, b), (w - b, b + 44), BLUE, -1)
-        cv2.putText(img, "HELP REQUESTED", (w // 2 - 150, b + 32), cv2.FONT_HERSHEY_SIMPLEX, 1.0, (255, 255, 255),
-                    2, cv2.LINE_AA)
-    return img
+    frame: FrameSettings = field(default_factory=FrameSettings)
+    """How the display frame is rendered and drawn (app.console.frame)."""
 
 
 @dataclass
@@ -140,6 +120,8 @@ class ConsoleSession:
         self._last_summary: dict | None = None
         self._frame: np.ndarray | None = None
         self._frame_seq = 0
+        self._aids = self.plan[0].aids
+        """The aids of the episode being played (or, before the start, of the first)."""
         self._views: dict[tuple[float, float, float], np.ndarray] = {}
         self._published_at = 0.0
         self._last_human_action: Action | None = None
@@ -159,6 +141,7 @@ class ConsoleSession:
             store.start_session(self.session_id, scenario, first.agent, first.gate, participant, protocol,
                                 [it.spec() for it in self.plan])
             self._completed = set()
+        self._show_ready()
 
     @classmethod
     def resume_from(cls, store: SessionStore, session_id: str, **kwargs) -> ConsoleSession:
@@ -175,8 +158,10 @@ class ConsoleSession:
         missing = sorted({s["episode_id"] for s in specs} - set(by_id))
         if missing:
             raise SessionNotRunning(f"session {session_id}: episodes not in {row['scenario']}: {', '.join(missing)}")
+        # A plan recorded before the operator aids existed was begun without any: it goes on so.
         plan = [PlanItem(by_id[s["episode_id"]], int(s["seed"]), s["agent"], s["gate"], s["condition"], s["block"],
-                         s.get("takeover", "per-step"))
+                         s.get("takeover", "per-step"),
+                         OperatorAids.model_validate(s["operator_aids"]) if "operator_aids" in s else OperatorAids.none())
                 for s in specs]
         return cls(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
                    protocol=row["protocol"], resume=True, **kwargs)
@@ -320,6 +305,11 @@ class ConsoleSession:
             return []
         return [tuple(run.episode.start)] + [(s.x, s.y) for s in list(run.record.trajectory)]
 
+    @property
+    def aids(self) -> OperatorAids:
+        """The operator aids of the episode being played (before the start: the first's)."""
+        return self._aids
+
     def state(self) -> dict:
         with self._cv:
             run = self._run
@@ -333,14 +323,16 @@ class ConsoleSession:
                   "gate": item.gate if item else self.plan[0].gate, "operators": self._operators,
                   "step_rate_hz": self.settings.step_rate_hz, "frame_seq": self._frame_seq,
                   "last_episode": self._last_summary, "error": self._error,
-                  "takeover": self._takeover_state(run, item)}
+                  "takeover": self._takeover_state(run, item), "operator_aids": self._aids.model_dump()}
             if run is not None:
                 rec = run.record
                 x, y = self.env.sim.position
+                distance, angle = (float(v) for v in run.observation["pointgoal_with_gps_compass"])
                 st.update({"episode_id": run.episode.episode_id, "position": [round(x, 3), round(y, 3)],
                            "heading_deg": round(math.degrees(self.env.sim.heading), 1),
                            "goal": list(run.episode.goal),
-                           "distance_to_goal": round(float(run.observation["pointgoal_with_gps_compass"][0]), 3),
+                           "distance_to_goal": round(distance, 3),
+                           "goal_angle_deg": round(math.degrees(angle), 1),
                            "steps": rec.steps, "human_steps": rec.human_steps,
                            "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
             return st
@@ -369,16 +361,37 @@ class ConsoleSession:
         """The display render at ``pose``, from the cache of views rendered ahead."""
         raw = self._views.get(pose)
         if raw is None:
-            raw = self.env.sim.render(self.settings.render_width, self.settings.render_height, pose=pose)
+            raw = self.env.sim.render(self.settings.frame.render_width, self.settings.frame.render_height, pose=pose)
             self._views[pose] = raw
         return raw
 
-    def _publish(self, help_requested: bool) -> None:
+    def _draw(self, mode: FrameMode, pointgoal: np.ndarray) -> None:
+        """The frame at the current pose, with the bearing the sensor reads there if that aid is on."""
         pose = self._pose()
         raw = self._view(pose)
         self._views = {pose: raw}  # views rendered ahead from the last pose are stale now
-        self._frame = decorate(raw, help_requested, self.settings)
+        bearing = (float(pointgoal[0]), float(pointgoal[1])) if self._aids.bearing else None
+        self._frame = decorate(raw, mode, self.settings.frame, bearing)
         self._frame_seq += 1
+
+    def _show_ready(self) -> None:
+        """Before the start, the first episode's start view with a grey border, so the
+        operator sees where the robot is instead of a black box."""
+        item = self.current_item()
+        if item is None:
+            return
+        try:
+            self.env.reset(seed=item.seed, options={"episode": item.episode})
+        except ScenarioError as exc:  # the session loop reports it when it reaches the episode
+            log.warning("session %s: no start view for %s: %s", self.session_id, item.episode.episode_id, exc)
+            return
+        self._aids = item.aids
+        self._draw("ready", self.env.pointgoal())
+
+    def _publish(self, help_requested: bool) -> None:
+        run = self._run
+        assert run is not None
+        self._draw("help" if help_requested else "autonomous", run.observation["pointgoal_with_gps_compass"])
         self._notify()
         self._published_at = time.monotonic()
 
@@ -424,8 +437,9 @@ class ConsoleSession:
                                takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
         self._hand_back = False
         self._views = {}  # another scene may share a pose with the last one
+        self._aids = item.aids
         self._attempt = self.store.start_episode(self.session_id, self._index, item.episode.episode_id,
-                                                 item.condition, item.block)
+                                                 item.condition, item.block, item.aids)
         log.debug("session %s: episode %d/%d (%s, attempt %d), agent %s, gate %s", self.session_id, self._index + 1,
                   len(self.plan), item.episode.episode_id, self._attempt, item.agent, item.gate)
         self._help_since = None

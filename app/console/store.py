@@ -7,11 +7,12 @@ and the resumed session plays the episode again as the next attempt, so nothing 
 dropped and nothing is counted twice.
 
 The per-episode CSV has the headless runner's columns plus the session, participant,
-condition, block, attempt, timestamps and the operator's response times to help
-requests; the per-step CSV has every recorded step. Timestamps are stored as epoch
-seconds and exported as ISO 8601 UTC (``2026-12-13T08:25:54.123456+00:00``), which
-every spreadsheet and ``datetime.fromisoformat`` reads without a guess at the time
-zone; the epoch seconds follow as ``*_unix`` columns at the end of the row.
+condition, block, attempt, timestamps, the operator's response times to help
+requests and the operator aids the episode was played with; the per-step CSV has
+every recorded step. Timestamps are stored as epoch seconds and exported as ISO 8601
+UTC (``2026-12-13T08:25:54.123456+00:00``), which every spreadsheet and
+``datetime.fromisoformat`` reads without a guess at the time zone; the epoch seconds
+follow as ``*_unix`` columns at the end of the row.
 
 Export and replay open the file read-only (:meth:`SessionStore.open_readonly`): they
 run no schema statements and cannot change a recording a console is still writing,
@@ -34,10 +35,15 @@ from pathlib import Path
 from app import metrics
 from app.atomic import write_text_atomic
 from app.records import CSV_COLUMNS, EpisodeRecord, StepRecord
+from app.studies.aids import AID_COLUMNS, OperatorAids
 
 log = logging.getLogger(__name__)
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
+"""3 added ``episodes.operator_aids``. A format-2 file is migrated when a console opens it
+for writing (the column is added, empty for the attempts already recorded) and read as
+it is by export and replay, so recordings made before the aids existed stay usable."""
+READABLE_VERSIONS = (2, 3)
 TABLES = frozenset({"sessions", "episodes", "steps"})
 
 SCHEMA = """
@@ -51,7 +57,7 @@ CREATE TABLE IF NOT EXISTS episodes (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
     episode_id TEXT NOT NULL, condition TEXT NOT NULL DEFAULT '', block INTEGER NOT NULL DEFAULT 0,
     started_at REAL NOT NULL, ended_at REAL, status TEXT NOT NULL DEFAULT 'running',
-    row_json TEXT, mean_response_s REAL, max_response_s REAL,
+    row_json TEXT, mean_response_s REAL, max_response_s REAL, operator_aids TEXT,
     PRIMARY KEY (session_id, episode_index, attempt)
 );
 CREATE TABLE IF NOT EXISTS steps (
@@ -67,7 +73,7 @@ ENDED = ("finished", "skipped", "interrupted")
 
 CONSOLE_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt"] + [
     c for c in CSV_COLUMNS] + ["status", "started_at", "ended_at", "mean_response_s", "max_response_s",
-                               "help_responses", "started_at_unix", "ended_at_unix"]
+                               "help_responses", *AID_COLUMNS, "started_at_unix", "ended_at_unix"]
 
 STEP_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt",
                 "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested", "collided",
@@ -107,12 +113,16 @@ class SessionStore:
         except sqlite3.DatabaseError as exc:
             self._db.close()
             raise RecordingError(f"{self.path}: not an askhelp recording ({exc})") from None
-        if tables and version != SCHEMA_VERSION:
+        if tables and version not in READABLE_VERSIONS:
             self._db.close()
             raise RecordingError(f"{self.path}: recording format {version}, this askhelp reads {SCHEMA_VERSION}; "
                                  f"record to a new file (--db)")
+        if tables and version == 2:
+            self._db.execute("ALTER TABLE episodes ADD COLUMN operator_aids TEXT")
+            log.info("%s: recording format 2 migrated to %d (operator aids per episode)", self.path, SCHEMA_VERSION)
         self._db.executescript(SCHEMA)
         self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
+        self._has_aids = True
 
     @classmethod
     def open_readonly(cls, path: str | Path) -> SessionStore:
@@ -149,9 +159,10 @@ class SessionStore:
                 db.close()
                 raise RecordingError(f"{self.path}: not an askhelp recording (it has no sessions, episodes and "
                                      f"steps tables)")
-            if version != SCHEMA_VERSION:
+            if version not in READABLE_VERSIONS:
                 db.close()
                 raise RecordingError(f"{self.path}: recording format {version}, this askhelp reads {SCHEMA_VERSION}")
+            self._has_aids = version >= 3
             log.debug("opened %s read-only (%s)", self.path, target.split("?", 1)[1])
             return db
         raise RecordingError(f"{self.path}: cannot be read without write access to its folder: it was not closed "
@@ -212,9 +223,10 @@ class SessionStore:
         return rows[0][0] if rows else None
 
     # -- episodes and steps -----------------------------------------------------------
-    def start_episode(self, session_id: str, index: int, episode_id: str, condition: str = "", block: int = 0
-                      ) -> int:
-        """Open a new attempt at episode ``index``; returns its attempt number (1, 2, ...)."""
+    def start_episode(self, session_id: str, index: int, episode_id: str, condition: str = "", block: int = 0,
+                      aids: OperatorAids | None = None) -> int:
+        """Open a new attempt at episode ``index``, played with the operator ``aids``;
+        returns its attempt number (1, 2, ...)."""
         self._writable()
         with self._lock:
             self._db.execute("BEGIN IMMEDIATE")
@@ -223,8 +235,9 @@ class SessionStore:
                                         "episode_index = ?", (session_id, index)).fetchone()[0]
                 attempt = (prev or 0) + 1
                 self._db.execute("INSERT INTO episodes (session_id, episode_index, attempt, episode_id, condition, "
-                                 "block, started_at, status) VALUES (?, ?, ?, ?, ?, ?, ?, 'running')",
-                                 (session_id, index, attempt, episode_id, condition, block, time.time()))
+                                 "block, started_at, status, operator_aids) VALUES (?, ?, ?, ?, ?, ?, ?, 'running', ?)",
+                                 (session_id, index, attempt, episode_id, condition, block, time.time(),
+                                  (aids or OperatorAids()).model_dump_json()))
                 self._db.execute("COMMIT")
             except Exception:
                 self._db.execute("ROLLBACK")
@@ -273,6 +286,15 @@ class SessionStore:
                          max(responses) if responses else None, session_id, index, attempt))
         return [(int(i), int(a)) for i, a in open_]
 
+    def episode_aids(self, session_id: str, index: int, attempt: int) -> OperatorAids | None:
+        """The operator aids an attempt was played with; None if it was recorded before
+        the aids existed (or is not in the file)."""
+        if not self._has_aids:
+            return None
+        rows = self._read("SELECT operator_aids FROM episodes WHERE session_id = ? AND episode_index = ? AND "
+                          "attempt = ?", (session_id, index, attempt))
+        return OperatorAids.model_validate_json(rows[0][0]) if rows and rows[0][0] else None
+
     def completed_indices(self, session_id: str) -> set[int]:
         """Plan positions whose episode was played to its end (finished or skipped)."""
         return {r[0] for r in self._read("SELECT DISTINCT episode_index FROM episodes WHERE session_id = ? AND "
@@ -280,10 +302,13 @@ class SessionStore:
 
     def episodes(self, session_id: str | None = None, participant: str | None = None, protocol: str | None = None,
                  statuses: Iterable[str] = ENDED) -> list[dict]:
-        """Per-episode rows (one per ended attempt), oldest first, filtered as asked."""
+        """Per-episode rows (one per ended attempt), oldest first, filtered as asked. The aid
+        columns are empty for attempts recorded before the aids existed."""
         statuses = tuple(statuses)
+        aids = "e.operator_aids" if self._has_aids else "NULL"
         q = ("SELECT e.session_id, s.participant, s.protocol, e.condition, e.block, e.episode_index, e.attempt, "
-             "e.episode_id, e.started_at, e.ended_at, e.status, e.row_json, e.mean_response_s, e.max_response_s, "
+             f"e.episode_id, e.started_at, e.ended_at, e.status, e.row_json, e.mean_response_s, e.max_response_s, "
+             f"{aids}, "
              "(SELECT COUNT(*) FROM steps t WHERE t.session_id = e.session_id AND t.episode_index = e.episode_index "
              " AND t.attempt = e.attempt AND t.response_s IS NOT NULL) "
              "FROM episodes e JOIN sessions s ON s.session_id = e.session_id "
@@ -295,7 +320,7 @@ class SessionStore:
                 args.append(val)
         q += " ORDER BY s.started_at, e.episode_index, e.attempt"
         out = []
-        for (sid, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r,
+        for (sid, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r, aids_json,
              n_resp) in self._read(q, tuple(args)):
             row = json.loads(row_json) if row_json else {}
             row.setdefault("episode_id", eid)
@@ -303,6 +328,8 @@ class SessionStore:
                         "block": block, "episode_index": idx, "attempt": attempt, "status": status,
                         "started_at": t0, "ended_at": t1, "mean_response_s": mean_r, "max_response_s": max_r,
                         "help_responses": n_resp})
+            if aids_json:
+                row.update(OperatorAids.model_validate_json(aids_json).columns())
             out.append(row)
         return out
 

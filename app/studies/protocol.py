@@ -7,18 +7,20 @@ validated like a scenario file: every problem is reported with the file, the fie
 the reason, before any participant sits down.
 
 The session plan of one participant is the list of :class:`PlanItem`: for each block,
-for each condition in that participant's order, every episode of the protocol.
+for each condition in that participant's order, every episode of the protocol, each
+with the operator aids (:mod:`app.studies.aids`) its condition gives.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from app.scenarios.loader import Episode, ScenarioError, _format_location
+from app.studies.aids import OperatorAids
 from app.yaml_files import parse_yaml, read_text
 
 FORMAT_ID = "askhelp-study/1"
@@ -38,6 +40,8 @@ class Condition(_Strict):
     agent: str = Field("nav", min_length=1, description="an agent spec as for `askhelp run --agent`")
     takeover: str = Field("per-step", min_length=1,
                           description="per-step, or sustained[:min=N]: how long help lasts once asked")
+    operator_aids: OperatorAids | None = Field(None, description="aids for this condition; the aids it does not "
+                                                                 "name are the protocol's")
 
 
 class ProtocolFile(_Strict):
@@ -51,6 +55,8 @@ class ProtocolFile(_Strict):
     order: Literal["latin-square", "fixed"] = "latin-square"
     participants: list[str] = Field(default_factory=list,
                                     description="participant ids; their position sets the condition order")
+    operator_aids: OperatorAids = Field(default_factory=OperatorAids,
+                                        description="the aids every condition gives unless it says otherwise")
 
     @field_validator("episodes")
     @classmethod
@@ -95,11 +101,14 @@ class PlanItem:
     block: int = 0
     takeover: str = "per-step"
     """How help is given: per-step decisions, or sustained takeovers (app.takeover)."""
+    aids: OperatorAids = field(default_factory=OperatorAids)
+    """What the console does to help the operator in this episode."""
 
     def spec(self) -> dict:
         """What the recording keeps to rebuild the item on resume."""
         return {"episode_id": self.episode.episode_id, "seed": self.seed, "agent": self.agent, "gate": self.gate,
-                "condition": self.condition, "block": self.block, "takeover": self.takeover}
+                "condition": self.condition, "block": self.block, "takeover": self.takeover,
+                "operator_aids": self.aids.model_dump()}
 
 
 @dataclass(frozen=True)
@@ -128,11 +137,17 @@ class Protocol:
         row = rows[self.model.participants.index(participant) % len(rows)]
         return [conds[i] for i in row]
 
+    def aids(self, condition: Condition) -> OperatorAids:
+        """The aids under ``condition``: the protocol's, overridden where the condition names one."""
+        base = self.model.operator_aids
+        return condition.operator_aids.over(base) if condition.operator_aids is not None else base
+
     def plan(self, participant: str) -> list[PlanItem]:
         out = []
         for block in range(self.model.blocks):
             for cond in self.condition_order(participant):
-                out += [PlanItem(ep, seed, cond.agent, cond.gate, cond.name, block, cond.takeover)
+                aids = self.aids(cond)
+                out += [PlanItem(ep, seed, cond.agent, cond.gate, cond.name, block, cond.takeover, aids)
                         for ep, seed in self.episodes]
         return out
 

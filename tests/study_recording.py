@@ -1,0 +1,101 @@
+"""Scripted participants, recorded headless: a study recording without a browser or a server.
+
+Each scripted participant plays their protocol plan through the real step loop
+(:class:`app.episode.EpisodeRun`) with the shortest-path expert as their hands, and
+every step is written to a real recording (:class:`app.console.store.SessionStore`)
+the way the console writes it: sessions with their plans, attempts, steps, and a
+response time on the first action after each help request. Response times are drawn
+from a log-normal distribution with a per-participant median, and each participant slips
+(a random move instead of the expert's) with their own small probability, both seeded,
+so participants differ the way people do and the recording is the same on every run. A crash can be
+staged: an attempt is begun, a few steps are recorded, and the attempt is marked
+interrupted as ``--resume`` would mark it.
+
+For tests and benchmarks; the console itself records through :mod:`app.console.session`.
+"""
+
+from __future__ import annotations
+
+import uuid
+from pathlib import Path
+
+import numpy as np
+
+from app.agents import build_agent
+from app.console.store import SessionStore
+from app.episode import EpisodeRun
+from app.gates import build_gate
+from app.helpers import ExpertHelper
+from app.sim.config import Action, SimConfig
+from app.sim.env import PointNavEnv
+from app.studies.protocol import Protocol
+from app.takeover import TakeoverConfig
+
+_MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
+
+
+def record_participant(store: SessionStore, protocol: Protocol, participant: str, seed: int = 0,
+                       episodes: int | None = None, crash_after_steps: int | None = None,
+                       median_response_s: float | None = None, slip: float | None = None) -> str:
+    """Play ``participant``'s plan (its first ``episodes`` items, or all) into ``store``;
+    returns the session id. ``crash_after_steps``: the next item is begun and cut short
+    after that many steps, as a killed console leaves it, then marked interrupted.
+    ``slip``: the chance of a random move per operator action (default 0: the expert's
+    action every time)."""
+    plan = protocol.plan(participant)
+    rng = np.random.default_rng([seed, sum(map(ord, participant))])
+    median = median_response_s if median_response_s is not None else float(rng.uniform(0.6, 1.8))
+    config = SimConfig()
+    sid = uuid.uuid4().hex[:12]
+    store.start_session(sid, str(protocol.scenario_path), plan[0].agent, plan[0].gate, participant, protocol.name,
+                        [it.spec() for it in plan])
+    env = PointNavEnv([plan[0].episode], config)
+    helper = ExpertHelper(config)
+    policies: dict = {}
+    n = len(plan) if episodes is None else min(episodes, len(plan))
+    try:
+        for index in range(n + (crash_after_steps is not None and n < len(plan))):
+            item = plan[index]
+            key = (item.agent, item.gate)
+            if key not in policies:
+                policies[key] = (build_agent(item.agent, config), build_gate(item.gate, config))
+            agent, gate = policies[key]
+            attempt = store.start_episode(sid, index, item.episode.episode_id, item.condition, item.block, item.aids)
+            helper.reset(item.episode, item.seed)
+            run = EpisodeRun(env, item.episode, item.seed, agent, gate, helper_name="human",
+                             takeover=TakeoverConfig.parse(item.takeover))
+            asked_before = False
+            cut = index >= n
+            while not run.done and not (cut and run.record.steps >= crash_after_steps):
+                decision = run.decide()
+                response = None
+                if decision.help_requested and not asked_before:
+                    response = float(median * rng.lognormal(0.0, 0.35))
+                asked_before = decision.help_requested
+                action = helper.act(run.observation, run.context()) if decision.help_requested else None
+                if action is not None and slip and rng.random() < slip:
+                    action = _MOVES[int(rng.integers(len(_MOVES)))]
+                store.record_step(sid, index, attempt, run.execute(action), response)
+            if not cut:
+                store.finish_episode(sid, index, attempt, run.record)
+        if crash_after_steps is not None and n < len(plan):
+            store.mark_interrupted(sid)
+        elif n == len(plan):
+            store.end_session(sid, "finished")
+    finally:
+        env.close()
+    return sid
+
+
+def record_study(db: Path, protocol: Protocol, participants: list[str] | None = None, seed: int = 0,
+                 max_slip: float = 0.0) -> Path:
+    """Every listed participant (default: the protocol's) plays their whole plan, each
+    slipping with a chance drawn between 0 and ``max_slip``."""
+    store = SessionStore(db)
+    rng = np.random.default_rng(seed)
+    try:
+        for p in participants if participants is not None else protocol.model.participants:
+            record_participant(store, protocol, p, seed, slip=float(rng.uniform(0, max_slip)))
+    finally:
+        store.close()
+    return db
