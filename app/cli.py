@@ -108,7 +108,7 @@ def console(given: Given[ConsoleOptions]) -> None:
     """The operator console: watch the robot, drive it when it asks for help. It logs to
     stdout and to a file beside the recording (runs/console.db: runs/console.log)."""
     from app.console.server import serve
-    from app.console.session import SessionNotRunning
+    from app.console.session_state import SessionNotRunning
     from app.console.store import RecordingError
 
     opts = given.over(ConsoleOptions())

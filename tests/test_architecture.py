@@ -1,7 +1,9 @@
 """The architecture contracts in ``.importlinter`` hold, and would catch a breach.
 
 The contracts (layers from the command line down to the metrics, a world that knows
-nothing of torch or the web, policies that know nothing of the console, no cycles)
+nothing of torch or the web, policies that know nothing of the console, no cycles, and
+the console's rooms: a robot that knows nothing of the web or of the operator desk, a
+desk that knows nothing of the web, replays that need no live robot)
 are checked by import-linter on the real source tree; a scratch copy with a deliberate
 cycle or a forbidden import shows that each kind of breach makes ``lint-imports`` fail.
 """
@@ -32,7 +34,7 @@ def test_contracts_hold_on_the_source_tree():
     result = lint(REPO)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "BROKEN" not in result.stdout
-    assert result.stdout.count("KEPT") == 4, result.stdout
+    assert result.stdout.count("KEPT") == 7, result.stdout
 
 
 @pytest.fixture()
@@ -57,6 +59,13 @@ def _append(path: Path, line: str) -> None:
     ("policies/gate/network.py", "import app.console.store  # noqa", "The policies know nothing of the console"),
     # two siblings importing each other
     ("app/console/topdown.py", "import app.console.replay  # noqa", "No import cycles between sibling modules"),
+    # a robot serves no page and never reaches for the operator
+    ("app/console/robot.py", "import fastapi  # noqa", "A robot knows nothing of the web or of the operator desk"),
+    ("app/console/camera.py", "import app.console.desk  # noqa", "A robot knows nothing of the web or of the operator"),
+    # the desk routes input; the routes are the web's
+    ("app/console/desk.py", "import starlette  # noqa", "The operator desk knows nothing of the web"),
+    # a replay re-renders frames with the drawing module alone
+    ("app/console/replay.py", "import app.console.robot  # noqa", "Replays draw their frames without the live robot"),
 ])
 def test_a_breach_in_a_scratch_copy_fails(scratch: Path, module: str, line: str, broken: str):
     _append(scratch / module, line)

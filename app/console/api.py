@@ -1,4 +1,5 @@
-"""The console's HTTP and WebSocket API (routes only; the session logic is in session.py).
+"""The console's HTTP and WebSocket API (routes only: the operator desk, app/console/desk.py,
+routes the operator's input, and the robot, app/console/robot.py, plays the session).
 
 Drive routes (anything that changes the session or moves the robot) need the token
 when the server is bound to a non-loopback address; read routes never do.
@@ -25,7 +26,9 @@ from starlette.middleware.trustedhost import TrustedHostMiddleware
 from app.console import keymap
 from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, HandBackReceipt, Health, csv_response
 from app.console.context import ConsoleContext
-from app.console.session import ActionTicket, ConsoleSession, NotInHelpMode, SessionNotRunning
+from app.console.help_request import ActionTicket, NotInHelpMode
+from app.console.robot import Robot
+from app.console.session_state import SessionNotRunning
 from app.console.settings import STEP_RATE
 from app.console.store import episodes_csv
 from app.console.web_guard import SAFE_METHODS
@@ -51,7 +54,7 @@ class StepRateBody(BaseModel):
 ACTION_WAIT_S = 5.0
 
 
-def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleSession] | None = None,
+def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] | None = None,
                studies: Path | None = None) -> FastAPI:
     """The routes. ``make_session(protocol_path, participant)`` lets the coordinator start
     participants' sessions; without it the coordinator routes are absent."""
@@ -100,45 +103,46 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
 
     @app.get("/api/health", response_model=Health)
     def health() -> dict:
-        return {"status": "ok", "session": ctx.session.session_id, "session_status": ctx.session.state()["status"]}
+        robot = ctx.desk.robot
+        return {"status": "ok", "session": robot.session_id, "session_status": robot.status.value}
 
     @app.get("/api/state", **STATE)
     def state() -> dict:
-        return ctx.session.state()
+        return ctx.desk.state()
 
     @app.post("/api/session/start", **STATE, **drive,
               responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
     def start() -> dict:
         try:
-            ctx.session.start()
+            ctx.desk.robot.start()
         except SessionNotRunning as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
-        return ctx.session.state()
+        return ctx.desk.state()
 
     @app.post("/api/session/pause", **STATE, responses=guarded, **drive)
     def pause() -> dict:
-        ctx.session.pause()
-        return ctx.session.state()
+        ctx.desk.robot.pause()
+        return ctx.desk.state()
 
     @app.post("/api/session/resume", **STATE, responses=guarded, **drive)
     def resume() -> dict:
-        ctx.session.resume()
-        return ctx.session.state()
+        ctx.desk.robot.resume()
+        return ctx.desk.state()
 
     @app.post("/api/session/skip", **STATE, responses=guarded, **drive)
     def skip() -> dict:
-        ctx.session.skip()
-        return ctx.session.state()
+        ctx.desk.robot.skip()
+        return ctx.desk.state()
 
     @app.post("/api/session/stop", **STATE, responses=guarded, **drive)
     def stop() -> dict:
-        ctx.session.stop()
-        return ctx.session.state()
+        ctx.desk.robot.stop()
+        return ctx.desk.state()
 
     @app.put("/api/session/step-rate", **STATE, responses={**guarded, **ERRORS(400)}, **drive)
     def step_rate(body: StepRateBody) -> dict:
-        ctx.session.set_step_rate(body.hz)
-        return ctx.session.state()
+        ctx.desk.robot.set_step_rate(body.hz)
+        return ctx.desk.state()
 
     @app.post("/api/action", response_model=ActionReceipt, **drive,
               responses={**guarded, **ERRORS(400, 409, e409="help is not requested: the robot drives")})
@@ -146,7 +150,7 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
         """Answers once the step is taken and committed to the recording (or the input was
         dropped: the session paused, skipped or got a newer input first)."""
         try:
-            ticket = ctx.session.submit_action(Action.parse(body.action))
+            ticket = ctx.desk.submit_action(Action.parse(body.action))
         except NotInHelpMode as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
         ticket.done.wait(ACTION_WAIT_S)
@@ -156,20 +160,20 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
               responses={**guarded, **ERRORS(409, e409="no takeover is open, or it is shorter than its minimum")})
     def hand_back() -> HandBackReceipt:
         """The operator ends the open takeover (the page's R key): the robot drives the next step."""
-        why = ctx.session.hand_back()
+        why = ctx.desk.hand_back()
         if why is not None:
             raise HTTPException(status_code=409, detail=why)
         return HandBackReceipt(handed_back=True)
 
     @app.get("/api/episodes", response_model=list[dict[str, Any]])
     def episodes() -> list[dict]:
-        return ctx.session.store.episodes(ctx.session.session_id)
+        return ctx.store.episodes(ctx.desk.robot.session_id)
 
     @app.get("/api/episodes.csv", response_class=CSVResponse)
     def episodes_csv_route() -> CSVResponse:
         """The session's per-episode CSV, the same file ``askhelp export`` writes."""
-        text = episodes_csv(ctx.session.store.episodes(ctx.session.session_id))
-        return csv_response(text, f"askhelp-{ctx.session.session_id}.csv")
+        session_id = ctx.desk.robot.session_id
+        return csv_response(episodes_csv(ctx.store.episodes(session_id)), f"askhelp-{session_id}.csv")
 
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     def page() -> HTMLResponse:
@@ -191,7 +195,7 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
         async def push() -> None:
             nonlocal last
             while True:
-                st = ctx.session.state()
+                st = ctx.desk.state()
                 st["may_drive"] = may_drive
                 text = json.dumps(st)
                 if text != last:
@@ -201,7 +205,7 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
 
         pusher = asyncio.create_task(push())
         if may_drive:
-            ctx.operator_joined()
+            ctx.desk.operator_joined()
         try:
             while True:
                 frame = await socket.receive()
@@ -227,12 +231,12 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
                     await socket.send_text(json.dumps({"type": "error", "detail": "watching only: no token"}))
                     continue
                 if kind == "hand_back":
-                    why = ctx.session.hand_back()
+                    why = ctx.desk.hand_back()
                     reply = {"type": "handed_back"} if why is None else {"type": "ignored", "detail": why}
                     await socket.send_text(json.dumps(reply))
                     continue
                 try:
-                    ticket = ctx.session.submit_action(Action.parse(str(msg.get("action", ""))))
+                    ticket = ctx.desk.submit_action(Action.parse(str(msg.get("action", ""))))
                 except NotInHelpMode as exc:
                     await socket.send_text(json.dumps({"type": "ignored", "detail": str(exc)}))
                     continue
@@ -246,7 +250,7 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], ConsoleS
         finally:
             pusher.cancel()
             if may_drive:
-                ctx.operator_left()
+                ctx.desk.operator_left()
 
     return app
 

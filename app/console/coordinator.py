@@ -23,7 +23,8 @@ from app import metrics
 from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
 from app.console.context import ConsoleContext
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
-from app.console.session import ConsoleSession, SessionNotRunning
+from app.console.robot import Robot
+from app.console.session_state import SessionNotRunning
 from app.console.store import episodes_csv, steps_csv
 from app.console.topdown import draw_map
 from app.resources import static_dir
@@ -56,7 +57,7 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
 
 
 def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
-                              make_session: Callable[[Path, str], ConsoleSession],
+                              make_session: Callable[[Path, str], Robot],
                               studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
     """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
     r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],
@@ -72,7 +73,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                 replays.move_to_end(key)
                 return replays[key]
             try:
-                rep = load_replay(ctx.session.store, session_id, index, attempt)
+                rep = load_replay(ctx.store, session_id, index, attempt)
             except ReplayError as exc:
                 raise HTTPException(status_code=404, detail=str(exc)) from None
             while len(replays) >= REPLAY_CACHE:  # the least recently used goes
@@ -106,27 +107,27 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
         path = protocol_files(studies).get(body.protocol)
         if path is None:
             raise HTTPException(status_code=404, detail=f"no protocol {body.protocol!r} in {studies.name}/")
-        if ctx.session.status in ("running", "paused"):
-            raise HTTPException(status_code=409, detail=f"session {ctx.session.session_id} is {ctx.session.status}: "
+        current = ctx.desk.robot
+        if current.status.live:
+            raise HTTPException(status_code=409, detail=f"session {current.session_id} is {current.status}: "
                                                         "end it first")
         try:
-            session = make_session(path, body.participant)
+            robot = make_session(path, body.participant)
         except (StudyError, SessionNotRunning) as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
-        ctx.replace_session(session)
-        return session.state()
+        ctx.desk.replace_robot(robot)
+        return ctx.desk.state()
 
     @r.post("/api/coordinator/end", **STATE, responses=ERRORS(403))
     def end_session() -> dict:
-        ctx.session.stop()
-        return ctx.session.state()
+        ctx.desk.robot.stop()
+        return ctx.desk.state()
 
     @r.get("/api/coordinator/progress", response_model=dict[str, Any])
     def progress() -> dict:
-        s = ctx.session
-        rows = s.store.episodes(s.session_id)
+        rows = ctx.store.episodes(ctx.desk.robot.session_id)
         done = [e for e in rows if e["status"] == "finished"]
-        return {"state": s.state(), "finished": len(done), "successes": sum(bool(e.get("success")) for e in done),
+        return {"state": ctx.desk.state(), "finished": len(done), "successes": sum(bool(e.get("success")) for e in done),
                 "success_rate": metrics.success_rate(bool(e.get("success")) for e in done) if done else None,
                 "episodes": [{k: e.get(k) for k in ("episode_index", "attempt", "episode_id", "condition", "block",
                                                      "status", "success", "spl", "steps", "human_steps",
@@ -136,19 +137,19 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
     @r.get("/api/coordinator/map.png", response_class=PNGResponse,
            responses=ERRORS(409, e409="no episode is being played"))
     def live_map() -> PNGResponse:
-        s = ctx.session
-        item = s.current_item()
+        robot = ctx.desk.robot
+        item = robot.current_item()
         if item is None:
             raise HTTPException(status_code=409, detail="no episode is being played")
-        return _png(draw_map(item.episode, s.trajectory()))
+        return _png(draw_map(item.episode, robot.trajectory()))
 
     @r.get("/api/sessions", response_model=list[dict[str, Any]])
     def sessions() -> list[dict]:
-        return [{k: v for k, v in row.items() if k != "plan_json"} for row in ctx.session.store.sessions()]
+        return [{k: v for k, v in row.items() if k != "plan_json"} for row in ctx.store.sessions()]
 
     @r.get("/api/sessions/{session_id}/episodes", response_model=list[dict[str, Any]])
     def session_episodes(session_id: str = PathParam(..., max_length=64, pattern=_ID)) -> list[dict]:
-        return ctx.session.store.episodes(session_id)
+        return ctx.store.episodes(session_id)
 
     @r.get("/api/export.csv", response_class=CSVResponse)
     def export(session: str | None = Query(None, max_length=64, pattern=_ID),
@@ -156,7 +157,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                study: str | None = Query(None, max_length=64, pattern=_ID),
                steps: bool = False) -> CSVResponse:
         """Per-episode (or, with ``steps``, per-step) CSV of a session, a participant or a study."""
-        store = ctx.session.store
+        store = ctx.store
         text = steps_csv(store.step_rows(session, participant, study)) if steps else \
             episodes_csv(store.episodes(session, participant, study))
         return csv_response(text, "askhelp-export.csv")
@@ -170,7 +171,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
         proto, note = protocol_for(name, studies)
         with report_lock:  # one at a time: fits and plots are CPU-bound, and the session loop needs the CPU
             try:
-                report = build_report(ctx.session.store, name, proto, note)
+                report = build_report(ctx.store, name, proto, note)
             except StudyNotRecorded as exc:
                 raise HTTPException(status_code=404, detail=str(exc)) from None
             except ReportError as exc:

@@ -25,6 +25,7 @@ import cv2
 import numpy as np
 
 from app.sim.config import SimConfig
+from app.sim.simulator import Simulator
 
 FrameMode = Literal["ready", "autonomous", "help"]
 
@@ -72,6 +73,12 @@ class Dial:
         """The unit vector on the image (x right, y down) for a sensor angle (counter-
         clockwise from the heading): 0 points up, +90° left."""
         return -math.sin(angle_rad), -math.cos(angle_rad)
+
+
+def render_view(sim: Simulator, pose: tuple[float, float, float], settings: FrameSettings) -> np.ndarray:
+    """The simulator's view at ``pose`` at the render size, before :func:`decorate`
+    scales it up: the live console and a replay render their frames alike."""
+    return sim.render(settings.render_width, settings.render_height, pose=pose)
 
 
 def decorate(frame: np.ndarray, mode: FrameMode, settings: FrameSettings,

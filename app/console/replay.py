@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.console.frame import FrameSettings, decorate
+from app.console.frame import FrameSettings, decorate, render_view
 from app.console.store import SessionStore
 from app.console.topdown import draw_map
 from app.scenarios.bundled import pooled_episodes
@@ -120,7 +120,7 @@ class FrameRenderer:
         if not 0 <= k <= len(self.replay.steps):
             raise ReplayError(f"frame {k} is outside 0..{len(self.replay.steps)}")
         pose = self.replay.pose(k)
-        raw = self.env.sim.render(self.settings.render_width, self.settings.render_height, pose=pose)
+        raw = render_view(self.env.sim, pose, self.settings)
         asked = k < len(self.replay.steps) and bool(self.replay.steps[k]["help_requested"])
         bearing = None
         if self.replay.aids.bearing:

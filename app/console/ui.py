@@ -13,8 +13,8 @@ import threading
 import numpy as np
 import viser
 
+from app.console.desk import OperatorDesk
 from app.console.keymap import help_markdown
-from app.console.session import ConsoleSession
 from app.sim.config import SimConfig
 
 
@@ -49,30 +49,33 @@ class ConsoleUI:
         self.image = self.server.gui.add_image(blank, format="jpeg", jpeg_quality=85, label=None)
         self.hud = self.server.gui.add_markdown("**Ready.**")
         self.keymap = self.server.gui.add_markdown(help_markdown())
-        self._session: ConsoleSession | None = None
+        self._desk: OperatorDesk | None = None
         self._lock = threading.Lock()
-        self._shown_seq = -1
+        self._shown_frame: tuple[str, int] | None = None
         self._shown_hud = ""
 
     @property
     def port(self) -> int:
         return self.server.get_port()
 
-    def attach(self, session: ConsoleSession) -> None:
-        self._session = session
-        session.add_listener(self.refresh)
+    def attach(self, desk: OperatorDesk) -> None:
+        """Show the desk's robot from now on, whichever robot that is."""
+        self._desk = desk
+        desk.add_listener(self.refresh)
         self.refresh()
 
     def refresh(self) -> None:
-        session = self._session
-        if session is None:
+        desk = self._desk
+        if desk is None:
             return
         with self._lock:
-            seq, frame = session.frame()
-            if frame is not None and seq != self._shown_seq:
+            robot = desk.shown()
+            seq, frame = robot.frame()
+            # Frames are numbered per robot: another session's frame 1 is a new frame too.
+            if frame is not None and (robot.session_id, seq) != self._shown_frame:
                 self.image.image = frame
-                self._shown_seq = seq
-            hud = _hud(session.state())
+                self._shown_frame = (robot.session_id, seq)
+            hud = _hud(desk.state())
             if hud != self._shown_hud:
                 self.hud.content = hud
                 self._shown_hud = hud

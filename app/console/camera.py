@@ -1,0 +1,74 @@
+"""A robot's display: the frame its operator is shown, and the views rendered ahead.
+
+The display render (about 45 ms at 320x240) is most of the time between an operator's
+key press and the frame it leads to. While the operator decides, the robot renders the
+views each of their next moves would show (:meth:`DisplayCamera.render_ahead`), so the
+frame is ready the moment the input arrives; the drawing itself (border, banner, the
+bearing dial) is :mod:`app.console.frame`'s, shared with replays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from app.console.frame import FrameMode, FrameSettings, decorate, render_view
+from app.sim.config import Action
+from app.sim.env import PointNavEnv
+
+Pose = tuple[float, float, float]
+
+
+class DisplayCamera:
+    """The frames one robot shows. Only the robot's own thread draws and renders ahead
+    (before the start, the thread that builds it); any thread may read :meth:`frame`,
+    which hands out the number and the image together."""
+
+    def __init__(self, env: PointNavEnv, settings: FrameSettings) -> None:
+        self._env = env
+        self.settings = settings
+        self._views: dict[Pose, np.ndarray] = {}
+        self._shown: tuple[int, np.ndarray | None] = (0, None)
+
+    def frame(self) -> tuple[int, np.ndarray | None]:
+        """The frame shown now and its number (it grows by one with every frame drawn)."""
+        return self._shown
+
+    @property
+    def seq(self) -> int:
+        return self._shown[0]
+
+    def show(self, mode: FrameMode, bearing: tuple[float, float] | None) -> None:
+        """Draw the frame at the robot's pose in ``mode``, with the goal's bearing
+        (distance in metres, angle in radians, as the sensor reads them) when given."""
+        pose = self._pose()
+        raw = self._view(pose)
+        self._views = {pose: raw}  # views rendered ahead from the last pose are stale now
+        seq = self._shown[0] + 1
+        self._shown = (seq, decorate(raw, mode, self.settings, bearing))
+
+    def render_ahead(self, moves: Sequence[Action]) -> bool:
+        """Render the view of the first of ``moves`` (most likely first) not yet
+        rendered. Returns False once every one is: there is nothing left to do."""
+        for act in moves:
+            pose = self._env.sim.peek(act)
+            if pose not in self._views:
+                self._view(pose)
+                return True
+        return False
+
+    def forget(self) -> None:
+        """Drop the views rendered ahead: another scene may share a pose with the last one."""
+        self._views = {}
+
+    def _pose(self) -> Pose:
+        sim = self._env.sim
+        return (*sim.position, sim.heading)
+
+    def _view(self, pose: Pose) -> np.ndarray:
+        raw = self._views.get(pose)
+        if raw is None:
+            raw = render_view(self._env.sim, pose, self.settings)
+            self._views[pose] = raw
+        return raw
