@@ -1,8 +1,8 @@
 """Helpers: who acts when the gate asks for help.
 
 Headless, the helper is the shortest-path expert (the paper's simulated human). In
-the console a person is the helper; that helper lives with the console session,
-which feeds its actions into the same step loop.
+the console a person is the helper; the console's operator desk routes their actions
+to the robot asking, which feeds them into the same step loop.
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ so participants differ the way people do and the recording is the same on every 
 staged: an attempt is begun, a few steps are recorded, and the attempt is marked
 interrupted as ``--resume`` would mark it.
 
-For tests and benchmarks; the console itself records through :mod:`app.console.session`.
+For tests and benchmarks; the console itself records through :mod:`app.console.robot`.
 """
 
 from __future__ import annotations

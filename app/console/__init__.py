@@ -1,1 +1,2 @@
-"""The operator console: a live session loop, its SQLite recording, the FastAPI API and the viser page."""
+"""The operator console: robots that play their sessions, the operator desk that routes the operator's
+input to them, their SQLite recording, the FastAPI API and the viser page."""

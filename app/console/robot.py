@@ -12,9 +12,11 @@ there to answer.
 
 Thread-safety: one condition (``_cv``) guards what the loop thread shares with its
 callers (route handlers, the desk): the lifecycle, the help request, the position in
-the plan, the current episode and the settings. The loop holds it only to read or
-change those; the steps, the renders and the policies' forward passes run without it,
-so a caller never waits for pybullet.
+the plan, the current episode and the settings. The loop holds it to read or change
+those, and while it begins an episode (the simulator's reset with it, so the state
+never pairs one episode with another's pose) or records one's end. The steps, the
+renders, the policies' forward passes and the loading of a condition's policies run
+without it, so a caller does not wait for them.
 """
 
 from __future__ import annotations
