@@ -23,6 +23,7 @@ from collections.abc import Sequence
 from app.console.help_request import NOT_ASKING, ActionTicket, NotInHelpMode
 from app.console.listeners import Listener, Listeners
 from app.console.robot import NO_TAKEOVER, Robot
+from app.console.session_state import SessionState
 from app.sim.config import Action
 
 OPERATOR_LEFT = "operator disconnected"
@@ -113,8 +114,11 @@ class OperatorDesk:
 
     # -- help ---------------------------------------------------------------------------
     def help_queue(self) -> list[Robot]:
-        """The robots asking for help now, the one asking longest first."""
-        asking = [(since, i, r) for i, r in enumerate(self.robots) if (since := r.asking_since) is not None]
+        """The robots asking for help now, the one asking longest first. A paused or
+        ended robot is not in it, whatever its last request: it takes no input, and must
+        not keep the operator from a robot that does."""
+        asking = [(since, i, r) for i, r in enumerate(self.robots)
+                  if r.status is SessionState.RUNNING and (since := r.asking_since) is not None]
         return [r for _, _, r in sorted(asking, key=lambda a: a[:2])]
 
     def helped(self) -> Robot | None:
