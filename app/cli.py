@@ -483,12 +483,15 @@ def table2(
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1),
     out: Path = typer.Option(Path("results"), help="table2.md/.csv/.json, operator-pareto.png, runs/"),
+    families: str = typer.Option("paper,handover,ablations,stuck,entropy,novelty,random",
+                                 help="which gate families to run, comma-separated"),
 ) -> None:
     """Table II: every gate swept over its knob, compared at matched operator time."""
     from app.experiments.table2 import build_table2
 
     try:
-        result = build_table2(split, episodes, seed, workers, out)
+        result = build_table2(split, episodes, seed, workers, out,
+                              families=tuple(f.strip() for f in families.split(",") if f.strip()))
     except ValueError as exc:
         _fail(str(exc))
     suffix = "" if split == "val" else f"-{split}"

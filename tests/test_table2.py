@@ -10,8 +10,8 @@ import json
 import pytest
 
 from app import metrics
-from app.experiments.table2 import (DRAWS, LENGTHS, build_table2, frontier, interpolate_at, operator_figures,
-                                    success_at, sweep)
+from app.experiments.table2 import (DRAWS, FAMILIES, build_table2, family_key, frontier, interpolate_at,
+                                    operator_figures, success_at, sweep)
 
 
 def test_interpolation_on_a_sweep():
@@ -32,22 +32,36 @@ def test_dominated_points_are_off_the_curve():
     assert success_at(pts, 54.8) == pytest.approx(0.885 + 4.3 / 5.2 * 0.030)
 
 
+SMOKE = dict(families=("stuck", "novelty", "random"), lengths=(4, 8), select_openings=(0.36,), openings=(0.36,))
+"""A few families at one opening each: every code path of the table, in a few minutes."""
+
+
 @pytest.fixture(scope="module")
 def tiny_table2(tmp_path_factory):
     out = tmp_path_factory.mktemp("table2")
-    return out, build_table2("val", episodes=1, seed=0, workers=1, out=out)
+    return out, build_table2("val", episodes=1, seed=0, workers=1, out=out, **SMOKE)
 
 
-def test_every_family_is_swept_and_written(tiny_table2):
+def test_the_sweep_holds_every_family():
+    families = {family_key(p.family) for p in sweep()}
+    assert families == set(FAMILIES) and len({p.family for p in sweep()}) == 9
+    assert all(p.draws == DRAWS for p in sweep() if p.gate.startswith("random") or p.knob == -1.0)
+    assert len({p.name for p in sweep()}) == len(sweep())  # every run has its own cache folder
+    with pytest.raises(ValueError, match="unknown Table II families"):
+        build_table2("val", episodes=1, families=("stuck", "nope"))
+
+
+def test_the_chosen_families_are_swept_and_written(tiny_table2):
     out, result = tiny_table2
-    families = {p.family for p in sweep()}
-    assert set(result["families"]) == families and len(families) == 9
+    chosen = [p for p in sweep(result["random_takeover_length"], SMOKE["openings"])
+              if family_key(p.family) in SMOKE["families"]]
+    assert set(result["families"]) == {p.family for p in chosen}
     with (out / "table2.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == len(sweep())
+    assert len(rows) == len(chosen)
     assert (out / "operator-pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "operator min / 100 ep" in (out / "table2.md").read_text()
-    stochastic = [p for p in sweep() if p.draws > 1]
+    stochastic = [p for p in chosen if p.draws > 1]
     assert stochastic and all(p.draws == DRAWS for p in stochastic)
     for p in stochastic:  # each draw is its own cached run
         assert all((out / "runs" / (p.name + (f"-draw{k}" if k else "")) / "episodes.csv").exists()
@@ -57,8 +71,8 @@ def test_every_family_is_swept_and_written(tiny_table2):
 def test_takeover_length_is_chosen_on_train(tiny_table2):
     out, result = tiny_table2
     selection = json.loads((out / "takeovers" / "random-length-train" / "selection.json").read_text())
-    assert selection["split"] == "train" and set(selection["runs"]) == {str(n) for n in LENGTHS}
-    assert result["random_takeover_length"] == selection["chosen_length"] in LENGTHS
+    assert selection["split"] == "train" and set(selection["runs"]) == {str(n) for n in SMOKE["lengths"]}
+    assert result["random_takeover_length"] == selection["chosen_length"] in SMOKE["lengths"]
     chosen = [p for p in sweep(selection["chosen_length"]) if p.family.startswith("random")]
     assert {p.takeover for p in chosen} == {f"sustained:min={selection['chosen_length']},after={selection['chosen_length']}"}
 
@@ -80,7 +94,7 @@ def test_rebuild_reuses_every_cached_run(tiny_table2):
     out, result = tiny_table2
     stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")}
     before = (out / "table2.csv").read_bytes()
-    again = build_table2("val", episodes=1, seed=0, workers=1, out=out)
+    again = build_table2("val", episodes=1, seed=0, workers=1, out=out, **SMOKE)
     assert {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")} == stamps
     assert (out / "table2.csv").read_bytes() == before
     assert json.dumps(again["families"]) == json.dumps(result["families"])

@@ -52,6 +52,9 @@ steps a takeover would cover if they never overlapped), so every length is swept
 the same amounts of help: p = c / L."""
 SELECT_EPISODES, SELECT_SEED = 100, 1
 """The train-split draw the takeover length is chosen on (never the split reported)."""
+SELECT_OPENINGS = (0.02, 0.04, 0.08, 0.16, 0.36)
+"""The sweep the length is chosen on: lower than :data:`OPENINGS`, because the nav
+policy, trained on train, needs less help there to reach the same success."""
 ABLATIONS = (("recent-progress features only", "gate-ho-lh1-recent.pt"),
              ("nav memory only", "gate-ho-lh1-navmem.pt"),
              ("no memory", "gate-ho-lh1-nomem.pt"))
@@ -71,14 +74,29 @@ class Point:
     draws: int = 1
 
 
+FAMILIES = ("paper", "handover", "ablations", "stuck", "entropy", "novelty", "random")
+"""Short names of the families, for ``askhelp table2 --families``."""
+
+
+def family_key(family: str) -> str:
+    """The short name (:data:`FAMILIES`) of a family's full name in the table."""
+    if family.startswith("learned (paper"):
+        return "paper"
+    if family.startswith("learned, handover-aware:"):
+        return "ablations"
+    if family.startswith("learned, handover-aware"):
+        return "handover"
+    return family.split()[0].rstrip(",")
+
+
 def fixed_length_name(length: int) -> str:
     return f"random, {length}-step takeovers"
 
 
-def random_points(length: int, family: str | None = None) -> list[Point]:
-    """Random opening with takeovers of exactly ``length`` steps, over :data:`OPENINGS`."""
+def random_points(length: int, family: str | None = None, openings: tuple[float, ...] = OPENINGS) -> list[Point]:
+    """Random opening with takeovers of exactly ``length`` steps, over ``openings``."""
     return [Point(family or fixed_length_name(length), f"random-l{length}-{c / length:g}", f"random:{c / length:g}",
-                  f"sustained:min={length},after={length}", c / length, DRAWS) for c in OPENINGS]
+                  f"sustained:min={length},after={length}", c / length, DRAWS) for c in openings]
 
 
 def _learned_points(family: str, checkpoint: str, thresholds: tuple[float, ...]) -> list[Point]:
@@ -88,24 +106,25 @@ def _learned_points(family: str, checkpoint: str, thresholds: tuple[float, ...])
                   for t in thresholds]
 
 
-def sweep(length: int = 8) -> list[Point]:
+def sweep(length: int = 8, openings: tuple[float, ...] = OPENINGS) -> list[Point]:
     """Every run of Table II, family by family, knob by knob; ``length`` is random
     opening's takeover length (:func:`select_length` chooses it on train)."""
     pts = [Point("learned (paper, per step)", f"learned-lh{lam:g}", f"learned:policies/checkpoints/gate-lh{lam:g}.pt",
                  "per-step", lam) for lam in (0.0, 0.5, 1.0)]
     pts += _learned_points("learned, handover-aware", HANDOVER_GATE, (0.1, 0.2, 0.3, 0.5, 0.7))
-    for what, checkpoint in ABLATIONS:
-        pts += _learned_points(f"learned, handover-aware: {what}", checkpoint, (0.2, 0.3))
+    for what, checkpoint in ABLATIONS:  # at the operating point they were trained for (sampled)
+        pts += _learned_points(f"learned, handover-aware: {what}", checkpoint, ())
     pts += [Point("stuck heuristic", f"stuck-{k}", f"stuck:{k}", HELPER_RULE, k) for k in (5, 10, 20, 30, 40)]
     pts += [Point("entropy + hysteresis", f"entropy-h{t:g}", f"entropy:{t:g}:{t - 0.3:g}", GATE_RELEASES, t)
             for t in (0.8, 0.9, 1.0, 1.2)]
     pts += [Point("novelty", f"novelty-h-{t:g}", f"novelty:{t:g}", HELPER_RULE, t) for t in NOVELTY_THRESHOLDS]
-    pts += random_points(length, f"random, {length}-step takeovers (length chosen on train)")
+    pts += random_points(length, f"random, {length}-step takeovers (length chosen on train)", openings)
     return pts
 
 
 def select_length(workers: int = 2, out: Path = Path("results"), target: float = 0.90,
-                  episodes: int = SELECT_EPISODES) -> dict:
+                  episodes: int = SELECT_EPISODES, lengths: tuple[int, ...] = LENGTHS,
+                  openings: tuple[float, ...] = SELECT_OPENINGS) -> dict:
     """Random opening's best fixed takeover length, chosen on train (100 episodes, seed
     1): the length whose sweep reaches ``target`` success with the least operator time
     (ties: the shorter). Random opening is the control Table II measures the learned gate
@@ -113,7 +132,7 @@ def select_length(workers: int = 2, out: Path = Path("results"), target: float =
     reported. Cached in ``OUT/takeovers/random-length-train/`` with its ``selection.json``."""
     folder = out / "takeovers" / "random-length-train"
     pool = split_episodes("train")
-    pts = [p for length in LENGTHS for p in random_points(length)]
+    pts = [p for length in lengths for p in random_points(length, openings=openings)]
     figures: dict[int, list[dict]] = {}
     with progress_bar(total=len(pts), desc="takeover length (train)", unit="run") as bar:
         for p in pts:  # one draw each: a choice, not a reported figure
@@ -123,11 +142,14 @@ def select_length(workers: int = 2, out: Path = Path("results"), target: float =
     to_target = {length: interpolate_at([(f["operator_minutes_per_100"], f["success"]) for f in figs], target)
                  for length, figs in figures.items()}
     reached = {k: v for k, v in to_target.items() if v is not None}
-    if not reached:
-        raise ValueError(f"no takeover length reaches success {target:.2f} on train: widen OPENINGS")
-    chosen = min(reached, key=lambda k: (reached[k], k))
+    if reached:
+        chosen = min(reached, key=lambda k: (reached[k], k))
+    else:  # a draw too small to reach the target (a smoke test): the most successful length
+        log.warning("no takeover length reaches success %.2f on train; choosing the most successful", target)
+        chosen = max(figures, key=lambda k: (max(f["success"] for f in figures[k]), -k))
     result = {"split": "train", "episodes": episodes, "seed": SELECT_SEED, "target_success": target,
-              "rule": "least operator time to the target success (frontier interpolation); ties: shorter",
+              "rule": "least operator time to the target success (frontier interpolation); ties: shorter; "
+                      "if no length reaches it, the highest success",
               "operator_minutes_to_target": {str(k): v for k, v in to_target.items()},
               "runs": {str(k): v for k, v in figures.items()}, "chosen_length": chosen}
     write_text_atomic(folder / "selection.json", json.dumps(result, indent=2) + "\n")
@@ -191,16 +213,22 @@ def success_at(points: list[tuple[float, float]], x: float) -> float | None:
 
 
 def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
-                 out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = 0.70) -> dict:
+                 out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = 0.70,
+                 families: tuple[str, ...] = FAMILIES, lengths: tuple[int, ...] = LENGTHS,
+                 select_openings: tuple[float, ...] = SELECT_OPENINGS,
+                 openings: tuple[float, ...] = OPENINGS) -> dict:
     """Choose random opening's takeover length on train (:func:`select_length`), run (or
     read from the cache) every point of :func:`sweep`, then write
     ``OUT/table2[-SPLIT].{md,csv,json}`` and ``OUT/operator-pareto[-SPLIT].png``. The
     summary interpolates each family on its :func:`frontier`."""
-    length = select_length(workers, out, target)["chosen_length"]
+    unknown = sorted(set(families) - set(FAMILIES))
+    if unknown:
+        raise ValueError(f"unknown Table II families {', '.join(unknown)} (known: {', '.join(FAMILIES)})")
+    length = select_length(workers, out, target, lengths=lengths, openings=select_openings)["chosen_length"]
     pool = split_episodes(split)
     suffix = "" if split == "val" else f"-{split}"
     runs_out = out if split == "val" else out / split
-    points = sweep(length)
+    points = [p for p in sweep(length, openings) if family_key(p.family) in families]
     rows: list[dict] = []
     with progress_bar(total=sum(p.draws for p in points), desc="table2 runs", unit="run") as bar:
         for p in points:
@@ -212,13 +240,13 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
                 figs.append(operator_figures(runs_out / "runs" / name))
             rows.append({"family": p.family, "name": p.name, "gate": p.gate, "takeover": p.takeover,
                          "knob": p.knob, "draws": p.draws, **_mean_of(figs)})
-    families = list(dict.fromkeys(r["family"] for r in rows))
-    curves = {f: [(r["operator_minutes_per_100"], r["success"]) for r in rows if r["family"] == f] for f in families}
-    random_family = next(f for f in families if f.startswith("random"))
-    scarce = interpolate_at(curves[random_family], scarce_random_success)
+    names = list(dict.fromkeys(r["family"] for r in rows))
+    curves = {f: [(r["operator_minutes_per_100"], r["success"]) for r in rows if r["family"] == f] for f in names}
+    random_family = next((f for f in names if f.startswith("random")), None)
+    scarce = None if random_family is None else interpolate_at(curves[random_family], scarce_random_success)
     summary = {f: {"operator_minutes_to_target": interpolate_at(curves[f], target),
                    "success_at_scarce_budget": None if scarce is None else success_at(curves[f], scarce)}
-               for f in families}
+               for f in names}
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": target,
               "random_takeover_length": length,
               "scarce_budget_operator_minutes": scarce, "operator_model": vars(metrics.OPERATOR),
@@ -270,12 +298,13 @@ def _plot(path: Path, curves: dict[str, list[tuple[float, float]]], split: str) 
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
-    for fam, pts in curves.items():
+    for fam, pts in curves.items():  # every point; the line is the frontier the summary reads
         xs, ys = zip(*sorted(pts), strict=True)
-        ax.plot(xs, ys, marker="o", label=fam)
+        (line,) = ax.plot(*zip(*frontier(pts), strict=True), marker="o", label=fam)
+        ax.scatter(xs, ys, s=14, color=line.get_color(), alpha=0.6)
     ax.set_xlabel("operator minutes per 100 episodes (handovers × T_switch + actions × T_action)")
     ax.set_ylabel("success")
-    ax.set_title(f"success against operator time ({split})")
+    ax.set_title(f"success against operator time ({split}; lines: each family's frontier)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
