@@ -262,6 +262,19 @@ def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
         assert int(rows[0]["released_by_helper"]) >= 3
         assert float(rows[0]["operator_seconds"]) > 0 and float(rows[0]["mean_takeover_length"]) >= 2
         assert st["takeover"]["mode"] == "sustained:min=2"
+        # the same takeover columns from the page's download link and from askhelp export
+        href = page.eval_on_selector("a[href*='episodes.csv']", "a => a.getAttribute('href')")
+        page_rows = list(csv.DictReader(io.StringIO(c.http.get(href).text)))
+        out = c.db.parent / "export.csv"
+        res = subprocess.run([sys.executable, "-m", "app.cli", "export", "--db", str(c.db), "--out", str(out)],
+                             check=False, capture_output=True, text=True, timeout=60)
+        assert res.returncode == 0, res.stderr
+        with out.open(newline="") as f:
+            exported = list(csv.DictReader(f))
+        takeover_cols = ["takeover", "help_requests", "mean_takeover_length", "released_by_gate",
+                         "released_by_helper", "released_by_end", "operator_seconds"]
+        for other in (page_rows, exported):
+            assert [{k: r[k] for k in takeover_cols} for r in other] == [{k: r[k] for k in takeover_cols} for r in rows]
         # the operator-time model, fitted to this operator's recording
         res = subprocess.run([sys.executable, "-m", "app.cli", "operator-model", "--db", str(c.db)],
                              capture_output=True, text=True, timeout=60)
