@@ -114,8 +114,10 @@ def console(given: Given[ConsoleOptions]) -> None:
     opts = given.over(ConsoleOptions())
     if opts.scenario is not None and opts.split is not None:
         _fail("give at most one of --scenario and --split")
-    if opts.resume and (opts.scenario or opts.split or opts.protocol):
-        _fail("--resume continues a recorded session: it takes no --scenario, --split or --protocol")
+    if opts.resume and (opts.scenario or opts.split or opts.protocol or opts.robots):
+        _fail("--resume continues a recorded session: it takes no --scenario, --split, --protocol or --robots")
+    if opts.protocol and opts.robots:
+        _fail("--protocol sets how many robots a participant looks after (its robots:): it takes no --robots")
     try:
         setup_logging(stream=sys.stdout, log_file=log_file_beside(opts.db))
         serve(opts)
@@ -290,6 +292,8 @@ def study_validate(
     m = proto.model
     typer.echo(f"ok: {m.name}: {len(proto.episodes)} episode(s) x {len(m.conditions)} condition(s) x "
                f"{m.blocks} block(s) = {len(proto.episodes) * len(m.conditions) * m.blocks} per participant")
+    if m.robots > 1:
+        typer.echo(f"  {m.robots} robots at once, the plan dealt out round-robin")
     for who in m.participants or ["(every participant)"]:
         order = proto.condition_order(who) if m.participants else proto.conditions
         typer.echo(f"  {who}: {' -> '.join(c.name for c in order)}")

@@ -103,8 +103,9 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
 
     @app.get("/api/health", response_model=Health)
     def health() -> dict:
-        robot = ctx.desk.robot
-        return {"status": "ok", "session": robot.session_id, "session_status": robot.status.value}
+        desk = ctx.desk
+        return {"status": "ok", "session": desk.shown().session_id, "session_status": desk.status.value,
+                "robots": len(desk.robots)}
 
     @app.get("/api/state", **STATE)
     def state() -> dict:
@@ -113,35 +114,37 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
     @app.post("/api/session/start", **STATE, **drive,
               responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
     def start() -> dict:
+        """Starts every robot of the console (a fleet of one: its session)."""
         try:
-            ctx.desk.robot.start()
+            ctx.desk.start()
         except SessionNotRunning as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
         return ctx.desk.state()
 
     @app.post("/api/session/pause", **STATE, responses=guarded, **drive)
     def pause() -> dict:
-        ctx.desk.robot.pause()
+        ctx.desk.pause()
         return ctx.desk.state()
 
     @app.post("/api/session/resume", **STATE, responses=guarded, **drive)
     def resume() -> dict:
-        ctx.desk.robot.resume()
+        ctx.desk.resume()
         return ctx.desk.state()
 
     @app.post("/api/session/skip", **STATE, responses=guarded, **drive)
     def skip() -> dict:
-        ctx.desk.robot.skip()
+        """Ends the episode of the robot the page shows (the others go on)."""
+        ctx.desk.skip()
         return ctx.desk.state()
 
     @app.post("/api/session/stop", **STATE, responses=guarded, **drive)
     def stop() -> dict:
-        ctx.desk.robot.stop()
+        ctx.desk.stop()
         return ctx.desk.state()
 
     @app.put("/api/session/step-rate", **STATE, responses={**guarded, **ERRORS(400)}, **drive)
     def step_rate(body: StepRateBody) -> dict:
-        ctx.desk.robot.set_step_rate(body.hz)
+        ctx.desk.set_step_rate(body.hz)
         return ctx.desk.state()
 
     @app.post("/api/action", response_model=ActionReceipt, **drive,
@@ -167,13 +170,14 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
 
     @app.get("/api/episodes", response_model=list[dict[str, Any]])
     def episodes() -> list[dict]:
-        return ctx.store.episodes(ctx.desk.robot.session_id)
+        """The ended episodes of every robot of the console, robot by robot."""
+        return ctx.store.episodes(sessions=ctx.desk.session_ids)
 
     @app.get("/api/episodes.csv", response_class=CSVResponse)
     def episodes_csv_route() -> CSVResponse:
-        """The session's per-episode CSV, the same file ``askhelp export`` writes."""
-        session_id = ctx.desk.robot.session_id
-        return csv_response(episodes_csv(ctx.store.episodes(session_id)), f"askhelp-{session_id}.csv")
+        """The per-episode CSV of every robot's session, the same file ``askhelp export`` writes."""
+        sessions = ctx.desk.session_ids
+        return csv_response(episodes_csv(ctx.store.episodes(sessions=sessions)), f"askhelp-{sessions[0]}.csv")
 
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     def page() -> HTMLResponse:

@@ -25,8 +25,29 @@ class HandBackReceipt(BaseModel):
 
 class Health(BaseModel):
     status: str
-    session: str
-    session_status: str
+    session: str = Field(description="the session of the robot the operator's page shows")
+    session_status: str = Field(description="idle, running, paused, finished or stopped: the console's, over "
+                                            "every robot")
+    robots: int = Field(description="robots the console serves (each its own session)")
+
+
+class RobotTile(BaseModel):
+    """One robot of the console, as its tile on the operator's page shows it."""
+
+    model_config = ConfigDict(extra="allow")
+    robot: int = Field(description="the robot's number, from 1")
+    session_id: str
+    status: str = Field(description="idle, running, paused, finished or stopped")
+    pause_reason: str | None = None
+    mode: str = Field(description="help or autonomous")
+    help_requested: bool
+    episode_number: int
+    episodes_total: int
+    episode_id: str | None = None
+    distance_to_goal: float | None = Field(None, description="metres, from the robot's GPS+compass sensor")
+    steps: int | None = None
+    frame_seq: int
+    error: str | None = None
 
 
 class ConsoleState(BaseModel):
@@ -68,6 +89,10 @@ class ConsoleState(BaseModel):
     steps: int | None = None
     human_steps: int | None = None
     interaction_rate: float | None = None
+    robot: int = Field(description="the number (1, 2, ...) of the robot these fields describe: the one the "
+                                   "operator's page shows")
+    fleet_status: str = Field(description="idle, running, paused, finished or stopped, over every robot")
+    robots: list[RobotTile] = Field(description="every robot of the console, in order (one for a console of one)")
 
 
 class CSVResponse(Response):

@@ -57,7 +57,7 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
 
 
 def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
-                              make_session: Callable[[Path, str], Robot],
+                              make_session: Callable[[Path, str], list[Robot]],
                               studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
     """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
     r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],
@@ -95,7 +95,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                 m = proto.model
                 out.append({"name": name, "participants": m.participants,
                             "conditions": [c.name for c in m.conditions], "episodes": len(proto.episodes),
-                            "blocks": m.blocks,
+                            "blocks": m.blocks, "robots": m.robots,
                             "operator_aids": {c.name: proto.aids(c).on() for c in m.conditions}})
             except StudyError as exc:
                 out.append({"name": name, "error": str(exc)})
@@ -107,37 +107,38 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
         path = protocol_files(studies).get(body.protocol)
         if path is None:
             raise HTTPException(status_code=404, detail=f"no protocol {body.protocol!r} in {studies.name}/")
-        current = ctx.desk.robot
-        if current.status.live:
-            raise HTTPException(status_code=409, detail=f"session {current.session_id} is {current.status}: "
+        live = [r for r in ctx.desk.robots if r.status.live]
+        if live:
+            raise HTTPException(status_code=409, detail=f"session {live[0].session_id} is {live[0].status}: "
                                                         "end it first")
         try:
-            robot = make_session(path, body.participant)
+            robots = make_session(path, body.participant)
         except (StudyError, SessionNotRunning) as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
-        ctx.desk.replace_robot(robot)
+        ctx.desk.replace_fleet(robots)
         return ctx.desk.state()
 
     @r.post("/api/coordinator/end", **STATE, responses=ERRORS(403))
     def end_session() -> dict:
-        ctx.desk.robot.stop()
+        ctx.desk.stop()
         return ctx.desk.state()
 
     @r.get("/api/coordinator/progress", response_model=dict[str, Any])
     def progress() -> dict:
-        rows = ctx.store.episodes(ctx.desk.robot.session_id)
+        rows = ctx.store.episodes(sessions=ctx.desk.session_ids)
         done = [e for e in rows if e["status"] == "finished"]
         return {"state": ctx.desk.state(), "finished": len(done), "successes": sum(bool(e.get("success")) for e in done),
                 "success_rate": metrics.success_rate(bool(e.get("success")) for e in done) if done else None,
-                "episodes": [{k: e.get(k) for k in ("episode_index", "attempt", "episode_id", "condition", "block",
-                                                     "status", "success", "spl", "steps", "human_steps",
+                "episodes": [{k: e.get(k) for k in ("robot", "episode_index", "attempt", "episode_id", "condition",
+                                                     "block", "status", "success", "spl", "steps", "human_steps",
                                                      "interaction_rate")}
                              for e in rows]}
 
     @r.get("/api/coordinator/map.png", response_class=PNGResponse,
            responses=ERRORS(409, e409="no episode is being played"))
     def live_map() -> PNGResponse:
-        robot = ctx.desk.robot
+        """The map of the robot the operator's page shows."""
+        robot = ctx.desk.shown()
         item = robot.current_item()
         if item is None:
             raise HTTPException(status_code=409, detail="no episode is being played")

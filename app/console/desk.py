@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from app.console.help_request import NOT_ASKING, ActionTicket, NotInHelpMode
 from app.console.listeners import Listener, Listeners
 from app.console.robot import NO_TAKEOVER, Robot
-from app.console.session_state import SessionState
+from app.console.session_state import SessionNotRunning, SessionState
 from app.sim.config import Action
 
 OPERATOR_LEFT = "operator disconnected"
@@ -55,20 +55,50 @@ class OperatorDesk:
 
     @property
     def robot(self) -> Robot:
-        """The fleet's one robot, which the console's session routes act on."""
+        """The fleet's one robot (a desk of one)."""
         robots = self.robots
         if len(robots) != 1:
             raise RuntimeError(f"the desk has {len(robots)} robots: name the one meant")
         return robots[0]
 
+    def robot_numbered(self, number: int) -> Robot | None:
+        """The robot with that number in the fleet (1, 2, ...), or None."""
+        return next((r for r in self.robots if r.number == number), None)
+
+    @property
+    def session_ids(self) -> list[str]:
+        """The fleet's recorded sessions, one per robot, in robot order."""
+        return [r.session_id for r in self.robots]
+
+    @property
+    def status(self) -> SessionState:
+        """The fleet's state: running while any robot runs, paused while every live robot
+        is paused, idle before the start, finished once every robot has finished and
+        stopped once every robot has ended and one was stopped."""
+        states = {r.status for r in self.robots}
+        if SessionState.RUNNING in states:
+            return SessionState.RUNNING
+        if SessionState.PAUSED in states:
+            return SessionState.PAUSED
+        if SessionState.IDLE in states:
+            return SessionState.IDLE
+        return SessionState.FINISHED if states == {SessionState.FINISHED} else SessionState.STOPPED
+
     def replace_robot(self, robot: Robot) -> None:
-        """The coordinator started another session: its robot takes the place of the
-        fleet's one, which is closed. The operator's pages stay connected, and count as
-        seen for the new session only if one is connected now (or connects later)."""
+        """The coordinator started another session of one robot (see :meth:`replace_fleet`)."""
+        self.replace_fleet([robot])
+
+    def replace_fleet(self, robots: Sequence[Robot]) -> None:
+        """The coordinator started another fleet: its robots take the place of the old
+        ones, which are closed. The operator's pages stay connected, and count as seen
+        for the new sessions only if one is connected now (or connects later)."""
+        if not robots:
+            raise ValueError("a desk needs at least one robot")
         with self._lock:
-            old, self._robots = self._robots, [robot]
+            old, self._robots = self._robots, list(robots)
             self._page_seen = self._pages > 0
-        self._take_on(robot)
+        for robot in robots:
+            self._take_on(robot)
         for r in old:
             r.remove_listener(self._listeners.notify)
             r.close()
@@ -81,6 +111,38 @@ class OperatorDesk:
     def _take_on(self, robot: Robot) -> None:
         robot.answer_through(self)
         robot.add_listener(self._listeners.notify)
+
+    # -- the fleet's controls (the page's buttons act on every robot) --------------------
+    def start(self) -> None:
+        """Start every robot that has not ended; SessionNotRunning if all have."""
+        ended = 0
+        for robot in self.robots:
+            try:
+                robot.start()
+            except SessionNotRunning:
+                ended += 1
+        if ended == len(self.robots):
+            raise SessionNotRunning("every session of this console has already finished or was stopped")
+
+    def pause(self) -> None:
+        for robot in self.robots:
+            robot.pause()
+
+    def resume(self) -> None:
+        for robot in self.robots:
+            robot.resume()
+
+    def stop(self) -> None:
+        for robot in self.robots:
+            robot.stop()
+
+    def set_step_rate(self, hz: float) -> None:
+        for robot in self.robots:
+            robot.set_step_rate(hz)
+
+    def skip(self) -> None:
+        """End the episode of the robot the operator's page shows (the others go on)."""
+        self.shown().skip()
 
     # -- the operator's pages ------------------------------------------------------------
     def add_listener(self, fn: Listener) -> None:
@@ -147,6 +209,9 @@ class OperatorDesk:
         return NO_TAKEOVER if robot is None else robot.hand_back()
 
     def state(self) -> dict:
-        """What the page and ``GET /api/state`` show: the shown robot's session, and the
-        operator's pages."""
-        return {**self.shown().state(), "operators": self.operators}
+        """What the page and ``GET /api/state`` show: the shown robot's session, the
+        operator's pages, and a line on every robot of the fleet (its tile)."""
+        shown = self.shown()
+        robots = self.robots
+        return {**shown.state(), "operators": self.operators, "fleet_status": self.status.value,
+                "robots": [r.tile_state() for r in robots]}

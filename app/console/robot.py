@@ -95,8 +95,12 @@ class Robot:
     def __init__(self, plan: Sequence[PlanItem], store: SessionStore, scenario: str = "",
                  config: SimConfig | None = None, settings: RobotSettings | None = None,
                  session_id: str | None = None, participant: str = "", protocol: str = "",
-                 resume: bool = False) -> None:
+                 resume: bool = False, number: int = 1, fleet: str = "") -> None:
         self._stream = EpisodeStream(plan)
+        self.number = number
+        """The robot's number in its fleet (1, 2, ...; a console of one robot has robot 1)."""
+        self.fleet = fleet
+        """The id the robots of one fleet share (their sessions run side by side)."""
         self.config = config or SimConfig()
         self.settings = settings or RobotSettings()
         self.participant, self.protocol, self.scenario = participant, protocol, scenario
@@ -270,7 +274,7 @@ class Robot:
             run = self._run
             item = self._stream.current()
             shown = item or self._stream.first
-            st = {"session_id": self.session_id, "status": self._life.state.value,
+            st = {"session_id": self.session_id, "robot": self.number, "status": self._life.state.value,
                   "pause_reason": self._life.pause_reason,
                   "mode": "help" if self._help.open else "autonomous", "help_requested": self._help.open,
                   "episode_number": self._stream.index + 1, "episodes_total": len(self._stream),
@@ -292,6 +296,14 @@ class Robot:
                            "steps": rec.steps, "human_steps": rec.human_steps,
                            "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
             return st
+
+    TILE_FIELDS = ("robot", "session_id", "status", "pause_reason", "mode", "help_requested", "episode_number",
+                   "episodes_total", "episode_id", "distance_to_goal", "steps", "frame_seq", "error")
+
+    def tile_state(self) -> dict:
+        """The robot's line in the fleet: what its tile on the page shows."""
+        st = self.state()
+        return {k: st[k] for k in self.TILE_FIELDS if k in st}
 
     @staticmethod
     def _takeover_state(run: EpisodeRun | None, item: PlanItem) -> dict:

@@ -15,7 +15,7 @@ from app.console.api import create_app
 from app.console.context import ConsoleContext
 from app.console.desk import OperatorDesk
 from app.console.robot import Robot
-from app.console.session import new_robot
+from app.console.session import new_fleet
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI
@@ -28,14 +28,14 @@ a few dozen bytes, and anything past ``MAX_WS_MESSAGE`` is refused anyway."""
 
 
 def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, ConsoleContext]:
-    """The console as a fleet of one: the session the options ask for, played by one
-    robot at the operator's desk, and the viser page that shows it."""
+    """The console: the robots the options ask for (one by default), each playing its
+    session, at the operator's desk, and the viser page that shows them."""
     token = opts.token
     if token is None and not is_loopback(opts.host):
         token = secrets.token_urlsafe(16)
     store = SessionStore(opts.db)
     try:
-        desk = OperatorDesk([new_robot(opts, store)])
+        desk = OperatorDesk(new_fleet(opts, store))
     except Exception:
         store.close()
         raise
@@ -46,18 +46,20 @@ def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, Consol
     return desk, ui, ctx
 
 
-def study_session_factory(opts: ConsoleOptions, store: SessionStore) -> Callable[[Path, str], Robot]:
-    """How the coordinator starts a participant's session under a protocol."""
+def study_session_factory(opts: ConsoleOptions, store: SessionStore) -> Callable[[Path, str], list[Robot]]:
+    """How the coordinator starts a participant's session under a protocol: as many
+    robots as the protocol names, each with its own session."""
 
-    def make(protocol: Path, participant: str) -> Robot:
-        return new_robot(replace(opts, resume=None, protocol=protocol, participant=participant), store)
+    def make(protocol: Path, participant: str) -> list[Robot]:
+        return new_fleet(replace(opts, resume=None, robots=None, protocol=protocol, participant=participant), store)
 
     return make
 
 
 def serve(opts: ConsoleOptions) -> None:
     desk, ui, ctx = build_console(opts)
-    robot = desk.robot
+    robots = desk.robots
+    robot = robots[0]
     app = create_app(ctx, study_session_factory(opts, ctx.store), opts.studies)
     shown = opts.host if opts.host not in ("0.0.0.0", "::") else socket.gethostname()
     url = f"http://{shown}:{opts.port}/" + (f"?token={ctx.token}" if ctx.token else "")
@@ -66,9 +68,14 @@ def serve(opts: ConsoleOptions) -> None:
     st = robot.state()
     what = f"participant {robot.participant}, protocol {robot.protocol}, " if robot.protocol else ""
     log.info("  %sagent %s, gate %s, %d episode(s), session %s, recording to %s", what, st["agent"], st["gate"],
-             len(robot.plan), robot.session_id, opts.db)
-    if robot.interrupted:
-        log.info("  resumed: interrupted attempt(s) %s marked; their episodes are played again", robot.interrupted)
+             sum(len(r.plan) for r in robots), ", ".join(r.session_id for r in robots), opts.db)
+    if len(robots) > 1:
+        log.info("  %d robots, one operator: %s", len(robots),
+                 "; ".join(f"robot {r.number}: {len(r.plan)} episode(s)" for r in robots))
+    for r in robots:
+        if r.interrupted:
+            log.info("  resumed: interrupted attempt(s) %s of session %s marked; their episodes are played again",
+                     r.interrupted, r.session_id)
     if ctx.token:
         log.info("  driving token: %s (pages without it can watch but not drive)", ctx.token)
     log.info("  coordinator view: http://%s:%d/coordinator%s", shown, opts.port,

@@ -9,6 +9,7 @@ after a crash. The robot (:mod:`app.console.robot`) plays it; the operator desk
 from __future__ import annotations
 
 import json
+import uuid
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -16,6 +17,7 @@ from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions, default_policies
 from app.console.store import SessionStore
+from app.fleet import deal
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
@@ -60,26 +62,40 @@ def resume_robot(store: SessionStore, session_id: str, **kwargs) -> Robot:
                  protocol=row["protocol"], resume=True, **kwargs)
 
 
-def new_robot(opts: ConsoleOptions, store: SessionStore) -> Robot:
-    """The session the options ask for: resumed from the recording, a participant's
-    session under a study protocol, or a plain run over a scenario."""
+def new_fleet(opts: ConsoleOptions, store: SessionStore) -> list[Robot]:
+    """The robots the options ask for, each with its own session: one resumed from the
+    recording, a participant's under a study protocol (as many robots as it names), or
+    a plain run over a scenario (``--robots``, default 1). A plan is dealt out among
+    the robots round-robin (:func:`app.fleet.deal`)."""
     settings = RobotSettings(step_rate_hz=opts.step_rate_hz)
     if opts.resume:
         sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume
         if sid is None:
             raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
-        return resume_robot(store, sid, settings=settings)
+        return [resume_robot(store, sid, settings=settings)]
+    fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
         if not opts.participant:
             raise StudyError("--protocol needs --participant")
         proto = load_protocol(opts.protocol)
-        return Robot(proto.plan(opts.participant), store, scenario=str(proto.scenario_path),
-                     settings=settings, participant=opts.participant, protocol=proto.name)
-    path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
-    agent, gate, takeover = default_policies()
-    if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
-        gate, takeover = opts.gate, "per-step"
-    plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
-                      opts.takeover or takeover)
-    return Robot(plan, store, scenario=str(Path(path).resolve()), settings=settings,
-                 participant=opts.participant or "")
+        plan, robots = proto.plan(opts.participant), proto.model.robots
+        kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name}
+    else:
+        path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
+        agent, gate, takeover = default_policies()
+        if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
+            gate, takeover = opts.gate, "per-step"
+        plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
+                          opts.takeover or takeover)
+        robots = opts.robots or 1
+        kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
+    shares = deal(plan, robots)
+    made: list[Robot] = []
+    try:
+        for k, share in enumerate(shares):
+            made.append(Robot(share, store, settings=settings, number=k + 1, fleet=fleet, **kwargs))
+    except Exception:
+        for robot in made:
+            robot.close()
+        raise
+    return made

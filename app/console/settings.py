@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from app.fleet import MAX_ROBOTS
 from app.setting_field import setting
 
 
@@ -36,6 +37,7 @@ class StepRateRange:
 
 
 STEP_RATE = StepRateRange()
+
 
 CONSOLE_TAKEOVER = "sustained:min=4"
 """How help lasts in the console with that gate: a takeover holds at least 4 steps, then
@@ -77,6 +79,9 @@ class ConsoleOptions:
     seed: int = setting(0, "same seed, same episodes and same randomness")
     step_rate_hz: float = setting(STEP_RATE.default_hz, "autonomous steps per second",
                                   min=STEP_RATE.min_hz, max=STEP_RATE.max_hz)
+    robots: int | None = setting(None, "robots under one operator, each playing its share of the episodes "
+                                       "(dealt out round-robin; default 1, or the protocol's robots:)",
+                                 min=1, max=MAX_ROBOTS)
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
     resume: str | None = setting(None, "continue a recorded session: its id, or 'latest' (the newest unfinished)")
     protocol: Path | None = setting(None, "a study protocol (scenarios/studies/*.yaml)")

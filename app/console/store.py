@@ -28,7 +28,7 @@ import logging
 import sqlite3
 import threading
 import time
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -301,9 +301,10 @@ class SessionStore:
                                          "status IN ('finished', 'skipped')", (session_id,))}
 
     def episodes(self, session_id: str | None = None, participant: str | None = None, protocol: str | None = None,
-                 statuses: Iterable[str] = ENDED) -> list[dict]:
-        """Per-episode rows (one per ended attempt), oldest first, filtered as asked. The aid
-        columns are empty for attempts recorded before the aids existed."""
+                 statuses: Iterable[str] = ENDED, sessions: Sequence[str] | None = None) -> list[dict]:
+        """Per-episode rows (one per ended attempt), oldest first, filtered as asked
+        (``sessions``: any of these, such as a fleet's). The aid columns are empty for
+        attempts recorded before the aids existed."""
         statuses = tuple(statuses)
         aids = "e.operator_aids" if self._has_aids else "NULL"
         q = ("SELECT e.session_id, s.participant, s.protocol, e.condition, e.block, e.episode_index, e.attempt, "
@@ -314,10 +315,7 @@ class SessionStore:
              "FROM episodes e JOIN sessions s ON s.session_id = e.session_id "
              f"WHERE e.status IN ({', '.join('?' * len(statuses))})")
         args: list = list(statuses)
-        for col, val in (("e.session_id", session_id), ("s.participant", participant), ("s.protocol", protocol)):
-            if val:
-                q += f" AND {col} = ?"
-                args.append(val)
+        q += _filters("e.session_id", session_id, participant, protocol, sessions, args)
         q += " ORDER BY s.started_at, e.episode_index, e.attempt"
         out = []
         for (sid, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r, aids_json,
@@ -345,17 +343,14 @@ class SessionStore:
             return [dict(zip(cols, r)) for r in cur.fetchall()]
 
     def step_rows(self, session_id: str | None = None, participant: str | None = None,
-                  protocol: str | None = None) -> list[dict]:
+                  protocol: str | None = None, sessions: Sequence[str] | None = None) -> list[dict]:
         q = ("SELECT t.session_id, s.participant, s.protocol, e.condition, e.block, t.episode_index, t.attempt, "
              "e.episode_id, t.step, t.t, t.x, t.y, t.heading, t.action, t.actor, t.help_requested, t.collided, "
              "t.distance_to_goal, t.response_s FROM steps t "
              "JOIN episodes e ON e.session_id = t.session_id AND e.episode_index = t.episode_index "
              "AND e.attempt = t.attempt JOIN sessions s ON s.session_id = t.session_id WHERE 1 = 1")
         args: list = []
-        for col, val in (("t.session_id", session_id), ("s.participant", participant), ("s.protocol", protocol)):
-            if val:
-                q += f" AND {col} = ?"
-                args.append(val)
+        q += _filters("t.session_id", session_id, participant, protocol, sessions, args)
         q += " ORDER BY s.started_at, t.episode_index, t.attempt, t.step"
         columns = [c for c in STEP_COLUMNS if c not in _TIME_COLUMNS.values()]
         return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
@@ -363,6 +358,20 @@ class SessionStore:
     def close(self) -> None:
         with self._lock:
             self._db.close()
+
+
+def _filters(session_col: str, session_id: str | None, participant: str | None, protocol: str | None,
+             sessions: Sequence[str] | None, args: list) -> str:
+    """The WHERE clauses (ANDed, with their arguments appended to ``args``) of a row query."""
+    q = ""
+    for col, val in ((session_col, session_id), ("s.participant", participant), ("s.protocol", protocol)):
+        if val:
+            q += f" AND {col} = ?"
+            args.append(val)
+    if sessions is not None:
+        q += f" AND {session_col} IN ({', '.join('?' * len(sessions)) or 'NULL'})"
+        args.extend(sessions)
+    return q
 
 
 def iso_utc(t: float | None) -> str | None:

@@ -19,6 +19,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from app.fleet import MAX_ROBOTS
 from app.scenarios.loader import Episode, ScenarioError, _format_location
 from app.studies.aids import OperatorAids
 from app.yaml_files import parse_yaml, read_text
@@ -57,6 +58,8 @@ class ProtocolFile(_Strict):
                                     description="participant ids; their position sets the condition order")
     operator_aids: OperatorAids = Field(default_factory=OperatorAids,
                                         description="the aids every condition gives unless it says otherwise")
+    robots: int = Field(1, ge=1, le=MAX_ROBOTS, description="robots the participant looks after at once, each playing "
+                                                    "its share of the participant's plan (dealt out round-robin)")
 
     @field_validator("episodes")
     @classmethod
@@ -224,6 +227,10 @@ def parse_protocol(text: str, path: Path) -> Protocol:
         from app.scenarios.sampling import episode_seed
 
         chosen = [(by_id[i], episode_seed(model.seed, k)) for k, i in enumerate(model.episodes)]
+    planned = len(chosen) * len(model.conditions) * model.blocks
+    if model.robots > planned:
+        raise StudyError(f"{path}: robots: {model.robots} robots need at least {model.robots} episodes per "
+                         f"participant; the protocol plans {planned}")
     return Protocol(model, path, scenario_path, tuple(chosen))
 
 
