@@ -116,8 +116,11 @@ def console(given: Given[ConsoleOptions]) -> None:
         _fail("give at most one of --scenario and --split")
     if opts.resume and (opts.scenario or opts.split or opts.protocol or opts.robots):
         _fail("--resume continues a recorded session: it takes no --scenario, --split, --protocol or --robots")
-    if opts.protocol and opts.robots:
-        _fail("--protocol sets how many robots a participant looks after (its robots:): it takes no --robots")
+    if opts.protocol and (opts.robots or opts.queue):
+        _fail("--protocol sets how many robots a participant looks after and their queue order (its robots: and "
+              "queue:): it takes no --robots or --queue")
+    if opts.queue not in (None, "oldest", "uncertain"):
+        _fail(f"--queue must be oldest or uncertain, got {opts.queue!r}")
     try:
         setup_logging(stream=sys.stdout, log_file=log_file_beside(opts.db))
         serve(opts)

@@ -2,7 +2,10 @@
 // that make a help request noticed (a chime, the tab's title and icon, a desktop
 // notification; which are on comes with the state: the protocol's operator_aids).
 // The viser page shows the frame and HUD; this script talks to the FastAPI server,
-// which checks the driving token and refuses input unless help is requested.
+// which checks the driving token and refuses input unless help is requested. With
+// several robots it also lays out a tile per robot beside the large view (viser's tile
+// images, placed over this script's tiles) and moves the operator between robots (Tab,
+// a gamepad shoulder button, a click on a tile).
 (function () {
   "use strict";
   const cfg = window.ASKHELP || {};
@@ -19,9 +22,13 @@
   for (const binding of KEYMAP.bindings) for (const code of binding.keys) KEYS[code] = binding.action;
   const HAND_BACK = "hand_back";
   for (const code of KEYMAP.handBack.keys) KEYS[code] = HAND_BACK;
+  const TAKE_NEXT = "take_next"; // a fleet only: the next robot in the help queue
+  const TAKE_KEYS = new Set(KEYMAP.takeNext.keys);
   let takeoverSince = null; // when the open takeover began, by this page's clock
   let state = {};
   let socket = null;
+  let serverSkew = 0; // this page's clock minus the server's, in seconds (from each push's sent_at)
+  const isFleet = () => !!(state.robots && state.robots.length > 1);
 
   // -- panel ------------------------------------------------------------------
   const panel = document.createElement("div");
@@ -68,11 +75,16 @@
     if (!take.open) takeoverSince = null;
     const held = takeoverSince === null ? "" : ` · ${((performance.now() - takeoverSince) / 1000).toFixed(0)} s`;
     const ended = take.last_released_by ? ` (last takeover ended by the ${take.last_released_by})` : "";
-    mode.textContent = {
-      help: sustained ? `HELP REQUESTED — you drive · R hands back${held}` : "HELP REQUESTED: you drive",
-      autonomous: "ROBOT DRIVING: input is ignored" + (sustained ? ended : ""),
+    const fleet = isFleet();
+    const which = fleet ? ` robot ${+state.robot}` : "";
+    const queue = state.queue || [];
+    const next = fleet && queue.length ? ` · Tab: robot ${+queue[0]} asks` + (queue.length > 1 ? ` (+${queue.length - 1})` : "") : "";
+    mode.textContent = ({
+      help: sustained ? `HELP REQUESTED — you drive${which} · R hands back${held}` : `HELP REQUESTED: you drive${which}`,
+      autonomous: (fleet ? `ROBOT ${+state.robot} DRIVING: input is ignored` : "ROBOT DRIVING: input is ignored") +
+        (sustained ? ended : ""),
       paused: "PAUSED", idle: "READY: press Start", finished: "SESSION FINISHED", stopped: "SESSION STOPPED",
-    }[m] || m;
+    }[m] || m) + (m === "help" || m === "autonomous" ? next : "");
     document.body.dataset.askhelpMode = m;
     // A failed session loop stays on screen (unlike a note): the session cannot go on.
     const error = panel.querySelector("#askhelp-error");
@@ -97,7 +109,110 @@
     const muteLabel = chime.muted ? "Sound: muted (M)" : "Sound: on (M)";
     if (mute.hidden !== !aid("sound")) mute.hidden = !aid("sound");
     if (mute.textContent !== muteLabel) mute.textContent = muteLabel;
+    takeRow.hidden = !fleet;
+    renderTiles();
     noticeRequest();
+  }
+
+  // -- a fleet: a tile per robot, beside the large view -------------------------------------
+  // Each tile is this script's box (its caption written with textContent only) with
+  // viser's image of that robot's view placed over it: viser makes the large view's
+  // image first and the tiles' after it, in robot order (app/console/ui.py).
+  const tiles = document.createElement("div");
+  tiles.id = "askhelp-tiles";
+  tiles.hidden = true;
+  document.addEventListener("DOMContentLoaded", () => document.body.appendChild(tiles));
+  let tileKey = "";
+  function renderTiles() {
+    const robots = isFleet() ? state.robots : [];
+    tiles.hidden = !robots.length;
+    document.body.dataset.askhelpFleet = robots.length ? String(robots.length) : "";
+    const key = robots.map((r) => `${+r.robot}:${r.session_id}`).join(",");
+    if (key !== tileKey) {
+      tileKey = key;
+      tiles.replaceChildren();
+      for (const r of robots) {
+        const tile = document.createElement("div");
+        tile.className = "askhelp-tile";
+        tile.dataset.robot = String(+r.robot);
+        const view = document.createElement("div");
+        view.className = "askhelp-tile-view";
+        const title = document.createElement("div");
+        title.className = "askhelp-tile-title";
+        const detail = document.createElement("div");
+        detail.className = "askhelp-tile-detail";
+        tile.append(view, title, detail);
+        tiles.appendChild(tile);
+      }
+    }
+    for (const r of robots) captionTile(r);
+    placeImages();
+  }
+  function waitedSeconds(r) {
+    if (!r.waiting || typeof r.waiting_since !== "number") return null;
+    return Math.max(0, Date.now() / 1000 - serverSkew - r.waiting_since);
+  }
+  function captionTile(r) {
+    const tile = tiles.querySelector(`.askhelp-tile[data-robot="${+r.robot}"]`);
+    if (!tile) return;
+    const waited = waitedSeconds(r);
+    const status = r.status === "idle" ? "ready" : r.status !== "running" ? r.status
+      : r.driven ? (r.help_requested ? "you drive" : "driving · yours")
+      : waited !== null ? `asks · waiting ${waited.toFixed(0)} s` : r.help_requested ? "asks" : "driving";
+    const distance = typeof r.distance_to_goal === "number" ? ` · ${r.distance_to_goal.toFixed(1)} m to goal` : "";
+    const title = `robot ${+r.robot} · ${status}`;
+    const detail = `episode ${Math.max(1, +r.episode_number || 0)}/${+r.episodes_total || 0}${distance}`;
+    const title_el = tile.querySelector(".askhelp-tile-title"), detail_el = tile.querySelector(".askhelp-tile-detail");
+    if (title_el.textContent !== title) title_el.textContent = title;
+    if (detail_el.textContent !== detail) detail_el.textContent = detail;
+    const flags = { driven: String(!!r.driven), waiting: String(!!r.waiting), mode: r.status === "running" ? r.mode : r.status };
+    for (const [k, v] of Object.entries(flags)) if (tile.dataset[k] !== v) tile.dataset[k] = v;
+  }
+  function placeImages() {
+    // viser's images in the order it made them: the large view, then one per robot.
+    const imgs = Array.from(document.querySelectorAll('img[src^="blob:"]'));
+    if (!imgs.length) return;
+    if (imgs[0].dataset.askhelpView !== "large") imgs[0].dataset.askhelpView = "large";
+    const boxes = Array.from(tiles.querySelectorAll(".askhelp-tile"));
+    const area = tiles.getBoundingClientRect();
+    imgs.slice(1).forEach((img, i) => {
+      const box = boxes[i] && boxes[i].querySelector(".askhelp-tile-view");
+      if (!box || tiles.hidden) { img.style.visibility = "hidden"; return; }
+      const r = box.getBoundingClientRect();
+      const robot = boxes[i].dataset.robot;
+      if (img.dataset.askhelpTile !== robot) img.dataset.askhelpTile = robot;
+      const top = `${Math.round(r.top)}px`, left = `${Math.round(r.left)}px`;
+      if (img.style.top !== top) img.style.top = top;
+      if (img.style.left !== left) img.style.left = left;
+      const inside = r.top >= area.top - 1 && r.bottom <= area.bottom + 1;
+      const visibility = inside ? "visible" : "hidden";
+      if (img.style.visibility !== visibility) img.style.visibility = visibility;
+    });
+  }
+  // viser may make or replace an image at any time: place it at once, before it is painted.
+  const hasImage = (n) => n.nodeType === 1 && (n.tagName === "IMG" || !!n.querySelector("img"));
+  new MutationObserver((records) => {
+    if (isFleet() && records.some((rec) => Array.from(rec.addedNodes).some(hasImage))) placeImages();
+  }).observe(document.documentElement, { subtree: true, childList: true });
+  window.addEventListener("resize", placeImages);
+  tiles.addEventListener("scroll", placeImages);
+  // A tile (or the view over it) takes that robot.
+  document.addEventListener("click", (ev) => {
+    const t = ev.target;
+    if (!t || !t.closest) return;
+    const img = t.dataset && t.dataset.askhelpTile;
+    const tile = img ? null : t.closest("#askhelp-tiles .askhelp-tile");
+    const robot = img || (tile && tile.dataset.robot);
+    if (robot) take(parseInt(robot, 10));
+  });
+  // Waiting times tick between the server's pushes.
+  setInterval(() => { if (isFleet()) for (const r of state.robots) captionTile(r); }, 500);
+
+  function take(robot) {
+    if (state.may_drive === false) { note("watching only: open the link with the token to drive"); return; }
+    if (socket && socket.readyState === 1) {
+      socket.send(JSON.stringify(robot === undefined ? { type: "take" } : { type: "take", robot }));
+    }
   }
 
   // -- noticing a help request: chime, tab title and icon, desktop notification --------------
@@ -115,7 +230,8 @@
   const stored = (key) => { try { return window.localStorage.getItem(key); } catch (e) { return null; } };
   const store = (key, value) => { try { window.localStorage.setItem(key, value); } catch (e) { /* forgotten */ } };
   const chime = { ctx: null, voices: [], repeat: null, muted: stored("askhelp-muted") === "1" };
-  const request = { pending: false, answered: false, lastAnswer: -Infinity, calm: null, blink: null, notice: null };
+  const request = { pending: false, answered: false, lastAnswer: -Infinity, calm: null, blink: null, notice: null,
+                    waiting: 0 };
 
   function aid(name) { return !!(state.operator_aids && state.operator_aids[name]) && state.may_drive !== false; }
 
@@ -210,7 +326,13 @@
   }
 
   function noticeRequest() {
-    const pending = state.status === "running" && !!state.help_requested && state.may_drive !== false;
+    // With several robots a request is pending while the robot the operator is on asks or
+    // any other waits; one more robot joining the queue chimes again.
+    const waitingNow = (state.queue || []).length;
+    const pending = (state.status === "running" && !!state.help_requested || waitingNow > 0) && state.may_drive !== false;
+    const more = pending && request.pending && waitingNow > request.waiting;
+    request.waiting = waitingNow;
+    if (more && aid("sound") && performance.now() - request.lastAnswer > QUIET_AFTER_ANSWER_MS) playChime();
     if (pending === request.pending) return;
     request.pending = pending;
     if (pending) {
@@ -246,6 +368,7 @@
   }
 
   // -- the keys overlay (?) -------------------------------------------------------------------
+  let takeRow = null;
   const overlay = document.createElement("div");
   overlay.id = "askhelp-keys";
   overlay.hidden = true;
@@ -263,12 +386,13 @@
     const table = add(overlay, "table");
     const head = add(table, "tr");
     for (const h of ["", "keyboard", "gamepad"]) add(head, "th", h);
-    const rows = KEYMAP.bindings.concat([KEYMAP.handBack]);
+    const rows = KEYMAP.bindings.concat([KEYMAP.handBack, KEYMAP.takeNext]);
     for (const b of rows) {
       const tr = add(table, "tr");
       add(tr, "td", b.label);
       add(tr, "td", b.keyNames.join(" or "), "askhelp-key");
       add(tr, "td", b.gamepadNames.join(" / "));
+      if (b === KEYMAP.takeNext) { tr.hidden = true; takeRow = tr; } // shown with several robots
     }
     const more = [["mute the help chime", KEYMAP.mute.keyNames.join(" or ")], ["show or hide these keys", KEYMAP.overlayKey]];
     for (const [label, keys] of more) {
@@ -295,6 +419,8 @@
       if (msg.type === "error") { note(msg.detail); return; }
       if (msg.type === "ack") return;
       if (msg.type === "handed_back") { note("control handed back to the robot"); return; }
+      if (msg.type === "taken") { note(`you are on robot ${+msg.robot}`); return; }
+      if (typeof msg.sent_at === "number") serverSkew = Date.now() / 1000 - msg.sent_at;
       state = msg;
       window.askhelpState = state;
       render();
@@ -348,6 +474,7 @@
     if (ev.key === KEYMAP.overlayKey) { ev.preventDefault(); if (!ev.repeat) toggleKeys(); return; }
     if (ev.key === "Escape" && !overlay.hidden) { toggleKeys(false); return; }
     if (MUTE.has(ev.code)) { ev.preventDefault(); if (!ev.repeat) toggleMute(); return; }
+    if (TAKE_KEYS.has(ev.code) && isFleet()) { ev.preventDefault(); if (!ev.repeat) take(); return; }
     const action = KEYS[ev.code];
     if (!action) return;
     ev.preventDefault();
@@ -364,6 +491,7 @@
   // -- gamepad (standard mapping): the served buttons and left-stick directions ----------------
   const padLast = {};
   function padAction(pad) {
+    if (isFleet() && KEYMAP.takeNext.buttons.some((i) => pad.buttons[i] && pad.buttons[i].pressed)) return TAKE_NEXT;
     if (KEYMAP.handBack.buttons.some((i) => pad.buttons[i] && pad.buttons[i].pressed)) return HAND_BACK;
     // Bindings come in precedence order: the first one given wins.
     for (const binding of KEYMAP.bindings) {
@@ -380,9 +508,9 @@
       const action = padAction(pad);
       const last = padLast[pad.index] || { action: null, at: 0 };
       const now = performance.now();
-      const repeats = action !== HAND_BACK;
+      const repeats = action !== HAND_BACK && action !== TAKE_NEXT;
       if (action && (action !== last.action || (repeats && now - last.at >= REPEAT_MS))) {
-        send(action);
+        if (action === TAKE_NEXT) take(); else send(action);
         padLast[pad.index] = { action, at: now };
       } else if (!action) {
         padLast[pad.index] = { action: null, at: 0 };

@@ -17,6 +17,7 @@ from app.console.session import new_fleet, plain_plan
 from app.console.session_state import SessionNotRunning, SessionState
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
+from app.sim.config import Action
 from app.fleet import MAX_ROBOTS, deal
 from app.scenarios.bundled import pooled_episodes
 from app.studies.protocol import StudyError, load_protocol
@@ -61,7 +62,7 @@ def test_deal_is_round_robin_and_refuses_a_robot_without_episodes():
 
 def test_robots_option_deals_the_scenarios_episodes_one_session_per_robot(store):
     opts = ConsoleOptions(scenario=EXAMPLE, agent="expert", gate="never", episodes=7, seed=4, robots=3)
-    robots = new_fleet(opts, store)
+    robots = new_fleet(opts, store).robots
     try:
         plan = plain_plan(pooled_episodes(EXAMPLE), 7, 4, "expert", "never")
         assert [r.number for r in robots] == [1, 2, 3]
@@ -70,7 +71,7 @@ def test_robots_option_deals_the_scenarios_episodes_one_session_per_robot(store)
             assert [(i.episode.episode_id, i.seed) for i in r.plan] == \
                 [(i.episode.episode_id, i.seed) for i in plan[k::3]]
             assert store.session(r.session_id) is not None
-        again = new_fleet(opts, store)  # the same options deal the same episodes
+        again = new_fleet(opts, store).robots  # the same options deal the same episodes
         assert [[(i.episode.episode_id, i.seed) for i in r.plan] for r in again] == \
             [[(i.episode.episode_id, i.seed) for i in r.plan] for r in robots]
         for r in again:
@@ -87,7 +88,9 @@ def test_protocol_robots_field_is_validated_and_deals_each_participants_plan(tmp
     path.write_text(PROTOCOL)
     proto = load_protocol(path)
     assert proto.model.robots == 2
-    robots = new_fleet(ConsoleOptions(protocol=path, participant="p1"), store)
+    fleet = new_fleet(ConsoleOptions(protocol=path, participant="p1"), store)
+    robots = fleet.robots
+    assert fleet.queue_order == "oldest"
     try:
         plan = proto.plan("p1")
         assert [len(r.plan) for r in robots] == [2, 2]
@@ -109,7 +112,7 @@ def test_protocol_robots_field_is_validated_and_deals_each_participants_plan(tmp
 
 def test_the_desk_starts_pauses_and_stops_the_whole_fleet(store):
     opts = ConsoleOptions(scenario=EXAMPLE, agent="expert", gate="never", episodes=4, robots=2, step_rate_hz=30)
-    desk = OperatorDesk(new_fleet(opts, store))
+    desk = OperatorDesk(new_fleet(opts, store).robots)
     try:
         first, second = desk.robots
         assert desk.status is SessionState.IDLE and desk.session_ids == [first.session_id, second.session_id]
@@ -158,3 +161,212 @@ def test_console_serves_three_robots_and_exports_every_robots_episodes(tmp_path)
     res = subprocess.run([sys.executable, "-m", "app.cli", "console", "--resume", "latest", "--robots", "2",
                           "--db", str(tmp_path / "x.db")], capture_output=True, text=True, timeout=60, cwd=REPO)
     assert res.returncode == 2 and "--robots" in res.stderr
+
+
+# -- the fleet's page, in a real Chromium ---------------------------------------------------
+
+def _tile_border(page, robot: int) -> tuple[int, int, int]:
+    """Mean colour of a tile's left border strip, as the browser shows it."""
+    import cv2
+    import numpy as np
+
+    png = page.locator(f'img[data-askhelp-tile="{robot}"]').screenshot()
+    img = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1].astype(float)
+    strip = img[img.shape[0] // 3: 2 * img.shape[0] // 3, 1:4]
+    return tuple(int(v) for v in strip.reshape(-1, 3).mean(0))
+
+
+def _grey(c) -> bool:
+    return max(c) - min(c) < 20 and 100 < c[0] < 160
+
+
+def _blue(c) -> bool:
+    return c[2] > 170 and c[0] < 110
+
+
+def _fleet_page(b, c):
+    page = b.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(c.url + "/")
+    page.wait_for_function("window.askhelpState !== undefined && document.querySelectorAll("
+                           "'img[data-askhelp-tile]').length === window.askhelpState.robots.length", timeout=30000)
+    return page
+
+
+@pytest.mark.timeout(300)
+def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
+    """Acceptance: ``--robots 3``; robots ask at once; the operator serves the waiting ones
+    from the keyboard in queue order (Tab); a waiting robot does not move; before Start
+    every view is its robot's start view with a grey border and "ready"."""
+    from tests.console_harness import border_color, browser, console
+
+    with console(tmp_path, gate="always", episodes=6, step_rate=4, extra=["--robots", "3"]) as c, \
+            browser() as b:
+        page = _fleet_page(b, c)
+        page.wait_for_timeout(500)
+        for k in (1, 2, 3):
+            assert _grey(_tile_border(page, k)), (k, _tile_border(page, k))
+            assert page.inner_text(f'.askhelp-tile[data-robot="{k}"] .askhelp-tile-title') == f"robot {k} · ready"
+        assert page.locator('img[data-askhelp-view="large"]').count() == 1
+        large = page.locator('img[data-askhelp-view="large"]').screenshot()
+        assert large  # the first robot's start view (its grey border: test_console's ready test)
+        assert page.inner_text("#askhelp-mode").startswith("READY")
+
+        assert c.post("/api/session/start").status_code == 200
+        st = c.wait_for(lambda s: len(s["queue"]) == 2 and s["driven"] is not None, what="two robots waiting")
+        first, (a, b_) = st["driven"], st["queue"]  # the operator is on the first to ask; two wait behind it
+        page.wait_for_function(f"window.askhelpState.queue.length === 2 && window.askhelpState.driven === {first}")
+        page.wait_for_timeout(400)
+        assert _blue(_tile_border(page, a)) and _blue(_tile_border(page, b_))
+        assert "waiting" in page.inner_text(f'.askhelp-tile[data-robot="{a}"] .askhelp-tile-title')
+
+        def robot(s, k):
+            return next(t for t in s["robots"] if t["robot"] == k)
+
+        page.keyboard.press("KeyA")  # the operator's keys drive the robot they are on
+        st = c.wait_for(lambda s: robot(s, first)["steps"] == 1, what="the first robot's step")
+        page.wait_for_timeout(1000)  # four autonomous steps' worth: the waiting robots stand still
+        st = c.state()
+        assert robot(st, a)["steps"] == 0 and robot(st, b_)["steps"] == 0
+        assert robot(st, a)["waiting"] and robot(st, b_)["waiting"]
+
+        page.keyboard.press("Tab")  # the head of the queue: the robot waiting longest
+        st = c.wait_for(lambda s: s["driven"] == a, what="Tab to take the first waiting robot")
+        assert st["queue"] == [b_, first]  # the robot left while asking goes to the back
+        assert st["robot"] == a and st["help_requested"]
+        page.wait_for_function(f"window.askhelpState.driven === {a}")
+        assert page.inner_text("#askhelp-mode").startswith(f"HELP REQUESTED: you drive robot {a}")
+        assert page.get_attribute(f'.askhelp-tile[data-robot="{a}"]', "data-driven") == "true"
+        assert is_blue(border_color_large(page))
+        page.keyboard.press("ArrowUp")
+        c.wait_for(lambda s: robot(s, a)["steps"] == 1, what="robot a's step")
+        page.keyboard.press("Space")  # stop: robot a's first episode ends, its second asks at once
+        c.wait_for(lambda s: robot(s, a)["episode_number"] == 2, what="robot a's next episode")
+        assert robot(c.state(), b_)["steps"] == 0 and robot(c.state(), first)["steps"] == 1
+
+        page.keyboard.press("Tab")  # the next in the queue
+        st = c.wait_for(lambda s: s["driven"] == b_, what="Tab to take the second waiting robot")
+        assert st["queue"] == [first, a]
+        page.keyboard.press("Space")
+        c.wait_for(lambda s: robot(s, b_)["episode_number"] == 2, what="robot b's next episode")
+        st = c.state()
+        assert robot(st, first)["steps"] == 1  # still waiting where it was left
+        assert st["driven"] == b_
+
+
+def border_color_large(page) -> tuple[int, int, int]:
+    import cv2
+    import numpy as np
+
+    png = page.locator('img[data-askhelp-view="large"]').screenshot()
+    img = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1].astype(float)
+    strip = img[img.shape[0] // 3: 2 * img.shape[0] // 3, 2:9]
+    return tuple(int(v) for v in strip.reshape(-1, 3).mean(0))
+
+
+def is_blue(c) -> bool:
+    return _blue(c)
+
+
+@pytest.mark.timeout(300)
+def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_no_tiles(tmp_path):
+    from tests.console_harness import FAKE_GAMEPAD, browser, console, open_console_page
+
+    with console(tmp_path, gate="always", episodes=4, step_rate=4, extra=["--robots", "2"]) as c, \
+            browser() as b:
+        page = b.new_page(viewport={"width": 1280, "height": 800})
+        page.add_init_script(FAKE_GAMEPAD)
+        page.goto(c.url + "/")
+        page.wait_for_function("document.querySelectorAll('img[data-askhelp-tile]').length === 2", timeout=30000)
+        c.post("/api/session/start")
+        st = c.wait_for(lambda s: len(s["queue"]) == 1 and s["driven"] is not None, what="one robot waiting")
+        other = st["queue"][0]
+        page.click(f'img[data-askhelp-tile="{other}"]')
+        st = c.wait_for(lambda s: s["driven"] == other, what="a click to take the other robot")
+        back = st["queue"][0]
+        page.evaluate("window.__pad.buttons[5] = {pressed: true, value: 1}")  # the right shoulder: the next
+        c.wait_for(lambda s: s["driven"] == back, what="the shoulder button to take the next robot")
+        page.evaluate("window.__pad.buttons[5] = {pressed: false, value: 0}")
+        # the API: a robot that does not exist, and the next when nobody waits
+        assert c.post("/api/desk/take", json={"robot": 7}).status_code == 404
+        assert c.post("/api/desk/take", json={"robot": True}).status_code == 422
+        assert c.post("/api/desk/take", json={"robot": other}).json()["driven"] == other
+        foreign = c.post("/api/desk/take", json={"robot": back}, headers={"origin": "http://evil.example"})
+        assert foreign.status_code == 403 and c.state()["driven"] == other  # another site's page takes nothing
+    with console(tmp_path, gate="always", episodes=1) as c, browser() as b:
+        page = open_console_page(b, c)
+        assert page.locator("img[data-askhelp-tile]").count() == 0
+        assert page.locator('img[src^="blob:"]').count() == 1 and page.is_hidden("#askhelp-tiles")
+        c.post("/api/session/start")
+        c.wait_for(lambda s: s.get("help_requested"), what="help request")
+        assert c.post("/api/desk/take", json={}).status_code == 409  # nobody waits behind the one robot
+        assert c.state()["queue"] == [] and c.state()["driven"] == 1
+
+
+# -- the help queue's clocks and order, without robots ---------------------------------------
+
+def test_a_requests_wait_runs_only_while_it_waits_for_the_operator(monkeypatch):
+    from app.console import help_request
+    from app.console.help_request import HelpRequest
+
+    now = [100.0]
+    monkeypatch.setattr(help_request.time, "monotonic", lambda: now[0])
+    req = HelpRequest()
+    req.attend(False)  # the operator is on another robot
+    assert req.ask(step=3, certainty=0.4) and req.waiting and req.queued_at == 100.0
+    now[0] = 102.0
+    req.hold(True)  # paused: the clock stops
+    now[0] = 110.0
+    req.hold(False)
+    assert req.queued_at == 110.0  # a wait that starts again goes to the back of the queue
+    now[0] = 111.0
+    req.attend(True)  # taken: served from now on
+    assert not req.waiting
+    now[0] = 112.5
+    req.offer(Action.TURN_LEFT)
+    ticket, response, wait = req.take()
+    assert ticket is not None and response == pytest.approx(1.5) and wait == pytest.approx(3.0)
+    req.offer(Action.MOVE_FORWARD)
+    assert req.take()[1:] == (None, None)  # only the first answer has a response time
+    now[0] = 115.0
+    rec = req.close()
+    assert (rec.step, rec.wait_s, rec.response_s, rec.helper_steps, rec.certainty) == (3, 3.0, 1.5, 2, 0.4)
+    assert rec.takeover_s == pytest.approx(4.0) and req.close() is None
+    req.attend(True)
+    req.ask(step=9)  # asked while the operator is on it: no wait at all
+    now[0] = 116.0
+    assert req.close().wait_s == 0.0
+
+
+class _FakeRobot:
+    """What the desk reads of a robot, to order its queue."""
+
+    def __init__(self, number: int, queued_at: float, certainty: float | None) -> None:
+        self.number, self.queued_at, self.asking_since, self.certainty = number, queued_at, queued_at, certainty
+        self.status, self.session_id, self.attended = SessionState.RUNNING, f"s{number}", None
+
+    def answer_through(self, line) -> None: ...
+
+    def add_listener(self, fn) -> None: ...
+
+    def attend(self, attended: bool) -> None:
+        self.attended = attended
+
+
+def test_the_queue_orders_by_waiting_time_or_by_the_gates_certainty():
+    from app.console.desk import NobodyWaiting, NoSuchRobot
+
+    robots = [_FakeRobot(1, 5.0, 0.9), _FakeRobot(2, 1.0, None), _FakeRobot(3, 3.0, 0.2), _FakeRobot(4, 2.0, 0.5)]
+    oldest = OperatorDesk(robots)
+    assert oldest.driven is robots[1]  # nobody was driven: the desk goes to the robot waiting longest
+    assert [r.number for r in oldest.waiting()] == [4, 3, 1] and robots[1].attended and not robots[3].attended
+    uncertain = OperatorDesk(robots, queue_order="uncertain")
+    uncertain.take(1)
+    assert [r.number for r in uncertain.waiting()] == [3, 4, 2]  # least certain first, no certainty last
+    with pytest.raises(NoSuchRobot):
+        uncertain.take(9)
+    for r in robots:
+        r.asking_since = r.queued_at = None
+    with pytest.raises(NobodyWaiting):
+        oldest.take()
+    with pytest.raises(ValueError):
+        OperatorDesk(robots, queue_order="loudest")

@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import json
 import secrets
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, Literal
@@ -24,14 +25,17 @@ from pydantic import BaseModel, ConfigDict, Field
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from app.console import keymap
-from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, HandBackReceipt, Health, csv_response
+from app.console.api_models import (ERRORS, STATE, ActionReceipt, CSVResponse, HandBackReceipt, Health, TakeBody,
+                                    csv_response)
 from app.console.context import ConsoleContext
+from app.console.desk import NobodyWaiting, NoSuchRobot
 from app.console.help_request import ActionTicket, NotInHelpMode
-from app.console.robot import Robot
+from app.console.session import Fleet
 from app.console.session_state import SessionNotRunning
 from app.console.settings import STEP_RATE
 from app.console.store import episodes_csv
 from app.console.web_guard import SAFE_METHODS
+from app.fleet import MAX_ROBOTS
 from app.resources import static_dir
 from app.sim.config import Action
 
@@ -54,7 +58,7 @@ class StepRateBody(BaseModel):
 ACTION_WAIT_S = 5.0
 
 
-def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] | None = None,
+def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Fleet] | None = None,
                studies: Path | None = None) -> FastAPI:
     """The routes. ``make_session(protocol_path, participant)`` lets the coordinator start
     participants' sessions; without it the coordinator routes are absent."""
@@ -159,6 +163,20 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
         ticket.done.wait(ACTION_WAIT_S)
         return _receipt(ticket)
 
+    @app.post("/api/desk/take", **STATE, **drive,
+              responses={**guarded, **ERRORS(400, 404, 409, e404="no robot with that number",
+                                             e409="no robot is waiting for help")})
+    def take(body: TakeBody) -> dict:
+        """The operator moves to a robot: the one named, or the next in the help queue (the
+        page's Tab). The robot left, if it still asks, goes to the back of the queue."""
+        try:
+            ctx.desk.take(body.robot)
+        except NoSuchRobot as exc:
+            raise HTTPException(status_code=404, detail=str(exc)) from None
+        except NobodyWaiting as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        return ctx.desk.state()
+
     @app.post("/api/hand-back", response_model=HandBackReceipt, **drive,
               responses={**guarded, **ERRORS(409, e409="no takeover is open, or it is shorter than its minimum")})
     def hand_back() -> HandBackReceipt:
@@ -203,7 +221,9 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
                 st["may_drive"] = may_drive
                 text = json.dumps(st)
                 if text != last:
-                    await socket.send_text(text)
+                    # The server's clock rides along, outside the comparison: the page
+                    # counts a robot's waiting time from ``waiting_since`` with it.
+                    await socket.send_text(f'{text[:-1]}, "sent_at": {time.time():.3f}}}')
                     last = text
                 await asyncio.sleep(0.02)
 
@@ -228,11 +248,14 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
                 except (ValueError, AttributeError, RecursionError):
                     await socket.send_text(json.dumps({"type": "error", "detail": "malformed message"}))
                     continue
-                if kind not in ("action", "hand_back"):
+                if kind not in ("action", "hand_back", "take"):
                     await socket.send_text(json.dumps({"type": "error", "detail": f"unknown message type {kind!r}"}))
                     continue
                 if not may_drive:
                     await socket.send_text(json.dumps({"type": "error", "detail": "watching only: no token"}))
+                    continue
+                if kind == "take":
+                    await socket.send_text(json.dumps(_take(ctx, msg.get("robot"))))
                     continue
                 if kind == "hand_back":
                     why = ctx.desk.hand_back()
@@ -257,6 +280,17 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
                 ctx.desk.operator_left()
 
     return app
+
+
+def _take(ctx: ConsoleContext, robot: object) -> dict:
+    """The WebSocket's ``{"type": "take", "robot": N}`` (``robot`` left out: the next in the queue)."""
+    if robot is not None and (type(robot) is not int or not 1 <= robot <= MAX_ROBOTS):
+        return {"type": "error", "detail": f"robot must be a whole number from 1 to {MAX_ROBOTS}"}
+    try:
+        taken = ctx.desk.take(robot)
+    except (NoSuchRobot, NobodyWaiting) as exc:
+        return {"type": "ignored", "detail": str(exc)}
+    return {"type": "taken", "robot": taken.number}
 
 
 def token_matches(given: str | None, token: str) -> bool:

@@ -6,10 +6,12 @@ and content type a route can answer is listed here once and attached to the rout
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any
 
 from fastapi.responses import Response
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+
+from app.fleet import MAX_ROBOTS
 
 
 class ActionReceipt(BaseModel):
@@ -17,6 +19,19 @@ class ActionReceipt(BaseModel):
     recorded: bool = Field(description="the step it caused is committed to the recording")
     step: int | None = Field(None, description="that step's number in the episode")
     detail: str = ""
+
+
+def _whole_number(value: Any) -> Any:
+    """JSON's integers: 5 and 5.0 (JSON Schema counts both), never true or "5"."""
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    return value
+
+
+class TakeBody(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)  # no true-as-1, no "5"
+    robot: Annotated[int, Field(ge=1, le=MAX_ROBOTS), BeforeValidator(_whole_number)] | None = Field(
+        None, description="the robot to drive; left out: the next robot in the help queue")
 
 
 class HandBackReceipt(BaseModel):
@@ -48,6 +63,12 @@ class RobotTile(BaseModel):
     steps: int | None = None
     frame_seq: int
     error: str | None = None
+    waiting: bool = Field(description="asking while the operator is on another robot: it stands still in the "
+                                      "help queue")
+    waiting_since: float | None = Field(None, description="when its current wait began, epoch seconds")
+    certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request "
+                                                      "began, for gates that have one")
+    driven: bool = Field(description="the operator is on this robot")
 
 
 class ConsoleState(BaseModel):
@@ -93,6 +114,14 @@ class ConsoleState(BaseModel):
                                    "operator's page shows")
     fleet_status: str = Field(description="idle, running, paused, finished or stopped, over every robot")
     robots: list[RobotTile] = Field(description="every robot of the console, in order (one for a console of one)")
+    waiting: bool = Field(description="this robot asks while the operator is on another one")
+    waiting_since: float | None = Field(None, description="when its current wait began, epoch seconds")
+    certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request began")
+    driven: int | None = Field(None, description="the robot the operator is on (its input goes there); none in a "
+                                                 "fleet before a robot asked")
+    queue: list[int] = Field(description="the robots waiting for the operator, in queue order")
+    queue_order: str = Field(description="oldest (the robot waiting longest first) or uncertain (the lowest "
+                                         "certainty c_t first)")
 
 
 class CSVResponse(Response):

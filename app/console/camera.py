@@ -13,7 +13,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from app.console.frame import FrameMode, FrameSettings, decorate, render_view
+from app.console.frame import FrameMode, FrameSettings, decorate, draw_tile, render_view
 from app.sim.config import Action
 from app.sim.env import PointNavEnv
 
@@ -30,6 +30,9 @@ class DisplayCamera:
         self.settings = settings
         self._views: dict[Pose, np.ndarray] = {}
         self._shown: tuple[int, np.ndarray | None] = (0, None)
+        self._tile: tuple[int, np.ndarray | None, FrameMode] = (0, None, "ready")
+        """The raw view and the mode of the frame shown, for the fleet's tile (drawn on demand)."""
+        self._tile_drawn: tuple[int, np.ndarray | None] = (0, None)
 
     def frame(self) -> tuple[int, np.ndarray | None]:
         """The frame shown now and its number (it grows by one with every frame drawn)."""
@@ -46,7 +49,18 @@ class DisplayCamera:
         raw = self._view(pose)
         self._views = {pose: raw}  # views rendered ahead from the last pose are stale now
         seq = self._shown[0] + 1
+        self._tile = (seq, raw, mode)
         self._shown = (seq, decorate(raw, mode, self.settings, bearing))
+
+    def tile(self) -> tuple[int, np.ndarray | None]:
+        """The small frame of the robot's tile in a fleet (the view with the border of its
+        mode) and the number of the frame it shows; drawn once per frame, on first ask."""
+        seq, raw, mode = self._tile
+        drawn = self._tile_drawn
+        if raw is None or drawn[0] == seq:
+            return drawn
+        self._tile_drawn = (seq, draw_tile(raw, mode))
+        return self._tile_drawn
 
     def render_ahead(self, moves: Sequence[Action]) -> bool:
         """Render the view of the first of ``moves`` (most likely first) not yet

@@ -23,7 +23,7 @@ from app import metrics
 from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
 from app.console.context import ConsoleContext
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
-from app.console.robot import Robot
+from app.console.session import Fleet
 from app.console.session_state import SessionNotRunning
 from app.console.store import episodes_csv, steps_csv
 from app.console.topdown import draw_map
@@ -57,7 +57,7 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
 
 
 def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
-                              make_session: Callable[[Path, str], list[Robot]],
+                              make_session: Callable[[Path, str], Fleet],
                               studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
     """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
     r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],
@@ -95,7 +95,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                 m = proto.model
                 out.append({"name": name, "participants": m.participants,
                             "conditions": [c.name for c in m.conditions], "episodes": len(proto.episodes),
-                            "blocks": m.blocks, "robots": m.robots,
+                            "blocks": m.blocks, "robots": m.robots, "queue": m.queue,
                             "operator_aids": {c.name: proto.aids(c).on() for c in m.conditions}})
             except StudyError as exc:
                 out.append({"name": name, "error": str(exc)})
@@ -112,10 +112,10 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
             raise HTTPException(status_code=409, detail=f"session {live[0].session_id} is {live[0].status}: "
                                                         "end it first")
         try:
-            robots = make_session(path, body.participant)
+            fleet = make_session(path, body.participant)
         except (StudyError, SessionNotRunning) as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
-        ctx.desk.replace_fleet(robots)
+        ctx.desk.replace_fleet(fleet.robots, fleet.queue_order)
         return ctx.desk.state()
 
     @r.post("/api/coordinator/end", **STATE, responses=ERRORS(403))

@@ -1,18 +1,32 @@
 """The operator desk: one operator, the robots they look after, and where their input goes.
 
-Each robot plays its own session and asks for help on its own. The desk keeps the help
-queue (the robots asking now, the one asking longest first), decides who is being
-helped (the head of that queue, so the operator stays with a robot until it stops
-asking and a newer request waits behind it), and routes the operator's input, an action
-or a hand-back, to that robot. It also counts the operator's pages: a robot that asks
-while the operator's page is gone pauses until a page is back, rather than let anything
-else drive. The console runs a fleet of one, and its session routes act on that robot.
+Each robot plays its own session and asks for help on its own. The operator is on one
+robot at a time, the one they **drive**: their actions and hand-backs go to it, the
+page's large view shows it, and a request it makes is served at once. Any other robot
+that asks waits in the **help queue**, standing still (no autonomous steps) until the
+operator takes it, and its robot keeps the time it waits. The queue is ordered by how
+long each robot has been waiting (``oldest``, the default) or by the gate's certainty
+c_t when it asked, the least certain first (``uncertain``; robots whose gate has no
+certainty come after, oldest first).
 
-It knows nothing of HTTP: the routes and the WebSocket call it.
+The operator moves on by taking a robot: the next one in the queue (the page's Tab, a
+gamepad shoulder button) or one they name (a click on its tile). A robot they leave
+while it still asks goes to the back of the queue. The desk takes the head of the queue
+by itself only while the operator is on no robot that can take input (at the start, or
+after their robot paused or ended), so input meant for one robot never lands on
+another. A desk of one robot is always on it: the console of one robot behaves as it
+always has.
 
-Thread-safety: the desk's lock guards its robots and its count of pages. The desk never
-calls a robot while holding it; a robot asks :meth:`OperatorDesk.unavailable` while
-holding its own lock, so the two are only ever taken in that order.
+The desk also counts the operator's pages: a robot that asks while the operator's page
+is gone pauses until a page is back, rather than let anything else drive. It knows
+nothing of HTTP: the routes and the WebSocket call it.
+
+Thread-safety: the desk's lock guards its robots, the driven robot and its count of
+pages, and is never held while calling a robot. A robot asks
+:meth:`OperatorDesk.unavailable` while holding its own lock. The desk's second lock
+orders the changes of who is driven and the robots' attendance that follows from them;
+it is taken only from outside any robot's lock (the robots call their listeners with no
+lock held), so no two locks are ever taken in opposite orders.
 """
 
 from __future__ import annotations
@@ -28,16 +42,34 @@ from app.sim.config import Action
 
 OPERATOR_LEFT = "operator disconnected"
 """The pause reason of a robot that asked while no page of the operator's was connected."""
+QUEUE_ORDERS = ("oldest", "uncertain")
+"""How the help queue is ordered: the robot waiting longest first, or the least certain
+(the gate's c_t when it asked) first."""
+NO_ROBOT_WAITING = "no robot is waiting for help"
+
+
+class NoSuchRobot(LookupError):
+    """A robot number the desk does not have."""
+
+
+class NobodyWaiting(RuntimeError):
+    """The operator asked for the next robot in the queue, and the queue is empty."""
 
 
 class OperatorDesk:
     """One operator's desk over a fleet of robots (the console's has one)."""
 
-    def __init__(self, robots: Sequence[Robot]) -> None:
+    def __init__(self, robots: Sequence[Robot], queue_order: str = "oldest") -> None:
         if not robots:
             raise ValueError("a desk needs at least one robot")
+        if queue_order not in QUEUE_ORDERS:
+            raise ValueError(f"queue order must be one of {', '.join(QUEUE_ORDERS)}, got {queue_order!r}")
+        self.queue_order = queue_order
         self._lock = threading.Lock()
+        self._moving = threading.RLock()
+        """Orders the changes of who is driven with the robots' attendance (see the module)."""
         self._robots = list(robots)
+        self._driven: Robot | None = self._robots[0] if len(self._robots) == 1 else None
         self._pages = 0
         self._page_seen = False
         """Whether a page that may drive has connected during this session: a scripted
@@ -46,6 +78,7 @@ class OperatorDesk:
         self._listeners = Listeners("operator desk")
         for robot in self._robots:
             self._take_on(robot)
+        self._settle()
 
     # -- the fleet -----------------------------------------------------------------------
     @property
@@ -88,19 +121,25 @@ class OperatorDesk:
         """The coordinator started another session of one robot (see :meth:`replace_fleet`)."""
         self.replace_fleet([robot])
 
-    def replace_fleet(self, robots: Sequence[Robot]) -> None:
+    def replace_fleet(self, robots: Sequence[Robot], queue_order: str | None = None) -> None:
         """The coordinator started another fleet: its robots take the place of the old
         ones, which are closed. The operator's pages stay connected, and count as seen
         for the new sessions only if one is connected now (or connects later)."""
         if not robots:
             raise ValueError("a desk needs at least one robot")
-        with self._lock:
-            old, self._robots = self._robots, list(robots)
-            self._page_seen = self._pages > 0
-        for robot in robots:
-            self._take_on(robot)
+        if queue_order is not None and queue_order not in QUEUE_ORDERS:
+            raise ValueError(f"queue order must be one of {', '.join(QUEUE_ORDERS)}, got {queue_order!r}")
+        with self._moving:
+            with self._lock:
+                self.queue_order = queue_order or self.queue_order
+                old, self._robots = self._robots, list(robots)
+                self._driven = self._robots[0] if len(self._robots) == 1 else None
+                self._page_seen = self._pages > 0
+            for robot in robots:
+                self._take_on(robot)
+            self._settle()
         for r in old:
-            r.remove_listener(self._listeners.notify)
+            r.remove_listener(self._robot_changed)
             r.close()
         self._listeners.notify()
 
@@ -110,7 +149,12 @@ class OperatorDesk:
 
     def _take_on(self, robot: Robot) -> None:
         robot.answer_through(self)
-        robot.add_listener(self._listeners.notify)
+        robot.add_listener(self._robot_changed)
+
+    def _robot_changed(self) -> None:
+        """A robot's new frame or state: the operator may now have a robot to take."""
+        self._settle()
+        self._listeners.notify()
 
     # -- the fleet's controls (the page's buttons act on every robot) --------------------
     def start(self) -> None:
@@ -175,43 +219,120 @@ class OperatorDesk:
             return OPERATOR_LEFT if self._page_seen and self._pages == 0 else None
 
     # -- help ---------------------------------------------------------------------------
+    @property
+    def driven(self) -> Robot | None:
+        """The robot the operator is on (None in a fleet before anyone asked)."""
+        self._settle()
+        return self._driven
+
+    def waiting(self) -> list[Robot]:
+        """The help queue: the robots asking now while the operator is on another, in
+        queue order. A paused or ended robot is not in it, whatever its last request: it
+        takes no input, and must not keep the operator from a robot that does."""
+        with self._lock:
+            robots, driven = list(self._robots), self._driven
+        asking = [r for r in robots if r is not driven and r.status is SessionState.RUNNING
+                  and r.asking_since is not None]
+        return sorted(asking, key=self._queue_key)
+
+    def _queue_key(self, robot: Robot) -> tuple:
+        queued = robot.queued_at
+        if queued is None:
+            queued = robot.asking_since or 0.0
+        if self.queue_order == "uncertain":
+            c = robot.certainty
+            return (c is None, c if c is not None else 0.0, queued, robot.number)
+        return (queued, robot.number)
+
     def help_queue(self) -> list[Robot]:
-        """The robots asking for help now, the one asking longest first. A paused or
-        ended robot is not in it, whatever its last request: it takes no input, and must
-        not keep the operator from a robot that does."""
-        asking = [(since, i, r) for i, r in enumerate(self.robots)
-                  if r.status is SessionState.RUNNING and (since := r.asking_since) is not None]
-        return [r for _, _, r in sorted(asking, key=lambda a: a[:2])]
+        """Every robot asking now: the one the operator is on first (if it asks), then
+        the ones waiting, in queue order."""
+        driven = self.driven
+        first = [driven] if driven is not None and driven.status is SessionState.RUNNING \
+            and driven.asking_since is not None else []
+        return first + self.waiting()
 
     def helped(self) -> Robot | None:
-        """The robot the operator's input goes to: the head of the help queue, or None
-        while every robot drives itself."""
-        queue = self.help_queue()
-        return queue[0] if queue else None
+        """The robot the operator's input goes to: the one they are on, while it asks;
+        else None."""
+        driven = self.driven
+        if driven is not None and driven.status is SessionState.RUNNING and driven.asking_since is not None:
+            return driven
+        return None
 
     def shown(self) -> Robot:
-        """The robot whose frame and state the operator's page shows: the one being
-        helped, else the first of the fleet."""
-        return self.helped() or self.robots[0]
+        """The robot whose frame and state the operator's page shows in its large view:
+        the one they are on, else the first of the fleet."""
+        return self.driven or self.robots[0]
+
+    def take(self, number: int | None = None) -> Robot:
+        """The operator moves to robot ``number``, or (None) to the next robot in the
+        help queue; the robot they leave, if it still asks, goes to the back of the
+        queue. Raises NoSuchRobot or NobodyWaiting."""
+        with self._moving:
+            if number is None:
+                queue = self.waiting()
+                if not queue:
+                    raise NobodyWaiting(NO_ROBOT_WAITING)
+                target = queue[0]
+            else:
+                target = self.robot_numbered(number)
+                if target is None:
+                    raise NoSuchRobot(f"no robot {number}: this console has robots 1 to {len(self.robots)}")
+            with self._lock:
+                self._driven = target
+            self._attend()
+        self._listeners.notify()
+        return target
+
+    def _settle(self) -> None:
+        """While the operator is on no robot that can take input (none yet, or theirs
+        paused or ended), they go to the head of the help queue; then every robot is
+        told whether the operator is on it."""
+        with self._moving:
+            with self._lock:
+                driven, many = self._driven, len(self._robots) > 1
+            if many and (driven is None or driven.status is not SessionState.RUNNING):
+                queue = self.waiting()
+                if queue:
+                    with self._lock:
+                        self._driven = queue[0]
+            self._attend()
+
+    def _attend(self) -> None:
+        with self._lock:
+            robots, driven = list(self._robots), self._driven
+        for robot in robots:
+            robot.attend(robot is driven)
 
     def submit_action(self, action: Action | str | int) -> ActionTicket:
-        """The operator's action, for the robot being helped. Refused (NotInHelpMode)
-        while no robot asks; the robot refuses it too if it stopped asking meanwhile."""
+        """The operator's action, for the robot they drive. Refused (NotInHelpMode) while
+        it does not ask; the robot refuses it too if it stopped asking meanwhile."""
         act = Action.parse(action)
         robot = self.helped()
         if robot is None:
-            raise NotInHelpMode(NOT_ASKING)
+            raise NotInHelpMode(self._why_not_helping())
         return robot.submit_action(act)
 
+    def _why_not_helping(self) -> str:
+        queue = self.waiting()
+        if not queue:
+            return NOT_ASKING
+        driven = self._driven
+        on = f"robot {driven.number} is not asking for help" if driven is not None else "you are on no robot"
+        return f"{on}: input is ignored (Tab takes robot {queue[0].number}, which asks)"
+
     def hand_back(self) -> str | None:
-        """The operator hands the robot being helped back its control; why not, or None."""
+        """The operator hands the robot they drive back its control; why not, or None."""
         robot = self.helped()
         return NO_TAKEOVER if robot is None else robot.hand_back()
 
     def state(self) -> dict:
         """What the page and ``GET /api/state`` show: the shown robot's session, the
-        operator's pages, and a line on every robot of the fleet (its tile)."""
+        operator's pages, the help queue, and a line on every robot of the fleet (its tile)."""
         shown = self.shown()
-        robots = self.robots
+        driven = self._driven
         return {**shown.state(), "operators": self.operators, "fleet_status": self.status.value,
-                "robots": [r.tile_state() for r in robots]}
+                "driven": driven.number if driven is not None else None,
+                "queue": [r.number for r in self.waiting()], "queue_order": self.queue_order,
+                "robots": [{**r.tile_state(), "driven": r is driven} for r in self.robots]}

@@ -5,7 +5,8 @@ Everything is drawn into the pixels rather than laid over them by the page, so t
 frame the operator saw, a replay's frame and a screenshot are one and the same image.
 
 - **Border**: grey before the session starts (the first episode's start view, "READY"),
-  red while the robot drives, blue with "HELP REQUESTED" while it asks.
+  red while the robot drives, blue with "HELP REQUESTED" while it asks. A fleet's tiles
+  (:func:`draw_tile`) are the same view, smaller, with the same border colours.
 - **Goal bearing** (:attr:`app.studies.aids.OperatorAids.bearing`): a dial in the lower
   right corner whose arrow points at the goal relative to the robot's heading (straight
   up: ahead; left: the goal is to the left), with the distance beside it. It draws the
@@ -98,6 +99,21 @@ def decorate(frame: np.ndarray, mode: FrameMode, settings: FrameSettings,
         _banner(img, b, "READY: press Start", GREY)
     if pointgoal is not None:
         draw_bearing(img, float(pointgoal[0]), float(pointgoal[1]), Dial.for_frame(w, h, b))
+    return img
+
+
+TILE_SIZE = (192, 144)
+"""A fleet tile's frame, in pixels (width, height): the render scaled down, 4:3."""
+TILE_BORDER_PX = 6
+
+
+def draw_tile(frame: np.ndarray, mode: FrameMode) -> np.ndarray:
+    """A robot's tile in a fleet: the render scaled down with the border of ``mode``
+    (red, blue, grey), thicker than a scaled-down display border would be so that it
+    reads at a glance. No banner and no dial: the tile's caption says the rest."""
+    img = cv2.resize(frame, TILE_SIZE, interpolation=cv2.INTER_AREA)
+    color, b = BORDER[mode], TILE_BORDER_PX
+    img[:b], img[-b:], img[:, :b], img[:, -b:] = color, color, color, color
     return img
 
 

@@ -2,9 +2,12 @@
 
 A request opens when the robot's gate asks and closes when it stops asking (or the
 helper hands control back). While it is open, the helper's actions arrive one at a time
-as :class:`ActionTicket` objects; the first one answers the request, and the time it
-took is the operator's response time the recording keeps. Who the helper is (a person
-at the operator desk, a scripted client) is no concern of this module.
+as :class:`ActionTicket` objects. A request has three times the recording keeps
+(:class:`HelpRecord`): the **wait**, while the robot stands in a fleet's help queue
+because the operator is on another robot; the **response**, from the moment the
+operator is on the asking robot to their first action; and the **takeover**, from that
+moment to the request's end (with its number of helper actions). Who the helper is (a
+person at the operator desk, a scripted client) is no concern of this module.
 """
 
 from __future__ import annotations
@@ -38,11 +41,38 @@ class ActionTicket:
         self.done.set()
 
 
+@dataclass(frozen=True)
+class HelpRecord:
+    """One help request, once it closed: what the recording keeps of it (seconds throughout)."""
+
+    step: int
+    """The episode step (from 1) the robot asked for."""
+    opened_at: float
+    """When the request opened (epoch seconds)."""
+    wait_s: float
+    """How long the robot stood waiting for the operator: asking, running, and not the
+    robot the operator was on (a robot in a fleet's help queue). 0 for a robot whose
+    operator was on it when it asked, as a console of one robot always is."""
+    response_s: float | None
+    """From the moment the operator was on the asking robot to their first action; None
+    when the request closed unanswered."""
+    helper_steps: int
+    """The helper's actions while it was open: the takeover's length in steps."""
+    takeover_s: float
+    """From the moment the operator was on the asking robot to the request's end (0 if never)."""
+    certainty: float | None
+    """The gate's certainty c_t when it asked (gates that have one: the learned gate), else None."""
+
+
 class HelpRequest:
     """A robot's request for help: open or not, answered yet or not, the helper's action
-    waiting to be taken, and a hand-back the helper asked for. Not locked itself: the
-    robot holds its own lock around every call, so its loop and the callers that bring
-    the helper's input see one consistent request."""
+    waiting to be taken, a hand-back the helper asked for, and the clocks of its wait.
+    Not locked itself: the robot holds its own lock around every call, so its loop and
+    the callers that bring the helper's input see one consistent request.
+
+    The wait clock runs while the request is open, the robot is running (not paused) and
+    the helper is not on this robot (:meth:`attend`): the time the robot stands still in
+    a fleet's help queue."""
 
     def __init__(self) -> None:
         self.since: float | None = None
@@ -53,22 +83,81 @@ class HelpRequest:
         self.last_action: Action | None = None
         """The helper's latest action taken, kept across requests: held keys repeat it,
         so the view it leads to is the first one worth rendering ahead."""
+        self.attended = True
+        """Whether the helper is on this robot (kept across requests). A robot no desk has
+        taken on is always attended; a desk says which of its robots the operator is on."""
+        self.held = False
+        """The robot is paused: its wait clock stops."""
+        self.queued_at: float | None = None
+        """When the current wait began (``time.monotonic``): the help queue's order. None
+        while the request is closed or the robot is not waiting."""
+        self.queued_at_unix: float | None = None
+        self.certainty: float | None = None
+        self._step = 0
+        self._opened_at = 0.0
+        self._wait = 0.0
+        self._served_at: float | None = None
+        self._response: float | None = None
+        self._helper_steps = 0
 
     @property
     def open(self) -> bool:
         return self.since is not None
 
-    def ask(self) -> bool:
+    @property
+    def waiting(self) -> bool:
+        """Asking, and the wait clock runs."""
+        return self.queued_at is not None
+
+    def ask(self, step: int = 0, certainty: float | None = None) -> bool:
         """The gate asks for this step: opens a request unless one is open. Returns
         whether it opened now (the page then shows the blue border)."""
         if self.since is not None:
             return False
-        self.since, self._unanswered = time.monotonic(), True
+        now = time.monotonic()
+        self.since, self._unanswered = now, True
+        self._step, self._opened_at, self.certainty = step, time.time(), certainty
+        self._wait, self._served_at, self._response, self._helper_steps = 0.0, None, None, 0
+        self._retime(now)
         return True
 
-    def close(self) -> None:
-        """The robot drives again: the gate stopped asking, the episode ended or changed."""
-        self.since, self._unanswered = None, False
+    def attend(self, attended: bool) -> None:
+        """The helper came to this robot (True) or went to another (False)."""
+        if attended != self.attended:
+            self.attended = attended
+            if not attended:
+                self.drop()  # an input sent to this robot before the helper moved on
+            self._retime(time.monotonic())
+
+    def hold(self, held: bool) -> None:
+        """The robot paused (True) or runs again (False): the wait clock stops meanwhile."""
+        if held != self.held:
+            self.held = held
+            self._retime(time.monotonic())
+
+    def _retime(self, now: float) -> None:
+        """Close the running wait (if it should no longer run) or start one (if it should)."""
+        should_wait = self.since is not None and not self.attended and not self.held
+        if self.queued_at is not None and not should_wait:
+            self._wait += now - self.queued_at
+            self.queued_at = self.queued_at_unix = None
+        elif self.queued_at is None and should_wait:
+            self.queued_at, self.queued_at_unix = now, time.time()
+        if self.since is not None and self.attended and self._served_at is None:
+            self._served_at = now
+
+    def close(self) -> HelpRecord | None:
+        """The robot drives again: the gate stopped asking, the helper handed back, the
+        episode ended or changed. Returns the closed request's record (None if none was open)."""
+        if self.since is None:
+            return None
+        now = time.monotonic()
+        self.since = None
+        self._retime(now)
+        rec = HelpRecord(self._step, self._opened_at, self._wait, self._response, self._helper_steps,
+                         now - self._served_at if self._served_at is not None else 0.0, self.certainty)
+        self._unanswered, self.certainty = False, None
+        return rec
 
     def offer(self, action: Action) -> ActionTicket:
         """The helper's input; a newer one replaces one not yet taken (settled as dropped)."""
@@ -82,15 +171,19 @@ class HelpRequest:
             self.ticket.settle("dropped")
             self.ticket = None
 
-    def take(self) -> tuple[ActionTicket | None, float | None]:
-        """The waiting input, if any, for the robot to execute, and the seconds since the
-        request opened when it is the request's first answer (else None)."""
+    def take(self) -> tuple[ActionTicket | None, float | None, float | None]:
+        """The waiting input, if any, for the robot to execute; when it is the request's
+        first answer, also the operator's response time (seconds since they were on the
+        asking robot) and the request's wait so far (else None, None)."""
         ticket, self.ticket = self.ticket, None
         if ticket is None:
-            return None, None
+            return None, None, None
         self.last_action = ticket.action
-        response = None
+        self._helper_steps += self.since is not None
+        response = wait = None
         if self._unanswered and self.since is not None:
-            response = time.monotonic() - self.since
-            self._unanswered = False
-        return ticket, response
+            now = time.monotonic()
+            response = now - (self._served_at if self._served_at is not None else self.since)
+            wait = self._wait + (now - self.queued_at if self.queued_at is not None else 0.0)
+            self._response, self._unanswered = response, False
+        return ticket, response, wait

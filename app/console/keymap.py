@@ -48,6 +48,12 @@ HAND_BACK_BUTTONS = (1,)
 itself; the robot drives the next step."""
 HAND_BACK_LABEL = "hand control back (a takeover)"
 
+TAKE_NEXT_KEYS = ("Tab",)
+TAKE_NEXT_BUTTONS = (4, 5)
+"""With several robots, the operator moves to the next robot in the help queue: Tab, or a
+gamepad shoulder button (4: left, 5: right). A click on a robot's tile takes that robot."""
+TAKE_NEXT_LABEL = "take the next robot asking (several robots)"
+
 KEYS_OVERLAY_KEY = "?"
 """Shows and hides the keys overlay. A ``KeyboardEvent.key`` value, not a code: ``?`` sits
 on a different key in every layout, and the operator looks for the character."""
@@ -55,7 +61,8 @@ MUTE_KEYS = ("KeyM",)
 """Mutes and unmutes the help-request chime (the sound aid)."""
 
 _KEY_NAMES = {"ArrowUp": "↑", "ArrowDown": "↓", "ArrowLeft": "←", "ArrowRight": "→"}
-_BUTTON_NAMES = {0: "A (button 0)", 1: "B (button 1)", 12: "d-pad up", 13: "d-pad down", 14: "d-pad left",
+_BUTTON_NAMES = {0: "A (button 0)", 1: "B (button 1)", 4: "left shoulder (button 4)",
+                 5: "right shoulder (button 5)", 12: "d-pad up", 13: "d-pad down", 14: "d-pad left",
                  15: "d-pad right"}
 _STICK_NAMES = {(1, -1): "up", (1, 1): "down", (0, -1): "left", (0, 1): "right"}
 
@@ -76,15 +83,21 @@ def hand_back_gamepad_names() -> list[str]:
     return [_BUTTON_NAMES.get(b, f"button {b}") for b in HAND_BACK_BUTTONS]
 
 
-def help_markdown() -> str:
-    """The key table for the viser side panel."""
+def take_next_gamepad_names() -> list[str]:
+    return [_BUTTON_NAMES.get(b, f"button {b}") for b in TAKE_NEXT_BUTTONS]
+
+
+def help_markdown(fleet: bool = False) -> str:
+    """The key table for the viser side panel; ``fleet``: with the row for taking the next robot."""
     rows = [f"| {b.label} | {' or '.join(key_name(k) for k in b.keys)} | {' / '.join(gamepad_names(b))} |"
             for b in BINDINGS]
+    take = [(f"| {TAKE_NEXT_LABEL} | {' or '.join(key_name(k) for k in TAKE_NEXT_KEYS)} (or a click on its tile) | "
+             f"{' / '.join(take_next_gamepad_names())} |")] if fleet else []
     return "\n".join([
         f"**Keys while help is requested** (one action per press; held keys repeat every {REPEAT_MS} ms)", "",
         "| action | keyboard | gamepad |", "|---|---|---|", *rows,
         (f"| {HAND_BACK_LABEL} | {' or '.join(key_name(k) for k in HAND_BACK_KEYS)} | "
-         f"{' / '.join(hand_back_gamepad_names())} |"), "",
+         f"{' / '.join(hand_back_gamepad_names())} |"), *take, "",
         (f"Input while the robot drives is ignored. {KEYS_OVERLAY_KEY} shows these keys over the frame; "
          f"{' or '.join(key_name(k) for k in MUTE_KEYS)} mutes the help chime.")])
 
@@ -101,5 +114,8 @@ def for_page() -> dict:
             "handBack": {"label": HAND_BACK_LABEL, "keys": list(HAND_BACK_KEYS),
                          "keyNames": [key_name(k) for k in HAND_BACK_KEYS], "buttons": list(HAND_BACK_BUTTONS),
                          "gamepadNames": hand_back_gamepad_names()},
+            "takeNext": {"label": TAKE_NEXT_LABEL, "keys": list(TAKE_NEXT_KEYS),
+                         "keyNames": [key_name(k) for k in TAKE_NEXT_KEYS], "buttons": list(TAKE_NEXT_BUTTONS),
+                         "gamepadNames": take_next_gamepad_names()},
             "overlayKey": KEYS_OVERLAY_KEY,
             "mute": {"keys": list(MUTE_KEYS), "keyNames": [key_name(k) for k in MUTE_KEYS]}}

@@ -37,7 +37,7 @@ from app.agents import build_agent
 from app.console.camera import DisplayCamera
 from app.console.episode_stream import EpisodeStream
 from app.console.frame import FrameSettings
-from app.console.help_request import NOT_ASKING, ActionTicket, HelpRequest, NotInHelpMode
+from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpRequest, NotInHelpMode
 from app.console.listeners import Listener, Listeners
 from app.console.session_state import SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
@@ -116,6 +116,7 @@ class Robot:
         self._run: EpisodeRun | None = None
         self._skip = False
         self._last_summary: dict | None = None
+        self._last_request: HelpRecord | None = None
         self._aids = self._stream.first.aids
         """The aids of the episode being played (or, before the start, of the first)."""
         self._published_at = 0.0
@@ -146,6 +147,14 @@ class Robot:
             self._help_line = line
             self._cv.notify_all()
 
+    def attend(self, attended: bool) -> None:
+        """The operator came to this robot (True) or went to another (False): its wait
+        clock stops or runs, and an input sent before the operator moved on is dropped."""
+        with self._cv:
+            if attended != self._help.attended:
+                self._help.attend(attended)
+                self._cv.notify_all()
+
     def help_line_changed(self) -> None:
         """Whoever answers came or went: a waiting loop looks again at once."""
         with self._cv:
@@ -165,13 +174,15 @@ class Robot:
         with self._cv:
             if self._life.pause(reason):
                 self._help.drop()
+                self._help.hold(True)
                 self._cv.notify_all()
         self._listeners.notify()
 
     def resume(self, only_after: str | None = None) -> None:
         """Go on after a pause; with ``only_after``, only after a pause for that reason."""
         with self._cv:
-            self._life.resume(only_after)
+            if self._life.resume(only_after):
+                self._help.hold(False)
             self._cv.notify_all()
         self._listeners.notify()
 
@@ -249,6 +260,27 @@ class Robot:
         return self._help.since
 
     @property
+    def waiting(self) -> bool:
+        """Asking while the operator is on another robot: it stands still in the help queue."""
+        return self._help.waiting
+
+    @property
+    def queued_at(self) -> float | None:
+        """When its current wait began (``time.monotonic``): the help queue's order."""
+        return self._help.queued_at
+
+    @property
+    def certainty(self) -> float | None:
+        """The gate's certainty c_t when the open request began (None: no request, or a
+        gate without one)."""
+        return self._help.certainty
+
+    @property
+    def last_request(self) -> HelpRecord | None:
+        """The most recent help request that closed."""
+        return self._last_request
+
+    @property
     def aids(self) -> OperatorAids:
         """The operator aids of the episode being played (before the start: the first's)."""
         return self._aids
@@ -283,7 +315,9 @@ class Robot:
                   "attempt": self._stream.attempt, "agent": shown.agent, "gate": shown.gate,
                   "step_rate_hz": self.settings.step_rate_hz, "frame_seq": self.camera.seq,
                   "last_episode": self._last_summary, "error": self._life.error,
-                  "takeover": self._takeover_state(run, shown), "operator_aids": self._aids.model_dump()}
+                  "takeover": self._takeover_state(run, shown), "operator_aids": self._aids.model_dump(),
+                  "waiting": self._help.waiting, "waiting_since": self._help.queued_at_unix,
+                  "certainty": None if self._help.certainty is None else round(self._help.certainty, 3)}
             if run is not None:
                 rec = run.record
                 x, y = self.env.sim.position
@@ -297,8 +331,9 @@ class Robot:
                            "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
             return st
 
-    TILE_FIELDS = ("robot", "session_id", "status", "pause_reason", "mode", "help_requested", "episode_number",
-                   "episodes_total", "episode_id", "distance_to_goal", "steps", "frame_seq", "error")
+    TILE_FIELDS = ("robot", "session_id", "status", "pause_reason", "mode", "help_requested", "waiting",
+                   "waiting_since", "certainty", "episode_number", "episodes_total", "episode_id", "distance_to_goal",
+                   "steps", "frame_seq", "error")
 
     def tile_state(self) -> dict:
         """The robot's line in the fleet: what its tile on the page shows."""
@@ -329,6 +364,18 @@ class Robot:
             return
         self._aids = item.aids
         self.camera.show("ready", self._bearing(self.env.pointgoal()))
+
+    @staticmethod
+    def _certainty(run: EpisodeRun) -> float | None:
+        """The gate's certainty c_t of the decision just made, for gates that have one."""
+        c = getattr(run.gate, "last_certainty", None)
+        return float(c) if c is not None and math.isfinite(c) else None
+
+    def _close_help(self) -> None:
+        """The open help request (if any) ends: the robot drives again, or the episode ends."""
+        rec = self._help.close()
+        if rec is not None:
+            self._last_request = rec
 
     def _bearing(self, pointgoal: np.ndarray) -> tuple[float, float] | None:
         """What the bearing dial draws, if the episode's aids show it."""
@@ -371,13 +418,13 @@ class Robot:
                 return False
             item = self._stream.advance()
             if item is None:
-                self._help.close()
+                self._close_help()
                 self._life.end(SessionState.FINISHED)
                 return False
             agent, gate = self._policies_for(item)
             self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
                                    takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
-            self._help.close()
+            self._close_help()
             self._help.hand_back_asked = False
             self.camera.forget()
             self._aids = item.aids
@@ -411,6 +458,9 @@ class Robot:
                 self._life.end(SessionState.STOPPED, failure=exc,
                                where=f"episode {self._stream.index + 1} (attempt {self._stream.attempt})")
             self._listeners.notify()
+            return
+        with self._cv:
+            self._close_help()  # a request the session's stop cut short
 
     def _play(self) -> None:
         if not self._advance():
@@ -426,7 +476,7 @@ class Robot:
                     return
                 skipped, self._skip = self._skip, False
                 if skipped:
-                    self._help.close()
+                    self._close_help()
                     self._help.drop()
                     self._finish_episode("skipped")
             if skipped:
@@ -436,16 +486,16 @@ class Robot:
                 self._publish(False)
             run = self._run
             if run.decide().help_requested:
-                ticket, response = self._wait_for_help(run)
+                ticket, response, wait = self._wait_for_help(run)
                 if ticket is None:
                     self._listeners.notify()  # the page shows why the robot waits
                     continue  # paused, stopped, skipped or handed back while waiting
                 step = run.execute(ticket.action)
                 next_tick = time.monotonic()
-                self._after_step(step, response, help_shown=True, ticket=ticket)
+                self._after_step(step, response, help_shown=True, ticket=ticket, wait=wait)
                 continue
             with self._cv:
-                self._help.close()
+                self._close_help()
                 self._help.drop()  # input sent just before the robot took over
                 delay = next_tick - time.monotonic()
                 if delay > 0:
@@ -456,13 +506,13 @@ class Robot:
             next_tick = max(next_tick + 1.0 / self.settings.step_rate_hz, time.monotonic())
             self._after_step(step, None, help_shown=False)
 
-    def _wait_for_help(self, run: EpisodeRun) -> tuple[ActionTicket | None, float | None]:
+    def _wait_for_help(self, run: EpisodeRun) -> tuple[ActionTicket | None, float | None, float | None]:
         """The gate asks for this step: show it, render ahead while the helper decides,
         and return their action with the response time if it answers the request. None
         when the wait ends otherwise (a pause, a stop, a skip, a hand-back), or when
         nobody can answer: the robot then pauses for that reason rather than drive on."""
         with self._cv:
-            entering = self._help.ask()
+            entering = self._help.ask(run.record.steps + 1, self._certainty(run))
         if entering:
             self._publish(True)
         ahead = True
@@ -472,10 +522,13 @@ class Robot:
                 why = self._help_line.unavailable()
                 if why is not None:
                     self._life.pause(why)
+                    self._help.hold(True)
                     self._cv.notify_all()
                     break
                 grace = self._published_at + _RENDER_AHEAD_AFTER_S - time.monotonic()
-                if ahead and grace <= 0:
+                # Only the robot the operator is on renders ahead: one in a fleet's queue
+                # would take the CPU from the frames the operator is waiting for.
+                if ahead and grace <= 0 and self._help.attended:
                     self._cv.release()
                     try:
                         ahead = self._render_ahead()
@@ -486,11 +539,11 @@ class Robot:
             if self._help.hand_back_asked and self._help.ticket is None:
                 self._help.hand_back_asked = False
                 if run.hand_back() is None:
-                    self._help.close()
+                    self._close_help()
             return self._help.take()
 
     def _after_step(self, step: StepRecord, response: float | None, help_shown: bool,
-                    ticket: ActionTicket | None = None) -> None:
+                    ticket: ActionTicket | None = None, wait: float | None = None) -> None:
         """Record the step, show the moved view at once (with the border of the mode it
         was taken in), then ask the gate about the next step and redraw the border only if
         the mode changed: the nav forward pass and the gate stay off the operator's
@@ -505,14 +558,14 @@ class Robot:
             asking = run.decide().help_requested
             with self._cv:
                 if asking:
-                    self._help.ask()
+                    self._help.ask(run.record.steps + 1, self._certainty(run))
                 else:
-                    self._help.close()
+                    self._close_help()
             if asking != help_shown:
                 self._publish(asking)
             return
         with self._cv:
-            self._help.close()
+            self._close_help()
             self._finish_episode("finished")
         self._advance()
         self._publish(False)

@@ -14,8 +14,7 @@ import uvicorn
 from app.console.api import create_app
 from app.console.context import ConsoleContext
 from app.console.desk import OperatorDesk
-from app.console.robot import Robot
-from app.console.session import new_fleet
+from app.console.session import Fleet, new_fleet
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI
@@ -35,7 +34,8 @@ def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, Consol
         token = secrets.token_urlsafe(16)
     store = SessionStore(opts.db)
     try:
-        desk = OperatorDesk(new_fleet(opts, store))
+        fleet = new_fleet(opts, store)
+        desk = OperatorDesk(fleet.robots, fleet.queue_order)
     except Exception:
         store.close()
         raise
@@ -46,12 +46,13 @@ def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, Consol
     return desk, ui, ctx
 
 
-def study_session_factory(opts: ConsoleOptions, store: SessionStore) -> Callable[[Path, str], list[Robot]]:
+def study_session_factory(opts: ConsoleOptions, store: SessionStore) -> Callable[[Path, str], Fleet]:
     """How the coordinator starts a participant's session under a protocol: as many
     robots as the protocol names, each with its own session."""
 
-    def make(protocol: Path, participant: str) -> list[Robot]:
-        return new_fleet(replace(opts, resume=None, robots=None, protocol=protocol, participant=participant), store)
+    def make(protocol: Path, participant: str) -> Fleet:
+        return new_fleet(replace(opts, resume=None, robots=None, queue=None, protocol=protocol,
+                                 participant=participant), store)
 
     return make
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import uuid
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from app.console.robot import Robot, RobotSettings
@@ -62,7 +63,15 @@ def resume_robot(store: SessionStore, session_id: str, **kwargs) -> Robot:
                  protocol=row["protocol"], resume=True, **kwargs)
 
 
-def new_fleet(opts: ConsoleOptions, store: SessionStore) -> list[Robot]:
+@dataclass(frozen=True)
+class Fleet:
+    """The robots a console serves, and how their help queue is ordered."""
+
+    robots: list[Robot]
+    queue_order: str = "oldest"
+
+
+def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
     """The robots the options ask for, each with its own session: one resumed from the
     recording, a participant's under a study protocol (as many robots as it names), or
     a plain run over a scenario (``--robots``, default 1). A plan is dealt out among
@@ -72,13 +81,13 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> list[Robot]:
         sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume
         if sid is None:
             raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
-        return [resume_robot(store, sid, settings=settings)]
+        return Fleet([resume_robot(store, sid, settings=settings)], opts.queue or "oldest")
     fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
         if not opts.participant:
             raise StudyError("--protocol needs --participant")
         proto = load_protocol(opts.protocol)
-        plan, robots = proto.plan(opts.participant), proto.model.robots
+        plan, robots, queue = proto.plan(opts.participant), proto.model.robots, proto.model.queue
         kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name}
     else:
         path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
@@ -87,7 +96,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> list[Robot]:
             gate, takeover = opts.gate, "per-step"
         plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
                           opts.takeover or takeover)
-        robots = opts.robots or 1
+        robots, queue = opts.robots or 1, opts.queue or "oldest"
         kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
     shares = deal(plan, robots)
     made: list[Robot] = []
@@ -98,4 +107,4 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> list[Robot]:
         for robot in made:
             robot.close()
         raise
-    return made
+    return Fleet(made, queue)

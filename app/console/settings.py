@@ -82,6 +82,9 @@ class ConsoleOptions:
     robots: int | None = setting(None, "robots under one operator, each playing its share of the episodes "
                                        "(dealt out round-robin; default 1, or the protocol's robots:)",
                                  min=1, max=MAX_ROBOTS)
+    queue: str | None = setting(None, "help queue order with several robots: oldest (the robot waiting longest "
+                                      "first) or uncertain (the lowest gate certainty c_t first); default oldest, "
+                                      "or the protocol's queue:")
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
     resume: str | None = setting(None, "continue a recorded session: its id, or 'latest' (the newest unfinished)")
     protocol: Path | None = setting(None, "a study protocol (scenarios/studies/*.yaml)")

@@ -1,9 +1,11 @@
-"""The viser side of the console: the egocentric frame and the HUD.
+"""The viser side of the console: the egocentric frame, the fleet's tiles and the HUD.
 
 viser shows what the operator needs to see (the frame with its red or blue border,
-the HUD, the key map). Everything that changes the session (start, pause, skip, the
-operator's actions) goes through the FastAPI routes instead, where the driving token
-is checked: viser itself has no authentication.
+the HUD, the key map) as images and text in its side panel, never on its 3D canvas:
+the page's script moves the images where the operator looks (the large view, and in a
+fleet a tile per robot beside it). Everything that changes the session (start, pause,
+skip, taking a robot, the operator's actions) goes through the FastAPI routes instead,
+where the driving token is checked: viser itself has no authentication.
 """
 
 from __future__ import annotations
@@ -14,15 +16,17 @@ import numpy as np
 import viser
 
 from app.console.desk import OperatorDesk
+from app.console.frame import TILE_SIZE
 from app.console.keymap import help_markdown
 from app.sim.config import SimConfig
 
 
 def _hud(state: dict) -> str:
+    fleet = _fleet_lines(state)
     if state.get("status") == "idle":
-        return "**Ready.** Press *Start* to begin the session."
+        return "  \n".join(fleet + ["**Ready.** Press *Start* to begin the session."])
     mode = "**HELP REQUESTED: you drive**" if state.get("help_requested") else "**robot driving** (input ignored)"
-    lines = [mode, "",
+    lines = fleet + [mode, "",
              f"episode **{state.get('episode_number', 0)} / {state.get('episodes_total', 0)}** "
              f"({state.get('episode_id', '')}), status *{state.get('status')}*"]
     if "position" in state:
@@ -41,6 +45,20 @@ def _hud(state: dict) -> str:
     return "  \n".join(lines)
 
 
+def _fleet_lines(state: dict) -> list[str]:
+    """With several robots: which one the large view shows, and who waits."""
+    robots = state.get("robots") or []
+    if len(robots) < 2:
+        return []
+    queue = state.get("queue") or []
+    driven = state.get("driven")
+    on = f"**robot {state.get('robot')}** of {len(robots)}" + (" (you are on it)" if driven == state.get("robot")
+                                                                 else "")
+    waits = (f"waiting for you: {', '.join(f'robot {k}' for k in queue)} (Tab takes the next)" if queue
+             else "no robot is waiting")
+    return [on, waits, ""]
+
+
 class ConsoleUI:
     def __init__(self, host: str, port: int) -> None:
         self.server = viser.ViserServer(host=host, port=port, label="askhelp console", verbose=False)
@@ -53,6 +71,11 @@ class ConsoleUI:
         self._lock = threading.Lock()
         self._shown_frame: tuple[str, int] | None = None
         self._shown_hud = ""
+        self._tiles: list[tuple[str, viser.GuiImageHandle]] = []
+        """A fleet's tile images, one per robot in order (none for a console of one),
+        each with the session it shows. Created after the large view, so the page's
+        script finds them after it among viser's images."""
+        self._tile_frames: dict[str, int] = {}
 
     @property
     def port(self) -> int:
@@ -69,6 +92,13 @@ class ConsoleUI:
         if desk is None:
             return
         with self._lock:
+            robots = desk.robots
+            self._sync_tiles(robots)
+            for (session_id, handle), r in zip(self._tiles, robots if self._tiles else [], strict=True):
+                seq, tile = r.camera.tile()
+                if tile is not None and self._tile_frames.get(session_id) != seq:
+                    handle.image = tile
+                    self._tile_frames[session_id] = seq
             robot = desk.shown()
             seq, frame = robot.frame()
             # Frames are numbered per robot: another session's frame 1 is a new frame too.
@@ -81,6 +111,19 @@ class ConsoleUI:
                 self._shown_hud = hud
             # Send now rather than at the end of viser's ~16 ms batching window.
             self.server.flush()
+
+    def _sync_tiles(self, robots: list) -> None:
+        """One tile image per robot of a fleet; rebuilt when the coordinator starts another."""
+        ids = [r.session_id for r in robots] if len(robots) > 1 else []
+        if ids == [sid for sid, _ in self._tiles]:
+            return
+        for _, handle in self._tiles:
+            handle.remove()
+        self._tile_frames = {}
+        blank = np.zeros((TILE_SIZE[1], TILE_SIZE[0], 3), np.uint8)
+        self._tiles = [(sid, self.server.gui.add_image(blank, format="jpeg", jpeg_quality=80, label=None))
+                       for sid in ids]
+        self.keymap.content = help_markdown(fleet=bool(ids))
 
     def stop(self) -> None:
         self.server.stop()
