@@ -136,17 +136,22 @@ def export(
     participant: Optional[str] = typer.Option(None, help="only this participant's sessions"),
     study: Optional[str] = typer.Option(None, help="only sessions under this protocol name"),
     steps: bool = typer.Option(False, "--steps", help="one row per step instead of per episode"),
+    requests: bool = typer.Option(False, "--requests", help="one row per help request (its wait, response and "
+                                                            "takeover) instead of per episode"),
 ) -> None:
-    """Write the per-episode (or per-step) CSV of a console recording; the per-episode one
-    is the same file the page downloads. The recording is opened read-only, so a live
-    console can keep writing and a copied or archived file is left as it is."""
+    """Write the per-episode (or per-step, or per-help-request) CSV of a console recording;
+    the per-episode one is the same file the page downloads. The recording is opened
+    read-only, so a live console can keep writing and a copied or archived file is left
+    as it is."""
     from app.console.store import RecordingError, export_csv
 
+    if steps and requests:
+        _fail("give at most one of --steps and --requests")
     try:
-        n = export_csv(db, out, session, participant, study, per_step=steps)
+        n = export_csv(db, out, session, participant, study, per_step=steps, per_request=requests)
     except (FileNotFoundError, ValueError, RecordingError) as exc:
         _fail(str(exc), code=1)
-    typer.echo(f"wrote {out} ({n} {'step' if steps else 'episode'} row(s))")
+    typer.echo(f"wrote {out} ({n} {'step' if steps else 'help request' if requests else 'episode'} row(s))")
 
 
 @app.command("operator-model")

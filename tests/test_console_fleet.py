@@ -252,6 +252,36 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
         assert robot(st, first)["steps"] == 1  # still waiting where it was left
         assert st["driven"] == b_
 
+        # The recording: both served robots' episodes, each with the robot and its wait.
+        import csv
+        import io
+        import subprocess
+        import sys
+
+        from tests.console_harness import REPO
+
+        text = c.http.get("/api/episodes.csv").text
+        rows = {int(r["robot"]): r for r in csv.DictReader(io.StringIO(text))}
+        assert sorted(rows) == sorted([a, b_]) and all(r["status"] == "finished" for r in rows.values())
+        wait_a, wait_b = float(rows[a]["total_wait_s"]), float(rows[b_]["total_wait_s"])
+        assert 1.0 <= wait_a < wait_b  # b waited on while the operator served a
+        assert rows[a]["max_wait_s"] == rows[a]["total_wait_s"] and int(rows[a]["help_responses"]) == 1
+        assert rows[a]["fleet"] == rows[b_]["fleet"] != "" and rows[a]["session_id"] != rows[b_]["session_id"]
+        out = tmp_path / "export.csv"
+        res = subprocess.run([sys.executable, "-m", "app.cli", "export", "--db", str(c.db), "--out", str(out)],
+                             capture_output=True, text=True, timeout=60, cwd=REPO)
+        assert res.returncode == 0, res.stderr
+        assert out.read_text() == text  # the page's CSV, the API's and the command line's
+        requests = list(csv.DictReader(io.StringIO(c.http.get("/api/export.csv?requests=true").text)))
+        by_robot = {int(r["robot"]): r for r in requests}
+        assert sorted(by_robot) == sorted([a, b_])  # the only requests that closed: their episodes ended
+        assert by_robot[a]["takeover_steps"] == "2" and by_robot[b_]["takeover_steps"] == "1"
+        assert float(by_robot[a]["wait_s"]) == pytest.approx(wait_a)
+        assert 0 <= float(by_robot[a]["response_s"]) < float(by_robot[a]["takeover_s"])
+        steps = list(csv.DictReader(io.StringIO(c.http.get("/api/export.csv?steps=true").text)))
+        answered = {int(r["robot"]): float(r["wait_s"]) for r in steps if r["wait_s"] and r["episode_index"] == "0"}
+        assert answered[a] == pytest.approx(wait_a) and answered[first] < 0.5  # the first asker was served at once
+
 
 def border_color_large(page) -> tuple[int, int, int]:
     import cv2
@@ -370,3 +400,85 @@ def test_the_queue_orders_by_waiting_time_or_by_the_gates_certainty():
         oldest.take()
     with pytest.raises(ValueError):
         OperatorDesk(robots, queue_order="loudest")
+
+
+# -- the recording's format ------------------------------------------------------------------
+
+FORMAT_3 = """
+CREATE TABLE sessions (session_id TEXT PRIMARY KEY, started_at REAL NOT NULL, ended_at REAL, scenario TEXT,
+    agent TEXT, gate TEXT, participant TEXT NOT NULL DEFAULT '', protocol TEXT NOT NULL DEFAULT '',
+    plan_json TEXT NOT NULL DEFAULT '[]', status TEXT NOT NULL DEFAULT 'running');
+CREATE TABLE episodes (session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
+    episode_id TEXT NOT NULL, condition TEXT NOT NULL DEFAULT '', block INTEGER NOT NULL DEFAULT 0,
+    started_at REAL NOT NULL, ended_at REAL, status TEXT NOT NULL DEFAULT 'running', row_json TEXT,
+    mean_response_s REAL, max_response_s REAL, operator_aids TEXT, PRIMARY KEY (session_id, episode_index, attempt));
+CREATE TABLE steps (session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
+    step INTEGER NOT NULL, t REAL NOT NULL, x REAL, y REAL, heading REAL, action TEXT, actor TEXT,
+    help_requested INTEGER, collided INTEGER, distance_to_goal REAL, response_s REAL,
+    PRIMARY KEY (session_id, episode_index, attempt, step));
+INSERT INTO sessions (session_id, started_at, scenario, agent, gate) VALUES ('s', 1.0, 'x', 'a', 'g');
+INSERT INTO episodes (session_id, episode_index, attempt, episode_id, started_at, ended_at, status, row_json)
+    VALUES ('s', 0, 1, 'x/000', 1.0, 2.0, 'finished', '{"steps": 1}');
+INSERT INTO steps VALUES ('s', 0, 1, 1, 1.5, 1.0, 1.0, 0.0, 'turn_left', 'human', 1, 0, 3.0, 0.4);
+PRAGMA user_version = 3;
+"""
+
+
+def test_a_format_3_recording_reads_as_robot_1_without_waits_and_migrates(tmp_path):
+    import csv
+    import sqlite3
+    import subprocess
+    import sys
+
+    from app.console import store as store_module
+    from app.console.help_request import HelpRecord
+    from tests.console_harness import REPO
+
+    db = tmp_path / "old.db"
+    con = sqlite3.connect(db)
+    con.executescript(FORMAT_3)
+    con.close()
+    ro = SessionStore.open_readonly(db)
+    (row,) = ro.episodes("s")
+    (step,) = ro.step_rows("s")
+    assert (row["robot"], row["fleet"], row["total_wait_s"]) == (1, "", None)
+    assert (step["robot"], step["wait_s"], step["response_s"]) == (1, None, 0.4) and ro.request_rows() == []
+    ro.close()
+    for flag, columns in (("", store_module.CONSOLE_COLUMNS), ("--steps", store_module.STEP_COLUMNS),
+                          ("--requests", store_module.REQUEST_COLUMNS)):
+        out = tmp_path / f"old{flag}.csv"
+        res = subprocess.run([sys.executable, "-m", "app.cli", "export", "--db", str(db), "--out", str(out),
+                              *([flag] if flag else [])], capture_output=True, text=True, timeout=60, cwd=REPO)
+        assert res.returncode == 0, res.stderr
+        reader = csv.DictReader(out.open())
+        assert reader.fieldnames == columns
+        rows = list(reader)
+        assert [r["robot"] for r in rows] == ([] if flag == "--requests" else ["1"])
+    rw = SessionStore(db)  # a console opening it for writing migrates it
+    rw.record_request("s", 0, 1, 1, HelpRecord(1, 1.2, 0.5, 0.3, 1, 0.9, None))
+    rw.start_session("t", "x", "a", "g", fleet="f", robot=2)
+    assert [r["robot"] for r in rw.fleet_sessions("t")] == [2] and rw.fleet_sessions("s")[0]["robot"] == 1
+    assert rw.episodes("s")[0]["total_wait_s"] == 0.5
+    rw.close()
+    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 4
+
+
+def test_resume_continues_every_unfinished_robot_of_the_fleet(store):
+    opts = ConsoleOptions(scenario=EXAMPLE, agent="expert", gate="never", episodes=4, robots=3)
+    robots = new_fleet(opts, store).robots
+    for r in robots:
+        r.close()  # as a console that was stopped leaves them
+    done, *rest = robots
+    store.end_session(done.session_id, "finished")
+    for asked in (rest[1].session_id, done.session_id):
+        again = new_fleet(ConsoleOptions(resume=asked), store).robots
+        try:
+            assert [(r.number, r.session_id, r.fleet) for r in again] == [(r.number, r.session_id, r.fleet)
+                                                                          for r in rest]
+        finally:
+            for r in again:
+                r.close()
+    for r in rest:
+        store.end_session(r.session_id, "finished")
+    with pytest.raises(SessionNotRunning):
+        new_fleet(ConsoleOptions(resume=done.session_id), store)

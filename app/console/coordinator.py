@@ -25,7 +25,7 @@ from app.console.context import ConsoleContext
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
 from app.console.session import Fleet
 from app.console.session_state import SessionNotRunning
-from app.console.store import episodes_csv, steps_csv
+from app.console.store import episodes_csv, requests_csv, steps_csv
 from app.console.topdown import draw_map
 from app.resources import static_dir
 from app.scenarios.bundled import scenarios_root
@@ -156,11 +156,16 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
     def export(session: str | None = Query(None, max_length=64, pattern=_ID),
                participant: str | None = Query(None, max_length=64, pattern=_ID),
                study: str | None = Query(None, max_length=64, pattern=_ID),
-               steps: bool = False) -> CSVResponse:
-        """Per-episode (or, with ``steps``, per-step) CSV of a session, a participant or a study."""
+               steps: bool = False, requests: bool = False) -> CSVResponse:
+        """Per-episode (or, with ``steps``, per-step; with ``requests``, per-help-request)
+        CSV of a session, a participant or a study."""
         store = ctx.store
-        text = steps_csv(store.step_rows(session, participant, study)) if steps else \
-            episodes_csv(store.episodes(session, participant, study))
+        if requests:
+            text = requests_csv(store.request_rows(session, participant, study))
+        elif steps:
+            text = steps_csv(store.step_rows(session, participant, study))
+        else:
+            text = episodes_csv(store.episodes(session, participant, study))
         return csv_response(text, "askhelp-export.csv")
 
     @r.get("/api/studies/{name}/report", response_class=HTMLResponse,

@@ -117,6 +117,8 @@ class Robot:
         self._skip = False
         self._last_summary: dict | None = None
         self._last_request: HelpRecord | None = None
+        self._requests = 0
+        """Help requests recorded in the current attempt (they are numbered from 1)."""
         self._aids = self._stream.first.aids
         """The aids of the episode being played (or, before the start, of the first)."""
         self._published_at = 0.0
@@ -130,7 +132,7 @@ class Robot:
         else:
             first = self._stream.first
             store.start_session(self.session_id, scenario, first.agent, first.gate, participant, protocol,
-                                [it.spec() for it in self._stream.plan])
+                                [it.spec() for it in self._stream.plan], fleet=fleet, robot=number)
         self._show_ready()
 
     # -- who listens, who answers --------------------------------------------------------
@@ -372,10 +374,13 @@ class Robot:
         return float(c) if c is not None and math.isfinite(c) else None
 
     def _close_help(self) -> None:
-        """The open help request (if any) ends: the robot drives again, or the episode ends."""
+        """The open help request (if any) ends: the robot drives again, or the episode ends.
+        Its record (wait, response, takeover) is committed before the robot moves on."""
         rec = self._help.close()
         if rec is not None:
             self._last_request = rec
+            self._requests += 1
+            self.store.record_request(self.session_id, self._stream.index, self._stream.attempt, self._requests, rec)
 
     def _bearing(self, pointgoal: np.ndarray) -> tuple[float, float] | None:
         """What the bearing dial draws, if the episode's aids show it."""
@@ -416,15 +421,15 @@ class Robot:
         with self._cv:
             if self._life.state.ended:
                 return False
+            self._close_help()  # recorded with the episode it belongs to, before the plan moves on
             item = self._stream.advance()
             if item is None:
-                self._close_help()
                 self._life.end(SessionState.FINISHED)
                 return False
             agent, gate = self._policies_for(item)
             self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
                                    takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
-            self._close_help()
+            self._requests = 0
             self._help.hand_back_asked = False
             self.camera.forget()
             self._aids = item.aids
@@ -548,7 +553,7 @@ class Robot:
         was taken in), then ask the gate about the next step and redraw the border only if
         the mode changed: the nav forward pass and the gate stay off the operator's
         key-to-frame path."""
-        self.store.record_step(self.session_id, self._stream.index, self._stream.attempt, step, response)
+        self.store.record_step(self.session_id, self._stream.index, self._stream.attempt, step, response, wait)
         if ticket is not None:
             ticket.settle("recorded", step.step)  # durable now: the helper's input is acknowledged
         run = self._run

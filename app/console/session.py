@@ -60,7 +60,8 @@ def resume_robot(store: SessionStore, session_id: str, **kwargs) -> Robot:
                      OperatorAids.model_validate(s["operator_aids"]) if "operator_aids" in s else OperatorAids.none())
             for s in specs]
     return Robot(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
-                 protocol=row["protocol"], resume=True, **kwargs)
+                 protocol=row["protocol"], resume=True, number=int(row.get("robot") or 1), fleet=row.get("fleet") or "",
+                 **kwargs)
 
 
 @dataclass(frozen=True)
@@ -71,8 +72,27 @@ class Fleet:
     queue_order: str = "oldest"
 
 
+def resume_fleet(store: SessionStore, session_id: str, **kwargs) -> list[Robot]:
+    """The robots that continue ``session_id``'s fleet: every one of its sessions that is
+    not finished (a robot that finished its share stays done), each as :func:`resume_robot`."""
+    if store.session(session_id) is None:
+        raise SessionNotRunning(f"no session {session_id!r} in {store.path}")
+    unfinished = [row["session_id"] for row in store.fleet_sessions(session_id) if row["status"] != "finished"]
+    if not unfinished:
+        raise SessionNotRunning(f"session {session_id} is already finished")
+    made: list[Robot] = []
+    try:
+        for sid in unfinished:
+            made.append(resume_robot(store, sid, **kwargs))
+    except Exception:
+        for robot in made:
+            robot.close()
+        raise
+    return made
+
+
 def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
-    """The robots the options ask for, each with its own session: one resumed from the
+    """The robots the options ask for, each with its own session: a fleet resumed from the
     recording, a participant's under a study protocol (as many robots as it names), or
     a plain run over a scenario (``--robots``, default 1). A plan is dealt out among
     the robots round-robin (:func:`app.fleet.deal`)."""
@@ -81,7 +101,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume
         if sid is None:
             raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
-        return Fleet([resume_robot(store, sid, settings=settings)], opts.queue or "oldest")
+        return Fleet(resume_fleet(store, sid, settings=settings), opts.queue or "oldest")
     fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
         if not opts.participant:

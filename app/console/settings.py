@@ -86,7 +86,8 @@ class ConsoleOptions:
                                       "first) or uncertain (the lowest gate certainty c_t first); default oldest, "
                                       "or the protocol's queue:")
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
-    resume: str | None = setting(None, "continue a recorded session: its id, or 'latest' (the newest unfinished)")
+    resume: str | None = setting(None, "continue a recorded session, with every unfinished robot of its fleet: its "
+                                       "id, or 'latest' (the newest unfinished)")
     protocol: Path | None = setting(None, "a study protocol (scenarios/studies/*.yaml)")
     participant: str | None = setting(None, "participant id (needed with --protocol)")
     studies: Path | None = setting(None, "protocols the coordinator offers (default scenarios/studies)")

@@ -6,10 +6,11 @@ attempt a crash cut short stays in the file, marked ``interrupted`` with its ste
 and the resumed session plays the episode again as the next attempt, so nothing is
 dropped and nothing is counted twice.
 
-The per-episode CSV has the headless runner's columns plus the session, participant,
-condition, block, attempt, timestamps, the operator's response times to help
-requests and the operator aids the episode was played with; the per-step CSV has
-every recorded step. Timestamps are stored as epoch seconds and exported as ISO 8601
+The per-episode CSV has the headless runner's columns plus the session, its fleet and
+robot, participant, condition, block, attempt, timestamps, the operator's response times
+to help requests, the robot's waits for the operator and the operator aids the episode
+was played with; the per-step CSV has every recorded step, and the per-request CSV every
+help request (its wait, response and takeover). Timestamps are stored as epoch seconds and exported as ISO 8601
 UTC (``2026-12-13T08:25:54.123456+00:00``), which every spreadsheet and
 ``datetime.fromisoformat`` reads without a guess at the time zone; the epoch seconds
 follow as ``*_unix`` columns at the end of the row.
@@ -34,16 +35,20 @@ from pathlib import Path
 
 from app import metrics
 from app.atomic import write_text_atomic
+from app.console.help_request import HelpRecord
 from app.records import CSV_COLUMNS, EpisodeRecord, StepRecord
 from app.studies.aids import AID_COLUMNS, OperatorAids
 
 log = logging.getLogger(__name__)
 
-SCHEMA_VERSION = 3
-"""3 added ``episodes.operator_aids``. A format-2 file is migrated when a console opens it
-for writing (the column is added, empty for the attempts already recorded) and read as
-it is by export and replay, so recordings made before the aids existed stay usable."""
-READABLE_VERSIONS = (2, 3)
+SCHEMA_VERSION = 4
+"""3 added ``episodes.operator_aids``; 4 added the fleet: ``sessions.fleet`` and
+``sessions.robot`` (which robot of which fleet played the session), ``steps.wait_s``
+and the ``help_requests`` table (each request's wait, response and takeover). An older
+file is migrated when a console opens it for writing (the columns and the table are
+added; the rows already recorded are one robot's, robot 1, with no waits measured) and
+read as it is by export and replay, so recordings from before stay usable."""
+READABLE_VERSIONS = (2, 3, 4)
 TABLES = frozenset({"sessions", "episodes", "steps"})
 
 SCHEMA = """
@@ -51,7 +56,7 @@ CREATE TABLE IF NOT EXISTS sessions (
     session_id TEXT PRIMARY KEY, started_at REAL NOT NULL, ended_at REAL,
     scenario TEXT, agent TEXT, gate TEXT, participant TEXT NOT NULL DEFAULT '',
     protocol TEXT NOT NULL DEFAULT '', plan_json TEXT NOT NULL DEFAULT '[]',
-    status TEXT NOT NULL DEFAULT 'running'
+    status TEXT NOT NULL DEFAULT 'running', fleet TEXT NOT NULL DEFAULT '', robot INTEGER NOT NULL DEFAULT 1
 );
 CREATE TABLE IF NOT EXISTS episodes (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
@@ -63,23 +68,44 @@ CREATE TABLE IF NOT EXISTS episodes (
 CREATE TABLE IF NOT EXISTS steps (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL, step INTEGER NOT NULL,
     t REAL NOT NULL, x REAL, y REAL, heading REAL, action TEXT, actor TEXT, help_requested INTEGER,
-    collided INTEGER, distance_to_goal REAL, response_s REAL,
+    collided INTEGER, distance_to_goal REAL, response_s REAL, wait_s REAL,
     PRIMARY KEY (session_id, episode_index, attempt, step)
 );
+CREATE TABLE IF NOT EXISTS help_requests (
+    session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL, request INTEGER NOT NULL,
+    step INTEGER NOT NULL, opened_at REAL NOT NULL, wait_s REAL NOT NULL, response_s REAL,
+    takeover_steps INTEGER NOT NULL, takeover_s REAL NOT NULL, certainty REAL,
+    PRIMARY KEY (session_id, episode_index, attempt, request)
+);
 """
+MIGRATIONS = (
+    (3, "episodes", "operator_aids", "TEXT"),
+    (4, "sessions", "fleet", "TEXT NOT NULL DEFAULT ''"),
+    (4, "sessions", "robot", "INTEGER NOT NULL DEFAULT 1"),
+    (4, "steps", "wait_s", "REAL"),
+)
+"""(format, table, column, type): the columns each format added; ``help_requests`` is
+made by :data:`SCHEMA` itself."""
 
 ENDED = ("finished", "skipped", "interrupted")
 """Attempt statuses that get a CSV row; a ``running`` attempt is still being played."""
 
-CONSOLE_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt"] + [
-    c for c in CSV_COLUMNS] + ["status", "started_at", "ended_at", "mean_response_s", "max_response_s",
-                               "help_responses", *AID_COLUMNS, "started_at_unix", "ended_at_unix"]
+CONSOLE_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
+                   "attempt"] + [c for c in CSV_COLUMNS] + [
+    "status", "started_at", "ended_at", "mean_response_s", "max_response_s", "help_responses", "total_wait_s",
+    "mean_wait_s", "max_wait_s", *AID_COLUMNS, "started_at_unix", "ended_at_unix"]
 
-STEP_COLUMNS = ["session_id", "participant", "protocol", "condition", "block", "episode_index", "attempt",
-                "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested", "collided",
-                "distance_to_goal", "response_s", "t_unix"]
+STEP_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
+                "attempt", "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested",
+                "collided", "distance_to_goal", "response_s", "wait_s", "t_unix"]
 
-_TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix"}
+REQUEST_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
+                   "attempt", "episode_id", "request", "step", "opened_at", "wait_s", "response_s", "takeover_steps",
+                   "takeover_s", "certainty", "opened_at_unix"]
+"""One row per help request (``askhelp export --requests``)."""
+
+_TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",
+                 "opened_at": "opened_at_unix"}
 """Timestamp columns (ISO 8601 UTC in the CSV) and the epoch-seconds column each gets."""
 
 
@@ -117,12 +143,28 @@ class SessionStore:
             self._db.close()
             raise RecordingError(f"{self.path}: recording format {version}, this askhelp reads {SCHEMA_VERSION}; "
                                  f"record to a new file (--db)")
-        if tables and version == 2:
-            self._db.execute("ALTER TABLE episodes ADD COLUMN operator_aids TEXT")
-            log.info("%s: recording format 2 migrated to %d (operator aids per episode)", self.path, SCHEMA_VERSION)
+        if tables and version < SCHEMA_VERSION:
+            self._migrate(version)
         self._db.executescript(SCHEMA)
         self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
-        self._has_aids = True
+        self._version = SCHEMA_VERSION
+
+    def _migrate(self, version: int) -> None:
+        """Add the columns formats after ``version`` brought (each only if it is missing)."""
+        for since, table, column, kind in MIGRATIONS:
+            if since > version and column not in {r[1] for r in self._db.execute(f"PRAGMA table_info({table})")}:
+                self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
+        log.info("%s: recording format %d migrated to %d (%s)", self.path, version, SCHEMA_VERSION,
+                 "operator aids per episode; robots, fleets and help requests" if version < 3
+                 else "robots, fleets and help requests")
+
+    @property
+    def _has_aids(self) -> bool:
+        return self._version >= 3
+
+    @property
+    def _has_fleet(self) -> bool:
+        return self._version >= 4
 
     @classmethod
     def open_readonly(cls, path: str | Path) -> SessionStore:
@@ -162,7 +204,7 @@ class SessionStore:
             if version not in READABLE_VERSIONS:
                 db.close()
                 raise RecordingError(f"{self.path}: recording format {version}, this askhelp reads {SCHEMA_VERSION}")
-            self._has_aids = version >= 3
+            self._version = version
             log.debug("opened %s read-only (%s)", self.path, target.split("?", 1)[1])
             return db
         raise RecordingError(f"{self.path}: cannot be read without write access to its folder: it was not closed "
@@ -192,10 +234,26 @@ class SessionStore:
 
     # -- sessions -------------------------------------------------------------------
     def start_session(self, session_id: str, scenario: str, agent: str, gate: str, participant: str = "",
-                      protocol: str = "", plan: list[dict] | None = None) -> None:
+                      protocol: str = "", plan: list[dict] | None = None, fleet: str = "", robot: int = 1) -> None:
+        """A new session: robot ``robot`` of the fleet ``fleet`` (the sessions that run side
+        by side under one operator share it) plays ``plan``."""
         self._write("INSERT OR IGNORE INTO sessions (session_id, started_at, scenario, agent, gate, participant, "
-                    "protocol, plan_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                    (session_id, time.time(), scenario, agent, gate, participant, protocol, json.dumps(plan or [])))
+                    "protocol, plan_json, fleet, robot) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    (session_id, time.time(), scenario, agent, gate, participant, protocol, json.dumps(plan or []),
+                     fleet, robot))
+
+    def fleet_sessions(self, session_id: str) -> list[dict]:
+        """The sessions of ``session_id``'s fleet, in robot order (just itself when it has
+        no fleet, as sessions recorded before fleets have not)."""
+        row = self.session(session_id)
+        if row is None:
+            return []
+        if not row.get("fleet"):
+            return [row]
+        with self._lock:
+            cur = self._db.execute("SELECT * FROM sessions WHERE fleet = ? ORDER BY robot", (row["fleet"],))
+            cols = [c[0] for c in cur.description]
+            return [dict(zip(cols, r)) for r in cur.fetchall()]
 
     def end_session(self, session_id: str, status: str = "finished") -> None:
         self._write("UPDATE sessions SET ended_at = ?, status = ? WHERE session_id = ?",
@@ -244,11 +302,21 @@ class SessionStore:
                 raise
         return attempt
 
-    def record_step(self, session_id: str, index: int, attempt: int, step: StepRecord, response_s: float | None
-                    ) -> None:
-        self._write("INSERT INTO steps VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+    def record_step(self, session_id: str, index: int, attempt: int, step: StepRecord, response_s: float | None,
+                    wait_s: float | None = None) -> None:
+        """One step; ``response_s`` and ``wait_s`` on the step that first answered a help request."""
+        self._write("INSERT INTO steps (session_id, episode_index, attempt, step, t, x, y, heading, action, actor, "
+                    "help_requested, collided, distance_to_goal, response_s, wait_s) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (session_id, index, attempt, step.step, time.time(), step.x, step.y, step.heading, step.action,
-                     step.actor, int(step.help_requested), int(step.collided), step.distance_to_goal, response_s))
+                     step.actor, int(step.help_requested), int(step.collided), step.distance_to_goal, response_s,
+                     wait_s))
+
+    def record_request(self, session_id: str, index: int, attempt: int, request: int, rec: HelpRecord) -> None:
+        """Help request number ``request`` (from 1) of an attempt, once it closed."""
+        self._write("INSERT OR REPLACE INTO help_requests VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    (session_id, index, attempt, request, rec.step, rec.opened_at, rec.wait_s, rec.response_s,
+                     rec.helper_steps, rec.takeover_s, rec.certainty))
 
     def _responses(self, session_id: str, index: int, attempt: int) -> list[float]:
         return [r[0] for r in self._read("SELECT response_s FROM steps WHERE session_id = ? AND episode_index = ? "
@@ -307,25 +375,31 @@ class SessionStore:
         attempts recorded before the aids existed."""
         statuses = tuple(statuses)
         aids = "e.operator_aids" if self._has_aids else "NULL"
-        q = ("SELECT e.session_id, s.participant, s.protocol, e.condition, e.block, e.episode_index, e.attempt, "
+        of_attempt = ("FROM help_requests h WHERE h.session_id = e.session_id AND h.episode_index = e.episode_index "
+                      "AND h.attempt = e.attempt")
+        waits = (f"(SELECT SUM(h.wait_s) {of_attempt}), (SELECT AVG(h.wait_s) {of_attempt}), "
+                 f"(SELECT MAX(h.wait_s) {of_attempt})") if self._has_fleet else "NULL, NULL, NULL"
+        q = (f"SELECT e.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
+             "e.episode_index, e.attempt, "
              f"e.episode_id, e.started_at, e.ended_at, e.status, e.row_json, e.mean_response_s, e.max_response_s, "
              f"{aids}, "
              "(SELECT COUNT(*) FROM steps t WHERE t.session_id = e.session_id AND t.episode_index = e.episode_index "
-             " AND t.attempt = e.attempt AND t.response_s IS NOT NULL) "
+             f" AND t.attempt = e.attempt AND t.response_s IS NOT NULL), {waits} "
              "FROM episodes e JOIN sessions s ON s.session_id = e.session_id "
              f"WHERE e.status IN ({', '.join('?' * len(statuses))})")
         args: list = list(statuses)
         q += _filters("e.session_id", session_id, participant, protocol, sessions, args)
         q += " ORDER BY s.started_at, e.episode_index, e.attempt"
         out = []
-        for (sid, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r, aids_json,
-             n_resp) in self._read(q, tuple(args)):
+        for (sid, fleet, robot, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r,
+             aids_json, n_resp, total_w, mean_w, max_w) in self._read(q, tuple(args)):
             row = json.loads(row_json) if row_json else {}
             row.setdefault("episode_id", eid)
-            row.update({"session_id": sid, "participant": part, "protocol": proto, "condition": cond,
-                        "block": block, "episode_index": idx, "attempt": attempt, "status": status,
+            row.update({"session_id": sid, "fleet": fleet, "robot": robot, "participant": part, "protocol": proto,
+                        "condition": cond, "block": block, "episode_index": idx, "attempt": attempt, "status": status,
                         "started_at": t0, "ended_at": t1, "mean_response_s": mean_r, "max_response_s": max_r,
-                        "help_responses": n_resp})
+                        "help_responses": n_resp, "total_wait_s": total_w, "mean_wait_s": mean_w,
+                        "max_wait_s": max_w})
             if aids_json:
                 row.update(OperatorAids.model_validate_json(aids_json).columns())
             out.append(row)
@@ -344,9 +418,11 @@ class SessionStore:
 
     def step_rows(self, session_id: str | None = None, participant: str | None = None,
                   protocol: str | None = None, sessions: Sequence[str] | None = None) -> list[dict]:
-        q = ("SELECT t.session_id, s.participant, s.protocol, e.condition, e.block, t.episode_index, t.attempt, "
+        wait = "t.wait_s" if self._has_fleet else "NULL"
+        q = (f"SELECT t.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
+             "t.episode_index, t.attempt, "
              "e.episode_id, t.step, t.t, t.x, t.y, t.heading, t.action, t.actor, t.help_requested, t.collided, "
-             "t.distance_to_goal, t.response_s FROM steps t "
+             f"t.distance_to_goal, t.response_s, {wait} FROM steps t "
              "JOIN episodes e ON e.session_id = t.session_id AND e.episode_index = t.episode_index "
              "AND e.attempt = t.attempt JOIN sessions s ON s.session_id = t.session_id WHERE 1 = 1")
         args: list = []
@@ -354,6 +430,27 @@ class SessionStore:
         q += " ORDER BY s.started_at, t.episode_index, t.attempt, t.step"
         columns = [c for c in STEP_COLUMNS if c not in _TIME_COLUMNS.values()]
         return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
+
+    def request_rows(self, session_id: str | None = None, participant: str | None = None,
+                     protocol: str | None = None, sessions: Sequence[str] | None = None) -> list[dict]:
+        """One row per recorded help request (none in recordings from before the fleet)."""
+        if not self._has_fleet:
+            return []
+        q = (f"SELECT h.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
+             "h.episode_index, h.attempt, e.episode_id, h.request, h.step, h.opened_at, h.wait_s, h.response_s, "
+             "h.takeover_steps, h.takeover_s, h.certainty FROM help_requests h "
+             "JOIN episodes e ON e.session_id = h.session_id AND e.episode_index = h.episode_index "
+             "AND e.attempt = h.attempt JOIN sessions s ON s.session_id = h.session_id WHERE 1 = 1")
+        args: list = []
+        q += _filters("h.session_id", session_id, participant, protocol, sessions, args)
+        q += " ORDER BY s.started_at, h.episode_index, h.attempt, h.request"
+        columns = [c for c in REQUEST_COLUMNS if c not in _TIME_COLUMNS.values()]
+        return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
+
+    @property
+    def _fleet_columns(self) -> str:
+        """The session's fleet and robot: a recording from before fleets is one robot's, robot 1."""
+        return "s.fleet, s.robot" if self._has_fleet else "'', 1"
 
     def close(self) -> None:
         with self._lock:
@@ -403,12 +500,20 @@ def steps_csv(rows: list[dict]) -> str:
     return _csv(rows, STEP_COLUMNS)
 
 
+def requests_csv(rows: list[dict]) -> str:
+    return _csv(rows, REQUEST_COLUMNS)
+
+
 def export_csv(db_path: str | Path, out: str | Path, session_id: str | None = None, participant: str | None = None,
-               protocol: str | None = None, per_step: bool = False) -> int:
-    """``askhelp export``: write the per-episode (or per-step) CSV; returns the row count."""
+               protocol: str | None = None, per_step: bool = False, per_request: bool = False) -> int:
+    """``askhelp export``: write the per-episode (or per-step, or per-help-request) CSV;
+    returns the row count."""
     store = SessionStore.open_readonly(db_path)
     try:
-        if per_step:
+        if per_request:
+            rows = store.request_rows(session_id, participant, protocol)
+            text = requests_csv(rows)
+        elif per_step:
             rows = store.step_rows(session_id, participant, protocol)
             text = steps_csv(rows)
         else:
