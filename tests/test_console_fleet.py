@@ -17,9 +17,9 @@ from app.console.session import new_fleet, plain_plan
 from app.console.session_state import SessionNotRunning, SessionState
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
-from app.sim.config import Action
 from app.fleet import MAX_ROBOTS, deal
 from app.scenarios.bundled import pooled_episodes
+from app.sim.config import Action
 from app.studies.protocol import StudyError, load_protocol
 from tests.console_harness import EXAMPLE
 
@@ -197,7 +197,7 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
     """Acceptance: ``--robots 3``; robots ask at once; the operator serves the waiting ones
     from the keyboard in queue order (Tab); a waiting robot does not move; before Start
     every view is its robot's start view with a grey border and "ready"."""
-    from tests.console_harness import border_color, browser, console
+    from tests.console_harness import browser, console
 
     with console(tmp_path, gate="always", episodes=6, step_rate=4, extra=["--robots", "3"]) as c, \
             browser() as b:

@@ -25,8 +25,16 @@ from pydantic import BaseModel, ConfigDict, Field
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from app.console import keymap
-from app.console.api_models import (ERRORS, STATE, ActionReceipt, CSVResponse, HandBackReceipt, Health, TakeBody,
-                                    csv_response)
+from app.console.api_models import (
+    ERRORS,
+    STATE,
+    ActionReceipt,
+    CSVResponse,
+    HandBackReceipt,
+    Health,
+    TakeBody,
+    csv_response,
+)
 from app.console.context import ConsoleContext
 from app.console.desk import NobodyWaiting, NoSuchRobot
 from app.console.help_request import ActionTicket, NotInHelpMode
