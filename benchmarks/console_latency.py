@@ -17,6 +17,14 @@
 
 Writes ``benchmarks/results/console_latency.json``.
 Run: ``python benchmarks/console_latency.py [--trials 60]``.
+
+With ``--robots N`` (N >= 2) it measures a fleet instead, in one run: ``askhelp console``
+under a protocol with N robots, robot 1 asking at every step (the expert, ``always``)
+while the other N - 1 drive themselves (``never``, at the console's 4 steps/s, episode
+after episode); key press -> new frame of the large view (the driven robot), paced as
+above; the frames per second each driving robot's tile shows meanwhile; and, in the
+same run, the single-robot paced measurement beside it. Writes
+``benchmarks/results/console_latency_fleet.json``.
 """
 
 from __future__ import annotations
@@ -37,6 +45,7 @@ from app.studies.aids import OperatorAids  # noqa: E402
 from tests.console_harness import EXAMPLE, browser, console, open_console_page  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "console_latency.json"
+FLEET_RESULTS = RESULTS.with_name("console_latency_fleet.json")
 
 OBSERVER = """
 window.__frames = [];
@@ -183,14 +192,98 @@ def driving_fps(seconds: float, tmp: Path) -> float:
         return (n1 - n0) / (time.time() - t0)
 
 
+# -- a fleet ---------------------------------------------------------------------------------
+
+FLEET_OBSERVER = """
+window.__frames = [];
+window.__tiles = {};
+const large = document.querySelector('img[data-askhelp-view="large"]');
+new MutationObserver(() => window.__frames.push(performance.now()))
+    .observe(large, {attributes: true, attributeFilter: ['src']});
+for (const img of document.querySelectorAll('img[data-askhelp-tile]')) {
+  const k = img.dataset.askhelpTile;
+  window.__tiles[k] = [];
+  new MutationObserver(() => window.__tiles[k].push(performance.now()))
+      .observe(img, {attributes: true, attributeFilter: ['src']});
+}
+"""
+
+
+def _fleet_protocol(tmp: Path, robots: int) -> Path:
+    """Robot 1 asks at every step; the others drive themselves: one condition per robot and
+    as many blocks as fit, so that round-robin dealing gives robot k the k-th condition of
+    every block, and the drivers have episodes for minutes."""
+    conditions = "".join(f"  - {{name: {name}, gate: {gate}, agent: expert}}\n"
+                         for name, gate in [("asks", "always")] + [(f"drives{k}", "never") for k in range(2, robots + 1)])
+    path = tmp / "fleet.yaml"
+    path.write_text(f"format: askhelp-study/1\nname: fleet-latency\nscenario: {EXAMPLE}\n"
+                    f"episodes: [small-flat/002]\nconditions:\n{conditions}blocks: 20\norder: fixed\n"
+                    f"robots: {robots}\n")
+    return path
+
+
+def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> dict:
+    """Paced key-to-frame latency of the driven robot while the others drive, and each
+    driving robot's tile frames per second over the same time."""
+    import random
+
+    rng = random.Random(seed)
+    out = []
+    with console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots)), "--participant", "p1"]) \
+            as c, browser() as b:
+        page = b.new_page(viewport={"width": 1280, "height": 800})
+        page.goto(c.url + "/")
+        page.wait_for_function(f"document.querySelectorAll('img[data-askhelp-tile]').length === {robots}",
+                               timeout=30000)
+        c.post("/api/session/start")
+        c.wait_for(lambda s: s.get("driven") == 1 and s.get("help_requested"), what="robot 1 asking")
+        page.wait_for_function("window.askhelpState.driven === 1 && window.askhelpState.help_requested === true")
+        page.evaluate(FLEET_OBSERVER)
+        t0 = page.evaluate("performance.now()")
+        for k in range(trials + WARM_UP):
+            lat = _press(page, rng.choice(KEYS))
+            if k >= WARM_UP and lat is not None:
+                out.append(lat)
+            if gap_ms:
+                page.wait_for_timeout(gap_ms)
+        t1 = page.evaluate("performance.now()")
+        tiles = page.evaluate("window.__tiles")
+        st = c.state()
+        assert all(r["status"] == "running" for r in st["robots"]), st["robots"]
+    fps = {k: round(len([t for t in v if t0 <= t <= t1]) / ((t1 - t0) / 1000), 2) for k, v in tiles.items()
+           if k != "1"}
+    return {"key_to_frame_ms": {**_stats(out), "gap_ms": gap_ms}, "tile_frames_per_s_while_driving": fps,
+            "seconds": round((t1 - t0) / 1000, 1)}
+
+
+def fleet_main(args) -> None:
+    with tempfile.TemporaryDirectory() as d:
+        fleet = fleet_key_to_frame(args.robots, args.trials, Path(d), args.gap_ms)
+        single = key_to_frame(args.trials, Path(d), args.gap_ms)
+    extra = (f" --trials {args.trials}" if args.trials != 60 else "") + (
+        f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "")
+    res = {"command": f"python benchmarks/console_latency.py --robots {args.robots}" + extra,
+           "robots": args.robots, "step_rate_hz": 4.0,
+           "fleet": fleet, "single_robot_key_to_frame_ms": {**_stats(single), "gap_ms": args.gap_ms}}
+    out = args.out or FLEET_RESULTS
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(res, indent=2) + "\n")
+    print(json.dumps(res, indent=2))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=60)
     ap.add_argument("--gap-ms", type=int, default=250, help="operator pace: ms from a frame to the next press")
     ap.add_argument("--aids-trials", type=int, default=300,
                     help="trials per configuration for aids on against off (a few-percent difference needs many)")
-    ap.add_argument("--out", type=Path, default=RESULTS)
+    ap.add_argument("--robots", type=int, default=1, help="N >= 2: measure a fleet of N robots (see above)")
+    ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
+    if args.robots > 1:
+        fleet_main(args)
+        return
+    args.out = args.out or RESULTS
     with tempfile.TemporaryDirectory() as d:
         paced = key_to_frame(args.trials, Path(d), args.gap_ms)
         back_to_back = key_to_frame(args.trials, Path(d), 0)

@@ -378,7 +378,7 @@ class _FakeRobot:
 
     def add_listener(self, fn) -> None: ...
 
-    def attend(self, attended: bool) -> None:
+    def attend(self, attended: bool, large: bool | None = None) -> None:
         self.attended = attended
 
 
@@ -482,3 +482,21 @@ def test_resume_continues_every_unfinished_robot_of_the_fleet(store):
         store.end_session(r.session_id, "finished")
     with pytest.raises(SessionNotRunning):
         new_fleet(ConsoleOptions(resume=done.session_id), store)
+
+
+def test_a_robot_only_a_tile_shows_renders_small_and_a_taken_one_full_size(store):
+    opts = ConsoleOptions(scenario=EXAMPLE, agent="expert", gate="always", episodes=2, robots=2)
+    desk = OperatorDesk(new_fleet(opts, store).robots)
+    try:
+        desk.start()
+        _until(lambda: desk.driven is not None and len(desk.waiting()) == 1, what="one robot waiting")
+        on, waiting = desk.driven, desk.waiting()[0]
+        _until(lambda: waiting.camera.shown_small, what="the waiting robot's frame at the tile's size")
+        assert not on.camera.shown_small and waiting.camera.tile()[1].shape[:2] == (144, 192)
+        assert waiting.frame()[1].shape == on.frame()[1].shape  # the large view's size either way
+        desk.take()
+        assert desk.driven is waiting
+        _until(lambda: not waiting.camera.shown_small, what="the taken robot's frame at full size")
+        assert waiting.state()["steps"] == 0  # shown again, not moved
+    finally:
+        desk.close()

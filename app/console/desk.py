@@ -300,10 +300,12 @@ class OperatorDesk:
             self._attend()
 
     def _attend(self) -> None:
+        """Tell every robot whether the operator is on it, and whether the large view shows it."""
         with self._lock:
             robots, driven = list(self._robots), self._driven
+        shown = driven or robots[0]
         for robot in robots:
-            robot.attend(robot is driven)
+            robot.attend(robot is driven, large=robot is shown)
 
     def submit_action(self, action: Action | str | int) -> ActionTicket:
         """The operator's action, for the robot they drive. Refused (NotInHelpMode) while

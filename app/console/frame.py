@@ -76,10 +76,13 @@ class Dial:
         return -math.sin(angle_rad), -math.cos(angle_rad)
 
 
-def render_view(sim: Simulator, pose: tuple[float, float, float], settings: FrameSettings) -> np.ndarray:
-    """The simulator's view at ``pose`` at the render size, before :func:`decorate`
-    scales it up: the live console and a replay render their frames alike."""
-    return sim.render(settings.render_width, settings.render_height, pose=pose)
+def render_view(sim: Simulator, pose: tuple[float, float, float], settings: FrameSettings,
+                size: tuple[int, int] | None = None) -> np.ndarray:
+    """The simulator's view at ``pose`` at the render size (or ``size``, width and height),
+    before :func:`decorate` scales it up: the live console and a replay render their
+    frames alike."""
+    width, height = size or (settings.render_width, settings.render_height)
+    return sim.render(width, height, pose=pose)
 
 
 def decorate(frame: np.ndarray, mode: FrameMode, settings: FrameSettings,

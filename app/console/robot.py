@@ -149,12 +149,16 @@ class Robot:
             self._help_line = line
             self._cv.notify_all()
 
-    def attend(self, attended: bool) -> None:
+    def attend(self, attended: bool, large: bool | None = None) -> None:
         """The operator came to this robot (True) or went to another (False): its wait
-        clock stops or runs, and an input sent before the operator moved on is dropped."""
+        clock stops or runs, and an input sent before the operator moved on is dropped.
+        ``large``: whether the page's large view shows it (default: when attended);
+        a robot only the page's tiles show renders its frames at the tile's size."""
+        large = attended if large is None else large
         with self._cv:
-            if attended != self._help.attended:
+            if attended != self._help.attended or large == self.camera.small:
                 self._help.attend(attended)
+                self.camera.small = not large
                 self._cv.notify_all()
 
     def help_line_changed(self) -> None:
@@ -530,6 +534,13 @@ class Robot:
                     self._help.hold(True)
                     self._cv.notify_all()
                     break
+                if not self.camera.small and self.camera.shown_small:  # the large view shows it now: full size
+                    self._cv.release()
+                    try:
+                        self._publish(True)
+                    finally:
+                        self._cv.acquire()
+                    continue
                 grace = self._published_at + _RENDER_AHEAD_AFTER_S - time.monotonic()
                 # Only the robot the operator is on renders ahead: one in a fleet's queue
                 # would take the CPU from the frames the operator is waiting for.
