@@ -508,6 +508,68 @@ def table2(
     typer.echo(json.dumps(result["families"], indent=2))
 
 
+@app.command("fleet-sim")
+def fleet_sim(
+    robots: str = typer.Option("1,2,4,8", help="fleet sizes to simulate, comma-separated"),
+    split: str = typer.Option("val", help="bundled split"),
+    gate: list[str] = typer.Option(["default"], help="a gate (per-step help) or default (the console's gate with its "
+                                                     "takeovers); repeatable: one row per gate and fleet size"),
+    agent: str = typer.Option("nav", help="who drives autonomously"),
+    episodes: int = typer.Option(200, min=1, help="episodes, dealt out round-robin among the robots"),
+    seed: int = typer.Option(0),
+    workers: int = typer.Option(2, min=1, help="processes to play the episodes in"),
+    out: Path = typer.Option(Path("results"), help="folder for fleet.csv, fleet.png and fleet-runs/ (the episodes)"),
+    step_rate: float = typer.Option(4.0, min=0.01, help="autonomous steps per second (the console's default)"),
+    t_switch: Optional[float] = typer.Option(None, min=0, help="seconds per handover (default: the operator-time "
+                                                               "model's T_switch)"),
+    t_action: Optional[float] = typer.Option(None, min=0, help="seconds per helper action (default: T_action)"),
+) -> None:
+    """N robots and one simulated operator (the expert, paying T_switch per handover and
+    T_action per action; requests queue while it is busy) in simulated time: successes per
+    operator-hour, robot time spent waiting, queue waits, per fleet size."""
+    from app.console.settings import default_policies
+    from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, saturation
+    from app.fleet import MAX_ROBOTS
+    from app.metrics import OPERATOR, OperatorModel
+
+    try:
+        sizes = sorted({int(k) for k in robots.split(",") if k.strip()})
+    except ValueError:
+        _fail(f"--robots wants whole numbers separated by commas, got {robots!r}")
+    if not sizes or not all(1 <= k <= 64 for k in sizes):
+        _fail(f"--robots: fleet sizes from 1 to 64 (the console itself serves up to {MAX_ROBOTS})")
+    runs = []
+    for spec in gate:
+        if spec == "default":
+            _, g, takeover = default_policies()
+            runs.append(GateRun(g, takeover, f"default ({g}, {takeover})"))
+        else:
+            runs.append(GateRun(spec))
+    times = FleetTimes(1.0 / step_rate, OperatorModel(OPERATOR.t_switch_s if t_switch is None else t_switch,
+                                                      OPERATOR.t_action_s if t_action is None else t_action))
+    try:
+        from app.agents import build_agent
+        from app.gates import build_gate
+
+        build_agent(agent, SimConfig())
+        for r in runs:
+            build_gate(r.gate, SimConfig())
+        rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
+    except (ScenarioError, ValueError) as exc:
+        _fail(str(exc))
+    shown = ["gate", "robots", "success_rate", "successes_per_operator_hour", "robot_time_waiting_fraction",
+             "mean_wait_s", "p95_wait_s", "operator_busy_fraction"]
+    typer.echo("| " + " | ".join(shown) + " |")
+    typer.echo("|" + "---|" * len(shown))
+    for r in rows:
+        typer.echo("| " + " | ".join(f"{r[k]:.3f}" if isinstance(r[k], float) else str(r[k]) for k in shown) + " |")
+    for r in runs:
+        n = saturation(rows, r.label)
+        typer.echo(f"{r.label}: successes per operator-hour " +
+                   (f"stop growing (by 5 % or more) past {n} robot(s)" if n else "still grow at the largest fleet"))
+    typer.echo(f"wrote {out / 'fleet.csv'} and {out / 'fleet.png'}")
+
+
 def main() -> None:
     app()
 

@@ -38,6 +38,8 @@ class RunSpec:
     config: SimConfig = SimConfig()
     takeover: TakeoverConfig = TakeoverConfig()
     """Per-step help (the paper's, the default) or sustained takeovers."""
+    keep_trajectory: bool = False
+    """Keep each record's per-step trajectory (who acted at every step: the fleet simulation needs it)."""
 
 
 # One environment and one set of policies per process, reused across episodes.
@@ -60,7 +62,7 @@ def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
     if parts["env"] is None:
         parts["env"] = PointNavEnv([episode], spec.config)
     return run_episode(parts["env"], episode, seed, parts["agent"], parts["gate"], parts["helper"],
-                       takeover=spec.takeover)
+                       keep_trajectory=spec.keep_trajectory, takeover=spec.takeover)
 
 
 def _run_star(args: tuple[Episode, int, RunSpec]) -> EpisodeRecord:

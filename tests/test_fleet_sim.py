@@ -1,0 +1,70 @@
+"""The fleet simulation: N robots and one simulated operator in simulated time, its queue
+worked out by hand on a small case, and the command's smoke run (deterministic for a seed)."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+
+import pytest
+
+from app.experiments.fleet_sim import COLUMNS, EpisodeOutline, FleetTimes, saturation, simulate
+from app.metrics import OperatorModel
+from app.records import EpisodeRecord, StepRecord
+
+TIMES = FleetTimes(step_s=1.0, operator=OperatorModel(t_switch_s=2.0, t_action_s=1.0))
+A = EpisodeOutline("a", True, (2, 3, 1))  # drives 2 steps, the helper acts 3 times, drives 1
+B = EpisodeOutline("b", False, (2, 1))
+
+
+def test_an_outline_is_the_episodes_runs_of_robot_and_helper_steps():
+    actors = ["human", "human", "agent", "agent", "agent", "human", "agent"]
+    rec = EpisodeRecord("x", "s", "val", 0, "nav", "g", "expert", success=True,
+                        trajectory=[StepRecord(k + 1, 0, 0, 0, "move_forward", a, a == "human", False, 1.0, 0.0)
+                                    for k, a in enumerate(actors)])
+    out = EpisodeOutline.of(rec)
+    assert out.runs == (0, 2, 3, 1, 1) and out.success
+    assert list(out.segments()) == [("help", 2), ("drive", 3), ("help", 1), ("drive", 1)]
+
+
+def test_two_robots_asking_at_once_are_served_oldest_first_and_the_second_waits():
+    two = simulate([A, B], 2, TIMES)
+    # Both ask at t = 2. Robot 1 first: 2 s switch + 3 actions, until 7, then drives to 8.
+    # Robot 2 waits 5 s, is served 7-10 (switch + 1 action) and is done at 10.
+    assert two.waits == (0.0, 5.0) and two.shift_s == 10.0 and two.operator_busy_s == 8.0
+    row = two.row()
+    assert row["robot_time_waiting_fraction"] == pytest.approx(5 / 18)
+    assert row["successes_per_operator_hour"] == pytest.approx(1 / (10 / 3600))
+    assert row["mean_wait_s"] == 2.5 and row["operator_busy_fraction"] == 0.8
+    one = simulate([A, B], 1, TIMES)  # one robot plays both: nobody ever waits
+    assert one.waits == (0.0, 0.0) and one.shift_s == 13.0 and one.successes == two.successes == 1
+    with pytest.raises(ValueError):
+        simulate([A, B], 3, TIMES)  # a robot without an episode
+
+
+def test_saturation_names_the_fleet_size_past_which_the_operators_hour_stops_stretching():
+    rows = [{"gate": "g", "robots": n, "successes_per_operator_hour": v} for n, v in ((1, 10), (2, 19), (4, 19.5))]
+    assert saturation(rows, "g") == 2
+    assert saturation(rows[:2], "g") is None
+
+
+def test_fleet_sim_command_writes_the_table_and_plot_the_same_for_a_seed(tmp_path, repo_root):
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"run{k}"
+        res = subprocess.run([sys.executable, "-m", "app.cli", "fleet-sim", "--robots", "1,2,4", "--split", "val",
+                              "--agent", "expert", "--gate", "random:0.3", "--gate", "always", "--episodes", "5",
+                              "--seed", "3", "--workers", "1", "--out", str(out)],
+                             capture_output=True, text=True, timeout=600, cwd=repo_root)
+        assert res.returncode == 0, res.stderr
+        assert "successes per operator-hour" in res.stdout
+        outs.append(out)
+    first = (outs[0] / "fleet.csv").read_text()
+    assert first == (outs[1] / "fleet.csv").read_text()
+    rows = list(csv.DictReader(first.splitlines()))
+    assert list(rows[0]) == COLUMNS and [(r["gate"], r["robots"]) for r in rows] == [
+        (g, n) for g in ("random:0.3", "always") for n in ("1", "2", "4")]
+    assert {r["successes"] for r in rows if r["gate"] == "always"} == {"5"}  # the expert always helping succeeds
+    assert all(float(r["mean_wait_s"]) == 0 for r in rows if r["robots"] == "1")
+    assert (outs[0] / "fleet.png").stat().st_size > 1000 and list((outs[0] / "fleet-runs").glob("*.json"))
