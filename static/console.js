@@ -128,7 +128,8 @@
     tiles.hidden = !robots.length;
     document.body.dataset.askhelpFleet = robots.length ? String(robots.length) : "";
     const key = robots.map((r) => `${+r.robot}:${r.session_id}`).join(",");
-    if (key !== tileKey) {
+    const rebuilt = key !== tileKey;
+    if (rebuilt) {
       tileKey = key;
       tiles.replaceChildren();
       for (const r of robots) {
@@ -146,7 +147,11 @@
       }
     }
     for (const r of robots) captionTile(r);
-    placeImages();
+    // Placing reads the layout: only when the tiles were rebuilt or an image is not placed yet
+    // (viser's new images are placed by the observer below, a resize or a scroll by theirs).
+    if (rebuilt || document.querySelector('img[src^="blob:"]:not([data-askhelp-view]):not([data-askhelp-tile])')) {
+      placeImages();
+    }
   }
   function waitedSeconds(r) {
     if (!r.waiting || typeof r.waiting_since !== "number") return null;

@@ -224,8 +224,16 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Fleet] |
 
         async def push() -> None:
             nonlocal last
+            seen, built = -1, 0.0
             while True:
-                st = ctx.desk.state()
+                # Built only after the desk changed (and twice a second regardless), in a
+                # worker thread: a robot busy beginning its next episode holds its lock for
+                # a while, and the operator's input must not wait behind that.
+                if ctx.desk.version == seen and time.monotonic() - built < 0.5:
+                    await asyncio.sleep(0.02)
+                    continue
+                seen, built = ctx.desk.version, time.monotonic()
+                st = await asyncio.to_thread(ctx.desk.state)
                 st["may_drive"] = may_drive
                 text = json.dumps(st)
                 if text != last:

@@ -76,6 +76,9 @@ class OperatorDesk:
         client driving through the REST API alone never needs one, so a robot only
         pauses for a missing operator once one has been there."""
         self._listeners = Listeners("operator desk")
+        self.version = 0
+        """Counts the changes the desk's listeners were told of: what the page is shown
+        has not changed while it stays the same (a robot's clock aside)."""
         for robot in self._robots:
             self._take_on(robot)
         self._settle()
@@ -141,7 +144,7 @@ class OperatorDesk:
         for r in old:
             r.remove_listener(self._robot_changed)
             r.close()
-        self._listeners.notify()
+        self._changed()
 
     def close(self) -> None:
         for robot in self.robots:
@@ -154,6 +157,10 @@ class OperatorDesk:
     def _robot_changed(self) -> None:
         """A robot's new frame or state: the operator may now have a robot to take."""
         self._settle()
+        self._changed()
+
+    def _changed(self) -> None:
+        self.version += 1
         self._listeners.notify()
 
     # -- the fleet's controls (the page's buttons act on every robot) --------------------
@@ -183,6 +190,7 @@ class OperatorDesk:
     def set_step_rate(self, hz: float) -> None:
         for robot in self.robots:
             robot.set_step_rate(hz)
+        self._changed()
 
     def skip(self) -> None:
         """End the episode of the robot the operator's page shows (the others go on)."""
@@ -206,12 +214,14 @@ class OperatorDesk:
             self._page_seen = True
         for robot in self.robots:
             robot.resume(only_after=OPERATOR_LEFT)
+        self._changed()
 
     def operator_left(self) -> None:
         with self._lock:
             self._pages = max(0, self._pages - 1)
         for robot in self.robots:
             robot.help_line_changed()
+        self._changed()
 
     def unavailable(self) -> str | None:
         """The robots' :class:`~app.console.robot.HelpLine`: whether the operator is there."""
@@ -282,7 +292,7 @@ class OperatorDesk:
             with self._lock:
                 self._driven = target
             self._attend()
-        self._listeners.notify()
+        self._changed()
         return target
 
     def _settle(self) -> None:

@@ -155,6 +155,8 @@ class Robot:
         ``large``: whether the page's large view shows it (default: when attended);
         a robot only the page's tiles show renders its frames at the tile's size."""
         large = attended if large is None else large
+        if attended == self._help.attended and large != self.camera.small:
+            return  # nothing changes (the desk says so after every frame): no need to wait for the lock
         with self._cv:
             if attended != self._help.attended or large == self.camera.small:
                 self._help.attend(attended)

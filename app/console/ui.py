@@ -71,6 +71,7 @@ class ConsoleUI:
         self._lock = threading.Lock()
         self._shown_frame: tuple[str, int] | None = None
         self._shown_hud = ""
+        self._hud_key: tuple | None = None
         self._tiles: list[tuple[str, viser.GuiImageHandle]] = []
         """A fleet's tile images, one per robot in order (none for a console of one),
         each with the session it shows. Created after the large view, so the page's
@@ -105,10 +106,16 @@ class ConsoleUI:
             if frame is not None and (robot.session_id, seq) != self._shown_frame:
                 self.image.image = frame
                 self._shown_frame = (robot.session_id, seq)
-            hud = _hud(desk.state())
-            if hud != self._shown_hud:
-                self.hud.content = hud
-                self._shown_hud = hud
+            # The HUD describes the shown robot and the queue: a robot only a tile shows
+            # moving changes neither, and the desk's state need not be built for it.
+            queue = tuple(r.number for r in desk.waiting())
+            key = (robot.session_id, seq, robot.status, robot.help_requested, queue, desk.operators)
+            if key != self._hud_key:
+                self._hud_key = key
+                hud = _hud(desk.state())
+                if hud != self._shown_hud:
+                    self.hud.content = hud
+                    self._shown_hud = hud
             # Send now rather than at the end of viser's ~16 ms batching window.
             self.server.flush()
 
