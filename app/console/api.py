@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import json
 import secrets
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, Literal
@@ -24,14 +25,25 @@ from pydantic import BaseModel, ConfigDict, Field
 from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from app.console import keymap
-from app.console.api_models import ERRORS, STATE, ActionReceipt, CSVResponse, HandBackReceipt, Health, csv_response
+from app.console.api_models import (
+    ERRORS,
+    STATE,
+    ActionReceipt,
+    CSVResponse,
+    HandBackReceipt,
+    Health,
+    TakeBody,
+    csv_response,
+)
 from app.console.context import ConsoleContext
+from app.console.desk import NobodyWaiting, NoSuchRobot
 from app.console.help_request import ActionTicket, NotInHelpMode
-from app.console.robot import Robot
+from app.console.session import Fleet
 from app.console.session_state import SessionNotRunning
 from app.console.settings import STEP_RATE
 from app.console.store import episodes_csv
 from app.console.web_guard import SAFE_METHODS
+from app.fleet import MAX_ROBOTS
 from app.resources import static_dir
 from app.sim.config import Action
 
@@ -54,7 +66,7 @@ class StepRateBody(BaseModel):
 ACTION_WAIT_S = 5.0
 
 
-def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] | None = None,
+def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Fleet] | None = None,
                studies: Path | None = None) -> FastAPI:
     """The routes. ``make_session(protocol_path, participant)`` lets the coordinator start
     participants' sessions; without it the coordinator routes are absent."""
@@ -103,8 +115,9 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
 
     @app.get("/api/health", response_model=Health)
     def health() -> dict:
-        robot = ctx.desk.robot
-        return {"status": "ok", "session": robot.session_id, "session_status": robot.status.value}
+        desk = ctx.desk
+        return {"status": "ok", "session": desk.shown().session_id, "session_status": desk.status.value,
+                "robots": len(desk.robots)}
 
     @app.get("/api/state", **STATE)
     def state() -> dict:
@@ -113,35 +126,37 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
     @app.post("/api/session/start", **STATE, **drive,
               responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
     def start() -> dict:
+        """Starts every robot of the console (a fleet of one: its session)."""
         try:
-            ctx.desk.robot.start()
+            ctx.desk.start()
         except SessionNotRunning as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
         return ctx.desk.state()
 
     @app.post("/api/session/pause", **STATE, responses=guarded, **drive)
     def pause() -> dict:
-        ctx.desk.robot.pause()
+        ctx.desk.pause()
         return ctx.desk.state()
 
     @app.post("/api/session/resume", **STATE, responses=guarded, **drive)
     def resume() -> dict:
-        ctx.desk.robot.resume()
+        ctx.desk.resume()
         return ctx.desk.state()
 
     @app.post("/api/session/skip", **STATE, responses=guarded, **drive)
     def skip() -> dict:
-        ctx.desk.robot.skip()
+        """Ends the episode of the robot the page shows (the others go on)."""
+        ctx.desk.skip()
         return ctx.desk.state()
 
     @app.post("/api/session/stop", **STATE, responses=guarded, **drive)
     def stop() -> dict:
-        ctx.desk.robot.stop()
+        ctx.desk.stop()
         return ctx.desk.state()
 
     @app.put("/api/session/step-rate", **STATE, responses={**guarded, **ERRORS(400)}, **drive)
     def step_rate(body: StepRateBody) -> dict:
-        ctx.desk.robot.set_step_rate(body.hz)
+        ctx.desk.set_step_rate(body.hz)
         return ctx.desk.state()
 
     @app.post("/api/action", response_model=ActionReceipt, **drive,
@@ -156,6 +171,20 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
         ticket.done.wait(ACTION_WAIT_S)
         return _receipt(ticket)
 
+    @app.post("/api/desk/take", **STATE, **drive,
+              responses={**guarded, **ERRORS(400, 404, 409, e404="no robot with that number",
+                                             e409="no robot is waiting for help")})
+    def take(body: TakeBody) -> dict:
+        """The operator moves to a robot: the one named, or the next in the help queue (the
+        page's Tab). The robot left, if it still asks, goes to the back of the queue."""
+        try:
+            ctx.desk.take(body.robot)
+        except NoSuchRobot as exc:
+            raise HTTPException(status_code=404, detail=str(exc)) from None
+        except NobodyWaiting as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        return ctx.desk.state()
+
     @app.post("/api/hand-back", response_model=HandBackReceipt, **drive,
               responses={**guarded, **ERRORS(409, e409="no takeover is open, or it is shorter than its minimum")})
     def hand_back() -> HandBackReceipt:
@@ -167,13 +196,14 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
 
     @app.get("/api/episodes", response_model=list[dict[str, Any]])
     def episodes() -> list[dict]:
-        return ctx.store.episodes(ctx.desk.robot.session_id)
+        """The ended episodes of every robot of the console, robot by robot."""
+        return ctx.store.episodes(sessions=ctx.desk.session_ids)
 
     @app.get("/api/episodes.csv", response_class=CSVResponse)
     def episodes_csv_route() -> CSVResponse:
-        """The session's per-episode CSV, the same file ``askhelp export`` writes."""
-        session_id = ctx.desk.robot.session_id
-        return csv_response(episodes_csv(ctx.store.episodes(session_id)), f"askhelp-{session_id}.csv")
+        """The per-episode CSV of every robot's session, the same file ``askhelp export`` writes."""
+        sessions = ctx.desk.session_ids
+        return csv_response(episodes_csv(ctx.store.episodes(sessions=sessions)), f"askhelp-{sessions[0]}.csv")
 
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     def page() -> HTMLResponse:
@@ -194,12 +224,22 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
 
         async def push() -> None:
             nonlocal last
+            seen, built = -1, 0.0
             while True:
-                st = ctx.desk.state()
+                # Built only after the desk changed (and twice a second regardless), in a
+                # worker thread: a robot busy beginning its next episode holds its lock for
+                # a while, and the operator's input must not wait behind that.
+                if ctx.desk.version == seen and time.monotonic() - built < 0.5:
+                    await asyncio.sleep(0.02)
+                    continue
+                seen, built = ctx.desk.version, time.monotonic()
+                st = await asyncio.to_thread(ctx.desk.state)
                 st["may_drive"] = may_drive
                 text = json.dumps(st)
                 if text != last:
-                    await socket.send_text(text)
+                    # The server's clock rides along, outside the comparison: the page
+                    # counts a robot's waiting time from ``waiting_since`` with it.
+                    await socket.send_text(f'{text[:-1]}, "sent_at": {time.time():.3f}}}')
                     last = text
                 await asyncio.sleep(0.02)
 
@@ -224,11 +264,14 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
                 except (ValueError, AttributeError, RecursionError):
                     await socket.send_text(json.dumps({"type": "error", "detail": "malformed message"}))
                     continue
-                if kind not in ("action", "hand_back"):
+                if kind not in ("action", "hand_back", "take"):
                     await socket.send_text(json.dumps({"type": "error", "detail": f"unknown message type {kind!r}"}))
                     continue
                 if not may_drive:
                     await socket.send_text(json.dumps({"type": "error", "detail": "watching only: no token"}))
+                    continue
+                if kind == "take":
+                    await socket.send_text(json.dumps(_take(ctx, msg.get("robot"))))
                     continue
                 if kind == "hand_back":
                     why = ctx.desk.hand_back()
@@ -253,6 +296,17 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Robot] |
                 ctx.desk.operator_left()
 
     return app
+
+
+def _take(ctx: ConsoleContext, robot: object) -> dict:
+    """The WebSocket's ``{"type": "take", "robot": N}`` (``robot`` left out: the next in the queue)."""
+    if robot is not None and (type(robot) is not int or not 1 <= robot <= MAX_ROBOTS):
+        return {"type": "error", "detail": f"robot must be a whole number from 1 to {MAX_ROBOTS}"}
+    try:
+        taken = ctx.desk.take(robot)
+    except (NoSuchRobot, NobodyWaiting) as exc:
+        return {"type": "ignored", "detail": str(exc)}
+    return {"type": "taken", "robot": taken.number}
 
 
 def token_matches(given: str | None, token: str) -> bool:

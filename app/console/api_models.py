@@ -6,10 +6,12 @@ and content type a route can answer is listed here once and attached to the rout
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any
 
 from fastapi.responses import Response
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+
+from app.fleet import MAX_ROBOTS
 
 
 class ActionReceipt(BaseModel):
@@ -19,14 +21,54 @@ class ActionReceipt(BaseModel):
     detail: str = ""
 
 
+def _whole_number(value: Any) -> Any:
+    """JSON's integers: 5 and 5.0 (JSON Schema counts both), never true or "5"."""
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    return value
+
+
+class TakeBody(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)  # no true-as-1, no "5"
+    robot: Annotated[int, Field(ge=1, le=MAX_ROBOTS), BeforeValidator(_whole_number)] | None = Field(
+        None, description="the robot to drive; left out: the next robot in the help queue")
+
+
 class HandBackReceipt(BaseModel):
     handed_back: bool = Field(description="the takeover ends before the next step; the robot drives it")
 
 
 class Health(BaseModel):
     status: str
-    session: str
-    session_status: str
+    session: str = Field(description="the session of the robot the operator's page shows")
+    session_status: str = Field(description="idle, running, paused, finished or stopped: the console's, over "
+                                            "every robot")
+    robots: int = Field(description="robots the console serves (each its own session)")
+
+
+class RobotTile(BaseModel):
+    """One robot of the console, as its tile on the operator's page shows it."""
+
+    model_config = ConfigDict(extra="allow")
+    robot: int = Field(description="the robot's number, from 1")
+    session_id: str
+    status: str = Field(description="idle, running, paused, finished or stopped")
+    pause_reason: str | None = None
+    mode: str = Field(description="help or autonomous")
+    help_requested: bool
+    episode_number: int
+    episodes_total: int
+    episode_id: str | None = None
+    distance_to_goal: float | None = Field(None, description="metres, from the robot's GPS+compass sensor")
+    steps: int | None = None
+    frame_seq: int
+    error: str | None = None
+    waiting: bool = Field(description="asking while the operator is on another robot: it stands still in the "
+                                      "help queue")
+    waiting_since: float | None = Field(None, description="when its current wait began, epoch seconds")
+    certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request "
+                                                      "began, for gates that have one")
+    driven: bool = Field(description="the operator is on this robot")
 
 
 class ConsoleState(BaseModel):
@@ -68,6 +110,18 @@ class ConsoleState(BaseModel):
     steps: int | None = None
     human_steps: int | None = None
     interaction_rate: float | None = None
+    robot: int = Field(description="the number (1, 2, ...) of the robot these fields describe: the one the "
+                                   "operator's page shows")
+    fleet_status: str = Field(description="idle, running, paused, finished or stopped, over every robot")
+    robots: list[RobotTile] = Field(description="every robot of the console, in order (one for a console of one)")
+    waiting: bool = Field(description="this robot asks while the operator is on another one")
+    waiting_since: float | None = Field(None, description="when its current wait began, epoch seconds")
+    certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request began")
+    driven: int | None = Field(None, description="the robot the operator is on (its input goes there); none in a "
+                                                 "fleet before a robot asked")
+    queue: list[int] = Field(description="the robots waiting for the operator, in queue order")
+    queue_order: str = Field(description="oldest (the robot waiting longest first) or uncertain (the lowest "
+                                         "certainty c_t first)")
 
 
 class CSVResponse(Response):

@@ -9,13 +9,16 @@ after a crash. The robot (:mod:`app.console.robot`) plays it; the operator desk
 from __future__ import annotations
 
 import json
+import uuid
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions, default_policies
 from app.console.store import SessionStore
+from app.fleet import deal
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
@@ -57,29 +60,71 @@ def resume_robot(store: SessionStore, session_id: str, **kwargs) -> Robot:
                      OperatorAids.model_validate(s["operator_aids"]) if "operator_aids" in s else OperatorAids.none())
             for s in specs]
     return Robot(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
-                 protocol=row["protocol"], resume=True, **kwargs)
+                 protocol=row["protocol"], resume=True, number=int(row.get("robot") or 1), fleet=row.get("fleet") or "",
+                 **kwargs)
 
 
-def new_robot(opts: ConsoleOptions, store: SessionStore) -> Robot:
-    """The session the options ask for: resumed from the recording, a participant's
-    session under a study protocol, or a plain run over a scenario."""
+@dataclass(frozen=True)
+class Fleet:
+    """The robots a console serves, and how their help queue is ordered."""
+
+    robots: list[Robot]
+    queue_order: str = "oldest"
+
+
+def resume_fleet(store: SessionStore, session_id: str, **kwargs) -> list[Robot]:
+    """The robots that continue ``session_id``'s fleet: every one of its sessions that is
+    not finished (a robot that finished its share stays done), each as :func:`resume_robot`."""
+    if store.session(session_id) is None:
+        raise SessionNotRunning(f"no session {session_id!r} in {store.path}")
+    unfinished = [row["session_id"] for row in store.fleet_sessions(session_id) if row["status"] != "finished"]
+    if not unfinished:
+        raise SessionNotRunning(f"session {session_id} is already finished")
+    made: list[Robot] = []
+    try:
+        for sid in unfinished:
+            made.append(resume_robot(store, sid, **kwargs))
+    except Exception:
+        for robot in made:
+            robot.close()
+        raise
+    return made
+
+
+def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
+    """The robots the options ask for, each with its own session: a fleet resumed from the
+    recording, a participant's under a study protocol (as many robots as it names), or
+    a plain run over a scenario (``--robots``, default 1). A plan is dealt out among
+    the robots round-robin (:func:`app.fleet.deal`)."""
     settings = RobotSettings(step_rate_hz=opts.step_rate_hz)
     if opts.resume:
         sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume
         if sid is None:
             raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
-        return resume_robot(store, sid, settings=settings)
+        return Fleet(resume_fleet(store, sid, settings=settings), opts.queue or "oldest")
+    fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
         if not opts.participant:
             raise StudyError("--protocol needs --participant")
         proto = load_protocol(opts.protocol)
-        return Robot(proto.plan(opts.participant), store, scenario=str(proto.scenario_path),
-                     settings=settings, participant=opts.participant, protocol=proto.name)
-    path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
-    agent, gate, takeover = default_policies()
-    if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
-        gate, takeover = opts.gate, "per-step"
-    plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
-                      opts.takeover or takeover)
-    return Robot(plan, store, scenario=str(Path(path).resolve()), settings=settings,
-                 participant=opts.participant or "")
+        plan, robots, queue = proto.plan(opts.participant), proto.model.robots, proto.model.queue
+        kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name}
+    else:
+        path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
+        agent, gate, takeover = default_policies()
+        if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
+            gate, takeover = opts.gate, "per-step"
+        plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
+                          opts.takeover or takeover)
+        robots, queue = opts.robots or 1, opts.queue or "oldest"
+        kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
+    shares = deal(plan, robots)
+    made: list[Robot] = []
+    try:
+        for k, share in enumerate(shares):
+            made.append(Robot(share, store, settings=settings, number=k + 1, fleet=fleet, **kwargs))
+    except Exception:
+        for robot in made:
+            robot.close()
+        raise
+    return Fleet(made, queue)
