@@ -23,8 +23,10 @@ under a protocol with N robots, robot 1 asking at every step (the expert, ``alwa
 while the other N - 1 drive themselves (``never``, at the console's 4 steps/s, episode
 after episode); key press -> new frame of the large view (the driven robot), paced as
 above; the frames per second each driving robot's tile shows meanwhile; and, in the
-same run, the single-robot paced measurement beside it. Writes
-``benchmarks/results/console_latency_fleet.json``.
+same run, the single-robot paced measurement beside it; with ``--baseline REV`` the
+single-robot console of that git revision too (a worktree of it, removed afterwards),
+interleaved with this version's, so "not worse than before" is measured, not remembered.
+Writes ``benchmarks/results/console_latency_fleet.json``.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import argparse
 import contextlib
 import json
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -42,7 +45,7 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from app.studies.aids import OperatorAids  # noqa: E402
-from tests.console_harness import EXAMPLE, browser, console, open_console_page  # noqa: E402
+from tests.console_harness import EXAMPLE, REPO, browser, console, open_console_page  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "console_latency.json"
 FLEET_RESULTS = RESULTS.with_name("console_latency_fleet.json")
@@ -87,12 +90,12 @@ def _press(page, key: str) -> float | None:
     return page.evaluate(f"window.__frames[{n}]") - t0
 
 
-def key_to_frame(trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> list[float]:
+def key_to_frame(trials: int, tmp: Path, gap_ms: int, seed: int = 0, repo: Path = REPO) -> list[float]:
     import random
 
     rng = random.Random(seed)
     out = []
-    with console(tmp, gate="always", episodes=50) as c, browser() as b:
+    with console(tmp, gate="always", episodes=50, repo=repo) as c, browser() as b:
         page = _help_page(b, c)
         for k in range(trials + WARM_UP):
             lat = _press(page, rng.choice(KEYS))
@@ -256,15 +259,49 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
             "seconds": round((t1 - t0) / 1000, 1)}
 
 
-def fleet_main(args) -> None:
+@contextlib.contextmanager
+def checkout(rev: str):
+    """A detached worktree of ``rev`` (the version to compare with), removed afterwards."""
     with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "baseline"
+        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "--quiet", str(path), rev], check=True)
+        try:
+            yield path
+        finally:
+            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(path)], check=True)
+
+
+def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Path | None) -> dict:
+    """The single-robot paced latency of this version and, with ``baseline``, of an older
+    checkout, in interleaved halves (this, older, older, this) so that the machine's load
+    falls on both alike."""
+    if baseline is None:
+        return {"single_robot_key_to_frame_ms": {**_stats(key_to_frame(trials, tmp, gap_ms)), "gap_ms": gap_ms}}
+    half = max(1, trials // 2)
+    now: list[float] = []
+    old: list[float] = []
+    for k, (repo, into) in enumerate([(REPO, now), (baseline, old), (baseline, old), (REPO, now)]):
+        into += key_to_frame(half, tmp, gap_ms, seed=k // 2, repo=repo)
+    a, b = _stats(now), _stats(old)
+    return {"single_robot_key_to_frame_ms": {**a, "gap_ms": gap_ms},
+            "single_robot_baseline_key_to_frame_ms": {**b, "gap_ms": gap_ms},
+            "single_robot_ratio_now_over_baseline": {"p50": round(a["p50"] / b["p50"], 3),
+                                                      "p95": round(a["p95"] / b["p95"], 3)}}
+
+
+def fleet_main(args) -> None:
+    with tempfile.TemporaryDirectory() as d, contextlib.ExitStack() as stack:
+        baseline = stack.enter_context(checkout(args.baseline)) if args.baseline else None
         fleet = fleet_key_to_frame(args.robots, args.trials, Path(d), args.gap_ms)
-        single = key_to_frame(args.trials, Path(d), args.gap_ms)
+        single = single_robot_side_by_side(args.trials, Path(d), args.gap_ms, baseline)
     extra = (f" --trials {args.trials}" if args.trials != 60 else "") + (
-        f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "")
+        f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "") + (
+        f" --baseline {args.baseline}" if args.baseline else "")
     res = {"command": f"python benchmarks/console_latency.py --robots {args.robots}" + extra,
-           "robots": args.robots, "step_rate_hz": 4.0,
-           "fleet": fleet, "single_robot_key_to_frame_ms": {**_stats(single), "gap_ms": args.gap_ms}}
+           "robots": args.robots, "step_rate_hz": 4.0, "fleet": fleet, **single}
+    if args.baseline:
+        res["baseline"] = {"rev": args.baseline, "commit": subprocess.run(
+            ["git", "-C", str(REPO), "rev-parse", args.baseline], capture_output=True, text=True, check=True).stdout.strip()}
     out = args.out or FLEET_RESULTS
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(res, indent=2) + "\n")
@@ -278,6 +315,8 @@ def main() -> None:
     ap.add_argument("--aids-trials", type=int, default=300,
                     help="trials per configuration for aids on against off (a few-percent difference needs many)")
     ap.add_argument("--robots", type=int, default=1, help="N >= 2: measure a fleet of N robots (see above)")
+    ap.add_argument("--baseline", default=None, metavar="REV",
+                    help="with --robots: also measure this git revision's single-robot console, side by side")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     if args.robots > 1:

@@ -62,9 +62,10 @@ class Console:
 @contextlib.contextmanager
 def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host: str = "127.0.0.1",
             step_rate: float = 4.0, episodes: int = 3, token: str | None = None, scenario: Path | None = EXAMPLE,
-            db: Path | None = None, extra: list[str] | None = None) -> Iterator[Console]:
+            db: Path | None = None, extra: list[str] | None = None, repo: Path = REPO) -> Iterator[Console]:
     """A console process. ``scenario=None`` (with ``extra`` such as ``--resume ID`` or
-    ``--protocol FILE --participant P``) leaves the session to those options."""
+    ``--protocol FILE --participant P``) leaves the session to those options. ``repo``: the
+    checkout whose code runs it (a benchmark's older version to compare with)."""
     port, vport = free_port(), free_port()
     db = db or tmp_path / f"console-{port}.db"
     cmd = [sys.executable, "-m", "app.cli", "console", "--host", host, "--port", str(port), "--viser-port", str(vport),
@@ -76,7 +77,8 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
     cmd += extra or []
     out = tmp_path / f"console-{port}.out"  # not .log: the console itself logs to <db>.log
     log = open(out, "w")
-    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+    env = None if repo == REPO else {**os.environ, "PYTHONPATH": str(repo)}
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=repo, env=env)
     c = Console(proc, port, vport, db, token)
     try:
         wait_until_up(proc, c.http, out)

@@ -10,8 +10,17 @@ import json
 import pytest
 
 from app import metrics
-from app.experiments.table2 import (DRAWS, FAMILIES, build_table2, family_key, frontier, interpolate_at,
-                                    operator_figures, success_at, sweep)
+from app.experiments.table2 import (
+    DRAWS,
+    FAMILIES,
+    build_table2,
+    family_key,
+    frontier,
+    interpolate_at,
+    operator_figures,
+    success_at,
+    sweep,
+)
 
 
 def test_interpolation_on_a_sweep():
