@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 import logging
 from pathlib import Path
@@ -9,6 +10,7 @@ from pathlib import Path
 import torch
 
 from app.atomic import save_atomic, write_text_atomic
+from app.executors import files
 
 log = logging.getLogger(__name__)
 
@@ -18,11 +20,12 @@ class CheckpointError(ValueError):
 
 
 def read_tagged(path: Path, fmt: str, hint: str) -> dict:
-    """The checkpoint dict at ``path`` if it carries the format tag ``fmt``."""
-    if not path.exists():
+    """The checkpoint dict at ``path`` if it carries the format tag ``fmt``. Read through
+    :mod:`app.executors.files`, so a cluster worker finds the driver's file by its name."""
+    if not files.exists(path):
         raise CheckpointError(f"{path}: no such checkpoint ({hint})")
     try:
-        ck = torch.load(path, map_location="cpu", weights_only=True)
+        ck = torch.load(io.BytesIO(files.read_bytes(path)), map_location="cpu", weights_only=True)
     except Exception as exc:  # a truncated or foreign file
         raise CheckpointError(f"{path}: not a readable checkpoint ({exc.__class__.__name__}: {exc})") from None
     if not isinstance(ck, dict) or ck.get("format") != fmt:

@@ -14,6 +14,7 @@ this package declares (pyproject.toml), which :mod:`app.gates` builds by name.
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 
@@ -22,6 +23,7 @@ import torch
 
 from app import metrics
 from app.atomic import save_atomic, write_text_atomic
+from app.executors import files
 from app.gates import split_draw
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
@@ -127,9 +129,9 @@ class EntropyGate:
 
 class NoveltyGate:
     def __init__(self, threshold: float, stats_path: Path = NOVELTY_STATS) -> None:
-        if not stats_path.exists():
+        if not files.exists(stats_path):
             raise ValueError(f"{stats_path}: no novelty statistics; make them with 'askhelp train novelty'")
-        stats = np.load(stats_path)
+        stats = np.load(io.BytesIO(files.read_bytes(stats_path)))
         self.mean = stats["mean"]
         self.precision = stats["precision"]
         self.threshold = threshold
@@ -159,7 +161,7 @@ def _checkpoint_path(given: str) -> Path:
     """A path as given, or a bare file name of a shipped checkpoint (``gate-ho.pt``), so a
     spec reads the same on every machine and in an installed package."""
     path = Path(given)
-    if not path.exists() and path.name == given and (CHECKPOINTS / given).exists():
+    if not files.exists(path) and path.name == given and files.exists(CHECKPOINTS / given):
         return CHECKPOINTS / given
     return path
 

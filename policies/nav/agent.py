@@ -7,14 +7,17 @@ and exposes its visual embedding and action distribution to the gate.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import torch
 
+from app.executors import files
 from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.seeds import NAV_AGENT_SALT, draw_seed
 from app.sim.config import Action, SimConfig
-from policies.nav.checkpoint import load_checkpoint
+from policies.nav.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
 from policies.nav.network import NavPolicy
 from policies.nav.rollouts import START_ACTION
 
@@ -62,7 +65,10 @@ def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
     greedy = "sample" not in parts
     paths = [p for p in parts if p not in ("sample", "greedy")]
     path = paths[0] if paths else ""
-    key = path or "<default>"
+    # Keyed by the file's content, not its name: a checkpoint retrained in place is
+    # loaded anew, and the file is read on every build, so a recording of what the
+    # policies need (to send to cluster workers) sees it even when the cache holds it.
+    key = files.fingerprint(Path(path) if path else DEFAULT_CHECKPOINT) or path
     if key not in _CACHE:
         torch.set_num_threads(1)  # batch-1 inference is fastest on one thread, and workers share the cores
         _CACHE[key] = load_checkpoint(path or None)
