@@ -3,7 +3,8 @@
 Episodes are chosen by shuffling the pooled episodes of the split with the run's
 seed; each then gets its own seed derived from (run seed, position in the run).
 :func:`run_one` is a pure function of (episode, seed, agent spec, gate spec,
-config), so a pool of processes, or of machines, can map it over the list.
+config), so a pool of processes, or of machines, can map it over the list: the
+executor (:mod:`app.executors`) does, and hands the records back in plan order.
 """
 
 from __future__ import annotations
@@ -11,16 +12,15 @@ from __future__ import annotations
 import csv
 import json
 import math
-import multiprocessing
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from app import metrics
+from app import executors, metrics
 from app.agents import build_agent
 from app.atomic import atomic_write, write_text_atomic
 from app.episode import run_episode
+from app.executors.files import recording
 from app.gates import build_gate
 from app.helpers import ExpertHelper
 from app.records import CSV_COLUMNS, EpisodeRecord
@@ -41,6 +41,10 @@ class RunSpec:
     keep_trajectory: bool = False
     """Keep each record's per-step trajectory (who acted at every step: the fleet simulation needs it)."""
 
+
+EXECUTION_FILE = "execution.json"
+"""Where a run on a cluster records its backend, the cluster's address and the episodes
+each node ran; a local run writes none."""
 
 # One environment and one set of policies per process, reused across episodes.
 _WORKER: dict = {}
@@ -65,19 +69,27 @@ def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
                        keep_trajectory=spec.keep_trajectory, takeover=spec.takeover)
 
 
-def _run_star(args: tuple[Episode, int, RunSpec]) -> EpisodeRecord:
-    return run_one(*args)
+def _run_planned(spec: RunSpec, planned: tuple[Episode, int]) -> EpisodeRecord:
+    return run_one(planned[0], planned[1], spec)
 
 
-def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: int = 1) -> Iterator[EpisodeRecord]:
-    """Records in plan order, computed in this process or a pool of ``workers``."""
-    if workers <= 1:
-        for ep, s in plan:
-            yield run_one(ep, s, spec)
-        return
-    # spawn, not fork: a forked child can inherit torch's thread pool locks mid-use and hang.
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        yield from pool.map(_run_star, [(ep, s, spec) for ep, s in plan], chunksize=4)
+def policy_files(spec: RunSpec) -> dict[str, bytes]:
+    """The files the run's agent and gate are built from (checkpoints, statistics), read
+    here: what a worker without this machine's disk must be sent."""
+    with recording() as read:
+        build_agent(spec.agent, spec.config)
+        build_gate(spec.gate, spec.config)
+    return read
+
+
+def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: int = 1, *,
+                 executor: executors.Executor | None = None,
+                 placed: Callable[[executors.Node, int], None] | None = None) -> Iterator[EpisodeRecord]:
+    """Records in plan order, computed in this process, a pool of ``workers``, or on the
+    executor a command installed (a Ray cluster); ``placed`` hears where each chunk ran."""
+    executor = executor or executors.current(workers)
+    files = policy_files(spec) if executor.remote else None
+    yield from executor.map(_run_planned, spec, plan, chunk_size=4, files=files, placed=placed)
 
 
 def summarize(records: Sequence[EpisodeRecord], **extra) -> dict:
@@ -121,8 +133,10 @@ def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
 def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out: Path | None, workers: int = 1,
              progress: Callable[[EpisodeRecord], None] | None = None) -> tuple[list[EpisodeRecord], dict]:
     plan = select_episodes(episodes, n, seed)
+    executor = executors.current(workers)
+    placements = executors.Placements()
     records: list[EpisodeRecord] = []
-    for rec in iter_records(plan, spec, workers):
+    for rec in iter_records(plan, spec, executor=executor, placed=placements.add):
         records.append(rec)
         if progress:
             progress(rec)
@@ -132,4 +146,8 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
         out.mkdir(parents=True, exist_ok=True)
         write_csv(records, out / "episodes.csv")
         write_text_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+        execution = executor.describe()
+        if execution is not None:  # beside, not inside, the results: they read the same wherever they ran
+            execution.update(episodes=len(records), nodes=placements.rows("episodes"))
+            write_text_atomic(out / EXECUTION_FILE, json.dumps(execution, indent=2) + "\n")
     return records, summary

@@ -69,7 +69,7 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
         rng.bit_generator.state = saved["rng"]
         state = saved["state"]
     episodes = split_episodes(cfg.split)
-    pool = GateRolloutPool(cfg.workers)
+    pool = GateRolloutPool(cfg.workers, cfg.nav_checkpoint, cfg.sim, cfg.num_envs)
     t0 = time.time() - state["wall_s"]
     bar = progress_bar(total=cfg.total_steps, initial=state["steps"], unit="step", desc=f"gate lambda_h={cfg.lambda_h}",
                        mininterval=5)
@@ -78,8 +78,7 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             # -- rollouts
             idx = rng.integers(len(episodes), size=cfg.episodes_per_iteration)
             seeds = rng.integers(0, 2**31 - 1, size=cfg.episodes_per_iteration)
-            eps = pool.play([episodes[i] for i in idx], [int(s) for s in seeds], gate, cfg.nav_checkpoint, cfg.sim,
-                            cfg.num_envs, takeover=takeover)
+            eps = pool.play([episodes[i] for i in idx], [int(s) for s in seeds], gate, takeover=takeover)
             # -- advantages
             theta = torch.from_numpy(np.concatenate([e.theta for e in eps]))
             with torch.no_grad():

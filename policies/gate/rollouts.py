@@ -1,6 +1,6 @@
 """Episodes played by the frozen nav policy under an interaction policy being trained.
 
-Worker processes each step ``num_envs`` environments in lock-step through the same
+Rollout workers each step ``num_envs`` environments in lock-step through the same
 :class:`app.episode.EpisodeRun` loop the runner uses: the nav policy proposes (one
 batched forward), the gate decides (one batched forward, sampled), the shortest-path
 expert acts when help was asked. Each episode comes back with what PPO needs: the
@@ -11,16 +11,15 @@ certainty c_t in the reward) and the progress made at every step.
 from __future__ import annotations
 
 import io
-import multiprocessing
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 
-from app import metrics
+from app import executors, metrics
 from app.episode import EpisodeRun
+from app.executors.files import recording
 from app.gates import DecidedGate
 from app.helpers import ExpertHelper
 from app.scenarios.loader import Episode
@@ -65,116 +64,135 @@ class GateEpisode:
         return metrics.interaction_rate(int((self.action == ASK).sum()), len(self))
 
 
-_WORKER: dict = {}
+class GateRolloutWorker:
+    """One rollout worker: it holds the frozen nav policy and its environment slots from
+    one PPO iteration to the next, and is handed the gate's current weights each time.
 
+    Reusing an environment for another episode gives the same episode a fresh one would
+    (every episode resets the scene, the pose and the seeds), so a worker's history does
+    not leak into its results: :meth:`play` is pure in its arguments."""
 
-def _nav(path: str) -> torch.nn.Module:
-    if _WORKER.get("nav_path") != path:
+    def __init__(self, nav_path: str, sim_cfg: SimConfig, num_envs: int) -> None:
         torch.set_num_threads(1)
-        _WORKER.update(nav_path=path, nav=load_checkpoint(path or None))
-    return _WORKER["nav"]
+        self.nav = load_checkpoint(nav_path or None)
+        self.sim_cfg, self.num_envs = sim_cfg, num_envs
+        self.envs: list[PointNavEnv] = []
 
+    def _slots(self, n: int, first: Episode) -> list[PointNavEnv]:
+        while len(self.envs) < n:
+            self.envs.append(PointNavEnv([first], self.sim_cfg))
+        return self.envs[:n]
 
-def play_chunk(args) -> list[GateEpisode]:
-    """Play (episode, seed) jobs to the end; pure in its arguments."""
-    jobs, gate_state, gate_cfg, nav_path, sim_cfg, num_envs, greedy_gate, takeover = args
-    nav = _nav(nav_path)
-    gate = GatePolicy(GateNetConfig(**gate_cfg))
-    gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
-    gate.eval()
-    n = max(1, min(num_envs, len(jobs)))
-    batch = BatchedNav(nav, n)
-    envs = [PointNavEnv([jobs[0][0]], sim_cfg) for _ in range(n)]
-    helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
-    gates = [DecidedGate("learned") for _ in range(n)]  # each slot's decision comes from the batched forward
-    pending = list(jobs)
-    runs: list[EpisodeRun | None] = [None] * n
-    logs: list[dict] = [{} for _ in range(n)]
-    rngs = [np.random.default_rng(0) for _ in range(n)]
-    out: list[GateEpisode] = []
+    def play(self, gate_args: tuple[bytes, dict, bool, TakeoverConfig], jobs: list[tuple[Episode, int]]
+             ) -> list[GateEpisode]:
+        """Play (episode, seed) jobs to the end with the gate whose weights and
+        architecture ``gate_args`` carry, sampling its decisions unless ``greedy``."""
+        gate_state, gate_cfg, greedy_gate, takeover = gate_args
+        sim_cfg = self.sim_cfg
+        gate = GatePolicy(GateNetConfig(**gate_cfg))
+        gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
+        gate.eval()
+        n = max(1, min(self.num_envs, len(jobs)))
+        batch = BatchedNav(self.nav, n)
+        envs = self._slots(n, jobs[0][0])
+        helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
+        gates = [DecidedGate("learned") for _ in range(n)]  # each slot's decision comes from the batched forward
+        pending = list(jobs)
+        runs: list[EpisodeRun | None] = [None] * n
+        logs: list[dict] = [{} for _ in range(n)]
+        rngs = [np.random.default_rng(0) for _ in range(n)]
+        out: list[GateEpisode] = []
 
-    def start(i: int) -> None:
-        if not pending:
-            runs[i] = None
-            return
-        ep, seed = pending.pop(0)
-        helpers[i].reset(ep, seed)
-        runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert", takeover=takeover,
-                             scripted_helper=False)  # ask and release are the gate's to learn
-        rngs[i] = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT))
-        logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "decided": [],
-                   "dist": [runs[i].record.geodesic_distance]}
+        def start(i: int) -> None:
+            if not pending:
+                runs[i] = None
+                return
+            ep, seed = pending.pop(0)
+            helpers[i].reset(ep, seed)
+            runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert",
+                                 takeover=takeover, scripted_helper=False)  # ask and release are the gate's to learn
+            rngs[i] = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT))
+            logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "decided": [],
+                       "dist": [runs[i].record.geodesic_distance]}
 
-    for i in range(n):
-        start(i)
-    while any(r is not None for r in runs):
-        active = [i for i, r in enumerate(runs) if r is not None]
-        obs = [runs[i].observation for i in active]
-        batch.forward(active, obs)
-        feats = torch.from_numpy(np.stack([batch.pending[i].features for i in active]))
-        pg = torch.from_numpy(np.stack([o["pointgoal_with_gps_compass"] for o in obs]).astype(np.float32))
-        recent = torch.from_numpy(np.stack([runs[i].recent.features() for i in active])) if gate.cfg.recent else None
-        hidden = torch.from_numpy(np.stack([batch.pending[i].extras["hidden"] for i in active])) \
-            if gate.cfg.nav_hidden_dim else None
-        take_steps = [runs[i].open_takeover.steps if runs[i].open_takeover else 0 for i in active]
-        theta = theta_for(gate.cfg, feats, pg, recent, hidden, torch.tensor(take_steps))
-        with torch.inference_mode():
-            probs = gate.probs(theta).numpy().astype(np.float64)
-        for k, i in enumerate(active):
-            p = probs[k] / probs[k].sum()
-            a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
-            run = runs[i]
-            forced = run.open_takeover is not None and not run.open_takeover.may_release(takeover)
-            if forced:
-                a = ASK
-            gates[i].decision = a == ASK
-            decision = run.decide()
-            step = run.execute(helpers[i].act(run.observation, run.context()) if decision.help_requested else None)
-            log = logs[i]
-            log["theta"].append(theta[k].numpy())
-            log["action"].append(a)
-            log["logprob"].append(float(np.log(max(p[a], 1e-12))))
-            log["probs"].append(p.astype(np.float32))
-            log["decided"].append(not forced)
-            log["dist"].append(step.distance_to_goal)
-            if run.done:
-                d = np.array(log["dist"], dtype=np.float64)
-                d[~np.isfinite(d)] = np.nan
-                progress = np.nan_to_num(d[:-1] - d[1:], nan=0.0)
-                out.append(GateEpisode(run.episode.episode_id, np.stack(log["theta"]).astype(np.float32),
-                                       np.array(log["action"], dtype=np.int64),
-                                       np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
-                                       progress.astype(np.float32), run.record.success, run.record.spl,
-                                       None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
-                start(i)
-    for env in envs:
-        env.close()
-    return out
+        for i in range(n):
+            start(i)
+        while any(r is not None for r in runs):
+            active = [i for i, r in enumerate(runs) if r is not None]
+            obs = [runs[i].observation for i in active]
+            batch.forward(active, obs)
+            feats = torch.from_numpy(np.stack([batch.pending[i].features for i in active]))
+            pg = torch.from_numpy(np.stack([o["pointgoal_with_gps_compass"] for o in obs]).astype(np.float32))
+            recent = torch.from_numpy(np.stack([runs[i].recent.features() for i in active])) \
+                if gate.cfg.recent else None
+            hidden = torch.from_numpy(np.stack([batch.pending[i].extras["hidden"] for i in active])) \
+                if gate.cfg.nav_hidden_dim else None
+            take_steps = [runs[i].open_takeover.steps if runs[i].open_takeover else 0 for i in active]
+            theta = theta_for(gate.cfg, feats, pg, recent, hidden, torch.tensor(take_steps))
+            with torch.inference_mode():
+                probs = gate.probs(theta).numpy().astype(np.float64)
+            for k, i in enumerate(active):
+                p = probs[k] / probs[k].sum()
+                a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
+                run = runs[i]
+                forced = run.open_takeover is not None and not run.open_takeover.may_release(takeover)
+                if forced:
+                    a = ASK
+                gates[i].decision = a == ASK
+                decision = run.decide()
+                step = run.execute(helpers[i].act(run.observation, run.context()) if decision.help_requested
+                                   else None)
+                log = logs[i]
+                log["theta"].append(theta[k].numpy())
+                log["action"].append(a)
+                log["logprob"].append(float(np.log(max(p[a], 1e-12))))
+                log["probs"].append(p.astype(np.float32))
+                log["decided"].append(not forced)
+                log["dist"].append(step.distance_to_goal)
+                if run.done:
+                    d = np.array(log["dist"], dtype=np.float64)
+                    d[~np.isfinite(d)] = np.nan
+                    progress = np.nan_to_num(d[:-1] - d[1:], nan=0.0)
+                    out.append(GateEpisode(run.episode.episode_id, np.stack(log["theta"]).astype(np.float32),
+                                           np.array(log["action"], dtype=np.int64),
+                                           np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
+                                           progress.astype(np.float32), run.record.success, run.record.spl,
+                                           None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
+                    start(i)
+        return out
+
+    def close(self) -> None:
+        for env in self.envs:
+            env.close()
+        self.envs = []
 
 
 class GateRolloutPool:
-    """Persistent worker processes, so each keeps its nav policy and scene caches warm."""
+    """``workers`` persistent rollout workers (processes here, or actors on a Ray
+    cluster), so each keeps its nav policy, environments and scene caches warm.
 
-    def __init__(self, workers: int) -> None:
+    Each iteration's episodes are cut into one chunk per worker, the same cut whatever
+    runs them: a chunk's slots step in lock-step through one batched nav forward, so
+    the cut shapes the numbers, and the same worker count gives the same training."""
+
+    def __init__(self, workers: int, nav_path: str, sim_cfg: SimConfig, num_envs: int) -> None:
         self.workers = workers
-        self._pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) \
-            if workers > 1 else None
+        executor = executors.current(workers)
+        sent = None
+        if executor.remote:
+            with recording() as sent:  # the nav checkpoint's bytes, for workers without this disk
+                load_checkpoint(nav_path or None)
+        self._group = executor.start_workers(GateRolloutWorker, workers, nav_path, sim_cfg, num_envs, files=sent)
 
-    def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, nav_path: str,
-             sim_cfg: SimConfig, num_envs: int, greedy_gate: bool = False,
+    def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, greedy_gate: bool = False,
              takeover: TakeoverConfig | None = None) -> list[GateEpisode]:
         buf = io.BytesIO()
         torch.save(gate.state_dict(), buf)
         jobs = list(zip(episodes, seeds))
         per = max(1, -(-len(jobs) // max(1, self.workers)))
         chunks = [jobs[i:i + per] for i in range(0, len(jobs), per)]
-        take = takeover or TakeoverConfig()
-        args = [(c, buf.getvalue(), gate.config_dict(), nav_path, sim_cfg, num_envs, greedy_gate, take)
-                for c in chunks]
-        if self._pool is None:
-            return [e for a in args for e in play_chunk(a)]
-        return [e for res in self._pool.map(play_chunk, args) for e in res]
+        gate_args = (buf.getvalue(), gate.config_dict(), greedy_gate, takeover or TakeoverConfig())
+        return [e for res in self._group.each("play", gate_args, chunks) for e in res]
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown()
+        self._group.close()

@@ -10,14 +10,13 @@ the expert only labels (DAgger: the learner sees the states its own mistakes lea
 from __future__ import annotations
 
 import io
-import multiprocessing
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 
+from app import executors
 from app.expert import ShortestPathExpert
 from app.scenarios.loader import Episode
 from app.scenarios.navgrid import navgrid_for
@@ -51,8 +50,8 @@ def _state_bytes(policy: NavPolicy | None) -> bytes | None:
     return buf.getvalue()
 
 
-def _collect_chunk(args) -> list[Trajectory]:
-    jobs, state, net_cfg, beta, sim_cfg, max_steps, num_envs, greedy = args
+def _collect_chunk(shared, jobs: list[tuple[Episode, int]]) -> list[Trajectory]:
+    state, net_cfg, beta, sim_cfg, max_steps, num_envs, greedy = shared
     torch.set_num_threads(1)
     policy = None
     if state is not None:
@@ -126,20 +125,15 @@ def collect(episodes: Sequence[Episode], seeds: Sequence[int], policy: NavPolicy
     # Small chunks keep both workers busy to the end and let the progress bar move.
     chunk = max(1, min(num_envs * 2, len(jobs) // max(1, workers * 4) or 1))
     chunks = [jobs[i:i + chunk] for i in range(0, len(jobs), chunk)]
-    args = [(c, state, net_cfg, beta, sim_cfg, max_steps, num_envs, greedy) for c in chunks]
+    # The learner's weights travel once with the shared settings (a cluster's object store);
+    # each chunk steps its slots in one batched forward, so the chunks, not who runs them,
+    # shape the data: cut the same way for the same worker count on any executor.
+    shared = (state, net_cfg, beta, sim_cfg, max_steps, num_envs, greedy)
     out: list[Trajectory] = []
-    if workers <= 1:
-        for a in args:
-            out += _collect_chunk(a)
-            if progress:
-                progress(len(a[0]))
-        return out
-    # spawn, not fork: a forked child can inherit torch's thread pool locks mid-use and hang.
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        for res, a in zip(pool.map(_collect_chunk, args), args):
-            out += res
-            if progress:
-                progress(len(a[0]))
+    for res, c in zip(executors.current(workers).map(_collect_chunk, shared, chunks), chunks):
+        out += res
+        if progress:
+            progress(len(c))
     return out
 
 

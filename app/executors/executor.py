@@ -1,0 +1,79 @@
+"""What an executor promises, whichever engine runs the work.
+
+Two shapes of fan-out cover askhelp: a *map* of a pure function over many small jobs
+(episodes, rollout chunks of the imitation learner) and a group of *persistent
+workers* that keep expensive state between calls (the gate PPO's rollout workers hold
+their environments and the frozen nav policy across iterations). Both return results
+in the order the jobs were given, never in the order they finished, so nothing
+downstream can depend on which node was quicker.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol, TypeVar
+
+S = TypeVar("S")
+T = TypeVar("T")
+R = TypeVar("R")
+
+
+class ExecutorError(RuntimeError):
+    """An executor that cannot be started or used as asked; the message says why."""
+
+
+@dataclass(frozen=True, order=True)
+class Node:
+    """A machine (a Ray node) that ran part of the work."""
+
+    node_id: str
+    ip: str
+
+
+class Placements:
+    """How many jobs each node's results carried: the run's record of where it ran."""
+
+    def __init__(self) -> None:
+        self.jobs: Counter[Node] = Counter()
+
+    def add(self, node: Node, jobs: int) -> None:
+        self.jobs[node] += jobs
+
+    def rows(self, unit: str = "jobs") -> list[dict]:
+        """One row per node (sorted by node id), its count under ``unit``."""
+        return [{"node_id": n.node_id, "ip": n.ip, unit: k} for n, k in sorted(self.jobs.items())]
+
+
+class WorkerGroup(Protocol):
+    """``count`` persistent workers, each built once by ``factory(*args)``."""
+
+    def each(self, method: str, shared: Any, args: Sequence[Any]) -> list[Any]:
+        """``worker.method(shared, args[k])`` on worker ``k`` (modulo the count), results
+        in the order of ``args``; ``shared`` (the gate's weights) is sent once."""
+        ...
+
+    def close(self) -> None: ...
+
+
+class Executor(Protocol):
+    remote: bool
+    """Whether the work may run where this machine's files are not: then whatever the
+    work builds its policies from must be sent along (``files``)."""
+
+    def map(self, fn: Callable[[S, T], R], shared: S, items: Sequence[T], *, chunk_size: int = 1,
+            files: Mapping[str, bytes] | None = None,
+            placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
+        """``fn(shared, item)`` for every item, yielded in item order. Items travel in
+        chunks of about ``chunk_size``; ``placed`` hears which node ran each chunk."""
+        ...
+
+    def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
+                      files: Mapping[str, bytes] | None = None) -> WorkerGroup: ...
+
+    def describe(self) -> dict | None:
+        """What a run records of the engine it ran on (None: this machine, nothing to say)."""
+        ...
+
+    def close(self) -> None: ...

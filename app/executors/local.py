@@ -1,0 +1,86 @@
+"""Processes on this machine: the default executor, the pool askhelp has always used.
+
+One worker (the default) runs everything in this process, in order; more start a pool
+of spawned processes. Spawn, not fork: a forked child can inherit torch's thread-pool
+locks mid-use and hang. The files the work reads are this machine's, so nothing is
+sent (``files`` is ignored) and a run records nothing about where it ran.
+"""
+
+from __future__ import annotations
+
+import functools
+import multiprocessing
+import uuid
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+from app.executors.executor import Node, R, S, T
+
+
+def _pool(workers: int) -> ProcessPoolExecutor:
+    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+
+
+class LocalExecutor:
+    remote = False
+
+    def __init__(self, workers: int = 1) -> None:
+        self.workers = workers
+
+    def map(self, fn: Callable[[S, T], R], shared: S, items: Sequence[T], *, chunk_size: int = 1,
+            files: Mapping[str, bytes] | None = None,
+            placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
+        if self.workers <= 1:
+            for item in items:
+                yield fn(shared, item)
+            return
+        with _pool(self.workers) as pool:
+            yield from pool.map(functools.partial(fn, shared), items, chunksize=chunk_size)
+
+    def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
+                      files: Mapping[str, bytes] | None = None) -> LocalWorkers:
+        return LocalWorkers(factory, count, args)
+
+    def describe(self) -> dict | None:
+        return None
+
+    def close(self) -> None:
+        pass
+
+
+_HOSTED: dict[str, Any] = {}
+"""In a pool process: its worker for each group, built on the group's first call there."""
+
+
+def _call_hosted(group: str, factory: Callable[..., Any], args: tuple, method: str, shared: Any, arg: Any) -> Any:
+    worker = _HOSTED.get(group)
+    if worker is None:
+        worker = _HOSTED[group] = factory(*args)
+    return getattr(worker, method)(shared, arg)
+
+
+class LocalWorkers:
+    """One worker in this process, or one per process of a pool that lives as long as
+    the group, so each keeps its caches warm from one call to the next."""
+
+    def __init__(self, factory: Callable[..., Any], count: int, args: tuple) -> None:
+        self._factory, self._args = factory, args
+        self._group = uuid.uuid4().hex
+        self._pool = _pool(count) if count > 1 else None
+        self._inline: Any = None
+
+    def each(self, method: str, shared: Any, args: Sequence[Any]) -> list[Any]:
+        if self._pool is None:
+            if self._inline is None:
+                self._inline = self._factory(*self._args)
+            return [getattr(self._inline, method)(shared, a) for a in args]
+        n = len(args)
+        return list(self._pool.map(_call_hosted, [self._group] * n, [self._factory] * n, [self._args] * n,
+                                   [method] * n, [shared] * n, args))
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown()
+        elif self._inline is not None and hasattr(self._inline, "close"):
+            self._inline.close()

@@ -1,0 +1,166 @@
+"""Ray as askhelp's executor: jobs as Ray tasks, persistent workers as Ray actors.
+
+The only module that imports ``ray`` (an optional extra, ``askhelp[ray]``); it is
+imported when ``--ray`` is given, never before. What Ray already does well is left to
+Ray:
+
+- a map's chunks are tasks with ``max_retries``: a worker process or node that dies
+  mid-chunk has that chunk run again elsewhere, and since a chunk is a pure function of
+  its jobs the retry returns the very records the first attempt would have;
+- persistent workers are actors with ``max_restarts`` / ``max_task_retries``: a dead
+  one is rebuilt from its constructor arguments and the call repeated;
+- shared data (a run's spec, the gate's weights each PPO iteration, the files the
+  policies are built from) goes into the object store once (``ray.put``) and is
+  fetched by each node, so no worker reads the driver's disk;
+- an interrupted map (Ctrl-C) cancels its outstanding tasks with ``ray.cancel``.
+
+Results come back to the driver, which alone writes files.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import math
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import Any
+
+import ray
+from ray.exceptions import RayTaskError
+
+from app.executors import files
+from app.executors.executor import ExecutorError, Node, R, S, T
+
+TASK_RETRIES = 3
+"""Attempts after the first for a chunk whose worker died (system failures only: an
+exception the work itself raises is the same on every attempt, so it is not retried)."""
+ACTOR_RESTARTS = 3
+CHUNKS_PER_CPU = 2
+"""A map is cut into at least this many chunks per CPU of the cluster, so no CPU idles
+while the last long chunk finishes, and a retried chunk costs little."""
+
+
+def _here() -> Node:
+    return Node(ray.get_runtime_context().get_node_id(), ray.util.get_node_ip_address())
+
+
+@ray.remote(max_retries=TASK_RETRIES)
+def run_chunk(fn: Callable[[Any, Any], Any], shared: Any, chunk: Sequence[Any],
+              sent: Mapping[str, bytes]) -> tuple[list[Any], Node]:
+    """One chunk of a map, on whichever node Ray chose; the node comes back with it."""
+    files.receive(sent)
+    return [fn(shared, item) for item in chunk], _here()
+
+
+@ray.remote(num_cpus=1, max_restarts=ACTOR_RESTARTS, max_task_retries=ACTOR_RESTARTS)
+class HostedWorker:
+    """An actor holding one persistent worker (its environments, its policies)."""
+
+    def __init__(self, factory: Callable[..., Any], args: tuple, sent: Mapping[str, bytes]) -> None:
+        files.receive(sent)
+        self.worker = factory(*args)
+
+    def call(self, method: str, shared: Any, arg: Any) -> Any:
+        return getattr(self.worker, method)(shared, arg)
+
+
+def _get(ref: ray.ObjectRef) -> Any:
+    """The result, or the work's own exception (a ValueError stays a ValueError, with a
+    message a person can read), the remote traceback chained to it."""
+    try:
+        return ray.get(ref)
+    except RayTaskError as exc:
+        if isinstance(exc.cause, Exception):
+            raise exc.cause from exc
+        raise
+
+
+@contextlib.contextmanager
+def _cancelled_on_exit(refs: Sequence[ray.ObjectRef]) -> Iterator[None]:
+    """Ctrl-C, an error, or a consumer that stopped reading: cancel what is still queued
+    or running rather than leave the cluster busy with a run nobody will collect."""
+    try:
+        yield
+    except BaseException:
+        for ref in refs:
+            ray.cancel(ref)
+        raise
+
+
+class RayWorkers:
+    def __init__(self, factory: Callable[..., Any], count: int, args: tuple, sent: Mapping[str, bytes]) -> None:
+        sent_ref = ray.put(dict(sent))
+        self._actors = [HostedWorker.options(scheduling_strategy="SPREAD").remote(factory, args, sent_ref)
+                        for _ in range(count)]
+
+    def each(self, method: str, shared: Any, args: Sequence[Any]) -> list[Any]:
+        shared_ref = ray.put(shared)
+        refs = [self._actors[k % len(self._actors)].call.remote(method, shared_ref, a) for k, a in enumerate(args)]
+        return [_get(r) for r in refs]
+
+    def close(self) -> None:
+        for actor in self._actors:
+            ray.kill(actor)
+        self._actors = []
+
+
+class RayExecutor:
+    remote = True
+
+    def __init__(self, address: str, chunk_size: int | None = None) -> None:
+        self.address = address
+        self.chunk_size = chunk_size
+        """Jobs per task, overriding the caller's (tests and benchmarks set it)."""
+
+    def cpus(self) -> int:
+        return int(ray.cluster_resources().get("CPU", 0))
+
+    def _chunk(self, n: int, requested: int) -> int:
+        if self.chunk_size:
+            return self.chunk_size
+        return max(1, min(requested, math.ceil(n / (CHUNKS_PER_CPU * max(1, self.cpus())))))
+
+    def map(self, fn: Callable[[S, T], R], shared: S, items: Sequence[T], *, chunk_size: int = 1,
+            files: Mapping[str, bytes] | None = None,
+            placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
+        items = list(items)
+        if not items:
+            return
+        size = self._chunk(len(items), chunk_size)
+        shared_ref, sent_ref = ray.put(shared), ray.put(dict(files or {}))
+        refs = [run_chunk.options(scheduling_strategy="SPREAD").remote(fn, shared_ref, items[i:i + size], sent_ref)
+                for i in range(0, len(items), size)]
+        with _cancelled_on_exit(refs):
+            for ref in refs:  # in job order, whichever finished first
+                results, node = _get(ref)
+                if placed is not None:
+                    placed(node, len(results))
+                yield from results
+
+    def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
+                      files: Mapping[str, bytes] | None = None) -> RayWorkers:
+        cpus = self.cpus()
+        if cpus < count:
+            raise ExecutorError(f"{count} workers take one CPU each, and the Ray cluster at {self.address} has "
+                                f"{cpus}: add nodes or ask for fewer workers")
+        return RayWorkers(factory, count, args, files or {})
+
+    def describe(self) -> dict:
+        return {"backend": "ray", "address": self.address, "gcs_address": ray.get_runtime_context().gcs_address}
+
+    def close(self) -> None:
+        ray.shutdown()
+
+
+def connect(address: str, num_cpus: int | None = None, chunk_size: int | None = None) -> RayExecutor:
+    """Join the cluster at ``address`` (``auto``: the one this machine belongs to), or
+    with ``local`` start one on this machine alone (``num_cpus`` CPUs: all by default)."""
+    local = address == "local"
+    try:
+        if local:
+            ray.init(num_cpus=num_cpus, include_dashboard=False, logging_level=logging.WARNING)
+        else:
+            ray.init(address=address, include_dashboard=False, logging_level=logging.WARNING)
+    except (ConnectionError, ValueError, RuntimeError) as exc:
+        raise ExecutorError(f"cannot reach a Ray cluster at {address!r}: {exc}".splitlines()[0]) from None
+    return RayExecutor(address, chunk_size=chunk_size)
