@@ -7,9 +7,11 @@ non-zero exit, never as a traceback.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import sys
+from collections.abc import Iterator
 from dataclasses import replace
 from enum import Enum
 from pathlib import Path
@@ -45,6 +47,34 @@ def _fail(message: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
+RAY_ENV = "ASKHELP_RAY_ADDRESS"
+
+
+def _ray_option() -> typer.models.OptionInfo:
+    return typer.Option(None, "--ray", envvar=RAY_ENV, metavar="auto|local|ADDRESS",
+                        help="run on a Ray cluster instead of local processes: auto (the cluster this machine is "
+                             "part of), local (start one here) or the head's host:port; needs askhelp[ray]")
+
+
+@contextlib.contextmanager
+def _executor(ray: str | None) -> Iterator[None]:
+    """The command's fan-out on the Ray cluster ``ray`` names (none: local processes)."""
+    if ray is None:
+        yield
+        return
+    from app import executors
+
+    try:
+        executor = executors.connect_ray(ray)
+    except executors.ExecutorError as exc:
+        _fail(str(exc))
+    try:
+        with executors.using(executor):
+            yield
+    finally:
+        executor.close()
+
+
 @app.callback()
 def _options(
     log_level: LogLevel = typer.Option("info", "--log-level", case_sensitive=False,
@@ -67,6 +97,7 @@ def run(
     seed: int = typer.Option(0, help="same seed, same episodes and same randomness"),
     out: Optional[Path] = typer.Option(None, help="folder for episodes.csv and summary.json"),
     workers: int = typer.Option(1, min=1, help="processes to spread episodes over"),
+    ray: str | None = _ray_option(),
     rgb_size: int = typer.Option(SimConfig.rgb_width, min=16, max=512, help="policy camera resolution (square)"),
     max_steps: int = typer.Option(SimConfig.max_episode_steps, min=1, help="step limit per episode"),
 ) -> None:
@@ -92,7 +123,7 @@ def run(
             takeover = takeover or default_takeover
         build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
         spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"))
-        with progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
+        with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
             _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar))
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
@@ -216,6 +247,7 @@ def evaluate(
     episodes: int = typer.Option(200, min=1),
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1),
+    ray: str | None = _ray_option(),
     out: Path = typer.Option(Path("runs/evaluate"), help="one sub-folder per split, plus table.md"),
     card: Optional[Path] = typer.Option(None, help="a checkpoint card (.json) to record the table in"),
 ) -> None:
@@ -232,13 +264,14 @@ def evaluate(
         build_agent(agent, config), build_gate(gate, config)
         names = [s.strip() for s in splits.split(",") if s.strip()]
         rows = {}
-        for name in names:
-            pool = split_episodes(name)
-            with progress_bar(total=episodes, desc=f"{name}: {agent} / {gate}") as bar:
-                _, summary = run_many(pool, episodes, seed, RunSpec(agent, gate, config), out / name,
-                                      workers=workers, progress=episode_progress(bar))
-            rows[name] = summary
-            typer.echo(f"{name}: success {summary['success']:.3f}  spl {summary['spl']:.3f}", err=True)
+        with _executor(ray):
+            for name in names:
+                pool = split_episodes(name)
+                with progress_bar(total=episodes, desc=f"{name}: {agent} / {gate}") as bar:
+                    _, summary = run_many(pool, episodes, seed, RunSpec(agent, gate, config), out / name,
+                                          workers=workers, progress=episode_progress(bar))
+                rows[name] = summary
+                typer.echo(f"{name}: success {summary['success']:.3f}  spl {summary['spl']:.3f}", err=True)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
     lines = ["| split | episodes | success | SPL | interaction rate | collisions / episode | mean steps |",
@@ -407,6 +440,7 @@ def train_nav(
     stage: str = typer.Option("all", help="bc (behaviour cloning only) or all (bc, then the DAgger rounds)"),
     resume: bool = typer.Option(True, help="skip stages already finished in --work-dir"),
     tiny: bool = typer.Option(False, help="a seconds-long smoke run (tests use it); other options still apply"),
+    ray: str | None = _ray_option(),
 ) -> None:
     """Imitation-learn the navigation policy on the train split (BC, then DAgger)."""
     from policies.nav.imitation import run_imitation, tiny_config
@@ -416,7 +450,8 @@ def train_nav(
     base = ImitationConfig()
     cfg = given.over(tiny_config(base.work_dir, base.out) if tiny else base)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
-    record = run_imitation(cfg, resume=resume, stage=stage, command=command)
+    with _executor(ray):
+        record = run_imitation(cfg, resume=resume, stage=stage, command=command)
     typer.echo(json.dumps({"checkpoint": cfg.out, "stages": record["stages"],
                            "wall_time_s": record["wall_time_s"], "dataset_frames": record["dataset_frames"]}))
 
@@ -429,8 +464,10 @@ def train_gate_cmd(
     work_dir: Optional[Path] = typer.Option(None, help="default runs/train-gate-lh<L>"),
     resume: bool = typer.Option(True, help="continue from the last iteration in --work-dir"),
     tiny: bool = typer.Option(False, help="a seconds-long smoke run; other options still apply"),
+    ray: str | None = _ray_option(),
 ) -> None:
-    """PPO on the paper's reward: learn when to ask for help (train split)."""
+    """PPO on the paper's reward: learn when to ask for help (train split). On a Ray
+    cluster (--ray) the --workers rollout workers are actors, one CPU each."""
     from policies.gate.checkpoint import default_gate_path
     from policies.gate.ppo import tiny_gate_config, train_gate
 
@@ -444,9 +481,12 @@ def train_gate_cmd(
     else:
         cfg = replace(cfg, out=str(out), work_dir=str(work_dir))
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
+    from app.executors import ExecutorError
+
     try:
-        record = train_gate(cfg, resume=resume, command=command)
-    except ValueError as exc:
+        with _executor(ray):
+            record = train_gate(cfg, resume=resume, command=command)
+    except (ValueError, ExecutorError) as exc:
         _fail(str(exc))
     last = record["history"][-1] if record["history"] else {}
     typer.echo(json.dumps({"checkpoint": str(out), "steps": record["steps"], "wall_time_s": record["wall_time_s"],
@@ -457,12 +497,15 @@ def train_gate_cmd(
 def train_novelty(
     episodes: int = typer.Option(150, min=1, help="train-split episodes driven by the nav policy"),
     seed: int = typer.Option(0),
+    workers: int = typer.Option(1, min=1, help="processes to drive the episodes in (the fit is the same)"),
+    ray: str | None = _ray_option(),
 ) -> None:
     """Fit the novelty gate's statistics (train-split embeddings of the nav policy)."""
     from policies.gate.novelty import fit_from_train_split
 
     try:
-        typer.echo(json.dumps(fit_from_train_split(episodes, seed)))
+        with _executor(ray):
+            typer.echo(json.dumps(fit_from_train_split(episodes, seed, workers=workers)))
     except ValueError as exc:
         _fail(str(exc))
 
@@ -475,12 +518,14 @@ def table1(
     workers: int = typer.Option(2, min=1),
     out: Path = typer.Option(Path("results"), help="table1.csv, table1.md, pareto.csv, pareto.png, runs/"),
     sweeps: bool = typer.Option(True, help="also sweep the random, entropy and novelty gates (Pareto plot)"),
+    ray: str | None = _ray_option(),
 ) -> None:
     """The paper's Table I from the committed checkpoints, plus the Pareto plot."""
     from app.experiments.table1 import build_table1
 
     try:
-        result = build_table1(split, episodes, seed, workers, out, sweeps)
+        with _executor(ray):
+            result = build_table1(split, episodes, seed, workers, out, sweeps)
     except ValueError as exc:
         _fail(str(exc))
     typer.echo(result["table_md"])
@@ -497,13 +542,15 @@ def table2(
     out: Path = typer.Option(Path("results"), help="table2.md/.csv/.json, operator-pareto.png, runs/"),
     families: str = typer.Option("paper,handover,ablations,stuck,entropy,novelty,random",
                                  help="which gate families to run, comma-separated"),
+    ray: str | None = _ray_option(),
 ) -> None:
     """Table II: every gate swept over its knob, compared at matched operator time."""
     from app.experiments.table2 import build_table2
 
     try:
-        result = build_table2(split, episodes, seed, workers, out,
-                              families=tuple(f.strip() for f in families.split(",") if f.strip()))
+        with _executor(ray):
+            result = build_table2(split, episodes, seed, workers, out,
+                                  families=tuple(f.strip() for f in families.split(",") if f.strip()))
     except ValueError as exc:
         _fail(str(exc))
     suffix = "" if split == "val" else f"-{split}"
@@ -526,6 +573,7 @@ def fleet_sim(
     t_switch: Optional[float] = typer.Option(None, min=0, help="seconds per handover (default: the operator-time "
                                                                "model's T_switch)"),
     t_action: Optional[float] = typer.Option(None, min=0, help="seconds per helper action (default: T_action)"),
+    ray: str | None = _ray_option(),
 ) -> None:
     """N robots and one simulated operator (the expert, paying T_switch per handover and
     T_action per action; requests queue while it is busy) in simulated time: successes per
@@ -557,7 +605,8 @@ def fleet_sim(
         build_agent(agent, SimConfig())
         for r in runs:
             build_gate(r.gate, SimConfig())
-        rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
+        with _executor(ray):
+            rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
     shown = ["gate", "robots", "success_rate", "successes_per_operator_hour", "robot_time_waiting_fraction",
