@@ -1,8 +1,8 @@
 """The architecture contracts in ``.importlinter`` hold, and would catch a breach.
 
 The contracts (layers from the command line down to the metrics, a world that knows
-nothing of torch or the web, policies that know nothing of the console, no cycles, and
-the console's rooms: a robot that knows nothing of the web or of the operator desk, a
+nothing of torch or the web, policies that know nothing of the console, no cycles, ray
+(an optional extra) imported by the Ray backend alone, and the console's rooms: a robot that knows nothing of the web or of the operator desk, a
 desk that knows nothing of the web, replays that need no live robot)
 are checked by import-linter on the real source tree; a scratch copy with a deliberate
 cycle or a forbidden import shows that each kind of breach makes ``lint-imports`` fail.
@@ -34,7 +34,7 @@ def test_contracts_hold_on_the_source_tree():
     result = lint(REPO)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "BROKEN" not in result.stdout
-    assert result.stdout.count("KEPT") == 7, result.stdout
+    assert result.stdout.count("KEPT") == 8, result.stdout
 
 
 @pytest.fixture()
@@ -57,6 +57,9 @@ def _append(path: Path, line: str) -> None:
     ("app/scenarios/schema.py", "import fastapi  # noqa", "know nothing of torch or the web"),
     # the policies must not reach into the console
     ("policies/gate/network.py", "import app.console.store  # noqa", "The policies know nothing of the console"),
+    # ray is an optional extra: only the Ray backend may import it
+    ("app/runner.py", "import ray  # noqa", "Only the Ray backend imports ray"),
+    ("policies/gate/rollouts.py", "import ray  # noqa", "Only the Ray backend imports ray"),
     # two siblings importing each other
     ("app/console/topdown.py", "import app.console.replay  # noqa", "No import cycles between sibling modules"),
     # a robot serves no page and never reaches for the operator

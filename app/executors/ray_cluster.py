@@ -157,8 +157,8 @@ def connect(address: str, num_cpus: int | None = None, chunk_size: int | None = 
     with ``local`` start one on this machine alone (``num_cpus`` CPUs: all by default)."""
     local = address == "local"
     try:
-        if local:
-            ray.init(num_cpus=num_cpus, include_dashboard=False, logging_level=logging.WARNING)
+        if local:  # "local": a new cluster even where one runs already (ray.init() would join it)
+            ray.init(address="local", num_cpus=num_cpus, include_dashboard=False, logging_level=logging.WARNING)
         else:
             ray.init(address=address, include_dashboard=False, logging_level=logging.WARNING)
     except (ConnectionError, ValueError, RuntimeError) as exc:

@@ -1,0 +1,226 @@
+"""askhelp on a Ray cluster: the same numbers as the local pool, on two nodes, through
+a worker's death and a Ctrl-C; and one clear line where Ray is not installed.
+
+The cluster is started once for the module (``ray.cluster_utils.Cluster``: a head and
+one more node, one CPU each, no dashboard) with Ray's node address on 127.0.0.1, so
+nothing is advertised or dialled beyond loopback. The command-line runs join it as
+separate drivers from a working directory of their own, with checkpoints named by
+paths relative to it: the workers, which run in the cluster's working directory, can
+only have them from the object store.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from app import executors
+from app.executors import files
+from app.runner import EXECUTION_FILE, RunSpec, iter_records, run_many
+from app.scenarios.bundled import split_episodes
+from app.scenarios.sampling import select_episodes
+from app.sim.config import SimConfig
+from policies.resources import CHECKPOINTS
+
+executors.ray_environment("local")  # before anything imports ray: loopback only, no usage statistics
+
+CHUNK_TASK = "ray::run_chunk"
+"""The title Ray gives a worker process while it runs a map's chunk."""
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    cluster_utils = pytest.importorskip("ray.cluster_utils")
+    c = cluster_utils.Cluster(initialize_head=True, head_node_args={"num_cpus": 1, "include_dashboard": False})
+    c.add_node(num_cpus=1)
+    c.wait_for_nodes()
+    executor = executors.connect_ray(c.address)
+    yield c, executor
+    executor.close()
+    c.shutdown()
+
+
+def _cli(args: list[str], cwd: Path, **kw) -> subprocess.Popen | subprocess.CompletedProcess:
+    cmd = [sys.executable, "-m", "app.cli", *args]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(Path(__file__).resolve().parents[1]),
+                                                        os.environ.get("PYTHONPATH", "")])}
+    if kw.pop("background", False):
+        return subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=240, check=False, **kw)
+
+
+def _chunk_workers() -> list[int]:
+    """Ray worker processes of this test's cluster (descendants of this process) that are
+    running a chunk now."""
+    parent: dict[int, int] = {}
+    titled: list[int] = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            stat = Path(f"/proc/{entry}/stat").read_text()
+            cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
+        except OSError:
+            continue
+        parent[int(entry)] = int(stat.rsplit(")", 1)[1].split()[1])
+        if cmdline.startswith(CHUNK_TASK.encode()):
+            titled.append(int(entry))
+
+    def ours(pid: int) -> bool:
+        while pid > 1:
+            pid = parent.get(pid, 0)
+            if pid == os.getpid():
+                return True
+        return False
+
+    return [p for p in titled if ours(p)]
+
+
+def test_missing_ray_fails_with_one_line_naming_the_extra(tmp_path):
+    """Without ray, every module imports and local runs work; ``--ray`` says which extra to install."""
+    probe = ("import sys; sys.modules['ray'] = None\n"
+             "import app.cli, app.runner, app.executors, app.experiments.table1, app.experiments.table2\n"
+             "import policies.gate.ppo, policies.gate.novelty, policies.nav.imitation\n"
+             "sys.argv = ['askhelp', 'run', '--split', 'val', '--agent', 'random', '--episodes', '1', "
+             "'--ray', 'auto']\n"
+             "app.cli.main()\n")
+    res = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                         check=False, env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])})
+    assert res.returncode != 0
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and "pip install 'askhelp[ray]'" in lines[0], res.stderr
+
+
+def test_sent_files_come_before_the_disk(tmp_path):
+    on_disk = tmp_path / "ckpt.bin"
+    on_disk.write_bytes(b"disk")
+    with files.recording() as read:
+        assert files.read_bytes(on_disk) == b"disk"
+    assert read == {str(on_disk): b"disk"}
+    missing = tmp_path / "only-on-the-driver.bin"
+    files.receive({str(on_disk): b"sent", str(missing): b"driver's"})
+    try:
+        assert files.read_bytes(on_disk) == b"sent" and files.exists(missing)
+        assert files.read_bytes(missing) == b"driver's"
+    finally:
+        files._RECEIVED.clear()
+
+
+def test_run_on_two_nodes_writes_the_local_files(cluster, tmp_path):
+    """``askhelp run --ray ADDRESS`` gives byte-identical episodes.csv and summary.json,
+    ran on both nodes (execution.json), with user checkpoints the workers cannot see."""
+    c, _ = cluster
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    shutil.copy(CHECKPOINTS / "nav.pt", mine / "nav.pt")
+    shutil.copy(CHECKPOINTS / "gate-lh0.5.pt", mine / "gate.pt")
+    assert not (Path.cwd() / "mine").exists()  # the cluster's workers run here
+    args = ["run", "--split", "val", "--agent", "nav:mine/nav.pt", "--gate", "learned:mine/gate.pt",
+            "--episodes", "6", "--seed", "0", "--max-steps", "40"]
+    local = _cli([*args, "--out", "local"], tmp_path)
+    assert local.returncode == 0, local.stderr[-3000:]
+    remote = _cli([*args, "--ray", c.address, "--out", "cluster"], tmp_path)
+    assert remote.returncode == 0, remote.stderr[-3000:]
+    for name in ("episodes.csv", "summary.json"):
+        assert (tmp_path / "cluster" / name).read_bytes() == (tmp_path / "local" / name).read_bytes(), name
+    assert sorted(p.name for p in (tmp_path / "local").iterdir()) == ["episodes.csv", "summary.json"]
+    assert sorted(p.name for p in (tmp_path / "cluster").iterdir()) == ["episodes.csv", EXECUTION_FILE,
+                                                                        "summary.json"]
+    execution = json.loads((tmp_path / "cluster" / EXECUTION_FILE).read_text())
+    assert execution["backend"] == "ray" and execution["address"] == c.address
+    assert execution["episodes"] == 6 and sum(n["episodes"] for n in execution["nodes"]) == 6
+    import ray
+
+    assert {n["node_id"] for n in execution["nodes"]} == {n["NodeID"] for n in ray.nodes() if n["Alive"]}
+    assert {n["ip"] for n in execution["nodes"]} == {"127.0.0.1"}
+
+
+def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
+    """A worker process killed while it runs a chunk: Ray runs the chunk again, and the
+    CSV has every episode once, the same rows as a local run."""
+    from app.executors.ray_cluster import RayExecutor
+
+    c, _ = cluster
+    spec = RunSpec("nav", "learned", replace(SimConfig(), max_episode_steps=60))
+    pool = split_episodes("val")
+    outcome: dict = {}
+
+    def run() -> None:
+        try:
+            with executors.using(RayExecutor(c.address, chunk_size=1)):
+                outcome["records"], _ = run_many(pool, 8, 3, spec, tmp_path / "cluster")
+        except BaseException as exc:  # noqa: BLE001 (reported by the assertion below)
+            outcome["error"] = exc
+
+    thread = threading.Thread(target=run)
+    thread.start()
+    killed = None
+    deadline = time.monotonic() + 120
+    while killed is None and thread.is_alive() and time.monotonic() < deadline:
+        running = _chunk_workers()
+        if running:
+            killed = running[0]
+            os.kill(killed, signal.SIGKILL)
+        time.sleep(0.01)
+    thread.join(timeout=180)
+    assert "error" not in outcome, outcome.get("error")
+    assert killed is not None, "no worker was seen running a chunk"
+    local = list(iter_records(select_episodes(pool, 8, 3), spec))
+    ids = [ep.episode_id for ep, _ in select_episodes(pool, 8, 3)]
+    assert [r.episode_id for r in outcome["records"]] == ids
+    assert [r.row() for r in outcome["records"]] == [r.row() for r in local]
+    rows = (tmp_path / "cluster" / "episodes.csv").read_text().splitlines()[1:]
+    assert [r.split(",")[0] for r in rows] == ids
+    execution = json.loads((tmp_path / "cluster" / EXECUTION_FILE).read_text())
+    assert sum(n["episodes"] for n in execution["nodes"]) == 8
+
+
+def test_tiny_gate_ppo_on_ray_equals_local(cluster, tmp_path):
+    """Rollout workers as actors (the gate's weights through the object store each
+    iteration) train the same gate as local processes, given the same worker count."""
+    from policies.gate.ppo import GatePPOConfig, train_gate
+
+    _, executor = cluster
+
+    def train(name: str) -> list[dict]:
+        cfg = replace(GatePPOConfig(), lambda_h=0.5, work_dir=str(tmp_path / name / "w"),
+                      out=str(tmp_path / name / "gate.pt"), nav_checkpoint=str(CHECKPOINTS / "nav.pt"),
+                      total_steps=150, workers=2, num_envs=2, episodes_per_iteration=4, minibatch_size=64,
+                      update_epochs=2, lr=1e-3, sim=replace(SimConfig(), max_episode_steps=25))
+        record = train_gate(cfg, resume=False)
+        return [{k: v for k, v in h.items() if k != "wall_s"} for h in record["history"]]
+
+    local = train("local")
+    with executors.using(executor):
+        remote = train("cluster")
+    assert len(local) >= 2 and remote == local
+
+
+def test_ctrl_c_cancels_the_run(cluster, tmp_path):
+    """SIGINT to a command running on the cluster: it stops, writes no results, and
+    leaves no chunk running."""
+    c, _ = cluster
+    proc = _cli(["run", "--split", "val", "--agent", "nav", "--gate", "learned", "--episodes", "40",
+                 "--ray", c.address, "--out", "cluster"], tmp_path, background=True)
+    deadline = time.monotonic() + 120
+    while not _chunk_workers() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert proc.poll() is None, proc.communicate()
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode != 0, err
+    assert not (tmp_path / "cluster" / "episodes.csv").exists()
+    deadline = time.monotonic() + 30
+    while _chunk_workers() and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert _chunk_workers() == []
