@@ -11,7 +11,7 @@ certainty c_t in the reward) and the progress made at every step.
 from __future__ import annotations
 
 import io
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -64,13 +64,85 @@ class GateEpisode:
         return metrics.interaction_rate(int((self.action == ASK).sum()), len(self))
 
 
+def play_chunk(nav: torch.nn.Module, slots: Callable[[int, Episode], list[PointNavEnv]],
+               jobs: list[tuple[Episode, int]], gate_state: bytes, gate_cfg: dict, sim_cfg: SimConfig, num_envs: int,
+               greedy_gate: bool, takeover: TakeoverConfig) -> list[GateEpisode]:
+    """Play (episode, seed) jobs to the end in ``slots(n, first_episode)`` environments;
+    pure in its arguments (every episode resets its environment: scene, pose, seeds)."""
+    gate = GatePolicy(GateNetConfig(**gate_cfg))
+    gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
+    gate.eval()
+    n = max(1, min(num_envs, len(jobs)))
+    batch = BatchedNav(nav, n)
+    envs = slots(n, jobs[0][0])
+    helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
+    gates = [DecidedGate("learned") for _ in range(n)]  # each slot's decision comes from the batched forward
+    pending = list(jobs)
+    runs: list[EpisodeRun | None] = [None] * n
+    logs: list[dict] = [{} for _ in range(n)]
+    rngs = [np.random.default_rng(0) for _ in range(n)]
+    out: list[GateEpisode] = []
+
+    def start(i: int) -> None:
+        if not pending:
+            runs[i] = None
+            return
+        ep, seed = pending.pop(0)
+        helpers[i].reset(ep, seed)
+        runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert", takeover=takeover,
+                             scripted_helper=False)  # ask and release are the gate's to learn
+        rngs[i] = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT))
+        logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "decided": [],
+                   "dist": [runs[i].record.geodesic_distance]}
+
+    for i in range(n):
+        start(i)
+    while any(r is not None for r in runs):
+        active = [i for i, r in enumerate(runs) if r is not None]
+        obs = [runs[i].observation for i in active]
+        batch.forward(active, obs)
+        feats = torch.from_numpy(np.stack([batch.pending[i].features for i in active]))
+        pg = torch.from_numpy(np.stack([o["pointgoal_with_gps_compass"] for o in obs]).astype(np.float32))
+        recent = torch.from_numpy(np.stack([runs[i].recent.features() for i in active])) if gate.cfg.recent else None
+        hidden = torch.from_numpy(np.stack([batch.pending[i].extras["hidden"] for i in active])) \
+            if gate.cfg.nav_hidden_dim else None
+        take_steps = [runs[i].open_takeover.steps if runs[i].open_takeover else 0 for i in active]
+        theta = theta_for(gate.cfg, feats, pg, recent, hidden, torch.tensor(take_steps))
+        with torch.inference_mode():
+            probs = gate.probs(theta).numpy().astype(np.float64)
+        for k, i in enumerate(active):
+            p = probs[k] / probs[k].sum()
+            a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
+            run = runs[i]
+            forced = run.open_takeover is not None and not run.open_takeover.may_release(takeover)
+            if forced:
+                a = ASK
+            gates[i].decision = a == ASK
+            decision = run.decide()
+            step = run.execute(helpers[i].act(run.observation, run.context()) if decision.help_requested else None)
+            log = logs[i]
+            log["theta"].append(theta[k].numpy())
+            log["action"].append(a)
+            log["logprob"].append(float(np.log(max(p[a], 1e-12))))
+            log["probs"].append(p.astype(np.float32))
+            log["decided"].append(not forced)
+            log["dist"].append(step.distance_to_goal)
+            if run.done:
+                d = np.array(log["dist"], dtype=np.float64)
+                d[~np.isfinite(d)] = np.nan
+                progress = np.nan_to_num(d[:-1] - d[1:], nan=0.0)
+                out.append(GateEpisode(run.episode.episode_id, np.stack(log["theta"]).astype(np.float32),
+                                       np.array(log["action"], dtype=np.int64),
+                                       np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
+                                       progress.astype(np.float32), run.record.success, run.record.spl,
+                                       None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
+                start(i)
+    return out
+
+
 class GateRolloutWorker:
     """One rollout worker: it holds the frozen nav policy and its environment slots from
-    one PPO iteration to the next, and is handed the gate's current weights each time.
-
-    Reusing an environment for another episode gives the same episode a fresh one would
-    (every episode resets the scene, the pose and the seeds), so a worker's history does
-    not leak into its results: :meth:`play` is pure in its arguments."""
+    one PPO iteration to the next, and is handed the gate's current weights each time."""
 
     def __init__(self, nav_path: str, sim_cfg: SimConfig, num_envs: int) -> None:
         torch.set_num_threads(1)
@@ -85,81 +157,11 @@ class GateRolloutWorker:
 
     def play(self, gate_args: tuple[bytes, dict, bool, TakeoverConfig], jobs: list[tuple[Episode, int]]
              ) -> list[GateEpisode]:
-        """Play (episode, seed) jobs to the end with the gate whose weights and
-        architecture ``gate_args`` carry, sampling its decisions unless ``greedy``."""
+        """Play the jobs with the gate whose weights and architecture ``gate_args`` carry
+        (with whether to take its arg-max instead of sampling, and the takeover rules)."""
         gate_state, gate_cfg, greedy_gate, takeover = gate_args
-        sim_cfg = self.sim_cfg
-        gate = GatePolicy(GateNetConfig(**gate_cfg))
-        gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
-        gate.eval()
-        n = max(1, min(self.num_envs, len(jobs)))
-        batch = BatchedNav(self.nav, n)
-        envs = self._slots(n, jobs[0][0])
-        helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
-        gates = [DecidedGate("learned") for _ in range(n)]  # each slot's decision comes from the batched forward
-        pending = list(jobs)
-        runs: list[EpisodeRun | None] = [None] * n
-        logs: list[dict] = [{} for _ in range(n)]
-        rngs = [np.random.default_rng(0) for _ in range(n)]
-        out: list[GateEpisode] = []
-
-        def start(i: int) -> None:
-            if not pending:
-                runs[i] = None
-                return
-            ep, seed = pending.pop(0)
-            helpers[i].reset(ep, seed)
-            runs[i] = EpisodeRun(envs[i], ep, seed, batch.agent(i), gates[i], helper_name="expert",
-                                 takeover=takeover, scripted_helper=False)  # ask and release are the gate's to learn
-            rngs[i] = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT))
-            logs[i] = {"theta": [], "action": [], "logprob": [], "probs": [], "decided": [],
-                       "dist": [runs[i].record.geodesic_distance]}
-
-        for i in range(n):
-            start(i)
-        while any(r is not None for r in runs):
-            active = [i for i, r in enumerate(runs) if r is not None]
-            obs = [runs[i].observation for i in active]
-            batch.forward(active, obs)
-            feats = torch.from_numpy(np.stack([batch.pending[i].features for i in active]))
-            pg = torch.from_numpy(np.stack([o["pointgoal_with_gps_compass"] for o in obs]).astype(np.float32))
-            recent = torch.from_numpy(np.stack([runs[i].recent.features() for i in active])) \
-                if gate.cfg.recent else None
-            hidden = torch.from_numpy(np.stack([batch.pending[i].extras["hidden"] for i in active])) \
-                if gate.cfg.nav_hidden_dim else None
-            take_steps = [runs[i].open_takeover.steps if runs[i].open_takeover else 0 for i in active]
-            theta = theta_for(gate.cfg, feats, pg, recent, hidden, torch.tensor(take_steps))
-            with torch.inference_mode():
-                probs = gate.probs(theta).numpy().astype(np.float64)
-            for k, i in enumerate(active):
-                p = probs[k] / probs[k].sum()
-                a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
-                run = runs[i]
-                forced = run.open_takeover is not None and not run.open_takeover.may_release(takeover)
-                if forced:
-                    a = ASK
-                gates[i].decision = a == ASK
-                decision = run.decide()
-                step = run.execute(helpers[i].act(run.observation, run.context()) if decision.help_requested
-                                   else None)
-                log = logs[i]
-                log["theta"].append(theta[k].numpy())
-                log["action"].append(a)
-                log["logprob"].append(float(np.log(max(p[a], 1e-12))))
-                log["probs"].append(p.astype(np.float32))
-                log["decided"].append(not forced)
-                log["dist"].append(step.distance_to_goal)
-                if run.done:
-                    d = np.array(log["dist"], dtype=np.float64)
-                    d[~np.isfinite(d)] = np.nan
-                    progress = np.nan_to_num(d[:-1] - d[1:], nan=0.0)
-                    out.append(GateEpisode(run.episode.episode_id, np.stack(log["theta"]).astype(np.float32),
-                                           np.array(log["action"], dtype=np.int64),
-                                           np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
-                                           progress.astype(np.float32), run.record.success, run.record.spl,
-                                           None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
-                    start(i)
-        return out
+        return play_chunk(self.nav, self._slots, jobs, gate_state, gate_cfg, self.sim_cfg, self.num_envs, greedy_gate,
+                          takeover)
 
     def close(self) -> None:
         for env in self.envs:
