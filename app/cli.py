@@ -53,7 +53,7 @@ RAY_ENV = "ASKHELP_RAY_ADDRESS"
 def _ray_option() -> typer.models.OptionInfo:
     return typer.Option(None, "--ray", envvar=RAY_ENV, metavar="auto|local|ADDRESS",
                         help="run on a Ray cluster instead of local processes: auto (the cluster this machine is "
-                             "part of), local (start one here) or the head's host:port; needs askhelp[ray]")
+                             "part of), local (start one here) or the head's host:port; needs Ray (the ray extra)")
 
 
 @contextlib.contextmanager

@@ -22,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
+import socket
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
@@ -152,10 +153,24 @@ class RayExecutor:
         ray.shutdown()
 
 
+def _answers(address: str, timeout_s: float = 5.0) -> bool:
+    """Whether anything listens at a ``host:port`` head address. Ray itself would wait
+    minutes, retrying, before it gave up on an address nobody answers at."""
+    host, _, port = address.rpartition(":") if ":" in address else (address, "", "6379")
+    try:
+        with socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s):
+            return True
+    except (OSError, ValueError):
+        return False
+
+
 def connect(address: str, num_cpus: int | None = None, chunk_size: int | None = None) -> RayExecutor:
     """Join the cluster at ``address`` (``auto``: the one this machine belongs to), or
     with ``local`` start one on this machine alone (``num_cpus`` CPUs: all by default)."""
     local = address == "local"
+    if address not in ("local", "auto") and "://" not in address and not _answers(address):
+        raise ExecutorError(f"no Ray cluster answers at {address} (is 'ray start --head' running there, "
+                            "and is this its host:port?)")
     try:
         if local:  # "local": a new cluster even where one runs already (ray.init() would join it)
             ray.init(address="local", num_cpus=num_cpus, include_dashboard=False, logging_level=logging.WARNING)
