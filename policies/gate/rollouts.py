@@ -1,6 +1,6 @@
 """Episodes played by the frozen nav policy under an interaction policy being trained.
 
-Worker processes each step ``num_envs`` environments in lock-step through the same
+Rollout workers each step ``num_envs`` environments in lock-step through the same
 :class:`app.episode.EpisodeRun` loop the runner uses: the nav policy proposes (one
 batched forward), the gate decides (one batched forward, sampled), the shortest-path
 expert acts when help was asked. Each episode comes back with what PPO needs: the
@@ -11,16 +11,15 @@ certainty c_t in the reward) and the progress made at every step.
 from __future__ import annotations
 
 import io
-import multiprocessing
-from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 
-from app import metrics
+from app import executors, metrics
 from app.episode import EpisodeRun
+from app.executors.files import recording
 from app.gates import DecidedGate
 from app.helpers import ExpertHelper
 from app.scenarios.loader import Episode
@@ -65,26 +64,17 @@ class GateEpisode:
         return metrics.interaction_rate(int((self.action == ASK).sum()), len(self))
 
 
-_WORKER: dict = {}
-
-
-def _nav(path: str) -> torch.nn.Module:
-    if _WORKER.get("nav_path") != path:
-        torch.set_num_threads(1)
-        _WORKER.update(nav_path=path, nav=load_checkpoint(path or None))
-    return _WORKER["nav"]
-
-
-def play_chunk(args) -> list[GateEpisode]:
-    """Play (episode, seed) jobs to the end; pure in its arguments."""
-    jobs, gate_state, gate_cfg, nav_path, sim_cfg, num_envs, greedy_gate, takeover = args
-    nav = _nav(nav_path)
+def play_chunk(nav: torch.nn.Module, slots: Callable[[int, Episode], list[PointNavEnv]],
+               jobs: list[tuple[Episode, int]], gate_state: bytes, gate_cfg: dict, sim_cfg: SimConfig, num_envs: int,
+               greedy_gate: bool, takeover: TakeoverConfig) -> list[GateEpisode]:
+    """Play (episode, seed) jobs to the end in ``slots(n, first_episode)`` environments;
+    pure in its arguments (every episode resets its environment: scene, pose, seeds)."""
     gate = GatePolicy(GateNetConfig(**gate_cfg))
     gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
     gate.eval()
     n = max(1, min(num_envs, len(jobs)))
     batch = BatchedNav(nav, n)
-    envs = [PointNavEnv([jobs[0][0]], sim_cfg) for _ in range(n)]
+    envs = slots(n, jobs[0][0])
     helpers = [ExpertHelper(sim_cfg) for _ in range(n)]
     gates = [DecidedGate("learned") for _ in range(n)]  # each slot's decision comes from the batched forward
     pending = list(jobs)
@@ -147,34 +137,64 @@ def play_chunk(args) -> list[GateEpisode]:
                                        progress.astype(np.float32), run.record.success, run.record.spl,
                                        None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
                 start(i)
-    for env in envs:
-        env.close()
     return out
 
 
+class GateRolloutWorker:
+    """One rollout worker: it holds the frozen nav policy and its environment slots from
+    one PPO iteration to the next, and is handed the gate's current weights each time."""
+
+    def __init__(self, nav_path: str, sim_cfg: SimConfig, num_envs: int) -> None:
+        torch.set_num_threads(1)
+        self.nav = load_checkpoint(nav_path or None)
+        self.sim_cfg, self.num_envs = sim_cfg, num_envs
+        self.envs: list[PointNavEnv] = []
+
+    def _slots(self, n: int, first: Episode) -> list[PointNavEnv]:
+        while len(self.envs) < n:
+            self.envs.append(PointNavEnv([first], self.sim_cfg))
+        return self.envs[:n]
+
+    def play(self, gate_args: tuple[bytes, dict, bool, TakeoverConfig], jobs: list[tuple[Episode, int]]
+             ) -> list[GateEpisode]:
+        """Play the jobs with the gate whose weights and architecture ``gate_args`` carry
+        (with whether to take its arg-max instead of sampling, and the takeover rules)."""
+        gate_state, gate_cfg, greedy_gate, takeover = gate_args
+        return play_chunk(self.nav, self._slots, jobs, gate_state, gate_cfg, self.sim_cfg, self.num_envs, greedy_gate,
+                          takeover)
+
+    def close(self) -> None:
+        for env in self.envs:
+            env.close()
+        self.envs = []
+
+
 class GateRolloutPool:
-    """Persistent worker processes, so each keeps its nav policy and scene caches warm."""
+    """``workers`` persistent rollout workers (processes here, or actors on a Ray
+    cluster), so each keeps its nav policy, environments and scene caches warm.
 
-    def __init__(self, workers: int) -> None:
+    Each iteration's episodes are cut into one chunk per worker, the same cut whatever
+    runs them: a chunk's slots step in lock-step through one batched nav forward, so
+    the cut shapes the numbers, and the same worker count gives the same training."""
+
+    def __init__(self, workers: int, nav_path: str, sim_cfg: SimConfig, num_envs: int) -> None:
         self.workers = workers
-        self._pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) \
-            if workers > 1 else None
+        executor = executors.current(workers)
+        sent = None
+        if executor.remote:
+            with recording() as sent:  # the nav checkpoint's bytes, for workers without this disk
+                load_checkpoint(nav_path or None)
+        self._group = executor.start_workers(GateRolloutWorker, workers, nav_path, sim_cfg, num_envs, files=sent)
 
-    def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, nav_path: str,
-             sim_cfg: SimConfig, num_envs: int, greedy_gate: bool = False,
+    def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, greedy_gate: bool = False,
              takeover: TakeoverConfig | None = None) -> list[GateEpisode]:
         buf = io.BytesIO()
         torch.save(gate.state_dict(), buf)
         jobs = list(zip(episodes, seeds))
         per = max(1, -(-len(jobs) // max(1, self.workers)))
         chunks = [jobs[i:i + per] for i in range(0, len(jobs), per)]
-        take = takeover or TakeoverConfig()
-        args = [(c, buf.getvalue(), gate.config_dict(), nav_path, sim_cfg, num_envs, greedy_gate, take)
-                for c in chunks]
-        if self._pool is None:
-            return [e for a in args for e in play_chunk(a)]
-        return [e for res in self._pool.map(play_chunk, args) for e in res]
+        gate_args = (buf.getvalue(), gate.config_dict(), greedy_gate, takeover or TakeoverConfig())
+        return [e for res in self._group.each("play", gate_args, chunks) for e in res]
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown()
+        self._group.close()
