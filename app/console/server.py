@@ -18,7 +18,8 @@ from app.console.session import Fleet, new_fleet
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
 from app.console.ui import ConsoleUI
-from app.console.web_guard import OriginPolicy, default_hosts, is_loopback
+from app.console.web_guard import OriginPolicy, default_hosts
+from app.net import is_loopback
 
 log = logging.getLogger(__name__)
 WS_MAX_BYTES = 64 * 1024

@@ -14,12 +14,12 @@ Ray is an optional extra and is imported only by :func:`connect_ray`.
 from __future__ import annotations
 
 import contextlib
-import ipaddress
 import os
 from collections.abc import Iterator
 
 from app.executors.executor import Executor, ExecutorError, Node, Placements, WorkerGroup
 from app.executors.local import LocalExecutor
+from app.net import is_loopback
 
 __all__ = ["Executor", "ExecutorError", "LocalExecutor", "Node", "Placements", "WorkerGroup", "connect_ray",
            "current", "using"]
@@ -45,13 +45,8 @@ def using(executor: Executor) -> Iterator[Executor]:
 
 
 def _loopback(address: str) -> bool:
-    host = address.split("://")[-1].rsplit(":", 1)[0].strip("[]")
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
+    """Whether a cluster address (``[scheme://]host:port``) names this machine's loopback."""
+    return is_loopback(address.split("://")[-1].rsplit(":", 1)[0].strip("[]"))
 
 
 def ray_environment(address: str) -> None:
