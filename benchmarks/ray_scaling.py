@@ -20,7 +20,8 @@ committed ``results/runs/*/summary.json``: episodes x mean steps) over N times t
 across this machine's CPUs.
 
 Writes ``benchmarks/results/ray_scaling.json`` and prints a Markdown table.
-Run: ``python benchmarks/ray_scaling.py`` (about 7 minutes on two cores); a smoke
+Run: ``python benchmarks/ray_scaling.py`` (about 7 minutes on two cores; with 16-episode
+runs the local pool's start-up every run makes it look slower than it is); a smoke
 run: ``--episodes 4 --repeats 1 --max-steps 30 --out /tmp/ray_scaling.json``.
 """
 
@@ -96,8 +97,9 @@ def table1_steps(results: Path) -> dict | None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--episodes", type=int, default=16, help="episodes per run (a multiple of 8 keeps chunks even)")
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--episodes", type=int, default=64,
+                    help="episodes per run (a multiple of 8 keeps chunks even; 64: long enough that a pool's start-up weighs as little as in a table's 200-episode runs)")
+    ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--max-steps", type=int, default=SimConfig.max_episode_steps, help="step limit per episode")
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args()
