@@ -32,7 +32,9 @@ from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from policies.resources import CHECKPOINTS
 
-executors.ray_environment("local")  # before anything imports ray: loopback only, no usage statistics
+os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"  # before anything imports ray: its node address is 127.0.0.1
+executors.ray_environment("local")  # and no usage statistics
+LOOPBACK = {"node_ip_address": "127.0.0.1"}
 
 CHUNK_TASK = "ray::run_chunk"
 """The title Ray gives a worker process while it runs a map's chunk."""
@@ -41,8 +43,9 @@ CHUNK_TASK = "ray::run_chunk"
 @pytest.fixture(scope="module")
 def cluster():
     cluster_utils = pytest.importorskip("ray.cluster_utils")
-    c = cluster_utils.Cluster(initialize_head=True, head_node_args={"num_cpus": 1, "include_dashboard": False})
-    c.add_node(num_cpus=1)
+    c = cluster_utils.Cluster(initialize_head=True,
+                              head_node_args={"num_cpus": 1, "include_dashboard": False, **LOOPBACK})
+    c.add_node(num_cpus=1, **LOOPBACK)
     c.wait_for_nodes()
     executor = executors.connect_ray(c.address)
     yield c, executor

@@ -173,7 +173,8 @@ def connect(address: str, num_cpus: int | None = None, chunk_size: int | None = 
                             "and is this its host:port?)")
     try:
         if local:  # "local": a new cluster even where one runs already (ray.init() would join it)
-            ray.init(address="local", num_cpus=num_cpus, include_dashboard=False, logging_level=logging.WARNING)
+            ray.init(address="local", num_cpus=num_cpus, include_dashboard=False, logging_level=logging.WARNING,
+                     _node_ip_address="127.0.0.1")  # a cluster of this machine alone stays on loopback
         else:
             ray.init(address=address, include_dashboard=False, logging_level=logging.WARNING)
     except (ConnectionError, ValueError, RuntimeError) as exc:
