@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from app.console.store import SessionStore
 from app.scenarios.loader import load_scenario
 
 REPO = Path(__file__).resolve().parent.parent
@@ -33,3 +34,11 @@ def tiny_nav(tmp_path_factory) -> Path:
                          timeout=600)
     assert res.returncode == 0, res.stderr[-2000:]
     return d / "nav.pt"
+
+
+@pytest.fixture()
+def store(tmp_path):
+    """A real SQLite recording in the test's folder, closed afterwards."""
+    s = SessionStore(tmp_path / "console.db")
+    yield s
+    s.close()

@@ -7,8 +7,6 @@ queue and the routing are exercised the way a fleet will use them; no HTTP anywh
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from app.console.desk import OPERATOR_LEFT, OperatorDesk
@@ -21,27 +19,13 @@ from app.console.store import SessionStore
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action
 from tests.console_harness import EXAMPLE
+from tests.waiting import until
 
 
 def _robot(store: SessionStore, gate: str, episodes: int = 1) -> Robot:
     robot = Robot(plain_plan(pooled_episodes(EXAMPLE), episodes, 0, "expert", gate), store, scenario=str(EXAMPLE))
     robot.set_step_rate(30)
     return robot
-
-
-def _until(predicate, timeout: float = 60.0, what: str = "condition") -> None:
-    deadline = time.time() + timeout
-    while not predicate():
-        if time.time() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.02)
-
-
-@pytest.fixture()
-def store(tmp_path):
-    s = SessionStore(tmp_path / "desk.db")
-    yield s
-    s.close()
 
 
 def test_the_desk_helps_the_robot_that_asked_first_and_routes_input_to_it(store):
@@ -53,14 +37,14 @@ def test_the_desk_helps_the_robot_that_asked_first_and_routes_input_to_it(store)
             desk.submit_action("move_forward")
         assert desk.hand_back() == NO_TAKEOVER
         first.start()
-        _until(lambda: first.help_requested, what="the first robot to ask")
+        until(lambda: first.help_requested, what="the first robot to ask")
         second.start()
-        _until(lambda: second.help_requested, what="the second robot to ask")
+        until(lambda: second.help_requested, what="the second robot to ask")
         assert desk.help_queue() == [first, second] and desk.helped() is first and desk.shown() is first
         ticket = desk.submit_action(Action.TURN_LEFT)
         assert ticket.done.wait(10) and ticket.status == "recorded" and ticket.step == 1
         # per-step help asks again at once: the operator stays with the robot they help
-        _until(lambda: first.help_requested)
+        until(lambda: first.help_requested)
         assert desk.helped() is first
         assert first.state()["steps"] == 1 and second.state()["steps"] == 0
         assert desk.state()["session_id"] == first.session_id and desk.state()["operators"] == 0
@@ -81,10 +65,10 @@ def test_a_robot_asking_while_the_operator_page_is_gone_pauses_until_it_is_back(
     try:
         desk.operator_joined()
         robot.start()
-        _until(lambda: robot.help_requested, what="the robot to ask")
+        until(lambda: robot.help_requested, what="the robot to ask")
         assert desk.unavailable() is None and desk.operators == 1
         desk.operator_left()
-        _until(lambda: robot.status is SessionState.PAUSED, what="the robot to pause")
+        until(lambda: robot.status is SessionState.PAUSED, what="the robot to pause")
         assert robot.state()["pause_reason"] == OPERATOR_LEFT == desk.unavailable()
         robot.resume(only_after="paused")  # not the reason it paused for: it stays paused
         assert robot.status is SessionState.PAUSED
@@ -108,7 +92,7 @@ def test_a_new_robot_at_the_desk_counts_only_pages_there_now(store):
         assert desk.robot is new and old.status is SessionState.STOPPED
         assert desk.unavailable() is None
         new.start()
-        _until(lambda: new.help_requested, what="the new robot to ask")
+        until(lambda: new.help_requested, what="the new robot to ask")
         ticket = desk.submit_action("move_forward")
         assert ticket.done.wait(10) and ticket.status == "recorded"
         assert store.session(old.session_id)["status"] == "stopped"

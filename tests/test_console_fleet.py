@@ -7,7 +7,6 @@ console's options and the desk's fleet-wide controls (real robots, pybullet, SQL
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 
 import pytest
@@ -22,6 +21,7 @@ from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action
 from app.studies.protocol import StudyError, load_protocol
 from tests.console_harness import EXAMPLE
+from tests.waiting import until
 
 PROTOCOL = f"""
 format: askhelp-study/1
@@ -34,21 +34,6 @@ conditions:
 order: fixed
 robots: 2
 """
-
-
-def _until(predicate, timeout: float = 60.0, what: str = "condition") -> None:
-    deadline = time.time() + timeout
-    while not predicate():
-        if time.time() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.02)
-
-
-@pytest.fixture()
-def store(tmp_path):
-    s = SessionStore(tmp_path / "fleet.db")
-    yield s
-    s.close()
 
 
 def test_deal_is_round_robin_and_refuses_a_robot_without_episodes():
@@ -123,7 +108,7 @@ def test_the_desk_starts_pauses_and_stops_the_whole_fleet(store):
         assert state["robot"] == 1 and [t["robot"] for t in state["robots"]] == [1, 2]
         assert all(t["status"] == "idle" and t["frame_seq"] >= 1 for t in state["robots"])  # the ready views
         desk.start()
-        _until(lambda: first.state().get("steps", 0) > 0 and second.state().get("steps", 0) > 0,
+        until(lambda: first.state().get("steps", 0) > 0 and second.state().get("steps", 0) > 0,
                what="both robots to drive")
         desk.pause()
         assert desk.status is SessionState.PAUSED and {r.status for r in desk.robots} == {SessionState.PAUSED}
@@ -489,17 +474,17 @@ def test_a_robot_only_a_tile_shows_renders_small_and_a_taken_one_full_size(store
     desk = OperatorDesk(new_fleet(opts, store).robots)
     try:
         desk.start()
-        _until(lambda: desk.driven is not None and len(desk.waiting()) == 1, what="one robot waiting")
+        until(lambda: desk.driven is not None and len(desk.waiting()) == 1, what="one robot waiting")
         on, waiting = desk.driven, desk.waiting()[0]
         # Until the desk took the first asker on, no robot was attended and both rendered at
         # the tile's size: the robot the operator is on shows its next frame at full size.
-        _until(lambda: waiting.camera.shown_small and not on.camera.shown_small,
+        until(lambda: waiting.camera.shown_small and not on.camera.shown_small,
                what="the waiting robot's frame at the tile's size, the driven one's at full size")
         assert waiting.camera.tile()[1].shape[:2] == (144, 192)
         assert waiting.frame()[1].shape == on.frame()[1].shape  # the large view's size either way
         desk.take()
         assert desk.driven is waiting
-        _until(lambda: not waiting.camera.shown_small, what="the taken robot's frame at full size")
+        until(lambda: not waiting.camera.shown_small, what="the taken robot's frame at full size")
         assert waiting.state()["steps"] == 0  # shown again, not moved
     finally:
         desk.close()
