@@ -90,20 +90,25 @@ def _press(page, key: str) -> float | None:
     return page.evaluate(f"window.__frames[{n}]") - t0
 
 
+def _paced_presses(page, rng, trials: int, gap_ms: int) -> list[float]:
+    """Key-to-frame latencies of ``trials`` seeded presses after the warm-up ones, each
+    ``gap_ms`` after the previous frame (presses that showed no new frame left out)."""
+    out = []
+    for k in range(trials + WARM_UP):
+        lat = _press(page, rng.choice(KEYS))
+        if k >= WARM_UP and lat is not None:
+            out.append(lat)
+        if gap_ms:
+            page.wait_for_timeout(gap_ms)
+    return out
+
+
 def key_to_frame(trials: int, tmp: Path, gap_ms: int, seed: int = 0, repo: Path = REPO) -> list[float]:
     import random
 
     rng = random.Random(seed)
-    out = []
     with console(tmp, gate="always", episodes=50, repo=repo) as c, browser() as b:
-        page = _help_page(b, c)
-        for k in range(trials + WARM_UP):
-            lat = _press(page, rng.choice(KEYS))
-            if k >= WARM_UP and lat is not None:
-                out.append(lat)
-            if gap_ms:
-                page.wait_for_timeout(gap_ms)
-    return out
+        return _paced_presses(_help_page(b, c), rng, trials, gap_ms)
 
 
 def _protocol(tmp: Path, name: str, aids: OperatorAids) -> Path:
@@ -231,7 +236,6 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
     import random
 
     rng = random.Random(seed)
-    out = []
     with console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots)), "--participant", "p1"]) \
             as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 800})
@@ -243,12 +247,7 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
         page.wait_for_function("window.askhelpState.driven === 1 && window.askhelpState.help_requested === true")
         page.evaluate(FLEET_OBSERVER)
         t0 = page.evaluate("performance.now()")
-        for k in range(trials + WARM_UP):
-            lat = _press(page, rng.choice(KEYS))
-            if k >= WARM_UP and lat is not None:
-                out.append(lat)
-            if gap_ms:
-                page.wait_for_timeout(gap_ms)
+        out = _paced_presses(page, rng, trials, gap_ms)
         t1 = page.evaluate("performance.now()")
         tiles = page.evaluate("window.__tiles")
         st = c.state()
