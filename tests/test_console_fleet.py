@@ -218,7 +218,7 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
         st = c.wait_for(lambda s: s["driven"] == a, what="Tab to take the first waiting robot")
         assert st["queue"] == [b_, first]  # the robot left while asking goes to the back
         assert st["robot"] == a and st["help_requested"]
-        page.wait_for_function(f"window.askhelpState.driven === {a}")
+        page.wait_for_function(f"window.askhelpState.driven === {a} && window.askhelpState.help_requested")
         assert page.inner_text("#askhelp-mode").startswith(f"HELP REQUESTED: you drive robot {a}")
         assert page.get_attribute(f'.askhelp-tile[data-robot="{a}"]', "data-driven") == "true"
         assert is_blue(border_color_large(page))
@@ -231,6 +231,8 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
         page.keyboard.press("Tab")  # the next in the queue
         st = c.wait_for(lambda s: s["driven"] == b_, what="Tab to take the second waiting robot")
         assert st["queue"] == [first, a]
+        # As an operator would: press once the page shows the robot they are on asking.
+        page.wait_for_function(f"window.askhelpState.driven === {b_} && window.askhelpState.help_requested")
         page.keyboard.press("Space")
         c.wait_for(lambda s: robot(s, b_)["episode_number"] == 2, what="robot b's next episode")
         st = c.state()
