@@ -37,6 +37,8 @@ study_app = typer.Typer(no_args_is_help=True, help="Study protocols: participant
 app.add_typer(study_app, name="study")
 train_app = typer.Typer(no_args_is_help=True, help="Train the navigation policy (and, later, the help gate).")
 app.add_typer(train_app, name="train")
+interventions_app = typer.Typer(no_args_is_help=True, help="The help the robot got, as data to learn from.")
+app.add_typer(interventions_app, name="interventions")
 
 
 LogLevel = Enum("LogLevel", {name: name for name in LEVELS}, type=str)
@@ -100,6 +102,8 @@ def run(
     ray: str | None = _ray_option(),
     rgb_size: int = typer.Option(SimConfig.rgb_width, min=16, max=512, help="policy camera resolution (square)"),
     max_steps: int = typer.Option(SimConfig.max_episode_steps, min=1, help="step limit per episode"),
+    record_interventions: Optional[Path] = typer.Option(
+        None, help="folder to write every helped step into, with its frame (askhelp interventions show DIR)"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from app.progress import episode_progress, progress_bar
@@ -124,13 +128,87 @@ def run(
         build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
         spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"))
         with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
-            _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar))
+            _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar),
+                                  interventions=record_interventions)
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
     shown = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in summary.items() if k != "config"}
     typer.echo(json.dumps(shown, indent=2))
     if out:
         typer.echo(f"wrote {out / 'episodes.csv'} and {out / 'summary.json'}")
+    if record_interventions:
+        from app.interventions import describe
+
+        totals = describe(record_interventions)
+        typer.echo(f"wrote {totals['interventions']} interventions ({totals['episodes']} helped episodes) to "
+                   f"{record_interventions}")
+
+
+@interventions_app.command("export")
+def interventions_export(
+    db: Path = typer.Option(..., help="a console or study recording (SQLite)"),
+    out: Path = typer.Option(..., help="the interventions folder to write (or add shards to)"),
+    session: Optional[str] = typer.Option(None, help="one session id (default: all)"),
+) -> None:
+    """The operators' help in a recording, as interventions: each ended episode is replayed
+    exactly (frames and the agent's proposals re-created) and its helped steps written."""
+    from app.console.interventions_export import export_interventions
+    from app.console.store import RecordingError
+
+    if not db.is_file():
+        _fail(f"no recording at {db}")
+    try:
+        report = export_interventions(db, out, session)
+    except (RecordingError, ValueError, OSError) as exc:
+        _fail(str(exc))
+    typer.echo(f"{report.interventions} interventions from {report.helped_episodes} helped episodes "
+               f"({report.episodes} ended episodes read) written to {out}")
+    for why in report.refused:
+        typer.echo(f"not exported: {why}", err=True)
+
+
+@interventions_app.command("show")
+def interventions_show(folder: Path = typer.Argument(..., help="an interventions folder")) -> None:
+    """What an interventions folder holds: totals, shards and where the help came from."""
+    from app.interventions import InterventionError, describe
+
+    try:
+        typer.echo(json.dumps(describe(folder), indent=2))
+    except InterventionError as exc:
+        _fail(str(exc))
+
+
+@app.command()
+def improve(
+    rounds: int = typer.Option(3, min=1, help="deploy / learn rounds after round 0 (what ships)"),
+    split: str = typer.Option("deploy", help="where the robot is deployed and helped (never val)"),
+    gate: str = typer.Option("default", help="the learned gate deployed first (default: the console's)"),
+    episodes_per_round: int = typer.Option(200, min=1, help="deploy episodes per round, each used once"),
+    refit_steps: int = typer.Option(100_000, min=1, help="PPO steps re-fitting the gate to each new nav policy"),
+    workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
+    work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
+    out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
+    tiny: bool = typer.Option(False, help="a minutes-long smoke run (tiny budgets everywhere)"),
+) -> None:
+    """Learn from the help the robot gets: each round deploys the nav policy and gate on
+    the deploy split with the expert helping, fine-tunes the nav policy on every
+    intervention so far (HG-DAgger), re-fits the gate, and measures both on val."""
+    from app.experiments.improve import Improve, ImproveConfig, tiny_improve_config
+
+    if split in ("val", "transfer"):
+        _fail(f"--split {split}: improve learns from where it is deployed; val and transfer are only measured")
+    cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, episodes_per_round=episodes_per_round,
+                        refit_steps=refit_steps, workers=workers, work_dir=str(work_dir), out=str(out))
+    if tiny:
+        cfg = tiny_improve_config(cfg)
+    command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None
+    try:
+        rows = Improve(cfg, command=command).run()
+    except (ScenarioError, ValueError, FileNotFoundError) as exc:
+        _fail(str(exc))
+    for row in rows:
+        typer.echo(json.dumps(row))
+    typer.echo(f"wrote {out / 'improve.csv'}, {out / 'improve.json'} and {out / 'improve.png'}")
 
 
 @app.command()

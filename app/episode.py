@@ -18,6 +18,7 @@ import math
 from dataclasses import dataclass
 
 from app import metrics
+from app.interventions import START_ACTION, StepLog
 from app.policy_api import Agent, Helper, HelpGate, Observation, Proposal, StepContext
 from app.recent_progress import RecentProgress
 from app.records import EpisodeRecord, StepRecord
@@ -196,17 +197,28 @@ class EpisodeRun:
 
 def run_episode(env: PointNavEnv, episode: Episode, seed: int, agent: Agent, gate: HelpGate,
                 helper: Helper, keep_trajectory: bool = False,
-                takeover: TakeoverConfig | None = None) -> EpisodeRecord:
+                takeover: TakeoverConfig | None = None, record_help: bool = False) -> EpisodeRecord:
     """Play one episode to the end with an inline helper.
 
     Given the same episode, seed and policies the result is the same: every source of
-    randomness is seeded from ``seed`` at reset.
+    randomness is seeded from ``seed`` at reset. ``record_help``: the record carries the
+    episode's helped steps with their frames (``record.helped``; see app.interventions).
     """
     helper.reset(episode, seed)
     run = EpisodeRun(env, episode, seed, agent, gate, helper_name=helper.name, takeover=takeover)
+    log = StepLog() if record_help else None
+    prev = START_ACTION
     while not run.done:
         decision = run.decide()
-        run.execute(helper.act(run.observation, run.context()) if decision.help_requested else None)
+        action = helper.act(run.observation, run.context()) if decision.help_requested else None
+        if log is not None:
+            log.add(run.observation, prev, int(decision.proposal.action), decision.help_requested,
+                    None if action is None else int(action))
+        step = run.execute(action)
+        prev = int(Action[step.action.upper()])
+    if log is not None:
+        run.record.helped = log.episode(source="run", origin="", episode_id=episode.episode_id, seed=seed,
+                                        success=run.record.success)
     if not keep_trajectory:
         run.record.trajectory = []
     return run.record

@@ -67,6 +67,9 @@ class EpisodeRecord:
     operator_seconds: float = 0.0
     """Modelled operator time: handovers x T_switch + helper actions x T_action (app.metrics)."""
     trajectory: list[StepRecord] = field(default_factory=list, repr=False)
+    helped: object | None = field(default=None, repr=False, compare=False)
+    """The episode's helped steps with their frames (``app.interventions.HelpedEpisode``),
+    when the run records interventions; never written to the CSV."""
 
     CSV_COLUMNS: ClassVar[tuple[str, ...]] = (
         "episode_id", "scenario", "split", "success", "spl", "steps", "agent_steps", "human_steps",
@@ -80,8 +83,13 @@ class EpisodeRecord:
 
     def row(self) -> dict:
         """The CSV row: every field but the per-step trajectory."""
-        d = asdict(self)
+        helped, self.helped = self.helped, None  # frames: not for asdict to copy
+        try:
+            d = asdict(self)
+        finally:
+            self.helped = helped
         d.pop("trajectory")
+        d.pop("helped")
         return d
 
 

@@ -13,7 +13,7 @@ import csv
 import json
 import math
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from app import executors, metrics
@@ -23,6 +23,7 @@ from app.episode import run_episode
 from app.executors.files import recording
 from app.gates import build_gate
 from app.helpers import ExpertHelper
+from app.interventions import InterventionWriter
 from app.records import CSV_COLUMNS, EpisodeRecord
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
@@ -40,6 +41,8 @@ class RunSpec:
     """Per-step help (the paper's, the default) or sustained takeovers."""
     keep_trajectory: bool = False
     """Keep each record's per-step trajectory (who acted at every step: the fleet simulation needs it)."""
+    record_help: bool = False
+    """Return each episode's helped steps with their frames, for ``--record-interventions``."""
 
 
 EXECUTION_FILE = "execution.json"
@@ -66,7 +69,7 @@ def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
     if parts["env"] is None:
         parts["env"] = PointNavEnv([episode], spec.config)
     return run_episode(parts["env"], episode, seed, parts["agent"], parts["gate"], parts["helper"],
-                       keep_trajectory=spec.keep_trajectory, takeover=spec.takeover)
+                       keep_trajectory=spec.keep_trajectory, takeover=spec.takeover, record_help=spec.record_help)
 
 
 def _run_planned(spec: RunSpec, planned: tuple[Episode, int]) -> EpisodeRecord:
@@ -131,15 +134,30 @@ def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
 
 
 def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out: Path | None, workers: int = 1,
-             progress: Callable[[EpisodeRecord], None] | None = None) -> tuple[list[EpisodeRecord], dict]:
+             progress: Callable[[EpisodeRecord], None] | None = None,
+             interventions: Path | None = None) -> tuple[list[EpisodeRecord], dict]:
+    """``interventions``: a folder the run's helped steps are written to, with their
+    frames (app.interventions), as the records arrive; written here, on the driver."""
     plan = select_episodes(episodes, n, seed)
     executor = executors.current(workers)
     placements = executors.Placements()
     records: list[EpisodeRecord] = []
-    for rec in iter_records(plan, spec, executor=executor, placed=placements.add):
+    if interventions is not None:
+        spec = replace(spec, record_help=True)
+    writer = InterventionWriter(interventions, agent=spec.agent, gate=spec.gate, seed=seed,
+                                takeover=spec.takeover.spec()) if interventions is not None else None
+    origin = str(out) if out is not None else str(interventions)
+    for index, rec in enumerate(iter_records(plan, spec, executor=executor, placed=placements.add)):
+        if writer is not None:
+            helped, rec.helped = rec.helped, None
+            if helped is not None:
+                helped.origin, helped.episode_index = origin, index
+                writer.add(helped)
         records.append(rec)
         if progress:
             progress(rec)
+    if writer is not None:
+        writer.close()
     summary = summarize(records, agent=spec.agent, gate=spec.gate, seed=seed, takeover=spec.takeover.spec(),
                         config=asdict(spec.config))
     if out is not None:

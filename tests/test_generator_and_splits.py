@@ -80,3 +80,26 @@ def test_gymnasium_make_on_a_split():
     obs, info = env.reset(seed=0)
     assert obs["rgb"].shape == (64, 64, 3) and info["episode_id"].startswith("val-")
     env.close()
+
+
+def test_deploy_split_is_val_like_and_disjoint_from_every_other_split():
+    """Where the robot is deployed and helped (``askhelp improve``): at least 24 scenes and
+    600 episodes in val's style, sharing no layout, scene seed or episode with val (which
+    is never trained on), train or transfer."""
+    deploy = load_scenarios(split_path("deploy"))
+    assert len(deploy) >= 24 and sum(len(s.episodes) for s in deploy) >= 600
+    assert {s.split for s in deploy} == {"deploy"}
+    keys = lambda split: {e.scene_key for s in load_scenarios(split_path(split)) for e in s.episodes}  # noqa: E731
+    walls = lambda split: {repr(s.scene.walls) for s in load_scenarios(split_path(split))}  # noqa: E731
+    for other in ("val", "train", "transfer"):
+        assert not (keys("deploy") & keys(other)), other
+        assert not (walls("deploy") & walls(other)), other
+    ids = lambda split: {e.episode_id for e in split_episodes(split)}  # noqa: E731
+    assert not (ids("deploy") & ids("val"))
+    # val's style: as cluttered per square metre as val, more than train
+    def clutter(split):
+        scs = load_scenarios(split_path(split))
+        return sum(len(s.scene.obstacles) for s in scs) / sum(s.scene.size[0] * s.scene.size[1] for s in scs)
+    assert clutter("deploy") > 1.3 * clutter("train") and abs(clutter("deploy") / clutter("val") - 1) < 0.25
+    headers = {(split_path("deploy") / f"{s.name}.yaml").read_text().splitlines()[0] for s in deploy}
+    assert all("--style val --seed 404" in h for h in headers)

@@ -462,6 +462,11 @@ def build_bundled_splits(root: str | Path, *, agent_radius: float, resolution: f
     out = {
         "train": generate_split("train", root / "train", 36, 25, seed=101, **agent),
         "val": generate_split("val", root / "val", 12, 20, seed=202, **agent),
+        # Deploy: where the robot is put to work and helped, and learns from that help
+        # (``askhelp improve``). Val's style with other seeds and so other layouts: what it
+        # learns there must carry to val, which it never trains on.
+        "deploy": generate_split("val", root / "deploy", 24, 25, seed=404, split_label="deploy",
+                                 name_prefix="deploy", **agent),
     }
     # Transfer: one office floor carries the 14 fixed test episodes (long routes, like the
     # paper's hand-picked Stata Center set); two more floors carry the larger pool.

@@ -24,7 +24,7 @@ from app.scenarios.bundled import split_episodes
 from app.sim.config import SimConfig
 from app.takeover import TakeoverConfig
 from policies.checkpoint_io import jsonable
-from policies.gate.checkpoint import save_gate
+from policies.gate.checkpoint import load_gate, save_gate
 from policies.gate.network import GatePolicy
 from policies.gate.ppo_config import GatePPOConfig
 from policies.gate.reward import interaction_rewards
@@ -59,6 +59,12 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
     takeover = TakeoverConfig.parse(cfg.takeover)
     nav_hidden = load_checkpoint(cfg.nav_checkpoint).cfg.hidden_dim if cfg.read_nav_hidden else 0
     gate = GatePolicy(cfg.net_config(nav_hidden))
+    if cfg.init_from:
+        start = load_gate(cfg.init_from)
+        if start.config_dict() != gate.config_dict():
+            raise ValueError(f"{cfg.init_from}: its network {start.config_dict()} is not this run's "
+                             f"{gate.config_dict()}")
+        gate.load_state_dict(start.state_dict())
     opt = torch.optim.Adam(gate.parameters(), lr=cfg.lr, eps=1e-5)
     state = {"steps": 0, "episodes": 0, "iteration": 0, "history": [], "wall_s": 0.0}
     ckpt = work / "last.pt"

@@ -58,7 +58,8 @@ def _pad(trajs: list[Trajectory]):
     mask = np.zeros((T, B), np.float32)
     for b, t in enumerate(trajs):
         n = len(t)
-        rgb[:n, b], pg[:n, b], pa[:n, b], ea[:n, b], mask[:n, b] = t.rgb, t.pointgoal, t.prev_action, t.expert_action, 1
+        rgb[:n, b], pg[:n, b], pa[:n, b], ea[:n, b] = t.rgb, t.pointgoal, t.prev_action, t.expert_action
+        mask[:n, b] = 1 if t.label_mask is None else t.label_mask
     lengths = torch.tensor([len(t) for t in trajs])
     return (torch.from_numpy(rgb), torch.from_numpy(pg), torch.from_numpy(pa), torch.from_numpy(ea),
             torch.from_numpy(mask), lengths)
@@ -96,7 +97,7 @@ def imitation_loss(policy: NavPolicy, batch, inflection_weight: float) -> tuple[
     changed[1:] = (ea[1:] != ea[:-1]).float()
     weight = mask * (1.0 + (inflection_weight - 1.0) * changed)
     loss = (ce * weight).sum() / weight.sum()
-    acc = ((logits.argmax(-1) == ea).float() * mask).sum() / mask.sum()
+    acc = ((logits.argmax(-1) == ea).float() * mask).sum() / mask.sum().clamp(min=1.0)
     return loss, float(acc)
 
 
@@ -120,7 +121,8 @@ def train_epochs(policy: NavPolicy, opt: torch.optim.Optimizer, data: list[Traje
             accs.append(acc)
             bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", acc=f"{np.mean(accs[-20:]):.3f}", refresh=False)
         history.append({"stage": label, "epoch": epoch + 1, "loss": float(np.mean(losses)),
-                        "accuracy": float(np.mean(accs)), "frames": int(sum(len(t) for t in data))})
+                        "accuracy": float(np.mean(accs)), "frames": int(sum(len(t) for t in data)),
+                        "labelled": int(sum(len(t) if t.label_mask is None else t.label_mask.sum() for t in data))})
         print(json.dumps(history[-1]), flush=True)
     return history
 

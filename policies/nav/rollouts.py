@@ -37,6 +37,9 @@ class Trajectory:
     prev_action: np.ndarray  # (T,) int64, START_ACTION at t = 0
     expert_action: np.ndarray  # (T,) int64: the label
     success: bool
+    label_mask: np.ndarray | None = None
+    """(T,) float32: which steps carry a label. None: every step (the expert labels all);
+    interventions label only the steps a helper drove (policies.nav.finetune)."""
 
     def __len__(self) -> int:
         return len(self.expert_action)

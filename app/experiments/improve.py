@@ -1,0 +1,337 @@
+"""``askhelp improve``: deploy, get help, learn from it, ask less.
+
+Each round deploys the current nav policy and gate on fresh episodes of the deploy
+split with the scripted expert as the helper, and records every helped step
+(app.interventions). The nav policy is then fine-tuned on the train data plus every
+intervention so far (HG-DAgger: the states where help was given, labelled with the
+helper's action; policies.nav.finetune), the gate is re-fitted to the new nav policy by
+PPO on train (starting from the previous gate's weights, with the settings on its
+card), and both are measured: on val (200 episodes, seed 0, as Table I) the autonomous
+nav policy and the gate with its takeovers, on train the autonomous nav policy. Round 0
+measures what ships. Val is only measured, never trained or selected on.
+
+Every stage records its result in ``WORK/state.json`` once complete, so a killed run
+continues at the stage it was in (a half-written deployment is collected again; the
+gate's PPO resumes from its last iteration).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import shutil
+import time
+from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
+
+from app.atomic import atomic_write, save_atomic, write_text_atomic
+from app.gates import build_gate
+from app.interventions import describe
+from app.progress import episode_progress, progress_bar
+from app.runner import RunSpec, run_many
+from app.scenarios.bundled import split_episodes
+from app.scenarios.sampling import select_episodes
+from app.sim.config import SimConfig
+from app.takeover import TakeoverConfig
+
+log = logging.getLogger(__name__)
+
+CSV_FIELDS = [
+    "round", "nav", "gate", "deploy_episodes", "interventions_new", "interventions_used", "help_human_steps",
+    "help_handovers", "help_operator_minutes", "val_autonomous_success", "val_autonomous_spl",
+    "train_autonomous_success", "val_gate_success", "val_gate_spl", "val_gate_interaction_rate",
+    "val_gate_handovers", "val_gate_operator_s", "round_wall_s",
+]
+
+
+@dataclass
+class ImproveConfig:
+    """Every setting of ``askhelp improve``."""
+
+    rounds: int = 3
+    split: str = "deploy"
+    gate: str = "default"
+    """The gate deployed in round 1 (``default``: the console's, with its takeovers)."""
+    takeover: str | None = None
+    """How help lasts once asked; None: the default gate's (per-step for any other gate)."""
+    nav: str = ""
+    """The nav checkpoint of round 0 (empty: the shipped one)."""
+    episodes_per_round: int = 200
+    """Deploy episodes per round, each used once until the split is spent (600: 3 rounds)."""
+    seed: int = 0
+    eval_split: str = "val"
+    eval_episodes: int = 200
+    eval_seed: int = 0
+    train_eval_episodes: int = 200
+    refit_steps: int = 100_000
+    """PPO steps re-fitting the gate each round (the shipped gates had 250k from scratch)."""
+    workers: int = 2
+    max_steps: int = SimConfig.max_episode_steps
+    work_dir: str = "runs/improve"
+    out: str = "results"
+    finetune: dict = field(default_factory=dict)
+    """Overrides of policies.nav.finetune.FinetuneConfig (tests shrink it)."""
+    gate_overrides: dict = field(default_factory=dict)
+    """Overrides of the gate's PPO settings for the re-fit (tests shrink it)."""
+
+
+def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
+    """(nav checkpoint, gate checkpoint, takeover) of round 0."""
+    from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+
+    gate, takeover = cfg.gate, cfg.takeover
+    if gate == "default":
+        from app.console.settings import default_policies
+
+        _, gate, default_takeover = default_policies()
+        takeover = takeover or default_takeover
+    built = build_gate(gate, SimConfig())
+    path = getattr(built, "path", None)
+    if path is None or not gate.startswith("learned"):
+        raise ValueError(f"--gate {cfg.gate}: improve re-fits the gate by PPO, so it must be a learned gate")
+    return cfg.nav or str(DEFAULT_CHECKPOINT), str(path), takeover or "per-step"
+
+
+class Improve:
+    def __init__(self, cfg: ImproveConfig, command: str | None = None) -> None:
+        self.cfg, self.command = cfg, command
+        self.work = Path(cfg.work_dir)
+        self.work.mkdir(parents=True, exist_ok=True)
+        self.state_path = self.work / "state.json"
+        self.sim = replace(SimConfig(), max_episode_steps=cfg.max_steps)
+        self.state = json.loads(self.state_path.read_text()) if self.state_path.exists() else {}
+        settings = asdict(cfg)
+        settings.pop("rounds")
+        settings.pop("out")
+        if self.state and self.state.get("settings") != settings:
+            raise ValueError(f"{self.work} holds a run with other settings: give another --work-dir, or the same "
+                             f"settings to resume it")
+        self.state.setdefault("settings", settings)
+        self.state.setdefault("rounds", {})
+
+    # -- bookkeeping -------------------------------------------------------------------
+    def _save(self) -> None:
+        write_text_atomic(self.state_path, json.dumps(self.state, indent=2) + "\n")
+
+    def _round(self, r: int) -> dict:
+        return self.state["rounds"].setdefault(str(r), {})
+
+    def _stage(self, r: int, name: str, fn):
+        rd = self._round(r)
+        if name not in rd:
+            t0 = time.time()
+            rd[name] = fn()
+            rd.setdefault("wall_s", {})[name] = round(time.time() - t0, 1)
+            self._save()
+        return rd[name]
+
+    # -- the loop ----------------------------------------------------------------------
+    def run(self) -> list[dict]:
+        nav, gate, takeover = _resolve(self.cfg)
+        r0 = self._round(0)
+        r0.setdefault("nav", nav)
+        r0.setdefault("gate", gate)
+        r0.setdefault("takeover", takeover)
+        self._evaluate(0)
+        for r in range(1, self.cfg.rounds + 1):
+            self._improve(r)
+            self._evaluate(r)
+        rows = self.rows()
+        self._write_results(rows)
+        return rows
+
+    def _improve(self, r: int) -> None:
+        prev, rd = self._round(r - 1), self._round(r)
+        folder = self.work / f"round-{r}"
+        rd.setdefault("takeover", prev["takeover"])
+        self._stage(r, "deploy", lambda: self._deploy(r, prev["nav"], prev["gate"], prev["takeover"], folder))
+        used = [str(self.work / f"round-{k}" / "interventions") for k in range(1, r + 1)]
+        rd["nav"] = str(folder / "nav.pt")
+        self._stage(r, "finetune", lambda: self._finetune(prev["nav"], used, rd["nav"], r))
+        rd["gate"] = str(folder / "gate.pt")
+        self._stage(r, "refit", lambda: self._refit(prev["gate"], rd["nav"], rd["gate"], folder / "gate-ppo"))
+        self._save()
+
+    def _deploy(self, r: int, nav: str, gate: str, takeover: str, folder: Path) -> dict:
+        pool = split_episodes(self.cfg.split)
+        order = [ep for ep, _ in select_episodes(pool, len(pool), self.cfg.seed)]
+        n = self.cfg.episodes_per_round
+        start = ((r - 1) * n) % len(order)
+        chosen = (order[start:] + order[:start])[:n] if n <= len(order) else order
+        target = folder / "interventions"
+        if target.exists():  # a deployment killed halfway: collect it again, whole
+            shutil.rmtree(target)
+        spec = RunSpec(f"nav:{nav}", f"learned:{gate}", self.sim, TakeoverConfig.parse(takeover))
+        with progress_bar(total=len(chosen), desc=f"round {r}: deploy") as bar:
+            records, summary = run_many(chosen, len(chosen), self.cfg.seed + r, spec, folder / "deploy",
+                                        workers=self.cfg.workers, progress=episode_progress(bar),
+                                        interventions=target)
+        totals = describe(target)
+        return {"episodes": summary["n_episodes"], "success": summary["success"],
+                "interaction_rate": summary["interaction_rate"],
+                "human_steps": sum(rec.human_steps for rec in records),
+                "handovers": sum(rec.help_requests for rec in records),
+                "operator_seconds": round(sum(rec.operator_seconds for rec in records), 1),
+                "interventions": totals["interventions"], "helped_episodes": totals["episodes"],
+                "stored_steps": totals["stored_steps"]}
+
+    def _finetune(self, base: str, folders: list[str], out: str, r: int) -> dict:
+        from policies.nav.finetune import FinetuneConfig, finetune
+
+        ft = FinetuneConfig(**{**self.cfg.finetune, "sim": self.sim, "workers": self.cfg.workers})
+        rec = finetune(base, folders, out, ft, self.work / "cache", command=self.command, extra={"round": r})
+        return {"interventions": rec["interventions"], "wall_time_s": rec["wall_time_s"],
+                "last_epoch": rec["history"][-1]}
+
+    def _refit(self, gate: str, nav: str, out: str, work: Path) -> dict:
+        from policies.gate.ppo import train_gate
+
+        ppo = _gate_settings(gate)
+        ppo = replace(ppo, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
+                      total_steps=self.cfg.refit_steps, workers=self.cfg.workers, **self.cfg.gate_overrides)
+        rec = train_gate(ppo, resume=True, command=self.command)
+        last = rec["history"][-1] if rec["history"] else {}
+        return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
+                "train_success": last.get("success"), "train_interaction_rate": last.get("interaction_rate")}
+
+    def _evaluate(self, r: int) -> None:
+        rd = self._round(r)
+        folder = self.work / f"round-{r}" / "eval"
+        nav = f"nav:{rd['nav']}"
+        takeover = TakeoverConfig.parse(rd["takeover"])
+
+        def run(name: str, split: str, gate: str, episodes: int, seed: int, take: TakeoverConfig) -> dict:
+            with progress_bar(total=episodes, desc=f"round {r}: {name}") as bar:
+                _, s = run_many(split_episodes(split), episodes, seed, RunSpec(nav, gate, self.sim, take),
+                                folder / name, workers=self.cfg.workers, progress=episode_progress(bar))
+            return {k: s[k] for k in ("success", "spl", "interaction_rate", "handovers_per_episode",
+                                      "operator_seconds_per_episode", "n_episodes")}
+
+        c = self.cfg
+        self._stage(r, "val_autonomous", lambda: run("val-autonomous", c.eval_split, "never", c.eval_episodes,
+                                                     c.eval_seed, TakeoverConfig()))
+        self._stage(r, "val_gate", lambda: run("val-gate", c.eval_split, f"learned:{rd['gate']}", c.eval_episodes,
+                                               c.eval_seed, takeover))
+        self._stage(r, "train_autonomous", lambda: run("train-autonomous", "train", "never", c.train_eval_episodes,
+                                                       c.eval_seed, TakeoverConfig()))
+
+    # -- results -----------------------------------------------------------------------
+    def rows(self) -> list[dict]:
+        rows, used = [], 0
+        for r in range(self.cfg.rounds + 1):
+            rd = self.state["rounds"].get(str(r))
+            if not rd or "train_autonomous" not in rd:
+                break
+            dep = rd.get("deploy", {})
+            used += dep.get("interventions", 0)
+            va, vg, ta = rd["val_autonomous"], rd["val_gate"], rd["train_autonomous"]
+            rows.append({
+                "round": r, "nav": _shown(rd["nav"]), "gate": _shown(rd["gate"]),
+                "deploy_episodes": dep.get("episodes", 0), "interventions_new": dep.get("interventions", 0),
+                "interventions_used": used if r else 0, "help_human_steps": dep.get("human_steps", 0),
+                "help_handovers": dep.get("handovers", 0),
+                "help_operator_minutes": round(dep.get("operator_seconds", 0.0) / 60, 2),
+                "val_autonomous_success": va["success"], "val_autonomous_spl": va["spl"],
+                "train_autonomous_success": ta["success"], "val_gate_success": vg["success"], "val_gate_spl": vg["spl"],
+                "val_gate_interaction_rate": vg["interaction_rate"], "val_gate_handovers": vg["handovers_per_episode"],
+                "val_gate_operator_s": vg["operator_seconds_per_episode"],
+                "round_wall_s": round(sum(rd.get("wall_s", {}).values()), 1),
+            })
+        return rows
+
+    def _write_results(self, rows: list[dict]) -> None:
+        out = Path(self.cfg.out)
+        out.mkdir(parents=True, exist_ok=True)
+        with atomic_write(out / "improve.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=CSV_FIELDS)
+            w.writeheader()
+            for row in rows:
+                w.writerow({k: (round(v, 4) if isinstance(v, float) else v) for k, v in row.items()})
+        doc = {"command": self.command, "settings": self.state["settings"], "rows": rows,
+               "rounds": self.state["rounds"]}
+        write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
+        if rows:
+            _plot(out / "improve.png", rows)
+
+
+def _gate_settings(gate: str):
+    """The PPO settings the gate was trained with (its card), to re-fit it the same way."""
+    from app.sim.config import SimConfig
+    from policies.gate.network import GateNetConfig
+    from policies.gate.ppo_config import GatePPOConfig
+
+    card = Path(gate).with_suffix(".json")
+    given = json.loads(card.read_text()).get("training", {}).get("config", {}) if card.exists() else {}
+    names = {f.name for f in fields(GatePPOConfig)}
+    kw = {k: v for k, v in given.items() if k in names and k not in ("net", "sim")}
+    if "net" in given:
+        kw["net"] = GateNetConfig(**given["net"])
+    if "sim" in given:
+        kw["sim"] = SimConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in given["sim"].items()})
+    return GatePPOConfig(**kw)
+
+
+def _shown(path: str) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
+def _portable(x):
+    """Paths below the working directory written relative to it (the committed files
+    name ``runs/improve/...``, not this machine's folders)."""
+    if isinstance(x, dict):
+        return {k: _portable(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_portable(v) for v in x]
+    if isinstance(x, str) and x.startswith("/"):
+        return _shown(x)
+    return x
+
+
+def _plot(path: Path, rows: list[dict]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rounds = [r["round"] for r in rows]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4), dpi=110)
+    a.plot(rounds, [r["val_autonomous_success"] for r in rows], "o-", color="tab:red", label="val, autonomous")
+    a.plot(rounds, [r["train_autonomous_success"] for r in rows], "s--", color="tab:gray", label="train, autonomous")
+    a.plot(rounds, [r["val_gate_success"] for r in rows], "^-", color="tab:blue", label="val, with the gate's help")
+    a.set_xlabel("round")
+    a.set_ylabel("success")
+    a.set_ylim(0, 1.02)
+    a.set_xticks(rounds)
+    a.grid(alpha=0.3)
+    a.legend(fontsize=8, loc="lower right")
+    a.set_title("The nav policy learns from the help it got")
+    b.plot(rounds, [r["val_gate_interaction_rate"] for r in rows], "o-", color="tab:blue", label="interaction rate")
+    b.set_xlabel("round")
+    b.set_ylabel("interaction rate (val)")
+    b.set_xticks(rounds)
+    b.grid(alpha=0.3)
+    b2 = b.twinx()
+    b2.plot(rounds, [r["val_gate_operator_s"] for r in rows], "s--", color="tab:purple", label="operator s / episode")
+    b2.set_ylabel("operator seconds per episode (val)")
+    b.set_ylim(0, max(0.05, max(r["val_gate_interaction_rate"] for r in rows) * 1.25))
+    b2.set_ylim(0, max(1.0, max(r["val_gate_operator_s"] for r in rows) * 1.25))
+    lines = b.get_lines() + b2.get_lines()
+    b.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper right")
+    b.set_title("The re-fitted gate asks less")
+    fig.tight_layout()
+    save_atomic(path, lambda f: fig.savefig(f, format="png"))
+    plt.close(fig)
+
+
+def tiny_improve_config(cfg: ImproveConfig) -> ImproveConfig:
+    """Budgets for a smoke run and the tests: a few short episodes per stage."""
+    return replace(cfg, episodes_per_round=min(cfg.episodes_per_round, 4), eval_episodes=3, train_eval_episodes=2,
+                   refit_steps=400, workers=1, max_steps=60,
+                   finetune={"train_episodes": 2, "epochs": 1, "max_rollout_steps": 40, "num_envs": 2,
+                             "frames_per_batch": 256, "lr": 1e-3, "threads": 1},
+                   gate_overrides={"num_envs": 4, "episodes_per_iteration": 4, "minibatch_size": 128,
+                                   "update_epochs": 2})
