@@ -63,7 +63,7 @@ class ImproveConfig:
     eval_split: str = "val"
     eval_episodes: int = 200
     eval_seed: int = 0
-    train_eval_episodes: int = 200
+    train_eval_episodes: int = 100
     refit_steps: int = 100_000
     """PPO steps re-fitting the gate each round (the shipped gates had 250k from scratch)."""
     workers: int = 2
