@@ -121,7 +121,7 @@ def run(
         from app.gates import build_gate
 
         if gate == "default":
-            from app.console.settings import default_policies
+            from app.defaults import default_policies
 
             _, gate, default_takeover = default_policies()
             takeover = takeover or default_takeover
@@ -656,7 +656,7 @@ def fleet_sim(
     """N robots and one simulated operator (the expert, paying T_switch per handover and
     T_action per action; requests queue while it is busy) in simulated time: successes per
     operator-hour, robot time spent waiting, queue waits, per fleet size."""
-    from app.console.settings import default_policies
+    from app.defaults import default_policies
     from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, saturation
     from app.fleet import MAX_ROBOTS
     from app.metrics import OPERATOR, OperatorModel

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import io
 import json
+import zipfile
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -224,7 +225,7 @@ class InterventionSet:
                 try:
                     with np.load(path) as z:
                         arrays = {k: z[k] for k in z.files}
-                except (OSError, ValueError, KeyError) as exc:
+                except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
                     raise InterventionError(f"{path}: damaged shard ({exc})") from None
                 starts = arrays["episode_start"]
                 if len(starts) != len(shard["episodes"]) + 1 or int(starts[-1]) != len(arrays["proposed"]):

@@ -16,8 +16,9 @@ from pathlib import Path
 
 from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
-from app.console.settings import ConsoleOptions, default_policies
+from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
+from app.defaults import default_policies
 from app.fleet import deal
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode

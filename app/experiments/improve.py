@@ -82,7 +82,7 @@ def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
 
     gate, takeover = cfg.gate, cfg.takeover
     if gate == "default":
-        from app.console.settings import default_policies
+        from app.defaults import default_policies
 
         _, gate, default_takeover = default_policies()
         takeover = takeover or default_takeover

@@ -1,0 +1,76 @@
+"""``askhelp improve`` on tiny budgets: the rounds, their records, and resuming."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+
+from app.experiments.improve import CSV_FIELDS, Improve, ImproveConfig, tiny_improve_config
+from app.interventions import InterventionSet
+
+
+def _cfg(tmp_path, **kw) -> ImproveConfig:
+    return tiny_improve_config(ImproveConfig(rounds=1, work_dir=str(tmp_path / "work"), out=str(tmp_path / "out"),
+                                             **kw))
+
+
+@pytest.mark.timeout(600)
+def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped(tmp_path):
+    cfg = _cfg(tmp_path)
+    rows = Improve(cfg).run()
+    assert [r["round"] for r in rows] == [0, 1]
+    r0, r1 = rows
+    assert r0["nav"] == "policies/checkpoints/nav.pt" and r0["gate"] == "policies/checkpoints/gate-ho-lh1.pt"
+    work = tmp_path / "work"
+    assert r1["nav"].endswith("round-1/nav.pt") and r1["gate"].endswith("round-1/gate.pt")
+    # Round 1 learned only from what it was helped with on deploy.
+    iv = InterventionSet.open([work / "round-1" / "interventions"])
+    episodes = list(iv.episodes())
+    assert episodes and {e.episode_id.split("/")[0] for e in episodes} <= {f"deploy-{k:03d}" for k in range(24)}
+    assert r1["interventions_new"] == iv.totals()["interventions"] == r1["interventions_used"] == r1["help_human_steps"]
+    nav_card = json.loads((work / "round-1" / "nav.json").read_text())["training"]
+    assert nav_card["interventions"]["helped_steps"] == r1["interventions_used"] and nav_card["round"] == 1
+    gate_card = json.loads((work / "round-1" / "gate.json").read_text())["training"]
+    assert gate_card["config"]["init_from"].endswith("gate-ho-lh1.pt")
+    assert gate_card["config"]["nav_checkpoint"].endswith("round-1/nav.pt")
+    assert gate_card["config"]["takeover"] == "sustained:min=4" and gate_card["config"]["lambda_s"] == 1.0  # its card's
+    with open(tmp_path / "out" / "improve.csv") as f:
+        table = list(csv.DictReader(f))
+    assert list(table[0]) == CSV_FIELDS and len(table) == 2
+    assert (tmp_path / "out" / "improve.png").stat().st_size > 1000
+    doc = json.loads((tmp_path / "out" / "improve.json").read_text())
+    assert doc["rows"] == json.loads(json.dumps(rows)) and doc["rounds"]["1"]["deploy"]["interventions"] == \
+        r1["interventions_new"]
+
+    # Killed after fine-tuning: the state forgets the stages after it; the rerun redoes
+    # only those, and keeps the deployment's data and the fine-tuned weights.
+    state_path = work / "state.json"
+    state = json.loads(state_path.read_text())
+    for stage in ("refit", "val_autonomous", "val_gate", "train_autonomous"):
+        state["rounds"]["1"].pop(stage)
+    state_path.write_text(json.dumps(state))
+    nav_bytes = (work / "round-1" / "nav.pt").read_bytes()
+    shard = next((work / "round-1" / "interventions").glob("shard-*.npz")).stat().st_mtime_ns
+    again = Improve(cfg).run()
+    assert (work / "round-1" / "nav.pt").read_bytes() == nav_bytes
+    assert next((work / "round-1" / "interventions").glob("shard-*.npz")).stat().st_mtime_ns == shard
+    assert [r["interventions_used"] for r in again] == [r["interventions_used"] for r in rows]
+    assert again[1]["val_autonomous_success"] == rows[1]["val_autonomous_success"]  # same weights, same episodes
+
+    with pytest.raises(ValueError, match="other settings"):
+        Improve(_cfg(tmp_path, episodes_per_round=3))
+
+
+def test_improve_refuses_a_gate_it_cannot_refit_and_a_split_it_may_not_learn_on(tmp_path):
+    with pytest.raises(ValueError, match="must be a learned gate"):
+        Improve(_cfg(tmp_path, gate="random:0.3")).run()
+    import subprocess
+    import sys
+
+    from tests.console_harness import REPO
+
+    res = subprocess.run([sys.executable, "-m", "app.cli", "improve", "--split", "val", "--tiny", "--work-dir",
+                          str(tmp_path / "w")], capture_output=True, text=True, timeout=60, cwd=REPO)
+    assert res.returncode == 2 and "only measured" in res.stderr
