@@ -88,7 +88,7 @@ def _options(
 
 @app.command()
 def run(
-    split: Optional[str] = typer.Option(None, help="bundled split: train, val or transfer"),
+    split: Optional[str] = typer.Option(None, help="bundled split: train, val, transfer or deploy"),
     scenario: Optional[Path] = typer.Option(None, help="a scenario file or folder (instead of --split)"),
     agent: str = typer.Option("expert", help="expert, random, nav[:CKPT]"),
     gate: str = typer.Option("never", help="never, always, random:P, stuck:K, the learned/uncertainty gates, "
@@ -473,7 +473,7 @@ def scenarios_generate(
 
 @scenarios_app.command("bundle")
 def scenarios_bundle(root: Path = typer.Option(Path("scenarios"), help="where the splits go")) -> None:
-    """Regenerate the committed train/val/transfer splits exactly as shipped."""
+    """Regenerate the committed train/val/transfer/deploy splits exactly as shipped."""
     from app.scenarios.generator import build_bundled_splits
 
     for name, files in build_bundled_splits(root, **SimConfig().navigability()).items():
