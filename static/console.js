@@ -457,17 +457,17 @@
     }
   });
 
+  // The server decides whether an input counts, and says why not ("ignored"): the page's
+  // state can be a push behind (just after Tab moved the operator to another robot), and
+  // a key pressed then must reach the robot the operator is now on.
   function send(action) {
+    if (!(socket && socket.readyState === 1)) { note("not connected: reconnecting"); return; }
     if (action === HAND_BACK) {
-      if (!(state.takeover && state.takeover.open)) { note("nothing to hand back: no takeover is open"); return; }
-      if (socket && socket.readyState === 1) socket.send(JSON.stringify({ type: "hand_back" }));
+      socket.send(JSON.stringify({ type: "hand_back" }));
       return;
     }
-    if (!state.help_requested) { note("input ignored: the robot is driving"); return; }
-    if (socket && socket.readyState === 1) {
-      socket.send(JSON.stringify({ type: "action", action }));
-      answered();
-    }
+    socket.send(JSON.stringify({ type: "action", action }));
+    if (state.help_requested) answered();
   }
   // The takeover's running time, between the server's pushes.
   setInterval(() => { if (takeoverSince !== null) render(); }, 500);

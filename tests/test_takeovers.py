@@ -227,7 +227,7 @@ def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
         page.wait_for_function("window.askhelpState !== undefined", timeout=30000)
         # outside a takeover the key is ignored, with a message
         page.keyboard.press("KeyR")
-        page.wait_for_function("document.querySelector('#askhelp-note').textContent.includes('nothing to hand back')")
+        page.wait_for_function("document.querySelector('#askhelp-note').textContent.includes('no takeover to hand back')")
         c.post("/api/session/start")
 
         def hand_back_with(press) -> dict:
