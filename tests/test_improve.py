@@ -33,7 +33,7 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     nav_card = json.loads((work / "round-1" / "nav.json").read_text())["training"]
     assert nav_card["interventions"]["helped_steps"] == r1["interventions_used"] and nav_card["round"] == 1
     gate_card = json.loads((work / "round-1" / "gate.json").read_text())["training"]
-    assert gate_card["config"]["init_from"].endswith("gate-ho-lh1.pt")
+    assert gate_card["config"]["init_from"].endswith("gate-ho-lh1.pt") and gate_card["config"]["split"] == "deploy"
     assert gate_card["config"]["nav_checkpoint"].endswith("round-1/nav.pt")
     assert gate_card["config"]["takeover"] == "sustained:min=4" and gate_card["config"]["lambda_s"] == 1.0  # its card's
     with open(tmp_path / "out" / "improve.csv") as f:

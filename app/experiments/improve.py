@@ -5,8 +5,8 @@ split with the scripted expert as the helper, and records every helped step
 (app.interventions). The nav policy is then fine-tuned on the train data plus every
 intervention so far (HG-DAgger: the states where help was given, labelled with the
 helper's action; policies.nav.finetune), the gate is re-fitted to the new nav policy by
-PPO on train (starting from the previous gate's weights, with the settings on its
-card), and both are measured: on val (200 episodes, seed 0, as Table I) the autonomous
+PPO on the deploy split (where it works; starting from the previous gate's weights,
+with the settings on its card), and both are measured: on val (200 episodes, seed 0, as Table I) the autonomous
 nav policy and the gate with its takeovers, on train the autonomous nav policy. Round 0
 measures what ships. Val is only measured, never trained or selected on.
 
@@ -188,7 +188,10 @@ class Improve:
         from policies.gate.ppo import train_gate
 
         ppo = _gate_settings(gate)
-        ppo = replace(ppo, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
+        # Re-fitted where the robot works: what the gate must learn is where the new nav
+        # policy still fails, and that is on deploy's buildings, not train's, where it was
+        # good already (re-fitted on train, round 1's gate asked more on val, not less).
+        ppo = replace(ppo, split=self.cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
                       total_steps=self.cfg.refit_steps, workers=self.cfg.workers, **self.cfg.gate_overrides)
         rec = train_gate(ppo, resume=True, command=self.command)
         last = rec["history"][-1] if rec["history"] else {}
