@@ -36,6 +36,17 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert gate_card["config"]["init_from"].endswith("gate-ho-lh1.pt") and gate_card["config"]["split"] == "deploy"
     assert gate_card["config"]["nav_checkpoint"].endswith("round-1/nav.pt")
     assert gate_card["config"]["takeover"] == "sustained:min=4" and gate_card["config"]["lambda_s"] == 1.0  # its card's
+    # The operating point of every round's gate was chosen on deploy, from the ways allowed.
+    state = json.loads((work / "state.json").read_text())
+    for r in ("0", "1"):
+        cal = state["rounds"][r]["calibrate"]
+        assert [t["point"] for t in cal["tried"]] == list(cfg.operating_points) and cal["chosen"] in cfg.operating_points
+        point = json.loads((work / f"round-{r}" / "calibrate" / "point-1" / "summary.json").read_text())
+        assert point["gate"] == f"learned:{state['rounds'][r]['gate']}:greedy:ask=0.5"
+    r0 = state["rounds"]["0"]
+    dep = json.loads((work / "round-1" / "deploy" / "summary.json").read_text())
+    assert dep["gate"] == f"learned:{r0['gate']}{r0['operating_point']}" and dep["n_episodes"] == 4  # as calibrated
+    assert rows[0]["operating_point"] == (r0["operating_point"] or "sampled")
     with open(tmp_path / "out" / "improve.csv") as f:
         table = list(csv.DictReader(f))
     assert list(table[0]) == CSV_FIELDS and len(table) == 2
@@ -48,7 +59,7 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     # only those, and keeps the deployment's data and the fine-tuned weights.
     state_path = work / "state.json"
     state = json.loads(state_path.read_text())
-    for stage in ("refit", "val_autonomous", "val_gate", "train_autonomous"):
+    for stage in ("refit", "calibrate", "val_autonomous", "val_gate", "train_autonomous"):
         state["rounds"]["1"].pop(stage)
     state_path.write_text(json.dumps(state))
     nav_bytes = (work / "round-1" / "nav.pt").read_bytes()

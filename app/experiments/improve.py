@@ -41,7 +41,7 @@ CSV_FIELDS = [
     "round", "nav", "gate", "deploy_episodes", "interventions_new", "interventions_used", "help_human_steps",
     "help_handovers", "help_operator_minutes", "val_autonomous_success", "val_autonomous_spl",
     "train_autonomous_success", "val_gate_success", "val_gate_spl", "val_gate_interaction_rate",
-    "val_gate_handovers", "val_gate_operator_s", "round_wall_s",
+    "val_gate_handovers", "val_gate_operator_s", "operating_point", "round_wall_s",
 ]
 
 
@@ -66,6 +66,13 @@ class ImproveConfig:
     train_eval_episodes: int = 100
     refit_steps: int = 100_000
     """PPO steps re-fitting the gate each round (the shipped gates had 250k from scratch)."""
+    target_success: float = 0.92
+    """The success a gate's operating point must reach on deploy's calibration episodes
+    (a margin above the 0.90 it is judged at on val)."""
+    operating_points: tuple[str, ...] = ("", ":greedy:ask=0.3", ":greedy:ask=0.5", ":greedy:ask=0.7")
+    """How the gate may be run, as learned-gate spec suffixes ("": its sampled decisions;
+    greedy, asking above P(ask) = P, handing back below it)."""
+    calibration_episodes: int = 100
     workers: int = 2
     max_steps: int = SimConfig.max_episode_steps
     work_dir: str = "runs/improve"
@@ -101,7 +108,7 @@ class Improve:
         self.state_path = self.work / "state.json"
         self.sim = replace(SimConfig(), max_episode_steps=cfg.max_steps)
         self.state = json.loads(self.state_path.read_text()) if self.state_path.exists() else {}
-        settings = asdict(cfg)
+        settings = json.loads(json.dumps(asdict(cfg)))  # as state.json holds them (tuples as lists)
         settings.pop("rounds")
         settings.pop("out")
         if self.state and self.state.get("settings") != settings:
@@ -145,7 +152,7 @@ class Improve:
         prev, rd = self._round(r - 1), self._round(r)
         folder = self.work / f"round-{r}"
         rd.setdefault("takeover", prev["takeover"])
-        self._stage(r, "deploy", lambda: self._deploy(r, prev["nav"], prev["gate"], prev["takeover"], folder))
+        self._stage(r, "deploy", lambda: self._deploy(r, prev["nav"], _gate_spec(prev), prev["takeover"], folder))
         used = [str(self.work / f"round-{k}" / "interventions") for k in range(1, r + 1)]
         rd["nav"] = str(folder / "nav.pt")
         self._stage(r, "finetune", lambda: self._finetune(prev["nav"], used, rd["nav"], r))
@@ -162,7 +169,7 @@ class Improve:
         target = folder / "interventions"
         if target.exists():  # a deployment killed halfway: collect it again, whole
             shutil.rmtree(target)
-        spec = RunSpec(f"nav:{nav}", f"learned:{gate}", self.sim, TakeoverConfig.parse(takeover))
+        spec = RunSpec(f"nav:{nav}", gate, self.sim, TakeoverConfig.parse(takeover))
         with progress_bar(total=len(chosen), desc=f"round {r}: deploy") as bar:
             records, summary = run_many(chosen, len(chosen), self.cfg.seed + r, spec, folder / "deploy",
                                         workers=self.cfg.workers, progress=episode_progress(bar),
@@ -198,6 +205,29 @@ class Improve:
         return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
                 "train_success": last.get("success"), "train_interaction_rate": last.get("interaction_rate")}
 
+    def _calibrate(self, r: int) -> dict:
+        """The gate's operating point, chosen on deploy (never on val): of the ways it may
+        be run, the one that reaches ``target_success`` on calibration episodes for the least
+        operator time (or, if none does, the most successful). A re-fitted gate's sampled
+        decisions sit where its PPO reward put them, which need not be where help is scarce."""
+        rd, c = self._round(r), self.cfg
+        folder = self.work / f"round-{r}" / "calibrate"
+        take = TakeoverConfig.parse(rd["takeover"])
+        tried = []
+        for k, point in enumerate(c.operating_points):
+            gate = f"learned:{rd['gate']}{point}"
+            with progress_bar(total=c.calibration_episodes, desc=f"round {r}: calibrate {point or 'sampled'}") as bar:
+                _, s = run_many(split_episodes(c.split), c.calibration_episodes, c.seed + 1000 + r,
+                                RunSpec(f"nav:{rd['nav']}", gate, self.sim, take), folder / f"point-{k}",
+                                workers=c.workers, progress=episode_progress(bar))
+            tried.append({"point": point, "success": s["success"], "interaction_rate": s["interaction_rate"],
+                          "operator_seconds_per_episode": s["operator_seconds_per_episode"]})
+        good = [t for t in tried if t["success"] >= c.target_success]
+        best = min(good, key=lambda t: t["operator_seconds_per_episode"]) if good else \
+            max(tried, key=lambda t: (t["success"], -t["operator_seconds_per_episode"]))
+        rd["operating_point"] = best["point"]
+        return {"tried": tried, "chosen": best["point"], "reached_target": bool(good)}
+
     def _evaluate(self, r: int) -> None:
         rd = self._round(r)
         folder = self.work / f"round-{r}" / "eval"
@@ -214,7 +244,8 @@ class Improve:
         c = self.cfg
         self._stage(r, "val_autonomous", lambda: run("val-autonomous", c.eval_split, "never", c.eval_episodes,
                                                      c.eval_seed, TakeoverConfig()))
-        self._stage(r, "val_gate", lambda: run("val-gate", c.eval_split, f"learned:{rd['gate']}", c.eval_episodes,
+        self._stage(r, "calibrate", lambda: self._calibrate(r))
+        self._stage(r, "val_gate", lambda: run("val-gate", c.eval_split, _gate_spec(rd), c.eval_episodes,
                                                c.eval_seed, takeover))
         self._stage(r, "train_autonomous", lambda: run("train-autonomous", "train", "never", c.train_eval_episodes,
                                                        c.eval_seed, TakeoverConfig()))
@@ -239,6 +270,7 @@ class Improve:
                 "train_autonomous_success": ta["success"], "val_gate_success": vg["success"], "val_gate_spl": vg["spl"],
                 "val_gate_interaction_rate": vg["interaction_rate"], "val_gate_handovers": vg["handovers_per_episode"],
                 "val_gate_operator_s": vg["operator_seconds_per_episode"],
+                "operating_point": rd.get("operating_point", "") or "sampled",
                 "round_wall_s": round(sum(rd.get("wall_s", {}).values()), 1),
             })
         return rows
@@ -256,6 +288,11 @@ class Improve:
         write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
         if rows:
             _plot(out / "improve.png", rows)
+
+
+def _gate_spec(rd: dict) -> str:
+    """A round's gate as it is run: its checkpoint at its calibrated operating point."""
+    return f"learned:{rd['gate']}{rd.get('operating_point', '')}"
 
 
 def _gate_settings(gate: str):
@@ -333,6 +370,7 @@ def _plot(path: Path, rows: list[dict]) -> None:
 def tiny_improve_config(cfg: ImproveConfig) -> ImproveConfig:
     """Budgets for a smoke run and the tests: a few short episodes per stage."""
     return replace(cfg, episodes_per_round=min(cfg.episodes_per_round, 4), eval_episodes=3, train_eval_episodes=2,
+                   calibration_episodes=2, operating_points=("", ":greedy:ask=0.5"),
                    refit_steps=400, workers=1, max_steps=60,
                    finetune={"train_episodes": 2, "epochs": 1, "max_rollout_steps": 40, "num_envs": 2,
                              "frames_per_batch": 256, "lr": 1e-3, "threads": 1},
