@@ -1,16 +1,32 @@
 """``askhelp table1`` end to end on two episodes: the files it writes, the matched
-comparison over several draws, and the cache that lets the committed table rebuild
-without rerunning anything."""
+comparison over several draws, the λ_h sweep's rows and its comparison with random help
+at each learned gate's rate, and the cache that lets the committed table rebuild without
+rerunning anything."""
 
 from __future__ import annotations
 
 import csv
 import json
+import math
 import shutil
+import statistics
 
 import pytest
 
-from app.experiments.table1 import LAMBDAS, MATCHED_DRAWS, build_table1
+from app.experiments.table1 import (
+    COMPARE_RATE,
+    LAMBDAS,
+    MATCHED_DRAWS,
+    PAPER,
+    SWEEP_LAMBDAS,
+    Row,
+    _compared,
+    build_table1,
+    monotonic_rates,
+)
+from policies.gate.checkpoint import default_gate_path
+
+ALL_LAMBDAS = LAMBDAS + tuple(lam for lam in SWEEP_LAMBDAS if default_gate_path(lam).exists())
 
 
 @pytest.fixture(scope="module")
@@ -27,12 +43,17 @@ def test_table_rows_and_files(tiny_table):
     out, result = tiny_table
     with (out / "table1.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert [r["lambda_h"] for r in rows] == ["autonomous"] + [f"{lam}" for lam in LAMBDAS]
+    assert len(ALL_LAMBDAS) == len(LAMBDAS) + len(SWEEP_LAMBDAS)  # the sweep's checkpoints are committed
+    assert [r["lambda_h"] for r in rows] == ["autonomous"] + [f"{lam}" for lam in ALL_LAMBDAS]
     assert set(rows[0]) == {"lambda_h", "spl", "success", "interaction_rate", "xi"}
     assert float(rows[0]["interaction_rate"]) == 0.0 and rows[0]["xi"] == ""
     assert (out / "pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     md = (out / "table1.md").read_text()
     assert "| λ_h |" in md and f"mean of {MATCHED_DRAWS} draws" in md
+    table_lines = md.split("\n\n")[0].splitlines()[2:]  # Table I: λ_h in order, autonomous last
+    assert [line.split(" | ")[0].lstrip("| ") for line in table_lines] == [f"{lam:g}" for lam in ALL_LAMBDAS] + [
+        "autonomous"]
+    assert md.index("| gate at the learned λ_h=0.5 rate |") < md.index("| λ_h | learned rate |")
     for r in json.loads((out / "table1.json").read_text())["table"][1:]:
         assert 0.0 <= r["success"] <= 1.0 and 0.0 <= r["interaction_rate"] <= 1.0
 
@@ -53,15 +74,72 @@ def test_matched_comparison_averages_independent_draws(tiny_table):
     with (out / "pareto.csv").open() as f:
         fams = [r["family"] for r in csv.DictReader(f)]
     assert fams.count("learned_draw") == fams.count("random_matched_draw") == MATCHED_DRAWS
-    assert fams.count("learned") == len(LAMBDAS) and fams.count("autonomous") == 1
+    assert fams.count("learned") == len(ALL_LAMBDAS) and fams.count("autonomous") == 1
+    assert fams.count("paper") == len(PAPER) + 1
+
+
+def test_sweep_comparison_covers_every_gate_at_or_below_the_rate(tiny_table):
+    out, result = tiny_table
+    sweep = json.loads((out / "table1.json").read_text())["sweep_comparison"]
+    rows, left_out = sweep["rows"], sweep["not_compared"]
+    assert rows, "no learned gate asks at most COMPARE_RATE on these two episodes: nothing below is checked"
+    assert sorted(r["lambda_h"] for r in rows + left_out) == sorted(ALL_LAMBDAS)  # every gate, one place or other
+    assert all(x["interaction_rate"] > COMPARE_RATE for x in left_out)
+    md = (out / "table1.md").read_text()
+    for r in rows:
+        learned, rnd = r["learned"], r["random"]
+        assert learned["interaction_rate"] <= COMPARE_RATE
+        assert len(learned["draws"]) == len(rnd["draws"]) == MATCHED_DRAWS
+        rate = statistics.fmean(d["interaction_rate"] for d in learned["draws"])
+        assert learned["interaction_rate"] == pytest.approx(rate)
+        assert rnd["gate"] == f"random:{rate:.3f}"
+        assert [d["gate"] for d in rnd["draws"][1:]] == [f"random:{rate:.3f}:draw={k}" for k in range(1, MATCHED_DRAWS)]
+        ls, rs = [d["success"] for d in learned["draws"]], [d["success"] for d in rnd["draws"]]
+        assert r["learned_minus_random"] == pytest.approx(statistics.fmean(ls) - statistics.fmean(rs))
+        se = math.sqrt(statistics.variance(ls) / len(ls) + statistics.variance(rs) / len(rs))
+        assert r["se"] == pytest.approx(se)
+        assert f"| {r['lambda_h']:g} | {learned['interaction_rate']:.3f} |" in md
+        assert f"| {r['learned_minus_random']:+.3f} | {r['se']:.3f} |" in md
+    if 0.5 in [r["lambda_h"] for r in rows]:  # the same runs as the λ_h = 0.5 comparison above it
+        mid = next(r for r in rows if r["lambda_h"] == 0.5)
+        assert mid["learned"]["draws"] == result["comparison"]["learned_lh0.5"]["draws"]
+        assert mid["random"]["draws"] == result["comparison"]["random_matched"]["draws"]
+
+
+def test_monotonic_flag_follows_the_table(tiny_table):
+    out, result = tiny_table
+    saved = json.loads((out / "table1.json").read_text())
+    rates = [r["interaction_rate"] for r in saved["table"][1:]]
+    falls = all(b < a for a, b in zip(rates, rates[1:]))
+    assert saved["monotonic"]["falls_monotonically"] is falls
+    assert saved["monotonic"]["lambda_h"] == list(ALL_LAMBDAS)
+    assert f"Falls monotonically with λ_h: {'yes' if falls else 'no'}" in (out / "table1.md").read_text()
+
+
+def test_monotonic_rates_names_each_step_that_does_not_fall():
+    assert monotonic_rates((0.0, 1.0, 2.0), [0.7, 0.3, 0.1])["falls_monotonically"] is True
+    mono = monotonic_rates((0.0, 1.0, 2.0, 4.0), [0.7, 0.3, 0.3, 0.4])
+    assert mono["falls_monotonically"] is False
+    assert [(s["from_lambda_h"], s["to_lambda_h"]) for s in mono["not_falling"]] == [(1.0, 2.0), (2.0, 4.0)]
+
+
+def test_compared_row_difference_and_its_standard_error():
+    def rows(successes, rate):
+        return [Row(f"r{k}", f"g:draw={k}", {"success": s, "interaction_rate": rate}) for k, s in enumerate(successes)]
+
+    r = _compared(2.0, rows([0.70, 0.72, 0.74], 0.16), rows([0.60, 0.66, 0.63], 0.17))
+    assert r["learned_minus_random"] == pytest.approx(0.72 - 0.63)
+    assert r["se"] == pytest.approx(math.sqrt(0.02 ** 2 / 3 + 0.03 ** 2 / 3))
+    assert r["learned"]["interaction_rate"] == pytest.approx(0.16) and r["random"]["gate"] == "g:draw=0"
 
 
 def test_rebuild_reuses_every_cached_run(tiny_table):
     out, result = tiny_table
     stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")}
-    assert len(stamps) >= 1 + len(LAMBDAS) + 2 * MATCHED_DRAWS - 1
+    assert len(stamps) >= 1 + len(ALL_LAMBDAS) + 2 * MATCHED_DRAWS - 1
     before = (out / "table1.csv").read_bytes(), (out / "pareto.csv").read_bytes()
     again = build_table1("val", episodes=2, seed=0, workers=1, out=out, sweeps=True)
     assert {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")} == stamps
     assert ((out / "table1.csv").read_bytes(), (out / "pareto.csv").read_bytes()) == before
     assert json.dumps(again["comparison"]) == json.dumps(result["comparison"])  # NaN-safe
+    assert json.dumps(again["sweep_comparison"]) == json.dumps(result["sweep_comparison"])

@@ -8,6 +8,11 @@ table resumes and a finished one is rebuilt from the files.
 Baselines are swept over their thresholds: ``random:P`` directly over P; the entropy and
 novelty gates over thresholds placed at quantiles of their scores on train-split episodes,
 so that each sweep point targets an interaction rate.
+
+The λ_h sweep (SWEEP_LAMBDAS, gates trained with the shipped PPO settings on train) adds a
+Table I row per checkpoint present, a comparison with random help at each learned gate's
+own rate wherever that rate is at most COMPARE_RATE, and whether the interaction rate falls
+monotonically with λ_h.
 """
 
 from __future__ import annotations
@@ -43,6 +48,9 @@ from policies.nav.checkpoint import DEFAULT_CHECKPOINT
 log = logging.getLogger(__name__)
 
 LAMBDAS = (0.0, 0.5, 1.0)
+SWEEP_LAMBDAS = (2.0, 4.0, 8.0, 16.0)
+"""The λ_h sweep to the paper's low interaction rates: a Table I row each, after LAMBDAS, when
+its checkpoint (``default_gate_path``) exists."""
 RANDOM_RATES = (0.1, 0.25, 0.45, 0.7)
 TARGET_RATES = (0.1, 0.3, 0.6)
 """Interaction rates the entropy and novelty thresholds aim at (set on train episodes)."""
@@ -51,6 +59,17 @@ MATCHED_DRAWS = 3
 episodes one random-gate run's success moves by about 0.05 between draws, as much as
 the margin the comparison is about, so both the learned and the random gate are run
 MATCHED_DRAWS times over the same episodes and seeds and compared on their means."""
+COMPARE_RATE = 0.30
+"""The sweep comparison covers every learned gate whose mean interaction rate over its
+MATCHED_DRAWS draws is at most this."""
+SCREEN_RATE = 0.35
+"""A learned gate whose Table I run asks above this is not drawn again: its rate moves by
+about 0.005 between draws, so its mean cannot come down to COMPARE_RATE."""
+PAPER = {0.0: {"spl": 0.944, "success": 0.959, "interaction_rate": 0.714},
+         0.5: {"spl": 0.786, "success": 0.906, "interaction_rate": 0.300},
+         1.0: {"spl": 0.510, "success": 0.622, "interaction_rate": 0.126}}
+"""The paper's Table I (its own environment), beside ours on the plot."""
+PAPER_AUTONOMOUS_SUCCESS = 0.523
 
 
 def _shown(path: Path) -> str:
@@ -158,30 +177,62 @@ def _interpolate(points: list[tuple[float, float]], rate: float) -> float:
     return float(np.interp(rate, xs, ys))
 
 
-def _run_count(sweeps: bool) -> int:
-    """How many runs the table makes (the sweeps assume every threshold family is set)."""
+def _lambdas() -> tuple[float, ...]:
+    """Table I's λ_h in order: LAMBDAS, then the sweep's gates whose checkpoints exist."""
+    return LAMBDAS + tuple(lam for lam in SWEEP_LAMBDAS if default_gate_path(lam).exists())
+
+
+def _run_count(sweeps: bool, n_lambdas: int | None = None) -> int:
+    """How many runs the table makes (the sweeps assume every threshold family is set and
+    every learned gate but λ_h = 0.5, whose draws are counted apart, passes SCREEN_RATE)."""
+    n = len(_lambdas()) if n_lambdas is None else n_lambdas
     if not sweeps:
-        return 1 + len(LAMBDAS)
-    return 1 + len(LAMBDAS) + (MATCHED_DRAWS - 1) + MATCHED_DRAWS + len(RANDOM_RATES) + 2 * len(TARGET_RATES)
+        return 1 + n
+    return (1 + n + (MATCHED_DRAWS - 1) + MATCHED_DRAWS + len(RANDOM_RATES) + 2 * len(TARGET_RATES)
+            + (n - 1) * (2 * MATCHED_DRAWS - 1))
+
+
+def monotonic_rates(lambdas: tuple[float, ...], rates: list[float]) -> dict:
+    """Whether the interaction rate falls strictly with λ_h, and each step where it does not."""
+    steps = list(zip(lambdas, rates))
+    not_falling = [{"from_lambda_h": a, "to_lambda_h": b, "from_rate": ra, "to_rate": rb}
+                   for (a, ra), (b, rb) in zip(steps, steps[1:]) if rb >= ra]
+    return {"lambda_h": list(lambdas), "interaction_rate": list(rates), "falls_monotonically": not not_falling,
+            "not_falling": not_falling}
+
+
+def _monotonic_md(mono: dict) -> str:
+    rates = ", ".join(f"{r:.3f}" for r in mono["interaction_rate"])
+    lams = ", ".join(f"{lam:g}" for lam in mono["lambda_h"])
+    if mono["falls_monotonically"]:
+        verdict = "yes, at every step"
+    else:
+        verdict = "no: " + "; ".join(f"from λ_h={s['from_lambda_h']:g} ({s['from_rate']:.3f}) to "
+                                     f"λ_h={s['to_lambda_h']:g} ({s['to_rate']:.3f}) it does not fall"
+                                     for s in mono["not_falling"])
+    return (f"Interaction rate of the Table I rows against λ_h ({lams}): {rates}. "
+            f"Falls monotonically with λ_h: {verdict}.")
 
 
 def build_table1(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), sweeps: bool = True) -> dict:
-    with progress_bar(total=_run_count(sweeps), desc="table1 runs", unit="run") as bar:
-        return _build_table1(split, episodes, seed, workers, out, sweeps, bar)
+    lambdas = _lambdas()
+    with progress_bar(total=_run_count(sweeps, len(lambdas)), desc="table1 runs", unit="run") as bar:
+        return _build_table1(split, episodes, seed, workers, out, sweeps, bar, lambdas)
 
 
-def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path, sweeps: bool, bar: tqdm) -> dict:
+def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path, sweeps: bool, bar: tqdm,
+                  lambdas: tuple[float, ...]) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     pool = split_episodes(split)
     baseline = run_cached("autonomous", "never", pool, episodes, seed, workers, out, bar)
     base_success = baseline.summary["success"]
     learned = [run_cached(f"learned-lh{lam:g}", f"learned:{_shown(default_gate_path(lam))}", pool, episodes, seed,
-                          workers, out, bar) for lam in LAMBDAS]
+                          workers, out, bar) for lam in lambdas]
     # -- Table I
     table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,
               "interaction_rate": baseline.summary["interaction_rate"], "xi": ""}]
-    for lam, row in zip(LAMBDAS, learned):
+    for lam, row in zip(lambdas, learned):
         s = row.summary
         table.append({"lambda_h": lam, "spl": s["spl"], "success": s["success"],
                       "interaction_rate": s["interaction_rate"],
@@ -198,9 +249,15 @@ def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path,
     md.append(f"| autonomous | {table[0]['spl']:.3f} | {table[0]['success']:.3f} | "
               f"{table[0]['interaction_rate']:.3f} | — |")
     result = {"split": split, "episodes": episodes, "seed": seed, "table": table, "table_md": "\n".join(md)}
+    result["monotonic"] = monotonic_rates(lambdas, [r.summary["interaction_rate"] for r in learned])
+    result["monotonic_md"] = _monotonic_md(result["monotonic"])
     if sweeps:
-        result.update(_pareto(pool, episodes, seed, workers, out, baseline, learned, bar))
-    write_text_atomic(out / "table1.md", result["table_md"] + "\n\n" + result.get("comparison_md", "") + "\n")
+        result.update(_pareto(pool, episodes, seed, workers, out, baseline, lambdas, learned, bar))
+        text = "\n\n".join([result["table_md"], result["comparison_md"], result["sweep_comparison_md"],
+                             result["monotonic_md"]])
+    else:
+        text = result["table_md"] + "\n\n" + result["monotonic_md"]
+    write_text_atomic(out / "table1.md", text + "\n")
     write_text_atomic(out / "table1.json", json.dumps(result, indent=2, default=float) + "\n")
     return result
 
@@ -213,14 +270,91 @@ def _each(rows: list[Row], key: str) -> str:
     return ", ".join(f"{r.summary[key]:.3f}" for r in rows)
 
 
+def _each_drawn(draws: list[dict]) -> str:
+    return ", ".join(f"{d['success']:.3f}" for d in draws)
+
+
 def _draw_list(rows: list[Row]) -> list[dict]:
     return [{"gate": r.gate, "interaction_rate": r.summary["interaction_rate"], "success": r.summary["success"]}
             for r in rows]
 
 
-def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: list[Row], bar: tqdm) -> dict:
+def _sd(values: list[float]) -> float:
+    return float(np.std(values, ddof=1)) if len(values) > 1 else math.nan
+
+
+def _compared(lam: float, learned_draws: list[Row], random_draws: list[Row]) -> dict:
+    """One row of the sweep comparison: the means over the draws, learned − random, and the
+    standard error of that difference from the spread between draws (unpaired: the learned
+    and the random draws are independent streams of coin flips)."""
+    n = len(learned_draws)
+    ls = [r.summary["success"] for r in learned_draws]
+    rs = [r.summary["success"] for r in random_draws]
+    return {"lambda_h": lam,
+            "learned": {"gate": learned_draws[0].gate, "interaction_rate": _mean(learned_draws, "interaction_rate"),
+                        "success": metrics.mean(ls), "draws": _draw_list(learned_draws)},
+            "random": {"gate": random_draws[0].gate, "interaction_rate": _mean(random_draws, "interaction_rate"),
+                       "success": metrics.mean(rs), "draws": _draw_list(random_draws)},
+            "learned_minus_random": metrics.mean(ls) - metrics.mean(rs),
+            "se": math.sqrt(_sd(ls) ** 2 / n + _sd(rs) ** 2 / len(rs))}
+
+
+def _sweep_comparison(pool, episodes, seed, workers, out: Path, lambdas: tuple[float, ...], learned: list[Row],
+                      mid: tuple[list[Row], list[Row]], bar: tqdm) -> dict:
+    """Every learned gate against random help at its own rate (the mean of its draws), where
+    that rate is at most COMPARE_RATE; λ_h = 0.5 reuses the runs of the comparison above."""
+    rows, left_out = [], []
+    for lam, first in zip(lambdas, learned):
+        if lam == 0.5:
+            learned_draws, random_draws = mid
+        elif first.summary["interaction_rate"] > SCREEN_RATE:
+            bar.total -= 2 * MATCHED_DRAWS - 1
+            bar.refresh()
+            left_out.append({"lambda_h": lam, "interaction_rate": first.summary["interaction_rate"], "draws": 1})
+            continue
+        else:
+            learned_draws = [first] + [run_cached(f"learned-lh{lam:g}-draw{k}", f"{first.gate}:draw={k}", pool,
+                                                  episodes, seed, workers, out, bar) for k in range(1, MATCHED_DRAWS)]
+            p = f"{_mean(learned_draws, 'interaction_rate'):.3f}"
+            random_draws = [run_cached(f"random-at-lh{lam:g}" + (f"-draw{k}" if k else ""),
+                                       f"random:{p}" + (f":draw={k}" if k else ""), pool, episodes, seed, workers,
+                                       out, bar) for k in range(MATCHED_DRAWS)]
+        row = _compared(lam, learned_draws, random_draws)
+        if row["learned"]["interaction_rate"] <= COMPARE_RATE:
+            rows.append(row)
+        else:
+            left_out.append({"lambda_h": lam, "interaction_rate": row["learned"]["interaction_rate"],
+                             "draws": len(learned_draws)})
+    n = MATCHED_DRAWS
+    md = [f"Every learned gate asking at most {COMPARE_RATE:.2f} of the time (mean of {n} draws) against random "
+          f"help at its own rate ({n} draws each); SE: standard error of the difference of the means, "
+          f"√(s_L²/{n} + s_R²/{n}) with s the standard deviation of success over each gate's {n} draws.",
+          "",
+          "| λ_h | learned rate | learned success (mean) | each draw | random gate | random rate | "
+          "random success (mean) | each draw | learned − random | SE |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lrn, rnd = r["learned"], r["random"]
+        md.append(f"| {r['lambda_h']:g} | {lrn['interaction_rate']:.3f} | {lrn['success']:.3f} | "
+                  f"{_each_drawn(lrn['draws'])} | {rnd['gate']} | "
+                  f"{rnd['interaction_rate']:.3f} | {rnd['success']:.3f} | "
+                  f"{_each_drawn(rnd['draws'])} | "
+                  f"{r['learned_minus_random']:+.3f} | {r['se']:.3f} |")
+    if left_out:
+        md.append("")
+        md.append(f"Not compared (asking above {COMPARE_RATE:.2f}): " + "; ".join(
+            f"λ_h={x['lambda_h']:g} at {x['interaction_rate']:.3f}"
+            + (" (one run)" if x["draws"] == 1 else f" (mean of {x['draws']} draws)") for x in left_out) + ".")
+    return {"sweep_comparison": {"draws": n, "max_rate": COMPARE_RATE, "rows": rows, "not_compared": left_out,
+                                 "se": "sqrt(var_learned/n + var_random/n), sample variances (ddof=1) of success "
+                                       "over each gate's n draws"},
+            "sweep_comparison_md": "\n".join(md)}
+
+
+def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, lambdas: tuple[float, ...], learned: list[Row],
+            bar: tqdm) -> dict:
     # The comparison at the learned lambda_h = 0.5 gate's own interaction rate comes first.
-    mid_row = learned[LAMBDAS.index(0.5)]
+    mid_row = learned[lambdas.index(0.5)]
     learned_draws = [mid_row] + [run_cached(f"learned-lh0.5-draw{k}", f"{mid_row.gate}:draw={k}", pool, episodes,
                                             seed, workers, out, bar) for k in range(1, MATCHED_DRAWS)]
     rate = _mean(learned_draws, "interaction_rate")
@@ -261,11 +395,13 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
             f"{comparison['random_matched']['success']:.3f} | {_each(random_draws, 'success')} |"),
            _sweep_line("entropy", rate, comparison["entropy_interpolated_success"], curves["entropy"]) + " — |",
            _sweep_line("novelty", rate, comparison["novelty_interpolated_success"], curves["novelty"]) + " — |"]
+    sweep = _sweep_comparison(pool, episodes, seed, workers, out, lambdas, learned, (learned_draws, random_draws),
+                              bar)
     with atomic_write(out / "pareto.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["family", "gate", "interaction_rate", "success"])
         w.writerow(["autonomous", "never", baseline.summary["interaction_rate"], baseline.summary["success"]])
-        for lam, row in zip(LAMBDAS, learned):
+        for row in learned:
             w.writerow(["learned", row.gate, row.summary["interaction_rate"], row.summary["success"]])
         for fam, pts in curves.items():
             for a, b, g in pts:
@@ -273,12 +409,22 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, learned: li
         for fam, rows in (("learned_draw", learned_draws), ("random_matched_draw", random_draws)):
             for r in rows:
                 w.writerow([fam, r.gate, r.summary["interaction_rate"], r.summary["success"]])
-    _plot(out / "pareto.png", baseline, learned, curves)
+        for r in sweep["sweep_comparison"]["rows"]:  # the means the sweep comparison sets side by side
+            for fam in ("learned", "random"):
+                w.writerow([f"sweep_{fam}_mean", f"{r[fam]['gate']} (mean of {MATCHED_DRAWS} draws)",
+                            r[fam]["interaction_rate"], r[fam]["success"]])
+        for lam, p in PAPER.items():
+            w.writerow(["paper", f"paper λ_h={lam:g}", p["interaction_rate"], p["success"]])
+        w.writerow(["paper", "paper autonomous", 0.0, PAPER_AUTONOMOUS_SUCCESS])
+    _plot(out / "pareto.png", baseline, lambdas, learned, curves, sweep["sweep_comparison"]["rows"])
     return {"curves": {k: [(a, b, g) for a, b, g in v] for k, v in curves.items()}, "comparison": comparison,
-            "comparison_md": "\n".join(cmd)}
+            "comparison_md": "\n".join(cmd), **sweep,
+            "paper": {"table": {f"{lam:g}": p for lam, p in PAPER.items()},
+                      "autonomous_success": PAPER_AUTONOMOUS_SUCCESS}}
 
 
-def _plot(path: Path, baseline: Row, learned: list[Row], curves) -> None:
+def _plot(path: Path, baseline: Row, lambdas: tuple[float, ...], learned: list[Row], curves,
+          compared: list[dict]) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -291,13 +437,23 @@ def _plot(path: Path, baseline: Row, learned: list[Row], curves) -> None:
             pts = sorted(pts)
             color, style = styles[fam]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], style, color=color, label=f"{fam} gate (swept)")
+    if compared:
+        ax.plot([r["random"]["interaction_rate"] for r in compared], [r["random"]["success"] for r in compared], "x",
+                color="tab:gray", label=f"random at a learned gate's rate ({MATCHED_DRAWS} draws)")
     xs = [r.summary["interaction_rate"] for r in learned]
     ys = [r.summary["success"] for r in learned]
-    ax.plot(xs, ys, "*", color="tab:red", markersize=14, label="learned gate")
-    for k, (lam, x, y) in enumerate(zip(LAMBDAS, xs, ys)):  # alternate sides: neighbours may sit close
-        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(8, -16) if k % 2 == 0 else (-30, 10),
-                    fontsize=8)
+    ax.plot(xs, ys, "*-", color="tab:red", markersize=12, lw=1, label="learned gate (λ_h in order)")
+    for k, (lam, x, y) in enumerate(zip(lambdas, xs, ys)):  # alternate sides: neighbours may sit close
+        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(8, -14) if k % 2 == 0 else (-44, 8),
+                    fontsize=7, color="tab:red")
+    px = [p["interaction_rate"] for p in PAPER.values()]
+    py = [p["success"] for p in PAPER.values()]
+    ax.plot(px, py, "D", mfc="none", mec="tab:purple", markersize=8, mew=1.5, ls="none", label="paper's learned gate")
+    for lam, x, y in zip(PAPER, px, py):
+        ax.annotate(f"paper λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(7, 4), fontsize=7,
+                    color="tab:purple")
     ax.axhline(baseline.summary["success"], color="k", lw=0.8, ls=":", label="autonomous baseline")
+    ax.axhline(PAPER_AUTONOMOUS_SUCCESS, color="tab:purple", lw=0.8, ls=":", label="paper's autonomous baseline")
     ax.set_xlabel("interaction rate (human actions / all actions)")
     ax.set_ylabel("success")
     ax.set_xlim(0, 1)
