@@ -531,6 +531,8 @@ def table1(
     typer.echo(result["table_md"])
     if "comparison_md" in result:
         typer.echo("\n" + result["comparison_md"])
+        typer.echo("\n" + result["sweep_comparison_md"])
+    typer.echo("\n" + result["monotonic_md"])
 
 
 @app.command()

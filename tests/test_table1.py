@@ -1,4 +1,4 @@
-"""``askhelp table1`` end to end on two episodes: the files it writes, the matched
+"""``askhelp table1`` end to end on one episode per run: the files it writes, the matched
 comparison over several draws, the λ_h sweep's rows and its comparison with random help
 at each learned gate's rate, and the cache that lets the committed table rebuild without
 rerunning anything."""
@@ -23,10 +23,14 @@ from app.experiments.table1 import (
     _compared,
     build_table1,
     monotonic_rates,
+    signed,
 )
 from policies.gate.checkpoint import default_gate_path
 
 ALL_LAMBDAS = LAMBDAS + tuple(lam for lam in SWEEP_LAMBDAS if default_gate_path(lam).exists())
+EPISODES = 1
+"""Episodes per run: the table makes about fifty runs (the sweep's comparison most of them), and
+what is checked is how they are put together, not their values."""
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +39,7 @@ def tiny_table(tmp_path_factory, repo_root):
     # The train-split thresholds are keyed by the nav and novelty checkpoints; reusing the
     # committed file skips their 40-episode calibration, which a changed key would redo.
     shutil.copy(repo_root / "results" / "thresholds.json", out / "thresholds.json")
-    result = build_table1("val", episodes=2, seed=0, workers=1, out=out, sweeps=True)
+    result = build_table1("val", episodes=EPISODES, seed=0, workers=1, out=out, sweeps=True)
     return out, result
 
 
@@ -99,7 +103,7 @@ def test_sweep_comparison_covers_every_gate_at_or_below_the_rate(tiny_table):
         se = math.sqrt(statistics.variance(ls) / len(ls) + statistics.variance(rs) / len(rs))
         assert r["se"] == pytest.approx(se)
         assert f"| {r['lambda_h']:g} | {learned['interaction_rate']:.3f} |" in md
-        assert f"| {r['learned_minus_random']:+.3f} | {r['se']:.3f} |" in md
+        assert f"| {signed(r['learned_minus_random'])} | {r['se']:.3f} |" in md
     if 0.5 in [r["lambda_h"] for r in rows]:  # the same runs as the λ_h = 0.5 comparison above it
         mid = next(r for r in rows if r["lambda_h"] == 0.5)
         assert mid["learned"]["draws"] == result["comparison"]["learned_lh0.5"]["draws"]
@@ -131,6 +135,9 @@ def test_compared_row_difference_and_its_standard_error():
     assert r["learned_minus_random"] == pytest.approx(0.72 - 0.63)
     assert r["se"] == pytest.approx(math.sqrt(0.02 ** 2 / 3 + 0.03 ** 2 / 3))
     assert r["learned"]["interaction_rate"] == pytest.approx(0.16) and r["random"]["gate"] == "g:draw=0"
+    assert _compared(4.0, rows([0.565, 0.570, 0.595], 0.1), rows([0.570, 0.610, 0.550], 0.1))[
+        "learned_minus_random"] == 0.0  # equal means: no float noise, no sign
+    assert [signed(x) for x in (0.05, -0.0222, 1e-16, -0.0004)] == ["+0.050", "-0.022", "0.000", "0.000"]
 
 
 def test_rebuild_reuses_every_cached_run(tiny_table):
@@ -138,7 +145,7 @@ def test_rebuild_reuses_every_cached_run(tiny_table):
     stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")}
     assert len(stamps) >= 1 + len(ALL_LAMBDAS) + 2 * MATCHED_DRAWS - 1
     before = (out / "table1.csv").read_bytes(), (out / "pareto.csv").read_bytes()
-    again = build_table1("val", episodes=2, seed=0, workers=1, out=out, sweeps=True)
+    again = build_table1("val", episodes=EPISODES, seed=0, workers=1, out=out, sweeps=True)
     assert {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")} == stamps
     assert ((out / "table1.csv").read_bytes(), (out / "pareto.csv").read_bytes()) == before
     assert json.dumps(again["comparison"]) == json.dumps(result["comparison"])  # NaN-safe

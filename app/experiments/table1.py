@@ -270,6 +270,11 @@ def _each(rows: list[Row], key: str) -> str:
     return ", ".join(f"{r.summary[key]:.3f}" for r in rows)
 
 
+def signed(x: float) -> str:
+    """A difference with its sign, and none where it is zero to the digits shown."""
+    return f"{x:+.3f}" if round(x, 3) != 0 else "0.000"
+
+
 def _each_drawn(draws: list[dict]) -> str:
     return ", ".join(f"{d['success']:.3f}" for d in draws)
 
@@ -295,7 +300,7 @@ def _compared(lam: float, learned_draws: list[Row], random_draws: list[Row]) -> 
                         "success": metrics.mean(ls), "draws": _draw_list(learned_draws)},
             "random": {"gate": random_draws[0].gate, "interaction_rate": _mean(random_draws, "interaction_rate"),
                        "success": metrics.mean(rs), "draws": _draw_list(random_draws)},
-            "learned_minus_random": metrics.mean(ls) - metrics.mean(rs),
+            "learned_minus_random": round(metrics.mean(ls) - metrics.mean(rs), 12) + 0.0,  # no -0.0 from rounding
             "se": math.sqrt(_sd(ls) ** 2 / n + _sd(rs) ** 2 / len(rs))}
 
 
@@ -339,7 +344,7 @@ def _sweep_comparison(pool, episodes, seed, workers, out: Path, lambdas: tuple[f
                   f"{_each_drawn(lrn['draws'])} | {rnd['gate']} | "
                   f"{rnd['interaction_rate']:.3f} | {rnd['success']:.3f} | "
                   f"{_each_drawn(rnd['draws'])} | "
-                  f"{r['learned_minus_random']:+.3f} | {r['se']:.3f} |")
+                  f"{signed(r['learned_minus_random'])} | {r['se']:.3f} |")
     if left_out:
         md.append("")
         md.append(f"Not compared (asking above {COMPARE_RATE:.2f}): " + "; ".join(
@@ -423,6 +428,12 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, lambdas: tu
                       "autonomous_success": PAPER_AUTONOMOUS_SUCCESS}}
 
 
+_LABEL_AT = {0.0: (7, -11, "left"), 0.5: (-8, 0, "right"), 1.0: (-8, -9, "right"), 2.0: (-8, 0, "right"),
+             4.0: (-8, 0, "right"), 8.0: (-8, -2, "right"), 16.0: (7, -9, "left")}
+"""Where each learned point's label sits (offset in points, alignment), away from its neighbours."""
+_PAPER_LABEL_AT = {0.0: (-6, -11, "right"), 0.5: (-6, 11, "right"), 1.0: (-8, 0, "right")}
+
+
 def _plot(path: Path, baseline: Row, lambdas: tuple[float, ...], learned: list[Row], curves,
           compared: list[dict]) -> None:
     import matplotlib
@@ -430,7 +441,7 @@ def _plot(path: Path, baseline: Row, lambdas: tuple[float, ...], learned: list[R
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.6), dpi=120)
+    fig, ax = plt.subplots(figsize=(7.2, 5.0), dpi=120)
     styles = {"random": ("tab:gray", "o--"), "entropy": ("tab:orange", "s-"), "novelty": ("tab:green", "^-")}
     for fam, pts in curves.items():
         if pts:
@@ -443,14 +454,16 @@ def _plot(path: Path, baseline: Row, lambdas: tuple[float, ...], learned: list[R
     xs = [r.summary["interaction_rate"] for r in learned]
     ys = [r.summary["success"] for r in learned]
     ax.plot(xs, ys, "*-", color="tab:red", markersize=12, lw=1, label="learned gate (λ_h in order)")
-    for k, (lam, x, y) in enumerate(zip(lambdas, xs, ys)):  # alternate sides: neighbours may sit close
-        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(8, -14) if k % 2 == 0 else (-44, 8),
-                    fontsize=7, color="tab:red")
+    for lam, x, y in zip(lambdas, xs, ys):
+        dx, dy, ha = _LABEL_AT.get(lam, (7, -10, "left"))
+        ax.annotate(f"λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(dx, dy), ha=ha, fontsize=7,
+                    color="tab:red")
     px = [p["interaction_rate"] for p in PAPER.values()]
     py = [p["success"] for p in PAPER.values()]
     ax.plot(px, py, "D", mfc="none", mec="tab:purple", markersize=8, mew=1.5, ls="none", label="paper's learned gate")
     for lam, x, y in zip(PAPER, px, py):
-        ax.annotate(f"paper λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(7, 4), fontsize=7,
+        dx, dy, ha = _PAPER_LABEL_AT.get(lam, (7, 4, "left"))
+        ax.annotate(f"paper λ_h={lam:g}", (x, y), textcoords="offset points", xytext=(dx, dy), ha=ha, fontsize=7,
                     color="tab:purple")
     ax.axhline(baseline.summary["success"], color="k", lw=0.8, ls=":", label="autonomous baseline")
     ax.axhline(PAPER_AUTONOMOUS_SUCCESS, color="tab:purple", lw=0.8, ls=":", label="paper's autonomous baseline")
