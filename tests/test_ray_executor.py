@@ -58,7 +58,10 @@ def _cli(args: list[str], cwd: Path, **kw) -> subprocess.Popen | subprocess.Comp
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(Path(__file__).resolve().parents[1]),
                                                         os.environ.get("PYTHONPATH", "")])}
     if kw.pop("background", False):
-        return subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # Ctrl-C as from a terminal: a shell that started the suite in the background hands
+        # its children SIGINT ignored, and the command must not inherit that.
+        return subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=240, check=False, **kw)
 
 
@@ -213,6 +216,10 @@ def test_ctrl_c_cancels_the_run(cluster, tmp_path):
     """SIGINT to a command running on the cluster: it stops, writes no results, and
     leaves no chunk running."""
     c, _ = cluster
+    deadline = time.monotonic() + 60
+    while _chunk_workers() and time.monotonic() < deadline:  # an earlier test's chunk, still winding down
+        time.sleep(0.1)
+    assert _chunk_workers() == []
     proc = _cli(["run", "--split", "val", "--agent", "nav", "--gate", "learned", "--episodes", "40",
                  "--ray", c.address, "--out", "cluster"], tmp_path, background=True)
     deadline = time.monotonic() + 120
