@@ -215,7 +215,8 @@ def run_episode(env: PointNavEnv, episode: Episode, seed: int, agent: Agent, gat
             log.add(run.observation, prev, int(decision.proposal.action), decision.help_requested,
                     None if action is None else int(action))
         step = run.execute(action)
-        prev = int(Action[step.action.upper()])
+        if log is not None:
+            prev = int(Action[step.action.upper()])
     if log is not None:
         run.record.helped = log.episode(source="run", origin="", episode_id=episode.episode_id, seed=seed,
                                         success=run.record.success)

@@ -26,6 +26,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 from app.atomic import atomic_write, save_atomic, write_text_atomic
+from app.experiments.table1 import _shown
 from app.gates import build_gate
 from app.interventions import describe
 from app.progress import episode_progress, progress_bar
@@ -261,7 +262,7 @@ class Improve:
             used += dep.get("interventions", 0)
             va, vg, ta = rd["val_autonomous"], rd["val_gate"], rd["train_autonomous"]
             rows.append({
-                "round": r, "nav": _shown(rd["nav"]), "gate": _shown(rd["gate"]),
+                "round": r, "nav": _shown(Path(rd["nav"])), "gate": _shown(Path(rd["gate"])),
                 "deploy_episodes": dep.get("episodes", 0), "interventions_new": dep.get("interventions", 0),
                 "interventions_used": used if r else 0, "help_human_steps": dep.get("human_steps", 0),
                 "help_handovers": dep.get("handovers", 0),
@@ -312,13 +313,6 @@ def _gate_settings(gate: str):
     return GatePPOConfig(**kw)
 
 
-def _shown(path: str) -> str:
-    try:
-        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
-
-
 def _portable(x):
     """Paths below the working directory written relative to it (the committed files
     name ``runs/improve/...``, not this machine's folders)."""
@@ -327,7 +321,7 @@ def _portable(x):
     if isinstance(x, list):
         return [_portable(v) for v in x]
     if isinstance(x, str) and x.startswith("/"):
-        return _shown(x)
+        return _shown(Path(x))
     return x
 
 
