@@ -90,9 +90,10 @@ def _options(
 def run(
     split: Optional[str] = typer.Option(None, help="bundled split: train, val, transfer or deploy"),
     scenario: Optional[Path] = typer.Option(None, help="a scenario file or folder (instead of --split)"),
-    agent: str = typer.Option("expert", help="expert, random, nav[:CKPT]"),
+    agent: Optional[str] = typer.Option(None, help="expert (the default), random, nav[:CKPT]; with --gate default "
+                                                   "the nav policy that gate was fitted to"),
     gate: str = typer.Option("never", help="never, always, random:P, stuck:K, the learned/uncertainty gates, "
-                                           "or default (the console's gate with its takeover settings)"),
+                                           "or default (the console's gate, its nav policy and takeover settings)"),
     takeover: Optional[str] = typer.Option(None, help="per-step (the paper's; default) or "
                                                       "sustained[:min=N,after=K,match=M]"),
     episodes: int = typer.Option(100, min=1, help="how many episodes (the pool is cycled if smaller)"),
@@ -121,10 +122,10 @@ def run(
         from app.gates import build_gate
 
         if gate == "default":
-            from app.defaults import default_policies
+            from app.defaults import with_default_gate
 
-            _, gate, default_takeover = default_policies()
-            takeover = takeover or default_takeover
+            agent, gate, takeover = with_default_gate(agent, takeover)
+        agent = agent or "expert"
         build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
         spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"))
         with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
@@ -182,13 +183,19 @@ def interventions_show(folder: Path = typer.Argument(..., help="an interventions
 def improve(
     rounds: int = typer.Option(3, min=1, help="deploy / learn rounds after round 0 (what ships)"),
     split: str = typer.Option("deploy", help="where the robot is deployed and helped (never val)"),
-    gate: str = typer.Option("default", help="the learned gate deployed first (default: the console's)"),
+    gate: str = typer.Option("default", help="the learned gate deployed first (default: the console's, with "
+                                             "the nav policy it reads)"),
+    nav: Optional[str] = typer.Option(None, help="the nav checkpoint deployed first (default: the one the gate "
+                                                 "was fitted to with --gate default, else the frozen nav.pt)"),
+    takeover: Optional[str] = typer.Option(None, help="how help lasts (default: the default gate's, else per-step)"),
     episodes_per_round: int = typer.Option(200, min=1, help="deploy episodes per round, each used once"),
     refit_steps: int = typer.Option(100_000, min=1, help="PPO steps re-fitting the gate to each new nav policy"),
     workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
     work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
     out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
     tiny: bool = typer.Option(False, help="a minutes-long smoke run (tiny budgets everywhere)"),
+    ship: bool = typer.Option(False, help="then copy the last round's pair into the package's checkpoints as the "
+                                          "default, if it is better on val than round 0 (README)"),
 ) -> None:
     """Learn from the help the robot gets: each round deploys the nav policy and gate on
     the deploy split with the expert helping, fine-tunes the nav policy on every
@@ -197,18 +204,30 @@ def improve(
 
     if split in ("val", "transfer"):
         _fail(f"--split {split}: improve learns from where it is deployed; val and transfer are only measured")
-    cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, episodes_per_round=episodes_per_round,
+    cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, nav=nav or "", takeover=takeover,
+                        episodes_per_round=episodes_per_round,
                         refit_steps=refit_steps, workers=workers, work_dir=str(work_dir), out=str(out))
     if tiny:
         cfg = tiny_improve_config(cfg)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None
     try:
-        rows = Improve(cfg, command=command).run()
+        run = Improve(cfg, command=command)
+        rows = run.run()
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
     for row in rows:
         typer.echo(json.dumps(row))
     typer.echo(f"wrote {out / 'improve.csv'}, {out / 'improve.json'} and {out / 'improve.png'}")
+    if ship:
+        from app.experiments.improve import ship as ship_pair
+        from policies.resources import CHECKPOINTS, IMPROVED_GATE, IMPROVED_NAV
+
+        try:
+            shipped = ship_pair(run, CHECKPOINTS, IMPROVED_NAV, IMPROVED_GATE)
+        except ValueError as exc:
+            _fail(str(exc), code=1)
+        typer.echo(f"shipped round {shipped['round']} as {IMPROVED_NAV} and {IMPROVED_GATE} "
+                   f"(operating point {shipped['operating_point'] or 'sampled'}) in {CHECKPOINTS}")
 
 
 @app.command()
@@ -642,9 +661,10 @@ def table2(
 def fleet_sim(
     robots: str = typer.Option("1,2,4,8", help="fleet sizes to simulate, comma-separated"),
     split: str = typer.Option("val", help="bundled split"),
-    gate: list[str] = typer.Option(["default"], help="a gate (per-step help) or default (the console's gate with its "
+    gate: list[str] = typer.Option(["default"], help="a gate (per-step help; GATE@TAKEOVER for sustained help) or "
+                                                     "default (the console's gate, with its nav policy and "
                                                      "takeovers); repeatable: one row per gate and fleet size"),
-    agent: str = typer.Option("nav", help="who drives autonomously"),
+    agent: str = typer.Option("nav", help="who drives autonomously (--gate default brings its own nav policy)"),
     episodes: int = typer.Option(200, min=1, help="episodes, dealt out round-robin among the robots"),
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1, help="processes to play the episodes in"),
@@ -662,6 +682,7 @@ def fleet_sim(
     from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, saturation
     from app.fleet import MAX_ROBOTS
     from app.metrics import OPERATOR, OperatorModel
+    from app.takeover import TakeoverConfig
 
     try:
         sizes = sorted({int(k) for k in robots.split(",") if k.strip()})
@@ -672,10 +693,12 @@ def fleet_sim(
     runs = []
     for spec in gate:
         if spec == "default":
-            _, g, takeover = default_policies()
-            runs.append(GateRun(g, takeover, f"default ({g}, {takeover})"))
+            d_agent, g, takeover = default_policies()
+            shown = g if d_agent == "nav" else f"{d_agent}, {g}"  # the old default's label, so its rows reproduce
+            runs.append(GateRun(g, takeover, f"default ({shown}, {takeover})", agent=d_agent))
         else:
-            runs.append(GateRun(spec))
+            g, _, takeover = spec.partition("@")
+            runs.append(GateRun(g, takeover or "per-step"))
     times = FleetTimes(1.0 / step_rate, OperatorModel(OPERATOR.t_switch_s if t_switch is None else t_switch,
                                                       OPERATOR.t_action_s if t_action is None else t_action))
     try:
@@ -684,7 +707,8 @@ def fleet_sim(
 
         build_agent(agent, SimConfig())
         for r in runs:
-            build_gate(r.gate, SimConfig())
+            build_agent(r.agent or agent, SimConfig()), build_gate(r.gate, SimConfig())
+            TakeoverConfig.parse(r.takeover)
         with _executor(ray):
             rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
     except (ScenarioError, ValueError) as exc:

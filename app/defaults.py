@@ -1,9 +1,15 @@
 """What ``default`` means wherever a gate is named: the shipped policies and how long
 their help lasts. The console, ``askhelp run --gate default``, the fleet simulation and
 ``askhelp improve`` all read it here, so none of them needs the console to know it.
+
+A learned gate reads its nav policy's features, so the default is a *pair*: naming the
+default gate also picks the nav policy it was fitted to (:func:`with_default_gate`).
 """
 
 from __future__ import annotations
+
+import json
+from pathlib import Path
 
 CONSOLE_TAKEOVER = "sustained:min=4"
 """How help lasts in the console with that gate: a takeover holds at least 4 steps, then
@@ -14,14 +20,56 @@ STUCK_TAKEOVER = "sustained:min=4,after=8"
 
 def default_policies() -> tuple[str, str, str]:
     """(agent, gate, takeover) the console uses unless told otherwise, and that
-    ``askhelp run --gate default`` means: the shipped nav policy with the handover-aware
-    gate and the console's takeover settings, so headless runs measure what an operator
-    gets. Before those checkpoints exist: the nav policy with the stuck heuristic, or
-    the expert with ``random:0.3``, so the console works before any training."""
-    from policies.resources import CHECKPOINTS, HANDOVER_GATE, NAV_CHECKPOINT
+    ``askhelp run --gate default`` means: the best shipped nav policy with the gate fitted
+    to it and the console's takeover settings, so headless runs measure what an operator
+    gets. That is the pair ``askhelp improve`` made when it ships, else the paper's frozen
+    nav policy with the handover-aware gate. Before those checkpoints exist: the nav
+    policy with the stuck heuristic, or the expert with ``random:0.3``, so the console
+    works before any training."""
+    from policies.resources import CHECKPOINTS, HANDOVER_GATE, IMPROVED_GATE, IMPROVED_NAV, NAV_CHECKPOINT
 
+    if (CHECKPOINTS / IMPROVED_NAV).exists() and (CHECKPOINTS / IMPROVED_GATE).exists():
+        return f"nav:{IMPROVED_NAV}", f"learned:{IMPROVED_GATE}{_operating_point(CHECKPOINTS / IMPROVED_GATE)}", \
+            CONSOLE_TAKEOVER
     if not NAV_CHECKPOINT.exists():
         return "expert", "random:0.3", "per-step"
     if (CHECKPOINTS / HANDOVER_GATE).exists():
         return "nav", f"learned:{HANDOVER_GATE}", CONSOLE_TAKEOVER
     return "nav", "stuck:10", STUCK_TAKEOVER
+
+
+def with_default_gate(agent: str | None, takeover: str | None) -> tuple[str, str, str]:
+    """(agent, gate, takeover) for ``--gate default``: its gate, the takeover given or the
+    default's, and the nav policy the gate was fitted to when the agent is left out or
+    named ``nav`` or ``default``. Another nav checkpoint is refused: the gate would read
+    features it was never trained on and ask at random."""
+    d_agent, d_gate, d_takeover = default_policies()
+    if agent in (None, "", "nav", "default"):
+        agent = d_agent
+    elif d_gate.startswith("learned") and _nav_checkpoint(agent) not in (None, _nav_checkpoint(d_agent)):
+        raise ValueError(f"--gate default ({d_gate}) reads the features of {d_agent}, not {agent}: drop --agent, "
+                         f"or name the gate by its checkpoint (learned:FILE)")
+    return agent, d_gate, takeover or d_takeover
+
+
+def _nav_checkpoint(agent: str):
+    """The checkpoint a ``nav[:CKPT][:sample]`` spec drives with, resolved; None for other agents."""
+    from policies.resources import NAV_CHECKPOINT, shipped_or_given
+
+    name, _, arg = agent.partition(":")
+    if name != "nav":
+        return None
+    paths = [p for p in arg.split(":") if p and p not in ("sample", "greedy")]
+    return (shipped_or_given(paths[0]) if paths else NAV_CHECKPOINT).resolve()
+
+
+def _operating_point(gate: Path) -> str:
+    """The suffix of the ``learned:`` spec the shipped gate runs at (``:greedy:ask=0.7``;
+    "" for its sampled decisions), as chosen on deploy and written on its card when it
+    was shipped; a card without one runs the gate as trained."""
+    card = gate.with_suffix(".json")
+    try:
+        shipped = json.loads(card.read_text()).get("shipped", {}) if card.exists() else {}
+        return str(shipped.get("operating_point", ""))
+    except (OSError, ValueError, AttributeError) as exc:
+        raise ValueError(f"{card}: not a readable gate card ({exc})") from None

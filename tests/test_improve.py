@@ -3,15 +3,27 @@
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 
 import pytest
 
-from app.experiments.improve import CSV_FIELDS, Improve, ImproveConfig, tiny_improve_config
+from app.experiments.improve import (
+    CSV_FIELDS,
+    Improve,
+    ImproveConfig,
+    _resolve,
+    better_than_round0,
+    ship,
+    tiny_improve_config,
+)
 from app.interventions import InterventionSet
 
 
 def _cfg(tmp_path, **kw) -> ImproveConfig:
+    """From the paper's frozen nav policy and the handover-aware gate (the first shipped
+    pair), whatever ships as the default now."""
+    kw = {"gate": "learned:gate-ho-lh1.pt", "takeover": "sustained:min=4", **kw}
     return tiny_improve_config(ImproveConfig(rounds=1, work_dir=str(tmp_path / "work"), out=str(tmp_path / "out"),
                                              **kw))
 
@@ -72,6 +84,54 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
 
     with pytest.raises(ValueError, match="other settings"):
         Improve(_cfg(tmp_path, episodes_per_round=3))
+
+    # Shipping copies the last round's pair with cards that tie the gate to its nav
+    # weights and carry the operating point. (The rule itself is tested below; here the
+    # round's val figures are set so that it passes.)
+    state = json.loads(state_path.read_text())
+    s0, s1 = state["rounds"]["0"], state["rounds"]["1"]
+    s1["val_autonomous"]["success"] = s0["val_autonomous"]["success"] + 0.1
+    s1["val_gate"].update(success=0.95, operator_seconds_per_episode=s0["val_gate"]["operator_seconds_per_episode"] - 1)
+    state_path.write_text(json.dumps(state))
+    dest = tmp_path / "ship"
+    shipped = ship(Improve(cfg), dest, "nav-x.pt", "gate-x.pt")
+    assert shipped == {"round": 1, "nav": "nav-x.pt", "gate": "gate-x.pt", "operating_point": s1["operating_point"]}
+    assert (dest / "nav-x.pt").read_bytes() == nav_bytes
+    assert (dest / "gate-x.pt").read_bytes() == (work / "round-1" / "gate.pt").read_bytes()
+    card = json.loads((dest / "gate-x.json").read_text())
+    assert card["checkpoint"] == "gate-x.pt" and card["shipped"]["operating_point"] == s1["operating_point"]
+    assert card["shipped"]["nav"] == "nav-x.pt" and card["shipped"]["nav_sha1"] == hashlib.sha1(nav_bytes).hexdigest()
+    assert card["shipped"]["from"].endswith("round-1/gate.pt") and not card["shipped"]["from"].startswith("/")
+    assert json.loads((dest / "nav-x.json").read_text())["shipped"]["round"] == 1
+
+
+def _row(r, auto, gate_success, op_s):
+    return {"round": r, "val_autonomous_success": auto, "val_gate_success": gate_success, "val_gate_operator_s": op_s}
+
+
+def test_the_shipping_rule_wants_a_better_nav_policy_and_a_cheaper_gate_at_090_on_val():
+    base = _row(0, 0.395, 0.915, 33.1)
+    assert better_than_round0([base, _row(1, 0.5, 0.9, 30.0), _row(2, 0.6, 0.91, 20.0)])[0]
+    assert better_than_round0([base])[1] == "no round after round 0"
+    assert "alone succeeds" in better_than_round0([base, _row(1, 0.39, 0.95, 10.0)])[1]
+    assert "0.890 < 0.9" in better_than_round0([base, _row(1, 0.6, 0.89, 10.0)])[1]
+    assert "operator-s" in better_than_round0([base, _row(1, 0.6, 0.95, 33.1)])[1]
+    # The last round decides, not the best one.
+    assert not better_than_round0([base, _row(1, 0.6, 0.95, 10.0), _row(2, 0.6, 0.95, 40.0)])[0]
+
+
+def test_the_default_gate_starts_improve_from_the_shipped_pair():
+    from app.defaults import default_policies
+    from policies.resources import shipped_or_given
+
+    agent, gate, takeover = default_policies()
+    nav, gate_path, take = _resolve(ImproveConfig())
+    assert gate.startswith(f"learned:{gate_path.rsplit('/', 1)[-1]}") and take == takeover
+    from policies.resources import NAV_CHECKPOINT
+
+    assert nav == str(shipped_or_given(agent.split(":")[1]) if ":" in agent else NAV_CHECKPOINT)
+    with pytest.raises(ValueError, match="reads the features"):
+        _resolve(ImproveConfig(nav="gate-lh1.pt"))
 
 
 def test_improve_refuses_a_gate_it_cannot_refit_and_a_split_it_may_not_learn_on(tmp_path):

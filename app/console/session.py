@@ -18,7 +18,7 @@ from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
-from app.defaults import default_policies
+from app.defaults import default_policies, with_default_gate
 from app.fleet import deal
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode
@@ -112,11 +112,11 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name}
     else:
         path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
-        agent, gate, takeover = default_policies()
         if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
-            gate, takeover = opts.gate, "per-step"
-        plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, opts.agent or agent, gate,
-                          opts.takeover or takeover)
+            agent, gate, takeover = opts.agent or default_policies()[0], opts.gate, "per-step"
+        else:  # the default gate drives with the nav policy it was fitted to
+            agent, gate, takeover = with_default_gate(opts.agent, None)
+        plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, agent, gate, opts.takeover or takeover)
         robots, queue = opts.robots or 1, opts.queue or "oldest"
         kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
     shares = deal(plan, robots)

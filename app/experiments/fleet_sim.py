@@ -195,6 +195,8 @@ class GateRun:
     gate: str
     takeover: str = "per-step"
     name: str = ""
+    agent: str | None = None
+    """Who drives with this gate, when not the table's agent (a learned gate's own nav policy)."""
 
     @property
     def label(self) -> str:
@@ -206,7 +208,7 @@ def fleet_table(gates: Sequence[GateRun], robots: Sequence[int], split: str, age
     """Every gate at every fleet size: ``out/fleet.csv`` and ``out/fleet.png``; returns the rows."""
     rows = []
     for g in gates:
-        outlines = play_outlines(split, agent, g.gate, g.takeover, episodes, seed, workers, out / "fleet-runs")
+        outlines = play_outlines(split, g.agent or agent, g.gate, g.takeover, episodes, seed, workers, out / "fleet-runs")
         for n in robots:
             res = simulate(outlines, n, times)
             rows.append({"gate": g.label, "takeover": g.takeover, **res.row()})

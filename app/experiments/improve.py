@@ -26,7 +26,6 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 from app.atomic import atomic_write, save_atomic, write_text_atomic
-from app.experiments.table1 import _shown
 from app.gates import build_gate
 from app.interventions import describe
 from app.progress import episode_progress, progress_bar
@@ -35,6 +34,7 @@ from app.scenarios.bundled import split_episodes
 from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.takeover import TakeoverConfig
+from policies.resources import shipped_or_given, shown_path
 
 log = logging.getLogger(__name__)
 
@@ -70,7 +70,8 @@ class ImproveConfig:
     target_success: float = 0.92
     """The success a gate's operating point must reach on deploy's calibration episodes
     (a margin above the 0.90 it is judged at on val)."""
-    operating_points: tuple[str, ...] = ("", ":greedy:ask=0.3", ":greedy:ask=0.5", ":greedy:ask=0.7")
+    operating_points: tuple[str, ...] = ("", ":greedy:ask=0.3", ":greedy:ask=0.5", ":greedy:ask=0.6",
+                                         ":greedy:ask=0.7", ":greedy:ask=0.8", ":greedy:ask=0.9")
     """How the gate may be run, as learned-gate spec suffixes ("": its sampled decisions;
     greedy, asking above P(ask) = P, handing back below it)."""
     calibration_episodes: int = 100
@@ -88,17 +89,17 @@ def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
     """(nav checkpoint, gate checkpoint, takeover) of round 0."""
     from policies.nav.checkpoint import DEFAULT_CHECKPOINT
 
-    gate, takeover = cfg.gate, cfg.takeover
-    if gate == "default":
-        from app.defaults import default_policies
+    gate, takeover, nav = cfg.gate, cfg.takeover, cfg.nav
+    if gate == "default":  # the shipped pair: the gate and the nav policy it reads
+        from app.defaults import with_default_gate
 
-        _, gate, default_takeover = default_policies()
-        takeover = takeover or default_takeover
+        agent, gate, takeover = with_default_gate(f"nav:{nav}" if nav else None, takeover)
+        nav = agent.split(":")[1] if ":" in agent else nav
     built = build_gate(gate, SimConfig())
     path = getattr(built, "path", None)
     if path is None or not gate.startswith("learned"):
         raise ValueError(f"--gate {cfg.gate}: improve re-fits the gate by PPO, so it must be a learned gate")
-    return cfg.nav or str(DEFAULT_CHECKPOINT), str(path), takeover or "per-step"
+    return str(shipped_or_given(nav)) if nav else str(DEFAULT_CHECKPOINT), str(path), takeover or "per-step"
 
 
 class Improve:
@@ -262,7 +263,7 @@ class Improve:
             used += dep.get("interventions", 0)
             va, vg, ta = rd["val_autonomous"], rd["val_gate"], rd["train_autonomous"]
             rows.append({
-                "round": r, "nav": _shown(Path(rd["nav"])), "gate": _shown(Path(rd["gate"])),
+                "round": r, "nav": shown_path(Path(rd["nav"])), "gate": shown_path(Path(rd["gate"])),
                 "deploy_episodes": dep.get("episodes", 0), "interventions_new": dep.get("interventions", 0),
                 "interventions_used": used if r else 0, "help_human_steps": dep.get("human_steps", 0),
                 "help_handovers": dep.get("handovers", 0),
@@ -289,6 +290,55 @@ class Improve:
         write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
         if rows:
             _plot(out / "improve.png", rows)
+
+
+def better_than_round0(rows: list[dict], min_success: float = 0.90) -> tuple[bool, str]:
+    """The shipping rule, fixed before any round was measured: the last round's pair
+    replaces the shipped one when its nav policy alone succeeds more on val than round
+    0's, and its gate, at val success >= ``min_success``, costs less operator time per
+    episode than round 0's. Val decides only this yes or no; no checkpoint or setting is
+    picked by it (the round is the last one, the operating point was chosen on deploy)."""
+    if len(rows) < 2:
+        return False, "no round after round 0"
+    first, last = rows[0], rows[-1]
+    if last["val_autonomous_success"] <= first["val_autonomous_success"]:
+        return False, (f"round {last['round']}'s nav policy alone succeeds {last['val_autonomous_success']:.3f} "
+                       f"on val, round 0's {first['val_autonomous_success']:.3f}")
+    if last["val_gate_success"] < min_success:
+        return False, f"round {last['round']}'s gate succeeds {last['val_gate_success']:.3f} < {min_success} on val"
+    if last["val_gate_operator_s"] >= first["val_gate_operator_s"]:
+        return False, (f"round {last['round']}'s gate costs {last['val_gate_operator_s']:.1f} operator-s per "
+                       f"episode on val, round 0's {first['val_gate_operator_s']:.1f}")
+    return True, f"round {last['round']} is better on val than round 0"
+
+
+def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
+    """Copy the last round's nav policy and gate into ``dest`` as ``nav_name`` and
+    ``gate_name``, with cards that say where they came from, the gate's operating point
+    (which :func:`app.defaults.default_policies` runs it at) and the nav weights' SHA-1
+    the gate was fitted to, so the pair cannot be split unnoticed."""
+    import hashlib
+
+    rows = improve.rows()
+    ok, why = better_than_round0(rows)
+    if not ok:
+        raise ValueError(f"not shipped: {why}")
+    r = rows[-1]["round"]
+    rd = improve.state["rounds"][str(r)]
+    dest.mkdir(parents=True, exist_ok=True)
+    nav_bytes = Path(rd["nav"]).read_bytes()
+    provenance = {"round": r, "command": improve.command, "why": why, "val": rows[-1], "round0_val": rows[0]}
+    for src, name, extra in ((Path(rd["nav"]), nav_name, {}),
+                             (Path(rd["gate"]), gate_name, {"operating_point": rd.get("operating_point", ""),
+                                                           "nav": nav_name,
+                                                           "nav_sha1": hashlib.sha1(nav_bytes).hexdigest()})):
+        save_atomic(dest / name, lambda f, b=src.read_bytes(): f.write(b))
+        card = json.loads(src.with_suffix(".json").read_text())
+        card["checkpoint"] = name
+        card["shipped"] = _portable({"from": str(src), **extra, **provenance})
+        write_text_atomic((dest / name).with_suffix(".json"), json.dumps(card, indent=2) + "\n")
+    log.info("shipped round %d as %s and %s in %s", r, nav_name, gate_name, dest)
+    return {"round": r, "nav": nav_name, "gate": gate_name, "operating_point": rd.get("operating_point", "")}
 
 
 def _gate_spec(rd: dict) -> str:
@@ -321,7 +371,7 @@ def _portable(x):
     if isinstance(x, list):
         return [_portable(v) for v in x]
     if isinstance(x, str) and x.startswith("/"):
-        return _shown(Path(x))
+        return shown_path(Path(x))
     return x
 
 

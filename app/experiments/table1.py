@@ -44,6 +44,7 @@ from app.takeover import TakeoverConfig
 from policies.gate.checkpoint import default_gate_path
 from policies.gate.gates import NOVELTY_STATS, NoveltyGate
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+from policies.resources import shown_path
 
 log = logging.getLogger(__name__)
 
@@ -70,15 +71,6 @@ PAPER = {0.0: {"spl": 0.944, "success": 0.959, "interaction_rate": 0.714},
          1.0: {"spl": 0.510, "success": 0.622, "interaction_rate": 0.126}}
 """The paper's Table I (its own environment), beside ours on the plot."""
 PAPER_AUTONOMOUS_SUCCESS = 0.523
-
-
-def _shown(path: Path) -> str:
-    """The checkpoint path relative to the working directory when it is below it, so the
-    committed tables name ``policies/checkpoints/...`` rather than this machine's path."""
-    try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
 
 
 @dataclass
@@ -227,7 +219,7 @@ def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path,
     pool = split_episodes(split)
     baseline = run_cached("autonomous", "never", pool, episodes, seed, workers, out, bar)
     base_success = baseline.summary["success"]
-    learned = [run_cached(f"learned-lh{lam:g}", f"learned:{_shown(default_gate_path(lam))}", pool, episodes, seed,
+    learned = [run_cached(f"learned-lh{lam:g}", f"learned:{shown_path(default_gate_path(lam))}", pool, episodes, seed,
                           workers, out, bar) for lam in lambdas]
     # -- Table I
     table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,

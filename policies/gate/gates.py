@@ -31,7 +31,7 @@ from app.seeds import LEARNED_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
 from policies.gate.checkpoint import default_gate_path, load_gate
 from policies.gate.network import ASK, certainty, theta_for
-from policies.resources import CHECKPOINTS
+from policies.resources import CHECKPOINTS, shipped_or_given
 
 NOVELTY_STATS = CHECKPOINTS / "novelty-stats.npz"
 
@@ -157,15 +157,6 @@ def _number(arg: str | None, gate: str) -> float:
         raise ValueError(f"{gate} gate threshold must be a number, got {arg!r}") from None
 
 
-def _checkpoint_path(given: str) -> Path:
-    """A path as given, or a bare file name of a shipped checkpoint (``gate-ho.pt``), so a
-    spec reads the same on every machine and in an installed package."""
-    path = Path(given)
-    if not files.exists(path) and path.name == given and files.exists(CHECKPOINTS / given):
-        return CHECKPOINTS / given
-    return path
-
-
 def build_learned_gate(arg: str | None, config: SimConfig) -> LearnedGate:
     """``learned``, ``learned:CKPT``, ``learned:greedy`` or ``learned:CKPT:greedy``, greedy
     optionally with ``:ask=P`` (ask above P) and ``:release=Q`` (hand back below Q); a
@@ -180,7 +171,7 @@ def build_learned_gate(arg: str | None, config: SimConfig) -> LearnedGate:
         raise ValueError(f"learned gate: expected learned[:CKPT][:greedy[:ask=P][:release=Q]], got learned:{arg}")
     if knobs and not greedy:
         raise ValueError("learned gate: ask= and release= thresholds need :greedy")
-    path = _checkpoint_path(paths[0]) if paths else default_gate_path(0.5)
+    path = shipped_or_given(paths[0]) if paths else default_gate_path(0.5)
     return LearnedGate(path, sample=not greedy, draw=draw, ask_above=knobs.get("ask", 0.5),
                        release_below=knobs.get("release"))
 

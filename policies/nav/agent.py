@@ -20,6 +20,7 @@ from app.sim.config import Action, SimConfig
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
 from policies.nav.network import NavPolicy
 from policies.nav.rollouts import START_ACTION
+from policies.resources import shipped_or_given
 
 _CACHE: dict[str, NavPolicy] = {}
 
@@ -60,11 +61,13 @@ class NavAgent:
 
 
 def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
-    """``nav``, ``nav:PATH``, ``nav:sample`` or ``nav:PATH:sample`` (sampled actions)."""
+    """``nav``, ``nav:PATH``, ``nav:sample`` or ``nav:PATH:sample`` (sampled actions);
+    PATH may be a shipped checkpoint's bare name (``nav:nav-deploy.pt``)."""
     parts = [p for p in (arg or "").split(":") if p]
     greedy = "sample" not in parts
     paths = [p for p in parts if p not in ("sample", "greedy")]
-    path = paths[0] if paths else ""
+    given = paths[0] if paths else ""
+    path = str(shipped_or_given(given)) if given else ""
     # Keyed by the file's content, not its name: a checkpoint retrained in place is
     # loaded anew, and the file is read on every build, so a recording of what the
     # policies need (to send to cluster workers) sees it even when the cache holds it.
@@ -72,6 +75,6 @@ def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
     if key not in _CACHE:
         torch.set_num_threads(1)  # batch-1 inference is fastest on one thread, and workers share the cores
         _CACHE[key] = load_checkpoint(path or None)
-    return NavAgent(_CACHE[key], name="nav" + (f":{path}" if path else "") + ("" if greedy else ":sample"),
+    return NavAgent(_CACHE[key], name="nav" + (f":{given}" if given else "") + ("" if greedy else ":sample"),
                     greedy=greedy)
 

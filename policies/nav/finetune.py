@@ -30,6 +30,7 @@ from policies.nav.checkpoint import load_checkpoint, save_checkpoint
 from policies.nav.imitation import train_epochs
 from policies.nav.imitation_config import ImitationConfig
 from policies.nav.rollouts import Trajectory, collect
+from policies.resources import shown_path
 
 
 @dataclass
@@ -110,7 +111,7 @@ def finetune(base: str | Path, interventions: Sequence[str | Path], out: str | P
     history = train_epochs(policy, opt, data, cfg.epochs, cfg.imitation(), rng, "finetune")
     policy.eval()
     record = {
-        "command": command, "base": str(base), "config": jsonable(asdict(cfg)),
+        "command": command, "base": shown_path(base), "config": jsonable(asdict(cfg)),
         "interventions": {"folders": [str(f) for f in interventions], "episodes": len(helped),
                           "helped_steps": int(sum(t.label_mask.sum() for t in helped)),
                           "stored_steps": int(sum(len(t) for t in helped))},
