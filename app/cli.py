@@ -698,7 +698,7 @@ def fleet_sim(
             runs.append(GateRun(g, takeover, f"default ({shown}, {takeover})", agent=d_agent))
         else:
             g, _, takeover = spec.partition("@")
-            runs.append(GateRun(g, takeover or "per-step"))
+            runs.append(GateRun(g, takeover or "per-step", f"{g} ({takeover})" if takeover else ""))
     times = FleetTimes(1.0 / step_rate, OperatorModel(OPERATOR.t_switch_s if t_switch is None else t_switch,
                                                       OPERATOR.t_action_s if t_action is None else t_action))
     try:

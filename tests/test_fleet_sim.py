@@ -68,3 +68,19 @@ def test_fleet_sim_command_writes_the_table_and_plot_the_same_for_a_seed(tmp_pat
     assert {r["successes"] for r in rows if r["gate"] == "always"} == {"5"}  # the expert always helping succeeds
     assert all(float(r["mean_wait_s"]) == 0 for r in rows if r["robots"] == "1")
     assert (outs[0] / "fleet.png").stat().st_size > 1000 and list((outs[0] / "fleet-runs").glob("*.json"))
+
+
+def test_fleet_sim_gives_each_gate_its_own_takeover_and_refuses_a_bad_one(tmp_path, repo_root):
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, "-m", "app.cli", "fleet-sim", "--robots", "1,2", "--split", "val",
+                          "--agent", "expert", "--gate", "always@sustained:min=4", "--gate", "always",
+                          "--episodes", "3", "--seed", "0", "--workers", "1", "--out", str(out)],
+                         capture_output=True, text=True, timeout=600, cwd=repo_root)
+    assert res.returncode == 0, res.stderr
+    rows = list(csv.DictReader((out / "fleet.csv").read_text().splitlines()))
+    assert [(r["gate"], r["takeover"]) for r in rows] == [("always (sustained:min=4)", "sustained:min=4")] * 2 + \
+        [("always", "per-step")] * 2
+    res = subprocess.run([sys.executable, "-m", "app.cli", "fleet-sim", "--robots", "1", "--gate",
+                          "always@sustained:min=x", "--episodes", "1", "--out", str(tmp_path / "bad")],
+                         capture_output=True, text=True, timeout=120, cwd=repo_root)
+    assert res.returncode == 2 and res.stderr.startswith("error:") and "Traceback" not in res.stderr, res.stderr

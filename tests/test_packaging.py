@@ -19,6 +19,7 @@ import httpx
 import pytest
 
 from app.sim.config import SimConfig
+from policies.resources import IMPROVED_GATE, IMPROVED_NAV
 from tests.console_harness import free_port, stop_process, wait_until_up
 
 REPO = Path(__file__).resolve().parent.parent
@@ -149,7 +150,8 @@ def test_installed_console_serves_its_page_and_the_shipped_policies(installed, e
         assert http.get("/static/console.css").status_code == 200
         assert http.get("/coordinator").status_code == 200
         state = http.get("/api/state").json()
-    assert state["agent"] == "nav" and state["gate"].startswith("learned"), state
+    # The shipped default pair, found by bare name in the installed package's checkpoints.
+    assert state["agent"] == f"nav:{IMPROVED_NAV}" and state["gate"].startswith(f"learned:{IMPROVED_GATE}"), state
 
 
 GYM_PROBE = """
