@@ -18,19 +18,21 @@ STUCK_TAKEOVER = "sustained:min=4,after=8"
 """Without a trained gate: the stuck heuristic asks, and headless the helper hands back after 8 steps."""
 
 
-def default_policies() -> tuple[str, str, str]:
+def default_policies(checkpoints: Path | None = None) -> tuple[str, str, str]:
     """(agent, gate, takeover) the console uses unless told otherwise, and that
     ``askhelp run --gate default`` means: the best shipped nav policy with the gate fitted
     to it and the console's takeover settings, so headless runs measure what an operator
     gets. That is the pair ``askhelp improve`` made when it ships, else the paper's frozen
     nav policy with the handover-aware gate. Before those checkpoints exist: the nav
     policy with the stuck heuristic, or the expert with ``random:0.3``, so the console
-    works before any training."""
+    works before any training. ``checkpoints``: another folder to look in than the
+    package's (then the specs name its files by path)."""
     from policies.resources import CHECKPOINTS, HANDOVER_GATE, IMPROVED_GATE, IMPROVED_NAV, NAV_CHECKPOINT
 
-    if (CHECKPOINTS / IMPROVED_NAV).exists() and (CHECKPOINTS / IMPROVED_GATE).exists():
-        return f"nav:{IMPROVED_NAV}", f"learned:{IMPROVED_GATE}{_operating_point(CHECKPOINTS / IMPROVED_GATE)}", \
-            CONSOLE_TAKEOVER
+    root = checkpoints or CHECKPOINTS
+    if (root / IMPROVED_NAV).exists() and (root / IMPROVED_GATE).exists():
+        nav, gate = (IMPROVED_NAV, IMPROVED_GATE) if root == CHECKPOINTS else (root / IMPROVED_NAV, root / IMPROVED_GATE)
+        return f"nav:{nav}", f"learned:{gate}{_operating_point(root / IMPROVED_GATE)}", CONSOLE_TAKEOVER
     if not NAV_CHECKPOINT.exists():
         return "expert", "random:0.3", "per-step"
     if (CHECKPOINTS / HANDOVER_GATE).exists():

@@ -8,6 +8,7 @@ import json
 
 import pytest
 
+from app.defaults import CONSOLE_TAKEOVER, default_policies
 from app.experiments.improve import (
     CSV_FIELDS,
     Improve,
@@ -18,6 +19,7 @@ from app.experiments.improve import (
     tiny_improve_config,
 )
 from app.interventions import InterventionSet
+from policies.resources import IMPROVED_GATE, IMPROVED_NAV, shown_path
 
 
 def _cfg(tmp_path, **kw) -> ImproveConfig:
@@ -94,15 +96,30 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     s1["val_gate"].update(success=0.95, operator_seconds_per_episode=s0["val_gate"]["operator_seconds_per_episode"] - 1)
     state_path.write_text(json.dumps(state))
     dest = tmp_path / "ship"
-    shipped = ship(Improve(cfg), dest, "nav-x.pt", "gate-x.pt")
-    assert shipped == {"round": 1, "nav": "nav-x.pt", "gate": "gate-x.pt", "operating_point": s1["operating_point"]}
-    assert (dest / "nav-x.pt").read_bytes() == nav_bytes
-    assert (dest / "gate-x.pt").read_bytes() == (work / "round-1" / "gate.pt").read_bytes()
-    card = json.loads((dest / "gate-x.json").read_text())
-    assert card["checkpoint"] == "gate-x.pt" and card["shipped"]["operating_point"] == s1["operating_point"]
-    assert card["shipped"]["nav"] == "nav-x.pt" and card["shipped"]["nav_sha1"] == hashlib.sha1(nav_bytes).hexdigest()
-    assert card["shipped"]["from"].endswith("round-1/gate.pt") and not card["shipped"]["from"].startswith("/")
-    assert json.loads((dest / "nav-x.json").read_text())["shipped"]["round"] == 1
+    point = s1["operating_point"]
+    shipped = ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE)
+    assert shipped == {"round": 1, "nav": IMPROVED_NAV, "gate": IMPROVED_GATE, "operating_point": point}
+    assert (dest / IMPROVED_NAV).read_bytes() == nav_bytes
+    assert (dest / IMPROVED_GATE).read_bytes() == (work / "round-1" / "gate.pt").read_bytes()
+    card = json.loads((dest / IMPROVED_GATE).with_suffix(".json").read_text())
+    assert card["checkpoint"] == IMPROVED_GATE and card["shipped"]["operating_point"] == point
+    assert card["shipped"]["nav"] == IMPROVED_NAV and card["shipped"]["nav_sha1"] == hashlib.sha1(nav_bytes).hexdigest()
+    assert card["shipped"]["from"] == shown_path(work / "round-1" / "gate.pt")  # relative when below the cwd
+    assert json.loads((dest / IMPROVED_NAV).with_suffix(".json").read_text())["shipped"]["round"] == 1
+    # Shipped, the pair is the default, at its operating point, and drives an episode.
+    agent, gate, takeover = default_policies(dest)
+    assert (agent, gate, takeover) == (f"nav:{dest / IMPROVED_NAV}", f"learned:{dest / IMPROVED_GATE}{point}",
+                                       CONSOLE_TAKEOVER)
+    from dataclasses import replace
+
+    from app.runner import RunSpec, run_many
+    from app.scenarios.bundled import split_episodes
+    from app.sim.config import SimConfig
+    from app.takeover import TakeoverConfig
+
+    _, summary = run_many(split_episodes("val"), 1, 0, RunSpec(agent, gate, replace(SimConfig(), max_episode_steps=30),
+                                                               TakeoverConfig.parse(takeover)), None)
+    assert summary["n_episodes"] == 1 and summary["gate"] == gate
 
 
 def _row(r, auto, gate_success, op_s):

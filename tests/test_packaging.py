@@ -18,8 +18,8 @@ from pathlib import Path
 import httpx
 import pytest
 
+from app.defaults import default_policies
 from app.sim.config import SimConfig
-from policies.resources import IMPROVED_GATE, IMPROVED_NAV
 from tests.console_harness import free_port, stop_process, wait_until_up
 
 REPO = Path(__file__).resolve().parent.parent
@@ -150,8 +150,7 @@ def test_installed_console_serves_its_page_and_the_shipped_policies(installed, e
         assert http.get("/static/console.css").status_code == 200
         assert http.get("/coordinator").status_code == 200
         state = http.get("/api/state").json()
-    # The shipped default pair, found by bare name in the installed package's checkpoints.
-    assert state["agent"] == f"nav:{IMPROVED_NAV}" and state["gate"].startswith(f"learned:{IMPROVED_GATE}"), state
+    assert (state["agent"], state["gate"]) == default_policies()[:2], state
 
 
 GYM_PROBE = """
