@@ -405,7 +405,7 @@ def _plot(path: Path, rows: list[dict]) -> None:
     b2.set_ylim(0, max(1.0, max(r["val_gate_operator_s"] for r in rows) * 1.25))
     lines = b.get_lines() + b2.get_lines()
     b.legend(lines, [ln.get_label() for ln in lines], fontsize=8, loc="upper right")
-    b.set_title("The re-fitted gate asks less")
+    b.set_title("The re-fitted gate at its deploy-chosen point")
     fig.tight_layout()
     save_atomic(path, lambda f: fig.savefig(f, format="png"))
     plt.close(fig)
