@@ -211,8 +211,8 @@ def improve(
         cfg = tiny_improve_config(cfg)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None
     try:
-        run = Improve(cfg, command=command)
-        rows = run.run()
+        loop = Improve(cfg, command=command)
+        rows = loop.run()
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
     for row in rows:
@@ -223,7 +223,7 @@ def improve(
         from policies.resources import CHECKPOINTS, IMPROVED_GATE, IMPROVED_NAV
 
         try:
-            shipped = ship_pair(run, CHECKPOINTS, IMPROVED_NAV, IMPROVED_GATE)
+            shipped = ship_pair(loop, CHECKPOINTS, IMPROVED_NAV, IMPROVED_GATE)
         except ValueError as exc:
             _fail(str(exc), code=1)
         typer.echo(f"shipped round {shipped['round']} as {IMPROVED_NAV} and {IMPROVED_GATE} "

@@ -56,13 +56,13 @@ def with_default_gate(agent: str | None, takeover: str | None) -> tuple[str, str
 
 def _nav_checkpoint(agent: str):
     """The checkpoint a ``nav[:CKPT][:sample]`` spec drives with, resolved; None for other agents."""
-    from policies.resources import NAV_CHECKPOINT, shipped_or_given
+    from policies.resources import NAV_CHECKPOINT, parse_nav_arg, shipped_or_given
 
     name, _, arg = agent.partition(":")
     if name != "nav":
         return None
-    paths = [p for p in arg.split(":") if p and p not in ("sample", "greedy")]
-    return (shipped_or_given(paths[0]) if paths else NAV_CHECKPOINT).resolve()
+    given, _ = parse_nav_arg(arg)
+    return (shipped_or_given(given) if given else NAV_CHECKPOINT).resolve()
 
 
 def _operating_point(gate: Path) -> str:

@@ -22,6 +22,15 @@ policy's features, so the two ship and run as a pair. Its card's ``shipped`` blo
 holds the operating point it runs at."""
 
 
+def parse_nav_arg(arg: str | None) -> tuple[str, bool]:
+    """(checkpoint as given, or "" for the shipped ``nav.pt``; greedy?) of a
+    ``nav[:CKPT][:sample]`` agent's argument: one parse for building the agent and for
+    telling which weights a spec drives with."""
+    parts = [p for p in (arg or "").split(":") if p]
+    paths = [p for p in parts if p not in ("sample", "greedy")]
+    return (paths[0] if paths else ""), "sample" not in parts
+
+
 def shipped_or_given(given: str) -> Path:
     """A path as given, or a bare file name of a shipped checkpoint (``gate-ho.pt``), so a
     spec reads the same on every machine and in an installed package. Existence is asked

@@ -293,7 +293,7 @@ class Improve:
 
 
 def better_than_round0(rows: list[dict], min_success: float = 0.90) -> tuple[bool, str]:
-    """The shipping rule, fixed before any round was measured: the last round's pair
+    """The shipping rule: the last round's pair
     replaces the shipped one when its nav policy alone succeeds more on val than round
     0's, and its gate, at val success >= ``min_success``, costs less operator time per
     episode than round 0's. Val decides only this yes or no; no checkpoint or setting is

@@ -20,7 +20,7 @@ from app.sim.config import Action, SimConfig
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
 from policies.nav.network import NavPolicy
 from policies.nav.rollouts import START_ACTION
-from policies.resources import shipped_or_given
+from policies.resources import parse_nav_arg, shipped_or_given
 
 _CACHE: dict[str, NavPolicy] = {}
 
@@ -63,10 +63,7 @@ class NavAgent:
 def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
     """``nav``, ``nav:PATH``, ``nav:sample`` or ``nav:PATH:sample`` (sampled actions);
     PATH may be a shipped checkpoint's bare name (``nav:nav-deploy.pt``)."""
-    parts = [p for p in (arg or "").split(":") if p]
-    greedy = "sample" not in parts
-    paths = [p for p in parts if p not in ("sample", "greedy")]
-    given = paths[0] if paths else ""
+    given, greedy = parse_nav_arg(arg)
     path = str(shipped_or_given(given)) if given else ""
     # Keyed by the file's content, not its name: a checkpoint retrained in place is
     # loaded anew, and the file is read on every build, so a recording of what the
