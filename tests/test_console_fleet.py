@@ -478,10 +478,11 @@ def test_a_robot_only_a_tile_shows_renders_small_and_a_taken_one_full_size(store
         desk.start()
         until(lambda: desk.driven is not None and len(desk.waiting()) == 1, what="one robot waiting")
         on, waiting = desk.driven, desk.waiting()[0]
-        # Until the desk took the first asker on, no robot was attended and both rendered at
-        # the tile's size: the robot the operator is on shows its next frame at full size.
-        until(lambda: waiting.camera.shown_small and not on.camera.shown_small,
-               what="the waiting robot's frame at the tile's size, the driven one's at full size")
+        # The robot only a tile shows renders its next frame at the tile's size (a frame it
+        # drew while it was the large view's, before the other asked first, stays until
+        # then); the robot the operator is on shows its next frame at full size.
+        until(lambda: waiting.camera.small and not on.camera.small and not on.camera.shown_small,
+               what="the waiting robot set to the tile's size, the driven one's frame at full size")
         assert waiting.camera.tile()[1].shape[:2] == (144, 192)
         assert waiting.frame()[1].shape == on.frame()[1].shape  # the large view's size either way
         desk.take()
