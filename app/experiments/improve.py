@@ -34,7 +34,7 @@ from app.scenarios.bundled import split_episodes
 from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
 from app.takeover import TakeoverConfig
-from policies.resources import shipped_or_given, shown_path
+from policies.resources import parse_nav_arg, shipped_or_given, shown_path
 
 log = logging.getLogger(__name__)
 
@@ -94,7 +94,7 @@ def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
         from app.defaults import with_default_gate
 
         agent, gate, takeover = with_default_gate(f"nav:{nav}" if nav else None, takeover)
-        nav = agent.split(":")[1] if ":" in agent else nav
+        nav = parse_nav_arg(agent.partition(":")[2])[0] or nav
     built = build_gate(gate, SimConfig())
     path = getattr(built, "path", None)
     if path is None or not gate.startswith("learned"):
@@ -328,11 +328,12 @@ def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
     dest.mkdir(parents=True, exist_ok=True)
     nav_bytes = Path(rd["nav"]).read_bytes()
     provenance = {"round": r, "command": improve.command, "why": why, "val": rows[-1], "round0_val": rows[0]}
-    for src, name, extra in ((Path(rd["nav"]), nav_name, {}),
-                             (Path(rd["gate"]), gate_name, {"operating_point": rd.get("operating_point", ""),
-                                                           "nav": nav_name,
-                                                           "nav_sha1": hashlib.sha1(nav_bytes).hexdigest()})):
-        save_atomic(dest / name, lambda f, b=src.read_bytes(): f.write(b))
+    for src, data, name, extra in (
+            (Path(rd["nav"]), nav_bytes, nav_name, {}),
+            (Path(rd["gate"]), Path(rd["gate"]).read_bytes(), gate_name,
+             {"operating_point": rd.get("operating_point", ""), "nav": nav_name,
+              "nav_sha1": hashlib.sha1(nav_bytes).hexdigest()})):
+        save_atomic(dest / name, lambda f, b=data: f.write(b))
         card = json.loads(src.with_suffix(".json").read_text())
         card["checkpoint"] = name
         card["shipped"] = _portable({"from": str(src), **extra, **provenance})
