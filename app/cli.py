@@ -190,6 +190,8 @@ def improve(
     takeover: Optional[str] = typer.Option(None, help="how help lasts (default: the default gate's, else per-step)"),
     episodes_per_round: int = typer.Option(200, min=1, help="deploy episodes per round, each used once"),
     refit_steps: int = typer.Option(100_000, min=1, help="PPO steps re-fitting the gate to each new nav policy"),
+    stop_check: bool = typer.Option(False, help="every round's gate also asks when the nav policy would stop short "
+                                                "of the goal, and is re-fitted so (README, \"Three rounds on deploy\")"),
     workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
     work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
     out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
@@ -206,7 +208,8 @@ def improve(
         _fail(f"--split {split}: improve learns from where it is deployed; val and transfer are only measured")
     cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, nav=nav or "", takeover=takeover,
                         episodes_per_round=episodes_per_round,
-                        refit_steps=refit_steps, workers=workers, work_dir=str(work_dir), out=str(out))
+                        refit_steps=refit_steps, stop_check=stop_check, workers=workers, work_dir=str(work_dir),
+                        out=str(out))
     if tiny:
         cfg = tiny_improve_config(cfg)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None

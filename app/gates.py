@@ -4,7 +4,7 @@
 ``random:P`` asks with probability P (``random:P:draw=K``: an independent draw). The
 learned interaction policy and the uncertainty baselines are ``askhelp.gates`` entry
 points declared by :mod:`policies` (``learned``, ``entropy``, ``novelty``); this module
-never imports them.
+never imports them. Any gate's spec may end in ``+stop-check`` (:class:`StopCheck`).
 """
 
 from __future__ import annotations
@@ -17,7 +17,10 @@ from app.policy_api import HelpGate, Observation, Proposal, StepContext
 from app.registry import Registry
 from app.scenarios.loader import Episode
 from app.seeds import RANDOM_GATE_SALT, draw_seed
-from app.sim.config import SimConfig
+from app.sim.config import Action, SimConfig
+
+STOP_CHECK = "+stop-check"
+"""The suffix of a gate spec that adds :class:`StopCheck` to the gate."""
 
 
 class DecidedGate:
@@ -92,6 +95,46 @@ class StuckGate:
         return fell is not None and fell < self.fell_m
 
 
+def stops_short(observation: Observation, proposal: Proposal, config: SimConfig) -> bool:
+    """The agent proposes STOP where its own goal sensor reads farther from the goal than
+    the success radius: an episode it is about to fail, and knows it."""
+    return proposal.action == Action.STOP and \
+        float(observation["pointgoal_with_gps_compass"][0]) > config.success_distance_m
+
+
+class StopCheck:
+    """A gate that also asks whenever the agent would stop short of the goal
+    (:func:`stops_short`), and keeps a takeover open through such a step.
+
+    With help, nearly every failure left is such a STOP, a few centimetres outside the
+    radius (26 of 27 for round 3 of ``askhelp improve`` on val, 0.25-0.35 m out), which
+    the GPS+compass reading shows and no learned gate caught: a PPO gate sure to
+    proceed near the goal never tries asking there, so it cannot learn that it should.
+    The wrapped gate is asked first at every step, so its own draws stay the ones it
+    makes unchecked; only a short STOP's step is changed."""
+
+    def __init__(self, inner: HelpGate) -> None:
+        self.inner = inner
+        self.name = inner.name + STOP_CHECK
+
+    def __getattr__(self, name: str):  # the wrapped gate's knobs (path, certainty) read through
+        if name == "inner":  # not yet set (a copy being made): no recursion
+            raise AttributeError(name)
+        return getattr(self.inner, name)
+
+    def reset(self, episode: Episode, seed: int) -> None:
+        self.inner.reset(episode, seed)
+
+    def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        asked = bool(self.inner.ask(observation, proposal, ctx))
+        return asked or stops_short(observation, proposal, ctx.config)
+
+    def release(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
+        release = getattr(self.inner, "release", None)
+        released = bool(release(observation, proposal, ctx)) if release is not None else False
+        return released and not stops_short(observation, proposal, ctx.config)
+
+
 def _stuck_gate(arg: str | None, config: SimConfig) -> HelpGate:
     """``stuck:K`` or ``stuck:K:METRES`` (default 10 steps, 0.25 m)."""
     parts = (arg or "10").split(":")
@@ -143,5 +186,8 @@ def gate_names() -> list[str]:
 
 
 def build_gate(spec: str, config: SimConfig) -> HelpGate:
-    """Build a gate from ``NAME`` or ``NAME:ARG`` (e.g. ``random:0.3``)."""
+    """Build a gate from ``NAME`` or ``NAME:ARG`` (e.g. ``random:0.3``), with
+    ``+stop-check`` at the end to add :class:`StopCheck`."""
+    if spec.endswith(STOP_CHECK):
+        return StopCheck(GATES.build(spec[:-len(STOP_CHECK)], config))
     return GATES.build(spec, config)

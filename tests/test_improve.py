@@ -11,6 +11,7 @@ import pytest
 from app.defaults import CONSOLE_TAKEOVER, default_policies
 from app.experiments.improve import (
     CSV_FIELDS,
+    STOP_CHECK_POINTS,
     Improve,
     ImproveConfig,
     _resolve,
@@ -32,7 +33,7 @@ def _cfg(tmp_path, **kw) -> ImproveConfig:
 
 @pytest.mark.timeout(600)
 def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped(tmp_path):
-    cfg = _cfg(tmp_path)
+    cfg = _cfg(tmp_path, stop_check=True)
     rows = Improve(cfg).run()
     assert [r["round"] for r in rows] == [0, 1]
     r0, r1 = rows
@@ -50,17 +51,19 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert gate_card["config"]["init_from"].endswith("gate-ho-lh1.pt") and gate_card["config"]["split"] == "deploy"
     assert gate_card["config"]["nav_checkpoint"].endswith("round-1/nav.pt")
     assert gate_card["config"]["takeover"] == "sustained:min=4" and gate_card["config"]["lambda_s"] == 1.0  # its card's
+    assert gate_card["config"]["stop_check"]  # re-fitted with the stop check it is run with
     # The operating point of every round's gate was chosen on deploy, from the ways allowed.
     state = json.loads((work / "state.json").read_text())
     for r in ("0", "1"):
         cal = state["rounds"][r]["calibrate"]
-        assert [t["point"] for t in cal["tried"]] == list(cfg.operating_points) and cal["chosen"] in cfg.operating_points
+        points = [p + "+stop-check" for p in (*cfg.operating_points, *STOP_CHECK_POINTS)]  # round 0's runs checked too
+        assert [t["point"] for t in cal["tried"]] == points and cal["chosen"] in points
         point = json.loads((work / f"round-{r}" / "calibrate" / "point-1" / "summary.json").read_text())
-        assert point["gate"] == f"learned:{state['rounds'][r]['gate']}:greedy:ask=0.5"
+        assert point["gate"] == f"learned:{state['rounds'][r]['gate']}:greedy:ask=0.5+stop-check"
     r0 = state["rounds"]["0"]
     dep = json.loads((work / "round-1" / "deploy" / "summary.json").read_text())
     assert dep["gate"] == f"learned:{r0['gate']}{r0['operating_point']}" and dep["n_episodes"] == 4  # as calibrated
-    assert rows[0]["operating_point"] == (r0["operating_point"] or "sampled")
+    assert rows[0]["operating_point"] == (r0["operating_point"].removesuffix("+stop-check") or "sampled") + "+stop-check"
     with open(tmp_path / "out" / "improve.csv") as f:
         table = list(csv.DictReader(f))
     assert list(table[0]) == CSV_FIELDS and len(table) == 2
@@ -86,6 +89,16 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
 
     with pytest.raises(ValueError, match="other settings"):
         Improve(_cfg(tmp_path, episodes_per_round=3))
+    with pytest.raises(ValueError, match="other settings"):
+        Improve(_cfg(tmp_path))  # without the stop check it is another run
+    # A run recorded before a setting existed ran at its default, and resumes as one.
+    state = json.loads(state_path.read_text())
+    old = _cfg(tmp_path / "old")
+    (tmp_path / "old" / "work").mkdir(parents=True)
+    settings = {**state["settings"], "work_dir": old.work_dir}
+    del settings["stop_check"]
+    (tmp_path / "old" / "work" / "state.json").write_text(json.dumps({"settings": settings, "rounds": {}}))
+    Improve(old)
 
     # Shipping copies the last round's pair with cards that tie the gate to its nav
     # weights and carry the operating point. (The rule itself is tested below; here the

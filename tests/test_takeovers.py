@@ -282,3 +282,28 @@ def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
         fit = json.loads(res.stdout)
         assert fit["requests"] >= 3 and fit["action_intervals"] >= 3
         assert 0 < fit["t_switch_s"] < 60 and 0 < fit["t_action_s"] < 10
+
+
+def test_the_stop_check_asks_for_a_stop_short_of_the_goal_and_holds_the_takeover_through_it(example_scenario):
+    from app.gates import StopCheck
+
+    gate = build_gate("never+stop-check", CFG)
+    assert isinstance(gate, StopCheck) and gate.name == "never+stop-check" and gate.decision is False  # read through
+    ctx = type("Ctx", (), {"config": CFG})()
+    near, short = {"pointgoal_with_gps_compass": np.array([0.2, 0.1])}, {"pointgoal_with_gps_compass": np.array([0.3, 0.1])}
+    stop, forward = Proposal(Action.STOP), Proposal(Action.MOVE_FORWARD)
+    assert gate.ask(short, stop, ctx) and not gate.ask(near, stop, ctx) and not gate.ask(short, forward, ctx)
+    assert not gate.release(short, stop, ctx) and gate.release(near, stop, ctx)  # "never" hands back, unless short
+    with pytest.raises(ValueError):
+        build_gate("nope+stop-check", CFG)
+    # The random agent stops anywhere; checked, every STOP it executes is within the radius,
+    # so each episode succeeds or runs out of steps, and the helper drove the short ones.
+    cfg = replace(CFG, max_episode_steps=150)
+    eps = list(example_scenario.episodes)
+    for takeover in ("per-step", "sustained:min=4"):
+        plain, _ = run_many(eps, 6, 0, RunSpec("random", "never", cfg, TakeoverConfig.parse(takeover)), None)
+        assert any(r.called_stop and not r.success for r in plain)  # what the check is for
+        checked, s = run_many(eps, 6, 0, RunSpec("random", "never+stop-check", cfg, TakeoverConfig.parse(takeover)),
+                              None)
+        assert s["gate"] == "never+stop-check"
+        assert all(r.success or not r.called_stop for r in checked) and sum(r.human_steps for r in checked) > 0

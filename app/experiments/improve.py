@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 from app.atomic import atomic_write, save_atomic, write_text_atomic
-from app.gates import build_gate
+from app.gates import STOP_CHECK, build_gate
 from app.interventions import describe
 from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many
@@ -67,6 +67,10 @@ class ImproveConfig:
     train_eval_episodes: int = 100
     refit_steps: int = 100_000
     """PPO steps re-fitting the gate each round (the shipped gates had 250k from scratch)."""
+    stop_check: bool = False
+    """Every round's gate, round 0's included, is run with :class:`app.gates.StopCheck`
+    (it also asks when the nav policy would stop short of the goal), and re-fitted with
+    it on, so that PPO learns the rest of the asking."""
     target_success: float = 0.92
     """The success a gate's operating point must reach on deploy's calibration episodes
     (a margin above the 0.90 it is judged at on val)."""
@@ -83,6 +87,10 @@ class ImproveConfig:
     """Overrides of policies.nav.finetune.FinetuneConfig (tests shrink it)."""
     gate_overrides: dict = field(default_factory=dict)
     """Overrides of the gate's PPO settings for the re-fit (tests shrink it)."""
+
+
+STOP_CHECK_POINTS = (":greedy:ask=0.95", ":greedy:ask=0.97")
+"""The operating points tried beyond ``operating_points`` when the stop check is on."""
 
 
 def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
@@ -113,7 +121,11 @@ class Improve:
         settings = json.loads(json.dumps(asdict(cfg)))  # as state.json holds them (tuples as lists)
         settings.pop("rounds")
         settings.pop("out")
-        if self.state and self.state.get("settings") != settings:
+        stored = self.state.get("settings")
+        if stored is not None:  # a run from before a setting existed ran at its default
+            defaults = json.loads(json.dumps(asdict(ImproveConfig())))
+            stored = {**{k: defaults[k] for k in settings if k not in stored}, **stored}
+        if self.state and stored != settings:
             raise ValueError(f"{self.work} holds a run with other settings: give another --work-dir, or the same "
                              f"settings to resume it")
         self.state.setdefault("settings", settings)
@@ -202,10 +214,23 @@ class Improve:
         # good already (re-fitted on train, round 1's gate asked more on val, not less).
         ppo = replace(ppo, split=self.cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
                       total_steps=self.cfg.refit_steps, workers=self.cfg.workers, **self.cfg.gate_overrides)
+        if self.cfg.stop_check:
+            ppo = replace(ppo, stop_check=True)
         rec = train_gate(ppo, resume=True, command=self.command)
         last = rec["history"][-1] if rec["history"] else {}
         return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
                 "train_success": last.get("success"), "train_interaction_rate": last.get("interaction_rate")}
+
+    def operating_points(self) -> list[str]:
+        """The ways a round's gate may be run, as ``learned:`` spec suffixes. With the stop
+        check, the thresholds go on to 0.95 and 0.97: the check catches the failures that
+        held the cheap points back (round 3's gate, checked, at ask > 0.9 succeeded 0.94 on
+        deploy's calibration episodes, against 0.82 unchecked), so the cheapest point
+        still reaching the target lies beyond the old grid's end."""
+        if not self.cfg.stop_check:
+            return list(self.cfg.operating_points)
+        points = list(self.cfg.operating_points) + [p for p in STOP_CHECK_POINTS if p not in self.cfg.operating_points]
+        return [p + STOP_CHECK for p in points]
 
     def _calibrate(self, r: int) -> dict:
         """The gate's operating point, chosen on deploy (never on val): of the ways it may
@@ -216,7 +241,7 @@ class Improve:
         folder = self.work / f"round-{r}" / "calibrate"
         take = TakeoverConfig.parse(rd["takeover"])
         tried = []
-        for k, point in enumerate(c.operating_points):
+        for k, point in enumerate(self.operating_points()):
             gate = f"learned:{rd['gate']}{point}"
             with progress_bar(total=c.calibration_episodes, desc=f"round {r}: calibrate {point or 'sampled'}") as bar:
                 _, s = run_many(split_episodes(c.split), c.calibration_episodes, c.seed + 1000 + r,
@@ -272,7 +297,7 @@ class Improve:
                 "train_autonomous_success": ta["success"], "val_gate_success": vg["success"], "val_gate_spl": vg["spl"],
                 "val_gate_interaction_rate": vg["interaction_rate"], "val_gate_handovers": vg["handovers_per_episode"],
                 "val_gate_operator_s": vg["operator_seconds_per_episode"],
-                "operating_point": rd.get("operating_point", "") or "sampled",
+                "operating_point": _point_label(rd.get("operating_point", "")),
                 "round_wall_s": round(sum(rd.get("wall_s", {}).values()), 1),
             })
         return rows
@@ -340,6 +365,12 @@ def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
         write_text_atomic((dest / name).with_suffix(".json"), json.dumps(card, indent=2) + "\n")
     log.info("shipped round %d as %s and %s in %s", r, nav_name, gate_name, dest)
     return {"round": r, "nav": nav_name, "gate": gate_name, "operating_point": rd.get("operating_point", "")}
+
+
+def _point_label(point: str) -> str:
+    """An operating point as the table shows it: ``sampled`` for the gate's own draws."""
+    bare = point.removesuffix(STOP_CHECK)
+    return (bare or "sampled") + point[len(bare):]
 
 
 def _gate_spec(rd: dict) -> str:

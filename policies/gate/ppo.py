@@ -84,7 +84,8 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             # -- rollouts
             idx = rng.integers(len(episodes), size=cfg.episodes_per_iteration)
             seeds = rng.integers(0, 2**31 - 1, size=cfg.episodes_per_iteration)
-            eps = pool.play([episodes[i] for i in idx], [int(s) for s in seeds], gate, takeover=takeover)
+            eps = pool.play([episodes[i] for i in idx], [int(s) for s in seeds], gate, takeover=takeover,
+                            stop_check=cfg.stop_check)
             # -- advantages
             theta = torch.from_numpy(np.concatenate([e.theta for e in eps]))
             with torch.no_grad():
@@ -99,10 +100,10 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
             b_ret = torch.from_numpy(np.concatenate(rets)).float()
             b_act = torch.from_numpy(np.concatenate([e.action for e in eps]))
             b_logp = torch.from_numpy(np.concatenate([e.logprob for e in eps]))
-            # Steps a takeover's minimum forced on the helper are no decision of the gate's:
+            # Steps forced on the helper (a takeover's minimum, the stop check) are no decision of the gate's:
             # they shape the values and advantages but not the policy.
             b_mask = torch.from_numpy(np.concatenate([e.decision_mask() for e in eps])).float() \
-                if takeover.sustained else None
+                if takeover.sustained or cfg.stop_check else None
             # -- PPO update
             n = len(b_act)
             clipfracs, pg_losses, v_losses, entropies = [], [], [], []

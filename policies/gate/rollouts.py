@@ -20,7 +20,7 @@ import torch
 from app import executors, metrics
 from app.episode import EpisodeRun
 from app.executors.files import recording
-from app.gates import DecidedGate
+from app.gates import DecidedGate, stops_short
 from app.helpers import ExpertHelper
 from app.scenarios.loader import Episode
 from app.seeds import LEARNED_GATE_SALT, draw_seed
@@ -66,9 +66,11 @@ class GateEpisode:
 
 def play_chunk(nav: torch.nn.Module, slots: Callable[[int, Episode], list[PointNavEnv]],
                jobs: list[tuple[Episode, int]], gate_state: bytes, gate_cfg: dict, sim_cfg: SimConfig, num_envs: int,
-               greedy_gate: bool, takeover: TakeoverConfig) -> list[GateEpisode]:
+               greedy_gate: bool, takeover: TakeoverConfig, stop_check: bool = False) -> list[GateEpisode]:
     """Play (episode, seed) jobs to the end in ``slots(n, first_episode)`` environments;
-    pure in its arguments (every episode resets its environment: scene, pose, seeds)."""
+    pure in its arguments (every episode resets its environment: scene, pose, seeds).
+    ``stop_check``: a step where the nav policy would stop short of the goal is the
+    helper's, as :class:`app.gates.StopCheck` makes it when the gate is run."""
     gate = GatePolicy(GateNetConfig(**gate_cfg))
     gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
     gate.eval()
@@ -115,6 +117,7 @@ def play_chunk(nav: torch.nn.Module, slots: Callable[[int, Episode], list[PointN
             a = int(np.argmax(p)) if greedy_gate else int(rngs[i].random() < p[ASK])
             run = runs[i]
             forced = run.open_takeover is not None and not run.open_takeover.may_release(takeover)
+            forced = forced or (stop_check and stops_short(run.observation, batch.pending[i], sim_cfg))
             if forced:
                 a = ASK
             gates[i].decision = a == ASK
@@ -135,7 +138,8 @@ def play_chunk(nav: torch.nn.Module, slots: Callable[[int, Episode], list[PointN
                                        np.array(log["action"], dtype=np.int64),
                                        np.array(log["logprob"], dtype=np.float32), np.stack(log["probs"]),
                                        progress.astype(np.float32), run.record.success, run.record.spl,
-                                       None if not takeover.sustained else np.array(log["decided"], dtype=bool)))
+                                       None if not (takeover.sustained or stop_check) else
+                                       np.array(log["decided"], dtype=bool)))
                 start(i)
     return out
 
@@ -155,13 +159,14 @@ class GateRolloutWorker:
             self.envs.append(PointNavEnv([first], self.sim_cfg))
         return self.envs[:n]
 
-    def play(self, gate_args: tuple[bytes, dict, bool, TakeoverConfig], jobs: list[tuple[Episode, int]]
+    def play(self, gate_args: tuple[bytes, dict, bool, TakeoverConfig, bool], jobs: list[tuple[Episode, int]]
              ) -> list[GateEpisode]:
         """Play the jobs with the gate whose weights and architecture ``gate_args`` carry
-        (with whether to take its arg-max instead of sampling, and the takeover rules)."""
-        gate_state, gate_cfg, greedy_gate, takeover = gate_args
+        (with whether to take its arg-max instead of sampling, the takeover rules and
+        whether short STOPs are the helper's)."""
+        gate_state, gate_cfg, greedy_gate, takeover, stop_check = gate_args
         return play_chunk(self.nav, self._slots, jobs, gate_state, gate_cfg, self.sim_cfg, self.num_envs, greedy_gate,
-                          takeover)
+                          takeover, stop_check)
 
     def close(self) -> None:
         for env in self.envs:
@@ -187,13 +192,13 @@ class GateRolloutPool:
         self._group = executor.start_workers(GateRolloutWorker, workers, nav_path, sim_cfg, num_envs, files=sent)
 
     def play(self, episodes: Sequence[Episode], seeds: Sequence[int], gate: GatePolicy, greedy_gate: bool = False,
-             takeover: TakeoverConfig | None = None) -> list[GateEpisode]:
+             takeover: TakeoverConfig | None = None, stop_check: bool = False) -> list[GateEpisode]:
         buf = io.BytesIO()
         torch.save(gate.state_dict(), buf)
         jobs = list(zip(episodes, seeds))
         per = max(1, -(-len(jobs) // max(1, self.workers)))
         chunks = [jobs[i:i + per] for i in range(0, len(jobs), per)]
-        gate_args = (buf.getvalue(), gate.config_dict(), greedy_gate, takeover or TakeoverConfig())
+        gate_args = (buf.getvalue(), gate.config_dict(), greedy_gate, takeover or TakeoverConfig(), stop_check)
         return [e for res in self._group.each("play", gate_args, chunks) for e in res]
 
     def close(self) -> None:
