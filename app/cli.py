@@ -681,7 +681,7 @@ def fleet_sim(
     """N robots and one simulated operator (the expert, paying T_switch per handover and
     T_action per action; requests queue while it is busy) in simulated time: successes per
     operator-hour, robot time spent waiting, queue waits, per fleet size."""
-    from app.defaults import default_policies
+    from app.defaults import default_policies, nav_for_gate
     from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, saturation
     from app.fleet import MAX_ROBOTS
     from app.metrics import OPERATOR, OperatorModel
@@ -701,7 +701,9 @@ def fleet_sim(
             runs.append(GateRun(g, takeover, f"default ({shown}, {takeover})", agent=d_agent))
         else:
             g, _, takeover = spec.partition("@")
-            runs.append(GateRun(g, takeover or "per-step", f"{g} ({takeover})" if takeover else ""))
+            own = nav_for_gate(g)  # a shipped pair's gate drives with its own nav policy
+            runs.append(GateRun(g, takeover or "per-step", f"{g} ({takeover})" if takeover else "",
+                                agent=None if own == "nav" else own))
     times = FleetTimes(1.0 / step_rate, OperatorModel(OPERATOR.t_switch_s if t_switch is None else t_switch,
                                                       OPERATOR.t_action_s if t_action is None else t_action))
     try:

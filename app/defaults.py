@@ -54,6 +54,25 @@ def with_default_gate(agent: str | None, takeover: str | None) -> tuple[str, str
     return agent, d_gate, takeover or d_takeover
 
 
+def nav_for_gate(gate: str) -> str:
+    """The nav agent a named gate drives with when no ``--agent`` is given: the nav policy
+    a shipped pair's gate was fitted to (its card says which), else the frozen ``nav``,
+    which every other shipped learned gate read in training. So naming a gate never pairs
+    it with features it was not fitted to."""
+    from policies.resources import shipped_or_given
+
+    name, _, arg = gate.removesuffix("+stop-check").partition(":")
+    ckpt = next((p for p in arg.split(":") if p.endswith(".pt")), None) if name == "learned" else None
+    if ckpt is None:
+        return "nav"
+    card = shipped_or_given(ckpt).with_suffix(".json")
+    try:
+        nav = json.loads(card.read_text()).get("shipped", {}).get("nav") if card.exists() else None
+    except (OSError, ValueError, AttributeError) as exc:
+        raise ValueError(f"{card}: not a readable gate card ({exc})") from None
+    return f"nav:{nav}" if nav else "nav"
+
+
 def _nav_checkpoint(agent: str):
     """The checkpoint a ``nav[:CKPT][:sample]`` spec drives with, resolved; None for other agents."""
     from policies.resources import NAV_CHECKPOINT, parse_nav_arg, shipped_or_given

@@ -106,12 +106,13 @@ class StopCheck:
     """A gate that also asks whenever the agent would stop short of the goal
     (:func:`stops_short`), and keeps a takeover open through such a step.
 
-    With help, nearly every failure left is such a STOP, a few centimetres outside the
-    radius (26 of 27 for round 3 of ``askhelp improve`` on val, 0.25-0.35 m out), which
-    the GPS+compass reading shows and no learned gate caught: a PPO gate sure to
-    proceed near the goal never tries asking there, so it cannot learn that it should.
-    The wrapped gate is asked first at every step, so its own draws stay the ones it
-    makes unchecked; only a short STOP's step is changed."""
+    With help, most failures left are such a STOP, a few centimetres outside the radius
+    (66 of the 87 failures of round 3's gate of ``askhelp improve`` over its calibration
+    runs on deploy, mostly 0.25-0.35 m out), which the GPS+compass reading shows and no
+    learned gate caught: a PPO gate sure to proceed near the goal never tries asking
+    there, so it cannot learn that it should. The check has no knob: the radius is the
+    task's. The wrapped gate is asked first at every step, so its own draws stay the
+    ones it makes unchecked; only a short STOP's step is changed."""
 
     def __init__(self, inner: HelpGate) -> None:
         self.inner = inner

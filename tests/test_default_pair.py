@@ -1,28 +1,38 @@
 """What ``default`` means: a nav policy and the gate fitted to its features, run as a
-pair wherever ``default`` is named. Until ``askhelp improve --ship`` ships a better pair
-(results/improve.json: round 3 was not better on val, so none is), that is the paper's
-frozen nav policy with the handover-aware gate."""
+pair wherever ``default`` is named. ``askhelp improve --stop-check ... --ship`` shipped
+the pair its round 3 made (results/improve-stop-check/improve.json: better on val than
+round 0 by the shipping rule), at the operating point chosen on deploy, with the stop
+check; the paper's frozen nav policy and the handover-aware gate ship beside it."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import subprocess
 import sys
 
 from app.defaults import CONSOLE_TAKEOVER, default_policies
-from policies.resources import CHECKPOINTS, HANDOVER_GATE, IMPROVED_GATE, IMPROVED_NAV
+from app.experiments.improve import better_than_round0
+from policies.resources import CHECKPOINTS, HANDOVER_GATE, IMPROVED_GATE, IMPROVED_NAV, NAV_CHECKPOINT
 
 
 def _env(repo_root) -> dict:
     return {**os.environ, "PYTHONPATH": str(repo_root)}
 
 
-def test_nothing_better_shipped_so_the_default_is_the_frozen_nav_policy_with_the_handover_aware_gate(repo_root):
-    rows = json.loads((repo_root / "results" / "improve.json").read_text())["rows"]
-    assert rows[-1]["val_gate_success"] < 0.90  # the shipping rule's refusal (README, "Learning from the help")
-    assert not (CHECKPOINTS / IMPROVED_NAV).exists() and not (CHECKPOINTS / IMPROVED_GATE).exists()
-    assert default_policies() == ("nav", f"learned:{HANDOVER_GATE}", CONSOLE_TAKEOVER)
+def test_the_shipped_default_is_the_pair_improve_made_and_passed_the_shipping_rule(repo_root):
+    doc = json.loads((repo_root / "results" / "improve-stop-check" / "improve.json").read_text())
+    assert better_than_round0(doc["rows"])[0]
+    last = doc["rows"][-1]
+    card = json.loads((CHECKPOINTS / IMPROVED_GATE).with_suffix(".json").read_text())["shipped"]
+    assert card["round"] == last["round"] == 3 and card["operating_point"] == last["operating_point"]
+    assert card["nav_sha1"] == hashlib.sha1((CHECKPOINTS / IMPROVED_NAV).read_bytes()).hexdigest()
+    assert default_policies() == (f"nav:{IMPROVED_NAV}", f"learned:{IMPROVED_GATE}{card['operating_point']}",
+                                  CONSOLE_TAKEOVER)
+    assert default_policies()[1].endswith("+stop-check")
+    # What Table I and Table II were made with ships still.
+    assert NAV_CHECKPOINT.exists() and (CHECKPOINTS / HANDOVER_GATE).exists()
 
 
 def test_run_with_the_default_gate_drives_with_its_own_nav_policy_and_refuses_another(tmp_path, repo_root):
@@ -39,3 +49,12 @@ def test_run_with_the_default_gate_drives_with_its_own_nav_policy_and_refuses_an
                           "--agent", f"nav:{other}", "--episodes", "1"],
                          cwd=tmp_path, env=_env(repo_root), capture_output=True, text=True, timeout=120)
     assert res.returncode == 2 and "reads the features" in res.stderr, res.stderr
+
+
+def test_a_gate_named_without_an_agent_drives_with_the_nav_policy_it_was_fitted_to():
+    from app.defaults import nav_for_gate
+
+    assert nav_for_gate(default_policies()[1]) == default_policies()[0]  # the shipped pair's, from its card
+    for gate in ("learned", f"learned:{HANDOVER_GATE}", f"learned:{HANDOVER_GATE}:greedy:ask=0.3+stop-check",
+                 "stuck:10", "never"):
+        assert nav_for_gate(gate) == "nav"  # fitted to the frozen nav policy, or reading nothing of it

@@ -18,7 +18,7 @@ from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
-from app.defaults import default_policies, with_default_gate
+from app.defaults import nav_for_gate, with_default_gate
 from app.fleet import deal
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode
@@ -113,7 +113,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
     else:
         path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
         if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
-            agent, gate, takeover = opts.agent or default_policies()[0], opts.gate, "per-step"
+            agent, gate, takeover = opts.agent or nav_for_gate(opts.gate), opts.gate, "per-step"
         else:  # the default gate drives with the nav policy it was fitted to
             agent, gate, takeover = with_default_gate(opts.agent, None)
         plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, agent, gate, opts.takeover or takeover)
