@@ -59,17 +59,12 @@ def nav_for_gate(gate: str) -> str:
     a shipped pair's gate was fitted to (its card says which), else the frozen ``nav``,
     which every other shipped learned gate read in training. So naming a gate never pairs
     it with features it was not fitted to."""
+    from app.gates import STOP_CHECK
     from policies.resources import shipped_or_given
 
-    name, _, arg = gate.removesuffix("+stop-check").partition(":")
+    name, _, arg = gate.removesuffix(STOP_CHECK).partition(":")
     ckpt = next((p for p in arg.split(":") if p.endswith(".pt")), None) if name == "learned" else None
-    if ckpt is None:
-        return "nav"
-    card = shipped_or_given(ckpt).with_suffix(".json")
-    try:
-        nav = json.loads(card.read_text()).get("shipped", {}).get("nav") if card.exists() else None
-    except (OSError, ValueError, AttributeError) as exc:
-        raise ValueError(f"{card}: not a readable gate card ({exc})") from None
+    nav = _shipped(shipped_or_given(ckpt)).get("nav") if ckpt else None
     return f"nav:{nav}" if nav else "nav"
 
 
@@ -84,13 +79,17 @@ def _nav_checkpoint(agent: str):
     return (shipped_or_given(given) if given else NAV_CHECKPOINT).resolve()
 
 
+def _shipped(gate: Path) -> dict:
+    """The ``shipped`` block of a gate's card ({} when it has none, or no card)."""
+    card = gate.with_suffix(".json")
+    try:
+        return dict(json.loads(card.read_text()).get("shipped", {})) if card.exists() else {}
+    except (OSError, ValueError, AttributeError, TypeError) as exc:
+        raise ValueError(f"{card}: not a readable gate card ({exc})") from None
+
+
 def _operating_point(gate: Path) -> str:
     """The suffix of the ``learned:`` spec the shipped gate runs at (``:greedy:ask=0.7``;
     "" for its sampled decisions), as chosen on deploy and written on its card when it
     was shipped; a card without one runs the gate as trained."""
-    card = gate.with_suffix(".json")
-    try:
-        shipped = json.loads(card.read_text()).get("shipped", {}) if card.exists() else {}
-        return str(shipped.get("operating_point", ""))
-    except (OSError, ValueError, AttributeError) as exc:
-        raise ValueError(f"{card}: not a readable gate card ({exc})") from None
+    return str(_shipped(gate).get("operating_point", ""))

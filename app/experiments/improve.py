@@ -213,9 +213,8 @@ class Improve:
         # policy still fails, and that is on deploy's buildings, not train's, where it was
         # good already (re-fitted on train, round 1's gate asked more on val, not less).
         ppo = replace(ppo, split=self.cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
-                      total_steps=self.cfg.refit_steps, workers=self.cfg.workers, **self.cfg.gate_overrides)
-        if self.cfg.stop_check:
-            ppo = replace(ppo, stop_check=True)
+                      total_steps=self.cfg.refit_steps, workers=self.cfg.workers,
+                      stop_check=self.cfg.stop_check or ppo.stop_check, **self.cfg.gate_overrides)
         rec = train_gate(ppo, resume=True, command=self.command)
         last = rec["history"][-1] if rec["history"] else {}
         return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
