@@ -59,12 +59,11 @@ def nav_for_gate(gate: str) -> str:
     a shipped pair's gate was fitted to (its card says which), else the frozen ``nav``,
     which every other shipped learned gate read in training. So naming a gate never pairs
     it with features it was not fitted to."""
-    from app.gates import STOP_CHECK
-    from policies.resources import shipped_or_given
+    from app.gates import build_gate
+    from app.sim.config import SimConfig
 
-    name, _, arg = gate.removesuffix(STOP_CHECK).partition(":")
-    ckpt = next((p for p in arg.split(":") if p.endswith(".pt")), None) if name == "learned" else None
-    nav = _shipped(shipped_or_given(ckpt)).get("nav") if ckpt else None
+    path = getattr(build_gate(gate, SimConfig()), "path", None)  # the spec parsed where gates are built
+    nav = _shipped(Path(path)).get("nav") if path is not None else None
     return f"nav:{nav}" if nav else "nav"
 
 
