@@ -51,6 +51,22 @@ def fuzz_console(tmp_path_factory):
         yield c
 
 
+@pytest.fixture(autouse=True)
+def _no_project_constants(monkeypatch):
+    """Hypothesis draws about one value in twenty from the literals of the project's own
+    modules already imported (``providers._get_local_constants``), so with an editable
+    install the cases would change with every edit anywhere in ``app/`` and with which
+    test modules pytest happened to import first. Empty here: the cases come from the
+    document and the seed alone. (Hypothesis is pinned in ``constraints.txt``; if a new
+    version moves this function, the test fails here rather than drifting silently.)"""
+    from hypothesis.internal.conjecture import providers
+
+    monkeypatch.setattr(providers, "_get_local_constants", lambda: providers.Constants())
+    providers.CONSTANTS_CACHE.cache.clear()
+    yield
+    providers.CONSTANTS_CACHE.cache.clear()
+
+
 def _all_checks() -> list:
     load_all_checks()
     return list(CHECKS.get_all())
