@@ -89,7 +89,7 @@ class ImproveConfig:
     """Overrides of the gate's PPO settings for the re-fit (tests shrink it)."""
 
 
-STOP_CHECK_POINTS = (":greedy:ask=0.95", ":greedy:ask=0.97")
+STOP_CHECK_POINTS = (":greedy:ask=0.95", ":greedy:ask=0.97", ":greedy:ask=0.98", ":greedy:ask=0.99")
 """The operating points tried beyond ``operating_points`` when the stop check is on."""
 
 
@@ -222,7 +222,7 @@ class Improve:
 
     def operating_points(self) -> list[str]:
         """The ways a round's gate may be run, as ``learned:`` spec suffixes. With the stop
-        check, the thresholds go on to 0.95 and 0.97: the check catches the failures that
+        check, the thresholds go on to 0.95, 0.97, 0.98 and 0.99: the check catches the failures that
         held the cheap points back (round 3's gate, checked, at ask > 0.9 succeeded 0.94 on
         deploy's calibration episodes, against 0.82 unchecked), so the cheapest point
         still reaching the target lies beyond the old grid's end."""
