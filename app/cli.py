@@ -192,6 +192,8 @@ def improve(
     refit_steps: int = typer.Option(100_000, min=1, help="PPO steps re-fitting the gate to each new nav policy"),
     stop_check: bool = typer.Option(False, help="every round's gate also asks when the nav policy would stop short "
                                                 "of the goal, and is re-fitted so (README, \"Three rounds on deploy\")"),
+    stop_check_thresholds: str = typer.Option("0.95,0.97", help="with --stop-check, the greedy ask thresholds "
+                                                                "tried on deploy beyond 0.9, comma-separated"),
     workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
     work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
     out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
@@ -206,10 +208,15 @@ def improve(
 
     if split in ("val", "transfer"):
         _fail(f"--split {split}: improve learns from where it is deployed; val and transfer are only measured")
+    try:
+        thresholds = tuple(float(t) for t in stop_check_thresholds.split(",") if t.strip())
+    except ValueError:
+        _fail(f"--stop-check-thresholds {stop_check_thresholds!r}: expected numbers such as 0.95,0.97")
+    if not thresholds or not all(0.0 < t < 1.0 for t in thresholds):
+        _fail(f"--stop-check-thresholds {stop_check_thresholds!r}: each threshold must lie between 0 and 1")
     cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, nav=nav or "", takeover=takeover,
-                        episodes_per_round=episodes_per_round,
-                        refit_steps=refit_steps, stop_check=stop_check, workers=workers, work_dir=str(work_dir),
-                        out=str(out))
+                        episodes_per_round=episodes_per_round, refit_steps=refit_steps, stop_check=stop_check,
+                        stop_check_thresholds=thresholds, workers=workers, work_dir=str(work_dir), out=str(out))
     if tiny:
         cfg = tiny_improve_config(cfg)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None

@@ -11,7 +11,6 @@ import pytest
 from app.defaults import CONSOLE_TAKEOVER, default_policies
 from app.experiments.improve import (
     CSV_FIELDS,
-    STOP_CHECK_POINTS,
     Improve,
     ImproveConfig,
     _resolve,
@@ -33,7 +32,7 @@ def _cfg(tmp_path, **kw) -> ImproveConfig:
 
 @pytest.mark.timeout(600)
 def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped(tmp_path):
-    cfg = _cfg(tmp_path, stop_check=True)
+    cfg = _cfg(tmp_path, stop_check=True, stop_check_thresholds=(0.97, 0.99))
     rows = Improve(cfg).run()
     assert [r["round"] for r in rows] == [0, 1]
     r0, r1 = rows
@@ -56,7 +55,8 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     state = json.loads((work / "state.json").read_text())
     for r in ("0", "1"):
         cal = state["rounds"][r]["calibrate"]
-        points = [p + "+stop-check" for p in (*cfg.operating_points, *STOP_CHECK_POINTS)]  # round 0's runs checked too
+        extra = [f":greedy:ask={t:g}" for t in cfg.stop_check_thresholds]
+        points = [p + "+stop-check" for p in (*cfg.operating_points, *extra)]  # round 0's runs checked too
         assert [t["point"] for t in cal["tried"]] == points and cal["chosen"] in points
         point = json.loads((work / f"round-{r}" / "calibrate" / "point-1" / "summary.json").read_text())
         assert point["gate"] == f"learned:{state['rounds'][r]['gate']}:greedy:ask=0.5+stop-check"
@@ -91,12 +91,14 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
         Improve(_cfg(tmp_path, episodes_per_round=3))
     with pytest.raises(ValueError, match="other settings"):
         Improve(_cfg(tmp_path))  # without the stop check it is another run
+    with pytest.raises(ValueError, match="other settings"):
+        Improve(_cfg(tmp_path, stop_check=True))  # and so is another grid
     # A run recorded before a setting existed ran at its default, and resumes as one.
     state = json.loads(state_path.read_text())
     old = _cfg(tmp_path / "old")
     (tmp_path / "old" / "work").mkdir(parents=True)
     settings = {**state["settings"], "work_dir": old.work_dir}
-    del settings["stop_check"]
+    del settings["stop_check"], settings["stop_check_thresholds"]
     (tmp_path / "old" / "work" / "state.json").write_text(json.dumps({"settings": settings, "rounds": {}}))
     Improve(old)
 
@@ -175,3 +177,8 @@ def test_improve_refuses_a_gate_it_cannot_refit_and_a_split_it_may_not_learn_on(
     res = subprocess.run([sys.executable, "-m", "app.cli", "improve", "--split", "val", "--tiny", "--work-dir",
                           str(tmp_path / "w")], capture_output=True, text=True, timeout=60, cwd=REPO)
     assert res.returncode == 2 and "only measured" in res.stderr
+    for bad in ("0.95,1.5", "0.9x", ","):
+        res = subprocess.run([sys.executable, "-m", "app.cli", "improve", "--stop-check", "--stop-check-thresholds",
+                              bad, "--tiny", "--work-dir", str(tmp_path / "w")], capture_output=True, text=True,
+                             timeout=60, cwd=REPO)
+        assert res.returncode == 2 and "--stop-check-thresholds" in res.stderr, (bad, res.stderr[-500:])

@@ -71,6 +71,11 @@ class ImproveConfig:
     """Every round's gate, round 0's included, is run with :class:`app.gates.StopCheck`
     (it also asks when the nav policy would stop short of the goal), and re-fitted with
     it on, so that PPO learns the rest of the asking."""
+    stop_check_thresholds: tuple[float, ...] = (0.95, 0.97)
+    """With the stop check, the greedy thresholds tried beyond ``operating_points`` (the
+    check catches the failures that held the cheap points back, so the cheapest point
+    still reaching the target can lie beyond 0.9). The default is the grid the first
+    stop-check run used, so that its command still reproduces it."""
     target_success: float = 0.92
     """The success a gate's operating point must reach on deploy's calibration episodes
     (a margin above the 0.90 it is judged at on val)."""
@@ -89,8 +94,6 @@ class ImproveConfig:
     """Overrides of the gate's PPO settings for the re-fit (tests shrink it)."""
 
 
-STOP_CHECK_POINTS = (":greedy:ask=0.95", ":greedy:ask=0.97", ":greedy:ask=0.98", ":greedy:ask=0.99")
-"""The operating points tried beyond ``operating_points`` when the stop check is on."""
 
 
 def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
@@ -222,13 +225,14 @@ class Improve:
 
     def operating_points(self) -> list[str]:
         """The ways a round's gate may be run, as ``learned:`` spec suffixes. With the stop
-        check, the thresholds go on to 0.95, 0.97, 0.98 and 0.99: the check catches the failures that
-        held the cheap points back (round 3's gate, checked, at ask > 0.9 succeeded 0.94 on
-        deploy's calibration episodes, against 0.82 unchecked), so the cheapest point
-        still reaching the target lies beyond the old grid's end."""
+        check, the greedy thresholds go on past 0.9 (``stop_check_thresholds``): round 3's
+        gate of the first run, checked, at ask > 0.9 succeeded 0.94 on deploy's
+        calibration episodes, against 0.82 unchecked, so the cheapest point still
+        reaching the target lies beyond the old grid's end."""
         if not self.cfg.stop_check:
             return list(self.cfg.operating_points)
-        points = list(self.cfg.operating_points) + [p for p in STOP_CHECK_POINTS if p not in self.cfg.operating_points]
+        extra = [f":greedy:ask={t:g}" for t in self.cfg.stop_check_thresholds]
+        points = list(self.cfg.operating_points) + [p for p in extra if p not in self.cfg.operating_points]
         return [p + STOP_CHECK for p in points]
 
     def _calibrate(self, r: int) -> dict:
