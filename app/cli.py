@@ -194,6 +194,8 @@ def improve(
                                                 "of the goal, and is re-fitted so (README, \"Three rounds on deploy\")"),
     stop_check_thresholds: str = typer.Option("0.95,0.97", help="with --stop-check, the greedy ask thresholds "
                                                                 "tried on deploy beyond 0.9, comma-separated"),
+    finetune_from: str = typer.Option("previous", help="each round fine-tunes the last round's nav policy "
+                                                       "(previous) or round 0's (round0) on all the data so far"),
     workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
     work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
     out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
@@ -216,7 +218,8 @@ def improve(
         _fail(f"--stop-check-thresholds {stop_check_thresholds!r}: each threshold must lie between 0 and 1")
     cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, nav=nav or "", takeover=takeover,
                         episodes_per_round=episodes_per_round, refit_steps=refit_steps, stop_check=stop_check,
-                        stop_check_thresholds=thresholds, workers=workers, work_dir=str(work_dir), out=str(out))
+                        stop_check_thresholds=thresholds, finetune_from=finetune_from, workers=workers,
+                        work_dir=str(work_dir), out=str(out))
     if tiny:
         cfg = tiny_improve_config(cfg)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None

@@ -76,6 +76,11 @@ class ImproveConfig:
     check catches the failures that held the cheap points back, so the cheapest point
     still reaching the target can lie beyond 0.9). The default is the grid the first
     stop-check run used, so that its command still reproduces it."""
+    finetune_from: str = "previous"
+    """The weights each round's fine-tune starts from: ``previous`` (the last round's nav
+    policy) or ``round0`` (what shipped, as DAgger retrains on the aggregate: every round
+    then learns from the train data and every intervention so far in one go, instead of
+    adding epochs on top of the last round's)."""
     target_success: float = 0.92
     """The success a gate's operating point must reach on deploy's calibration episodes
     (a margin above the 0.90 it is judged at on val)."""
@@ -94,6 +99,9 @@ class ImproveConfig:
     """Overrides of the gate's PPO settings for the re-fit (tests shrink it)."""
 
 
+
+
+FINETUNE_FROM = ("previous", "round0")
 
 
 def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
@@ -120,6 +128,8 @@ class Improve:
         self.work.mkdir(parents=True, exist_ok=True)
         self.state_path = self.work / "state.json"
         self.sim = replace(SimConfig(), max_episode_steps=cfg.max_steps)
+        if cfg.finetune_from not in FINETUNE_FROM:
+            raise ValueError(f"finetune_from must be one of {', '.join(FINETUNE_FROM)}, got {cfg.finetune_from!r}")
         self.state = json.loads(self.state_path.read_text()) if self.state_path.exists() else {}
         settings = json.loads(json.dumps(asdict(cfg)))  # as state.json holds them (tuples as lists)
         settings.pop("rounds")
@@ -172,7 +182,8 @@ class Improve:
         self._stage(r, "deploy", lambda: self._deploy(r, prev["nav"], _gate_spec(prev), prev["takeover"], folder))
         used = [str(self.work / f"round-{k}" / "interventions") for k in range(1, r + 1)]
         rd["nav"] = str(folder / "nav.pt")
-        self._stage(r, "finetune", lambda: self._finetune(prev["nav"], used, rd["nav"], r))
+        base = prev["nav"] if self.cfg.finetune_from == "previous" else self._round(0)["nav"]
+        self._stage(r, "finetune", lambda: self._finetune(base, used, rd["nav"], r))
         rd["gate"] = str(folder / "gate.pt")
         self._stage(r, "refit", lambda: self._refit(prev["gate"], rd["nav"], rd["gate"], folder / "gate-ppo"))
         self._save()
