@@ -32,7 +32,8 @@ def _cfg(tmp_path, **kw) -> ImproveConfig:
 
 @pytest.mark.timeout(600)
 def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped(tmp_path):
-    cfg = _cfg(tmp_path, stop_check=True, stop_check_thresholds=(0.97, 0.99))
+    # Low thresholds: a tiny run reaches no target, so the cheapest point is chosen, and it must still ask.
+    cfg = _cfg(tmp_path, stop_check=True, stop_check_thresholds=(0.2, 0.3))
     rows = Improve(cfg).run()
     assert [r["round"] for r in rows] == [0, 1]
     r0, r1 = rows
@@ -135,6 +136,21 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     _, summary = run_many(split_episodes("val"), 1, 0, RunSpec(agent, gate, replace(SimConfig(), max_episode_steps=30),
                                                                TakeoverConfig.parse(takeover)), None)
     assert summary["n_episodes"] == 1 and summary["gate"] == gate
+
+
+@pytest.mark.timeout(600)
+def test_finetune_from_round0_starts_every_round_from_what_shipped(tmp_path):
+    from dataclasses import replace
+
+    cfg = replace(_cfg(tmp_path, finetune_from="round0"), rounds=2)
+    Improve(cfg).run()
+    work = tmp_path / "work"
+    bases = [json.loads((work / f"round-{r}" / "nav.json").read_text())["training"]["base"] for r in (1, 2)]
+    assert bases == ["policies/checkpoints/nav.pt"] * 2
+    card = json.loads((work / "round-2" / "nav.json").read_text())["training"]
+    assert card["interventions"]["folders"] == [str(work / f"round-{r}" / "interventions") for r in (1, 2)]
+    with pytest.raises(ValueError, match="finetune_from"):
+        Improve(_cfg(tmp_path / "bad", finetune_from="last"))
 
 
 def _row(r, auto, gate_success, op_s):
