@@ -1,8 +1,8 @@
 """What ``default`` means: a nav policy and the gate fitted to its features, run as a
-pair wherever ``default`` is named. ``askhelp improve --stop-check ... --ship`` shipped
-the pair its round 3 made (results/improve-stop-check/improve.json: better on val than
-round 0 by the shipping rule), at the operating point chosen on deploy, with the stop
-check; the paper's frozen nav policy and the handover-aware gate ship beside it."""
+pair wherever ``default`` is named. ``askhelp improve --stop-check ... --finetune-from
+round0 --ship`` shipped the pair its round 3 made (results/improve-ft/improve.json: better
+on val than round 0 by the shipping rule), at the operating point chosen on deploy, with
+the stop check; the paper's frozen nav policy and the handover-aware gate ship beside it."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ def _env(repo_root) -> dict:
 
 
 def test_the_shipped_default_is_the_pair_improve_made_and_passed_the_shipping_rule(repo_root):
-    doc = json.loads((repo_root / "results" / "improve-stop-check" / "improve.json").read_text())
+    doc = json.loads((repo_root / "results" / "improve-ft" / "improve.json").read_text())
     assert better_than_round0(doc["rows"])[0]
     last = doc["rows"][-1]
     card = json.loads((CHECKPOINTS / IMPROVED_GATE).with_suffix(".json").read_text())["shipped"]
