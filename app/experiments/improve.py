@@ -99,9 +99,8 @@ class ImproveConfig:
     """Overrides of the gate's PPO settings for the re-fit (tests shrink it)."""
 
 
-
-
 FINETUNE_FROM = ("previous", "round0")
+"""Where each round's fine-tune may start (``ImproveConfig.finetune_from``)."""
 
 
 def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
