@@ -84,3 +84,28 @@ def test_fleet_sim_gives_each_gate_its_own_takeover_and_refuses_a_bad_one(tmp_pa
                           "always@sustained:min=x", "--episodes", "1", "--out", str(tmp_path / "bad")],
                          capture_output=True, text=True, timeout=120, cwd=repo_root)
     assert res.returncode == 2 and res.stderr.startswith("error:") and "Traceback" not in res.stderr, res.stderr
+
+
+def test_played_episodes_are_reused_only_for_the_weights_that_played_them(tmp_path):
+    """``improve --ship`` replaces a shipped checkpoint's weights under the same name: the
+    cache must then play the episodes again, not hand back the old weights' episodes."""
+    import hashlib
+    import json
+    import shutil
+
+    from app.experiments.fleet_sim import play_outlines
+    from policies.resources import CHECKPOINTS
+
+    gate = tmp_path / "gate.pt"
+    shutil.copy(CHECKPOINTS / "gate-lh1.pt", gate)
+    cache = tmp_path / "cache"
+    args = ("val", "nav", f"learned:{gate}:greedy", "per-step", 1, 0, 1)
+    first = play_outlines(*args, cache=cache)
+    [file] = cache.glob("*.json")
+    stamp = file.stat().st_mtime_ns
+    assert play_outlines(*args, cache=cache) == first and file.stat().st_mtime_ns == stamp  # the same weights: reused
+    shutil.copy(CHECKPOINTS / "gate-lh0.5.pt", gate)  # other weights, the same name
+    play_outlines(*args, cache=cache)
+    assert file.stat().st_mtime_ns != stamp
+    weights = json.loads(file.read_text())["spec"]["weights"]
+    assert weights["gate.pt"] == hashlib.sha1(gate.read_bytes()).hexdigest() and "nav.pt" in weights

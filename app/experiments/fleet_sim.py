@@ -176,6 +176,7 @@ def play_outlines(split: str, agent: str, gate: str, takeover: str, episodes: in
     second table (another list of fleet sizes) reuses them."""
     spec = {"split": split, "agent": agent, "gate": gate, "takeover": takeover, "episodes": episodes, "seed": seed}
     path = cache / f"{_slug('-'.join(str(v) for v in spec.values()))}.json" if cache is not None else None
+    spec["weights"] = _weights(agent, gate)
     if path is not None and path.exists():
         data = json.loads(path.read_text())
         if data.get("spec") == spec:
@@ -186,6 +187,27 @@ def play_outlines(split: str, agent: str, gate: str, takeover: str, episodes: in
     if path is not None:
         write_text_atomic(path, json.dumps({"spec": spec, "outlines": [asdict(o) for o in outlines]}) + "\n")
     return outlines
+
+
+def _weights(agent: str, gate: str) -> dict[str, str]:
+    """SHA-1 of every checkpoint the agent and the gate load. A shipped checkpoint keeps its
+    name when ``improve --ship`` replaces its weights, so a cache of played episodes keyed
+    by the specs alone would be reused for weights that never played them."""
+    import hashlib
+
+    from app.gates import build_gate
+    from policies.nav.checkpoint import DEFAULT_CHECKPOINT
+    from policies.resources import parse_nav_arg, shipped_or_given
+
+    paths = []
+    name, _, arg = agent.partition(":")
+    if name == "nav":
+        given = parse_nav_arg(arg)[0]
+        paths.append(shipped_or_given(given) if given else DEFAULT_CHECKPOINT)
+    built = getattr(build_gate(gate, SimConfig()), "path", None)
+    if built is not None:
+        paths.append(Path(built))
+    return {Path(p).name: hashlib.sha1(Path(p).read_bytes()).hexdigest() for p in paths}  # names: any folder
 
 
 @dataclass(frozen=True)
