@@ -48,7 +48,7 @@ def with_default_gate(agent: str | None, takeover: str | None) -> tuple[str, str
     d_agent, d_gate, d_takeover = default_policies()
     if agent in (None, "", "nav", "default"):
         agent = d_agent
-    elif d_gate.startswith("learned") and _nav_checkpoint(agent) not in (None, _nav_checkpoint(d_agent)):
+    elif d_gate.startswith("learned") and nav_checkpoint(agent) not in (None, nav_checkpoint(d_agent)):
         raise ValueError(f"--gate default ({d_gate}) reads the features of {d_agent}, not {agent}: drop --agent, "
                          f"or name the gate by its checkpoint (learned:FILE)")
     return agent, d_gate, takeover or d_takeover
@@ -67,7 +67,7 @@ def nav_for_gate(gate: str) -> str:
     return f"nav:{nav}" if nav else "nav"
 
 
-def _nav_checkpoint(agent: str):
+def nav_checkpoint(agent: str) -> Path | None:
     """The checkpoint a ``nav[:CKPT][:sample]`` spec drives with, resolved; None for other agents."""
     from policies.resources import NAV_CHECKPOINT, parse_nav_arg, shipped_or_given
 

@@ -195,19 +195,12 @@ def _weights(agent: str, gate: str) -> dict[str, str]:
     by the specs alone would be reused for weights that never played them."""
     import hashlib
 
+    from app.defaults import nav_checkpoint
     from app.gates import build_gate
-    from policies.nav.checkpoint import DEFAULT_CHECKPOINT
-    from policies.resources import parse_nav_arg, shipped_or_given
 
-    paths = []
-    name, _, arg = agent.partition(":")
-    if name == "nav":
-        given = parse_nav_arg(arg)[0]
-        paths.append(shipped_or_given(given) if given else DEFAULT_CHECKPOINT)
-    built = getattr(build_gate(gate, SimConfig()), "path", None)
-    if built is not None:
-        paths.append(Path(built))
-    return {Path(p).name: hashlib.sha1(Path(p).read_bytes()).hexdigest() for p in paths}  # names: any folder
+    paths = [nav_checkpoint(agent), getattr(build_gate(gate, SimConfig()), "path", None)]
+    return {Path(p).name: hashlib.sha1(Path(p).read_bytes()).hexdigest()  # by name: the same in any folder
+            for p in paths if p is not None}
 
 
 @dataclass(frozen=True)
