@@ -190,6 +190,8 @@ def improve(
     takeover: Optional[str] = typer.Option(None, help="how help lasts (default: the default gate's, else per-step)"),
     episodes_per_round: int = typer.Option(200, min=1, help="deploy episodes per round, each used once"),
     refit_steps: int = typer.Option(100_000, min=1, help="PPO steps re-fitting the gate to each new nav policy"),
+    refit_lambda_h: Optional[float] = typer.Option(None, min=0.0, help="lambda_h of the re-fit's reward (default: "
+                                                                       "the one on the gate's card)"),
     stop_check: bool = typer.Option(False, help="every round's gate also asks when the nav policy would stop short "
                                                 "of the goal, and is re-fitted so (README, \"Three rounds on deploy\")"),
     stop_check_thresholds: str = typer.Option("0.95,0.97", help="with --stop-check, the greedy ask thresholds "
@@ -217,7 +219,8 @@ def improve(
     if not thresholds or not all(0.0 < t < 1.0 for t in thresholds):
         _fail(f"--stop-check-thresholds {stop_check_thresholds!r}: each threshold must lie between 0 and 1")
     cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, nav=nav or "", takeover=takeover,
-                        episodes_per_round=episodes_per_round, refit_steps=refit_steps, stop_check=stop_check,
+                        episodes_per_round=episodes_per_round, refit_steps=refit_steps,
+                        refit_lambda_h=refit_lambda_h, stop_check=stop_check,
                         stop_check_thresholds=thresholds, finetune_from=finetune_from, workers=workers,
                         work_dir=str(work_dir), out=str(out))
     if tiny:

@@ -67,6 +67,11 @@ class ImproveConfig:
     train_eval_episodes: int = 100
     refit_steps: int = 100_000
     """PPO steps re-fitting the gate each round (the shipped gates had 250k from scratch)."""
+    refit_lambda_h: float | None = None
+    """λ_h of the re-fit's reward (Eq. 4); None: the one on the gate's card. A re-fit at
+    the card's λ_h = 1 learns to spend the better nav policy on asking (its sampled
+    decisions asked 0.29 to 0.58 of the steps on deploy, round 0's 0.22), because a
+    confident ask costs almost nothing at λ_h of order 1 (README, the λ_h sweep)."""
     stop_check: bool = False
     """Every round's gate, round 0's included, is run with :class:`app.gates.StopCheck`
     (it also asks when the nav policy would stop short of the goal), and re-fitted with
@@ -228,6 +233,8 @@ class Improve:
         ppo = replace(ppo, split=self.cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
                       total_steps=self.cfg.refit_steps, workers=self.cfg.workers,
                       stop_check=self.cfg.stop_check or ppo.stop_check, **self.cfg.gate_overrides)
+        if self.cfg.refit_lambda_h is not None:
+            ppo = replace(ppo, lambda_h=self.cfg.refit_lambda_h)
         rec = train_gate(ppo, resume=True, command=self.command)
         last = rec["history"][-1] if rec["history"] else {}
         return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
