@@ -51,6 +51,7 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert gate_card["config"]["init_from"].endswith("gate-ho-lh1.pt") and gate_card["config"]["split"] == "deploy"
     assert gate_card["config"]["nav_checkpoint"].endswith("round-1/nav.pt")
     assert gate_card["config"]["takeover"] == "sustained:min=4" and gate_card["config"]["lambda_s"] == 1.0  # its card's
+    assert gate_card["config"]["lambda_h"] == 1.0  # its card's too, without --refit-lambda-h
     assert gate_card["config"]["stop_check"]  # re-fitted with the stop check it is run with
     # The operating point of every round's gate was chosen on deploy, from the ways allowed.
     state = json.loads((work / "state.json").read_text())
@@ -99,7 +100,7 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     old = _cfg(tmp_path / "old")
     (tmp_path / "old" / "work").mkdir(parents=True)
     settings = {**state["settings"], "work_dir": old.work_dir}
-    del settings["stop_check"], settings["stop_check_thresholds"]
+    del settings["stop_check"], settings["stop_check_thresholds"], settings["refit_lambda_h"]
     (tmp_path / "old" / "work" / "state.json").write_text(json.dumps({"settings": settings, "rounds": {}}))
     Improve(old)
 
@@ -139,12 +140,15 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
 
 
 @pytest.mark.timeout(600)
-def test_finetune_from_round0_starts_every_round_from_what_shipped(tmp_path):
+def test_finetune_from_round0_starts_every_round_from_what_shipped_and_the_refit_takes_its_own_lambda_h(tmp_path):
     from dataclasses import replace
 
-    cfg = replace(_cfg(tmp_path, finetune_from="round0"), rounds=2)
+    cfg = replace(_cfg(tmp_path, finetune_from="round0", refit_lambda_h=4.0), rounds=2)
     Improve(cfg).run()
     work = tmp_path / "work"
+    gates = [json.loads((work / f"round-{r}" / "gate.json").read_text())["training"]["config"] for r in (1, 2)]
+    assert [g["lambda_h"] for g in gates] == [4.0, 4.0] and [g["lambda_s"] for g in gates] == [1.0, 1.0]
+    assert gates[1]["init_from"].endswith("round-1/gate.pt")
     bases = [json.loads((work / f"round-{r}" / "nav.json").read_text())["training"]["base"] for r in (1, 2)]
     assert bases == ["policies/checkpoints/nav.pt"] * 2
     card = json.loads((work / "round-2" / "nav.json").read_text())["training"]
