@@ -230,11 +230,10 @@ class Improve:
         # Re-fitted where the robot works: what the gate must learn is where the new nav
         # policy still fails, and that is on deploy's buildings, not train's, where it was
         # good already (re-fitted on train, round 1's gate asked more on val, not less).
+        priced = {} if self.cfg.refit_lambda_h is None else {"lambda_h": self.cfg.refit_lambda_h}
         ppo = replace(ppo, split=self.cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
                       total_steps=self.cfg.refit_steps, workers=self.cfg.workers,
-                      stop_check=self.cfg.stop_check or ppo.stop_check, **self.cfg.gate_overrides)
-        if self.cfg.refit_lambda_h is not None:
-            ppo = replace(ppo, lambda_h=self.cfg.refit_lambda_h)
+                      stop_check=self.cfg.stop_check or ppo.stop_check, **{**self.cfg.gate_overrides, **priced})
         rec = train_gate(ppo, resume=True, command=self.command)
         last = rec["history"][-1] if rec["history"] else {}
         return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
