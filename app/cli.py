@@ -198,6 +198,9 @@ def improve(
                                                                 "tried on deploy beyond 0.9, comma-separated"),
     finetune_from: str = typer.Option("previous", help="each round fine-tunes the last round's nav policy "
                                                        "(previous) or round 0's (round0) on all the data so far"),
+    nav_selection_episodes: int = typer.Option(0, min=0, help="keep a round's fine-tune only if, alone, it "
+                                                             "succeeds at least as often as the last round's nav "
+                                                             "policy on this many deploy episodes (0: always keep)"),
     workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
     work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
     out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
@@ -221,7 +224,8 @@ def improve(
     cfg = ImproveConfig(rounds=rounds, split=split, gate=gate, nav=nav or "", takeover=takeover,
                         episodes_per_round=episodes_per_round, refit_steps=refit_steps,
                         refit_lambda_h=refit_lambda_h, stop_check=stop_check,
-                        stop_check_thresholds=thresholds, finetune_from=finetune_from, workers=workers,
+                        stop_check_thresholds=thresholds, finetune_from=finetune_from,
+                        nav_selection_episodes=nav_selection_episodes, workers=workers,
                         work_dir=str(work_dir), out=str(out))
     if tiny:
         cfg = tiny_improve_config(cfg)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import hashlib
 import json
+from pathlib import Path
 
 import pytest
 
@@ -143,9 +144,36 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
 def test_finetune_from_round0_starts_every_round_from_what_shipped_and_the_refit_takes_its_own_lambda_h(tmp_path):
     from dataclasses import replace
 
-    cfg = replace(_cfg(tmp_path, finetune_from="round0", refit_lambda_h=4.0), rounds=2)
+    cfg = replace(_cfg(tmp_path, finetune_from="round0", refit_lambda_h=4.0, nav_selection_episodes=2), rounds=1)
     Improve(cfg).run()
     work = tmp_path / "work"
+    state_path = work / "state.json"
+    state = json.loads(state_path.read_text())
+    # Round 1's fine-tune and round 0's nav policy each ran alone on the same 2 deploy episodes.
+    sel, seen = state["rounds"]["1"]["nav_select"], state["nav_selection"]
+    tuned = str(work / "round-1" / "nav.pt")
+    assert set(seen) == {tuned, state["rounds"]["0"]["nav"]} and sel["candidate"]["nav"] == tuned
+    summaries = [json.loads(p.read_text()) for p in sorted((work / "nav-select").glob("*/summary.json"))]
+    assert [(s["gate"], s["n_episodes"]) for s in summaries] == [("never", 2)] * 2
+    episodes = []
+    for folder in sorted((work / "nav-select").iterdir()):
+        with open(folder / "episodes.csv") as f:
+            episodes.append([(row["episode_id"], row["seed"]) for row in csv.DictReader(f)])
+    assert len(episodes) == 2 and episodes[0] == episodes[1]
+    keep = sel["candidate"]["success"] >= sel["incumbent"]["success"]
+    assert sel["kept"] == (tuned if keep else state["rounds"]["0"]["nav"]) == state["rounds"]["1"]["nav"]
+    # Round 2's fine-tune, worse alone than round 1's nav policy (its figure set so), is not
+    # kept: round 2 runs round 1's nav policy and re-fits its gate to it.
+    seen[sel["kept"]]["success"] = 1.5
+    state_path.write_text(json.dumps(state))
+    Improve(replace(cfg, rounds=2)).run()
+    state = json.loads(state_path.read_text())
+    r2 = state["rounds"]["2"]
+    assert r2["nav_select"]["kept"] == r2["nav"] == sel["kept"] and (work / "round-2" / "nav.pt").exists()
+    assert json.loads((work / "round-2" / "gate.json").read_text())["training"]["config"]["nav_checkpoint"] == \
+        sel["kept"]
+    with open(tmp_path / "out" / "improve.csv") as f:
+        assert [row["nav"] for row in csv.DictReader(f)][2] == shown_path(Path(sel["kept"]))
     gates = [json.loads((work / f"round-{r}" / "gate.json").read_text())["training"]["config"] for r in (1, 2)]
     assert [g["lambda_h"] for g in gates] == [4.0, 4.0] and [g["lambda_s"] for g in gates] == [1.0, 1.0]
     assert gates[1]["init_from"].endswith("round-1/gate.pt")

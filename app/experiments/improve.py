@@ -86,6 +86,14 @@ class ImproveConfig:
     policy) or ``round0`` (what shipped, as DAgger retrains on the aggregate: every round
     then learns from the train data and every intervention so far in one go, instead of
     adding epochs on top of the last round's)."""
+    nav_selection_episodes: int = 0
+    """When > 0, a round's fine-tuned nav policy replaces the last round's only if, alone,
+    it succeeds at least as often on this many deploy episodes (seed ``seed + 2000``, the
+    same episodes every round); otherwise the round keeps the last round's nav policy and
+    re-fits the gate to it. One round of cloning can move the policy down as well as up
+    (the λ_h = 2 run's round 3 fell from 0.59 to 0.35 alone on val, and from 0.84 to 0.73
+    on train, with its fine-tune's losses like round 2's), and a gate re-fitted to a worse
+    policy asks more. 0: every round keeps its fine-tune, as the earlier runs did."""
     target_success: float = 0.92
     """The success a gate's operating point must reach on deploy's calibration episodes
     (a margin above the 0.90 it is judged at on val)."""
@@ -185,9 +193,13 @@ class Improve:
         rd.setdefault("takeover", prev["takeover"])
         self._stage(r, "deploy", lambda: self._deploy(r, prev["nav"], _gate_spec(prev), prev["takeover"], folder))
         used = [str(self.work / f"round-{k}" / "interventions") for k in range(1, r + 1)]
-        rd["nav"] = str(folder / "nav.pt")
+        tuned = str(folder / "nav.pt")
         base = prev["nav"] if self.cfg.finetune_from == "previous" else self._round(0)["nav"]
-        self._stage(r, "finetune", lambda: self._finetune(base, used, rd["nav"], r))
+        self._stage(r, "finetune", lambda: self._finetune(base, used, tuned, r))
+        if self.cfg.nav_selection_episodes:
+            rd["nav"] = self._stage(r, "nav_select", lambda: self._select_nav(prev["nav"], tuned))["kept"]
+        else:
+            rd["nav"] = tuned
         rd["gate"] = str(folder / "gate.pt")
         self._stage(r, "refit", lambda: self._refit(prev["gate"], rd["nav"], rd["gate"], folder / "gate-ppo"))
         self._save()
@@ -222,6 +234,30 @@ class Improve:
         rec = finetune(base, folders, out, ft, self.work / "cache", command=self.command, extra={"round": r})
         return {"interventions": rec["interventions"], "wall_time_s": rec["wall_time_s"],
                 "last_epoch": rec["history"][-1]}
+
+    def _select_nav(self, incumbent: str, candidate: str) -> dict:
+        """Which of the last round's nav policy and the new fine-tune this round keeps
+        (``nav_selection_episodes``): each is run alone on the same deploy episodes, once
+        (the figures are kept in the state by checkpoint), and the fine-tune is kept
+        unless it succeeds less. Deploy, not val: val is only measured."""
+        c = self.cfg
+        seen = self.state.setdefault("nav_selection", {})
+        for nav in (incumbent, candidate):
+            if nav not in seen:
+                name = f"{Path(nav).parent.name}-{Path(nav).stem}"
+                with progress_bar(total=c.nav_selection_episodes, desc=f"select nav: {name}") as bar:
+                    _, s = run_many(split_episodes(c.split), c.nav_selection_episodes, c.seed + 2000,
+                                    RunSpec(f"nav:{nav}", "never", self.sim, TakeoverConfig()),
+                                    self.work / "nav-select" / name, workers=c.workers,
+                                    progress=episode_progress(bar))
+                seen[nav] = {"success": s["success"], "spl": s["spl"]}
+                self._save()
+        kept = candidate if seen[candidate]["success"] >= seen[incumbent]["success"] else incumbent
+        if kept == incumbent:
+            log.info("the fine-tune succeeds %.3f alone on deploy, the last round's nav policy %.3f: keeping that",
+                     seen[candidate]["success"], seen[incumbent]["success"])
+        return {"kept": kept, "candidate": {"nav": candidate, **seen[candidate]},
+                "incumbent": {"nav": incumbent, **seen[incumbent]}}
 
     def _refit(self, gate: str, nav: str, out: str, work: Path) -> dict:
         from policies.gate.ppo import train_gate
@@ -465,6 +501,7 @@ def _plot(path: Path, rows: list[dict]) -> None:
 def tiny_improve_config(cfg: ImproveConfig) -> ImproveConfig:
     """Budgets for a smoke run and the tests: a few short episodes per stage."""
     return replace(cfg, episodes_per_round=min(cfg.episodes_per_round, 4), eval_episodes=3, train_eval_episodes=2,
+                   nav_selection_episodes=min(cfg.nav_selection_episodes, 2),
                    calibration_episodes=2, operating_points=("", ":greedy:ask=0.5"),
                    refit_steps=400, workers=1, max_steps=60,
                    finetune={"train_episodes": 2, "epochs": 1, "max_rollout_steps": 40, "num_envs": 2,

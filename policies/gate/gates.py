@@ -52,8 +52,11 @@ class LearnedGate:
     Under sustained takeovers a gate trained for them (its net reads the takeover state)
     decides the release as it was trained to: each step of a takeover it draws whether
     the helper keeps driving. Greedy, ``release_below`` adds hysteresis: a takeover
-    opened above ``ask_above`` ends once P(ask) falls below it. A gate with neither
-    leaves the release to the helper."""
+    opened above ``ask_above`` ends once P(ask) falls below it, for a gate trained under
+    takeovers too (its greedy release is otherwise P(ask) <= ``ask_above``: at a high ask
+    threshold it hands back at the first step it is less than that sure, so most of its
+    takeovers last just the minimum). A gate with neither leaves the release to the
+    helper."""
 
     def __init__(self, path: Path, sample: bool = True, draw: int = 0, ask_above: float = 0.5,
                  release_below: float | None = None) -> None:
@@ -94,10 +97,10 @@ class LearnedGate:
         return bool(p > self.ask_above)
 
     def release(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
-        if self.policy.cfg.takeover:
-            return not self.ask(observation, proposal, ctx)
         if self.release_below is not None:
             return self.p_help(observation, proposal, ctx) < self.release_below
+        if self.policy.cfg.takeover:
+            return not self.ask(observation, proposal, ctx)
         return False
 
 
