@@ -307,3 +307,21 @@ def test_the_stop_check_asks_for_a_stop_short_of_the_goal_and_holds_the_takeover
                               None)
         assert s["gate"] == "never+stop-check"
         assert all(r.success or not r.called_stop for r in checked) and sum(r.human_steps for r in checked) > 0
+
+
+def test_a_gate_trained_under_takeovers_honours_a_greedy_release_threshold():
+    """Greedy, such a gate hands back once P(ask) <= its ask threshold, unless ``release=Q``
+    sets its own (it was parsed and named, and once silently ignored). With Q = 0 the gate
+    never hands back, so each takeover runs to the episode's end."""
+    from app.scenarios.bundled import split_episodes
+
+    sim = replace(CFG, max_episode_steps=60)
+    results = {}
+    for knobs in (":ask=0.3", ":ask=0.3:release=0"):
+        gate = f"learned:gate-ho-lh1.pt:greedy{knobs}"
+        assert build_gate(gate, sim).name.endswith(knobs)
+        spec = RunSpec("nav:nav.pt", gate, sim, TakeoverConfig.parse("sustained:min=2"))
+        results[knobs] = run_many(split_episodes("val"), 3, 0, spec, None)[1]
+    own, held = results[":ask=0.3"], results[":ask=0.3:release=0"]
+    assert own["released_by"]["gate"] > 0
+    assert held["released_by"]["gate"] == 0 and held["released_by"]["end"] == held["handovers_per_episode"] * 3 > 0
