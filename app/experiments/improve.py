@@ -180,12 +180,12 @@ class Improve:
         r0.setdefault("gate", gate)
         r0.setdefault("takeover", takeover)
         self._evaluate(0)
+        self._write_results(self.rows())
         for r in range(1, self.cfg.rounds + 1):
             self._improve(r)
             self._evaluate(r)
-        rows = self.rows()
-        self._write_results(rows)
-        return rows
+            self._write_results(self.rows())  # a run stopped later still leaves its table so far
+        return self.rows()
 
     def _improve(self, r: int) -> None:
         prev, rd = self._round(r - 1), self._round(r)
