@@ -81,6 +81,8 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
                        mininterval=5)
     try:
         while state["steps"] < cfg.total_steps:
+            if cfg.anneal_lr:  # from the steps done, so a resumed run continues the same schedule
+                opt.param_groups[0]["lr"] = cfg.lr * (1.0 - state["steps"] / cfg.total_steps)
             # -- rollouts
             idx = rng.integers(len(episodes), size=cfg.episodes_per_iteration)
             seeds = rng.integers(0, 2**31 - 1, size=cfg.episodes_per_iteration)

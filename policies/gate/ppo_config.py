@@ -46,6 +46,9 @@ class GatePPOConfig:
     # entropy near 0.55 nats for the whole 250k-step run, a gate whose asks were spread
     # like a coin's. Ten epochs of 256 at 5e-4 with a 0.001 bonus let it commit.
     lr: float = setting(5e-4, "Adam step size", min=0.0)
+    anneal_lr: bool = setting(False, "decay the step size linearly to 0 over total_steps (CleanRL's default): "
+                                     "the gate is the last iterate, and at a constant step size that is one draw "
+                                     "from where the updates wander")
     gamma: float = setting(0.99, "discount", min=0.0, max=1.0)
     gae_lambda: float = setting(0.95, "GAE lambda", min=0.0, max=1.0)
     update_epochs: int = setting(10, "PPO epochs per batch", min=1)
