@@ -85,3 +85,35 @@ def test_learned_and_baseline_gates_run(tiny_nav, tmp_path, example_scenario):
     assert [r.row() for r in runs[0]] == [r.row() for r in runs[1]]
     with pytest.raises(ValueError, match="--agent nav"):
         run_many(eps, 1, 0, RunSpec("random", f"learned:{out}"), None)  # the random agent has no features
+
+
+def test_anneal_lr_decays_the_step_size_over_the_run_and_resumes_on_its_schedule(tmp_path):
+    """A few PPO iterations with the frozen nav policy: annealed, each iteration's step
+    size is lr x (1 - steps done / total_steps); a run stopped and resumed carries on
+    the same schedule; without it the step size stays lr."""
+    from dataclasses import replace
+
+    from app.sim.config import SimConfig
+    from policies.gate.ppo import GatePPOConfig, train_gate
+    from policies.resources import CHECKPOINTS
+
+    def cfg(name: str, anneal: bool, total: int) -> GatePPOConfig:
+        return replace(GatePPOConfig(), lambda_h=0.5, work_dir=str(tmp_path / name), out=str(tmp_path / f"{name}.pt"),
+                       nav_checkpoint=str(CHECKPOINTS / "nav.pt"), total_steps=total, workers=1, num_envs=2,
+                       episodes_per_iteration=2, minibatch_size=64, update_epochs=1, lr=1e-3,
+                       sim=replace(SimConfig(), max_episode_steps=25), anneal_lr=anneal)
+
+    hist = train_gate(cfg("anneal", True, 200), resume=False)["history"]
+    assert len(hist) >= 3
+    done = [0] + [h["steps"] for h in hist[:-1]]
+    assert [h["lr"] for h in hist] == pytest.approx([1e-3 * (1 - d / 200) for d in done])
+    assert all(a > b > 0 for a, b in zip([h["lr"] for h in hist], [h["lr"] for h in hist[1:]]))
+    flat = train_gate(cfg("flat", False, 100), resume=False)["history"]
+    assert {h["lr"] for h in flat} == {1e-3}
+    # Stopped after its first iterations (a shorter budget), then resumed to 200 steps.
+    first = train_gate(cfg("resumed", True, 100), resume=False)["history"]
+    again = train_gate(cfg("resumed", True, 200), resume=True)["history"]
+    assert again[:len(first)] == first
+    later = again[len(first):]
+    assert later and [h["lr"] for h in later] == pytest.approx(
+        [1e-3 * (1 - d / 200) for d in [first[-1]["steps"]] + [h["steps"] for h in later[:-1]]])

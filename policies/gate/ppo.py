@@ -147,7 +147,8 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
                    "interaction_rate": float(np.mean([e.interaction_rate for e in eps])),
                    "mean_return": float(np.mean([r[0] for r in rets])), "pg_loss": float(np.mean(pg_losses)),
                    "v_loss": float(np.mean(v_losses)), "entropy": float(np.mean(entropies)),
-                   "clipfrac": float(np.mean(clipfracs)), "wall_s": round(state["wall_s"], 1)}
+                   "clipfrac": float(np.mean(clipfracs)), "lr": opt.param_groups[0]["lr"],
+                   "wall_s": round(state["wall_s"], 1)}
             if takeover.sustained or cfg.lambda_s:
                 log["handovers_per_episode"] = float(np.mean([e.handovers for e in eps]))
                 # How readily it opens a takeover: handovers per step the robot drove.
