@@ -34,11 +34,12 @@ def main() -> None:
     from app.sim.config import SimConfig
     from app.takeover import TakeoverConfig
     from policies.gate.ppo import train_gate
-    from policies.resources import CHECKPOINTS
+    from policies.resources import shipped_or_given
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--nav", required=True, help="the nav checkpoint the gate is re-fitted to")
-    ap.add_argument("--gate", default=str(CHECKPOINTS / "gate-ho-lh1.pt"), help="the gate re-fitted (its card's settings)")
+    ap.add_argument("--gate", default="gate-ho-lh1.pt", help="the gate re-fitted (its card's settings; a shipped "
+                                                             "checkpoint's name or a path)")
     ap.add_argument("--lambda-h", type=float, default=2.0)
     ap.add_argument("--seeds", default="0,1")
     ap.add_argument("--steps", type=int, default=100_000)
@@ -48,7 +49,8 @@ def main() -> None:
     ap.add_argument("--out", default=str(RESULTS))
     args = ap.parse_args()
 
-    base = _gate_settings(args.gate)
+    gate = str(shipped_or_given(args.gate))
+    base = _gate_settings(gate)
     work = Path(args.work_dir)
     rows = []
     for seed in (int(s) for s in args.seeds.split(",")):
@@ -56,7 +58,7 @@ def main() -> None:
             d = work / f"seed{seed}-{'anneal' if anneal else 'const'}"
             g = d / "gate.pt"
             if not g.exists():
-                train_gate(replace(base, split="deploy", nav_checkpoint=args.nav, init_from=args.gate, out=str(g),
+                train_gate(replace(base, split="deploy", nav_checkpoint=args.nav, init_from=gate, out=str(g),
                                    work_dir=str(d / "ppo"), total_steps=args.steps, workers=2, stop_check=True,
                                    lambda_h=args.lambda_h, seed=seed, anneal_lr=anneal), resume=True)
             for point in POINTS:
