@@ -54,9 +54,8 @@ class LearnedGate:
     the helper keeps driving. Greedy, ``release_below`` adds hysteresis: a takeover
     opened above ``ask_above`` ends once P(ask) falls below it, for a gate trained under
     takeovers too (its greedy release is otherwise P(ask) <= ``ask_above``: at a high ask
-    threshold it hands back at the first step it is less than that sure, so most of its
-    takeovers last just the minimum). A gate with neither leaves the release to the
-    helper."""
+    threshold it hands back at the first step it is less than that sure). A gate with
+    neither leaves the release to the helper."""
 
     def __init__(self, path: Path, sample: bool = True, draw: int = 0, ask_above: float = 0.5,
                  release_below: float | None = None) -> None:
