@@ -6,8 +6,8 @@ iterate. Two runs with the same settings and the same round-1 deployment gave ro
 gates 9 operator-s per episode apart at their deploy-chosen points (README, "Keeping a
 round's fine-tune only if it is better on deploy"), more than the 30 % the loop is judged
 by. This measures that spread on deploy only (never val): the re-fit exactly as
-``Improve._refit`` runs it (the gate's card's settings, on deploy, from its weights, with
-the stop check, at ``--lambda-h``), for each seed and schedule, then each gate run on
+``askhelp improve`` runs it (``refit_config``: the gate's card's settings, on deploy, from
+its weights, with the stop check, at ``--lambda-h``), for each seed and schedule, then each gate run on
 the same 100 deploy calibration episodes (seed 1001, round 1's) at its sampled decisions
 and at greedy ask > 0.5, with ``sustained:min=4``.
 
@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import json
-from dataclasses import replace
 from pathlib import Path
 
 RESULTS = Path(__file__).resolve().parent / "results" / "refit_spread.json"
@@ -28,7 +27,7 @@ POINTS = ("+stop-check", ":greedy:ask=0.5+stop-check")
 
 
 def main() -> None:
-    from app.experiments.improve import _gate_settings
+    from app.experiments.improve import ImproveConfig, refit_config
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
     from app.sim.config import SimConfig
@@ -50,7 +49,6 @@ def main() -> None:
     args = ap.parse_args()
 
     gate = str(shipped_or_given(args.gate))
-    base = _gate_settings(gate)
     work = Path(args.work_dir)
     rows = []
     for seed in (int(s) for s in args.seeds.split(",")):
@@ -58,9 +56,9 @@ def main() -> None:
             d = work / f"seed{seed}-{'anneal' if anneal else 'const'}"
             g = d / "gate.pt"
             if not g.exists():
-                train_gate(replace(base, split="deploy", nav_checkpoint=args.nav, init_from=gate, out=str(g),
-                                   work_dir=str(d / "ppo"), total_steps=args.steps, workers=2, stop_check=True,
-                                   lambda_h=args.lambda_h, seed=seed, anneal_lr=anneal), resume=True)
+                loop = ImproveConfig(split="deploy", refit_steps=args.steps, workers=2, stop_check=True,
+                                     refit_lambda_h=args.lambda_h, gate_overrides={"seed": seed, "anneal_lr": anneal})
+                train_gate(refit_config(loop, gate, args.nav, str(g), d / "ppo"), resume=True)
             for point in POINTS:
                 f = d / f"eval{point.replace(':', '_').replace('=', '')}.json"
                 if not f.exists():

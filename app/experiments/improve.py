@@ -262,15 +262,7 @@ class Improve:
     def _refit(self, gate: str, nav: str, out: str, work: Path) -> dict:
         from policies.gate.ppo import train_gate
 
-        ppo = _gate_settings(gate)
-        # Re-fitted where the robot works: what the gate must learn is where the new nav
-        # policy still fails, and that is on deploy's buildings, not train's, where it was
-        # good already (re-fitted on train, round 1's gate asked more on val, not less).
-        priced = {} if self.cfg.refit_lambda_h is None else {"lambda_h": self.cfg.refit_lambda_h}
-        ppo = replace(ppo, split=self.cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
-                      total_steps=self.cfg.refit_steps, workers=self.cfg.workers,
-                      stop_check=self.cfg.stop_check or ppo.stop_check, **{**self.cfg.gate_overrides, **priced})
-        rec = train_gate(ppo, resume=True, command=self.command)
+        rec = train_gate(refit_config(self.cfg, gate, nav, out, work), resume=True, command=self.command)
         last = rec["history"][-1] if rec["history"] else {}
         return {"steps": rec["steps"], "wall_time_s": rec["wall_time_s"],
                 "train_success": last.get("success"), "train_interaction_rate": last.get("interaction_rate")}
@@ -431,6 +423,20 @@ def _point_label(point: str) -> str:
 def _gate_spec(rd: dict) -> str:
     """A round's gate as it is run: its checkpoint at its calibrated operating point."""
     return f"learned:{rd['gate']}{rd.get('operating_point', '')}"
+
+
+def refit_config(cfg: ImproveConfig, gate: str, nav: str, out: str, work: Path):
+    """The PPO settings a round re-fits ``gate`` to ``nav`` with: those on the gate's card,
+    from its weights, on ``cfg.split``, for ``cfg.refit_steps``, with the stop check if
+    the loop runs one, ``gate_overrides`` and ``refit_lambda_h`` on top."""
+    ppo = _gate_settings(gate)
+    # Re-fitted where the robot works: what the gate must learn is where the new nav
+    # policy still fails, and that is on deploy's buildings, not train's, where it was
+    # good already (re-fitted on train, round 1's gate asked more on val, not less).
+    priced = {} if cfg.refit_lambda_h is None else {"lambda_h": cfg.refit_lambda_h}
+    return replace(ppo, split=cfg.split, nav_checkpoint=nav, init_from=gate, out=out, work_dir=str(work),
+                   total_steps=cfg.refit_steps, workers=cfg.workers, stop_check=cfg.stop_check or ppo.stop_check,
+                   **{**cfg.gate_overrides, **priced})
 
 
 def _gate_settings(gate: str):
