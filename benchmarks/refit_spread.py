@@ -27,6 +27,7 @@ POINTS = ("+stop-check", ":greedy:ask=0.5+stop-check")
 
 
 def main() -> None:
+    from app.atomic import write_text_atomic
     from app.experiments.improve import ImproveConfig, refit_config
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
@@ -65,15 +66,16 @@ def main() -> None:
                     _, s = run_many(split_episodes("deploy"), args.episodes, args.seed,
                                     RunSpec(f"nav:{args.nav}", f"learned:{g}{point}", SimConfig(),
                                             TakeoverConfig.parse("sustained:min=4")), None, workers=2)
-                    f.write_text(json.dumps({k: s[k] for k in ("success", "interaction_rate", "handovers_per_episode",
-                                                              "operator_seconds_per_episode")}))
+                    write_text_atomic(f, json.dumps({k: s[k] for k in ("success", "interaction_rate",
+                                                                      "handovers_per_episode",
+                                                                      "operator_seconds_per_episode")}))
                 rows.append({"seed": seed, "anneal_lr": anneal, "point": point, **json.loads(f.read_text())})
                 print(json.dumps(rows[-1]), flush=True)
     doc = {"command": "python benchmarks/refit_spread.py " + " ".join(
                f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items() if k != "out"),
            "episodes": args.episodes, "calibration_seed": args.seed, "rows": rows}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
+    write_text_atomic(Path(args.out), json.dumps(doc, indent=2) + "\n")
 
 
 if __name__ == "__main__":
