@@ -204,6 +204,9 @@ def improve(
     workers: int = typer.Option(2, min=1, help="processes for the runs and the rollouts"),
     work_dir: Path = typer.Option(Path("runs/improve"), help="per-round checkpoints, cards, data; resumes"),
     out: Path = typer.Option(Path("results"), help="where improve.csv, improve.json and improve.png go"),
+    restore_from: Optional[Path] = typer.Option(None, help="start an empty --work-dir from a run's --out folder "
+                                                           "(its improve.json and rounds/), collecting its "
+                                                           "deployments again, and continue that run"),
     tiny: bool = typer.Option(False, help="a minutes-long smoke run (tiny budgets everywhere)"),
     ship: bool = typer.Option(False, help="then copy the last round's pair into the package's checkpoints as the "
                                           "default, if it is better on val than round 0 (README)"),
@@ -232,6 +235,10 @@ def improve(
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["improve"] else None
     try:
         loop = Improve(cfg, command=command)
+        if restore_from is not None:
+            from app.experiments.improve_restore import restore
+
+            restore(loop, restore_from)
         rows = loop.run()
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))

@@ -12,7 +12,9 @@ measures what ships. Val is only measured, never trained or selected on.
 
 Every stage records its result in ``WORK/state.json`` once complete, so a killed run
 continues at the stage it was in (a half-written deployment is collected again; the
-gate's PPO resumes from its last iteration).
+gate's PPO resumes from its last iteration). Each finished round's weights also go to
+``OUT/rounds/round-K/``, from which another machine can continue the run
+(app.experiments.improve_restore).
 """
 
 from __future__ import annotations
@@ -362,6 +364,10 @@ class Improve:
         write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
         if rows:
             _plot(out / "improve.png", rows)
+        from app.experiments.improve_restore import bundle_round
+
+        for row in rows[1:]:
+            bundle_round(self.work / f"round-{row['round']}", row["round"], out)
 
 
 def better_than_round0(rows: list[dict], min_success: float = 0.90) -> tuple[bool, str]:
