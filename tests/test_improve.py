@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import hashlib
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -19,6 +20,7 @@ from app.experiments.improve import (
     ship,
     tiny_improve_config,
 )
+from app.experiments.improve_restore import RestoreError, restore
 from app.interventions import InterventionSet
 from policies.resources import IMPROVED_GATE, IMPROVED_NAV, shown_path
 
@@ -89,6 +91,34 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert next((work / "round-1" / "interventions").glob("shard-*.npz")).stat().st_mtime_ns == shard
     assert [r["interventions_used"] for r in again] == [r["interventions_used"] for r in rows]
     assert again[1]["val_autonomous_success"] == rows[1]["val_autonomous_success"]  # same weights, same episodes
+
+    # Another machine: the work folder is gone, the results remain. Restored from them,
+    # the run has round 1 as recorded, with its deployment collected again to the step.
+    out = tmp_path / "out"
+    assert (out / "rounds" / "round-1" / "nav.pt").read_bytes() == nav_bytes
+    assert (out / "rounds" / "round-1" / "gate.pt").read_bytes() == (work / "round-1" / "gate.pt").read_bytes()
+    before = json.loads(state_path.read_text())
+    helped = InterventionSet.open([work / "round-1" / "interventions"]).totals()
+    shutil.rmtree(work)
+    tampered = tmp_path / "tampered"
+    shutil.copytree(out, tampered)
+    doc = json.loads((tampered / "improve.json").read_text())
+    doc["rounds"]["1"]["deploy"]["human_steps"] += 1
+    (tampered / "improve.json").write_text(json.dumps(doc))
+    with pytest.raises(RestoreError, match="did not replay"):
+        restore(Improve(cfg), tampered)
+    shutil.rmtree(work)
+    with pytest.raises(RestoreError, match="other settings.*episodes_per_round"):
+        restore(Improve(_cfg(tmp_path, stop_check=True, stop_check_thresholds=(0.2, 0.3), episodes_per_round=3)), out)
+    loop = Improve(cfg)
+    assert restore(loop, out)["rounds"] == [0, 1]
+    after = json.loads(state_path.read_text())
+    assert after["rounds"] == before["rounds"] and after["restored"][0]["rounds"] == [0, 1]
+    assert InterventionSet.open([work / "round-1" / "interventions"]).totals() == helped
+    assert (work / "round-1" / "nav.pt").read_bytes() == nav_bytes
+    assert Improve(cfg).run() == again  # nothing is redone: the same rows, the same stage times
+    with pytest.raises(RestoreError, match="no improve.json"):
+        restore(Improve(_cfg(tmp_path / "elsewhere")), tmp_path / "nowhere")
 
     with pytest.raises(ValueError, match="other settings"):
         Improve(_cfg(tmp_path, episodes_per_round=3))

@@ -98,7 +98,7 @@ def restore(loop: "Improve", source: Path) -> dict:
 
     nav, gate, _ = _resolve(loop.cfg)
     kept["0"].update(nav=nav, gate=gate)
-    here = _namer(nav, gate)
+    here = _namer(loop.work, nav, gate)
     for key, rd in kept.items():
         if key == "0":
             continue
@@ -135,7 +135,7 @@ def restore(loop: "Improve", source: Path) -> dict:
     return record
 
 
-def _namer(*shipped: str):
+def _namer(work: Path, *shipped: str):
     """A path as the results wrote it -> the file here: round 0's shipped checkpoints are
     named by the results relative to where that run was started, or bare (an installed
     package), and live wherever this install keeps them; the rounds' own files are below
@@ -144,6 +144,8 @@ def _namer(*shipped: str):
     by_shown = {shown_path(Path(p)): p for p in shipped}
 
     def here(path: str) -> str:
+        if Path(path).resolve().is_relative_to(work.resolve()):
+            return path
         if path in by_shown:
             return by_shown[path]
         if not Path(path).exists() and Path(path).name in by_name:
