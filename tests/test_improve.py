@@ -108,6 +108,10 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     with pytest.raises(RestoreError, match="did not replay"):
         restore(Improve(cfg), tampered)
     shutil.rmtree(work)
+    shutil.copytree(out, tampered, dirs_exist_ok=True)  # the record as written, a stale gate beside it
+    (tampered / "rounds" / "round-1" / "gate.pt").write_bytes(b"not round 1's gate")
+    assert restore(Improve(cfg), tampered)["rounds"] == [0]  # round 1 is not taken: it would be run again
+    shutil.rmtree(work)
     with pytest.raises(RestoreError, match="other settings.*episodes_per_round"):
         restore(Improve(_cfg(tmp_path, stop_check=True, stop_check_thresholds=(0.2, 0.3), episodes_per_round=3)), out)
     loop = Improve(cfg)

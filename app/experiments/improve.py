@@ -359,15 +359,48 @@ class Improve:
             w.writeheader()
             for row in rows:
                 w.writerow({k: (round(v, 4) if isinstance(v, float) else v) for k, v in row.items()})
+        for row in rows[1:]:  # before the record that names them, so a kill leaves no dangling round
+            rd = self.state["rounds"][str(row["round"])]
+            rd["files"] = _fingerprints(self.work / f"round-{row['round']}")
+            bundle_round(self.work / f"round-{row['round']}", rd["files"], out / BUNDLE / f"round-{row['round']}")
+        self._save()
         doc = {"command": self.command, "settings": self.state["settings"], "rows": rows,
                "rounds": self.state["rounds"]}
         write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
         if rows:
             _plot(out / "improve.png", rows)
-        from app.experiments.improve_restore import bundle_round
 
-        for row in rows[1:]:
-            bundle_round(self.work / f"round-{row['round']}", row["round"], out)
+
+BUNDLE = "rounds"
+"""The folder below ``--out`` that holds each finished round's weights and cards, from
+which ``--restore-from`` continues the run elsewhere (app.experiments.improve_restore)."""
+
+ROUND_FILES = ("nav.pt", "nav.json", "gate.pt", "gate.json")
+"""What a round writes that a later round reads: its fine-tune and its re-fitted gate."""
+
+
+def _fingerprints(folder: Path) -> dict[str, str]:
+    """SHA-1 of each of a finished round's files, recorded in its state, so that a copy
+    of them (the bundle, a restore) can be told from a stale or foreign one."""
+    import hashlib
+
+    return {name: hashlib.sha1((folder / name).read_bytes()).hexdigest()
+            for name in ROUND_FILES if (folder / name).exists()}
+
+
+def bundle_round(folder: Path, files: dict[str, str], dest: Path) -> None:
+    """Copy a finished round's files (``files``: name -> SHA-1) from its work ``folder``
+    into ``dest``, each only when the copy there is not already that file."""
+    import hashlib
+
+    for name, sha in files.items():
+        target = dest / name
+        if target.exists() and hashlib.sha1(target.read_bytes()).hexdigest() == sha:
+            continue
+        dest.mkdir(parents=True, exist_ok=True)
+        tmp = target.with_name(f".{name}.tmp")
+        shutil.copyfile(folder / name, tmp)
+        tmp.replace(target)
 
 
 def better_than_round0(rows: list[dict], min_success: float = 0.90) -> tuple[bool, str]:

@@ -5,121 +5,98 @@ the PPO's iterations) is large and is not committed, but a three-round run can o
 one sitting on a small machine. What a later round needs from an earlier one is small:
 its nav policy and gate, the figures its stages recorded, and its deployment's
 interventions. The first two are committed in the results folder
-(``OUT/rounds/round-K/`` and ``OUT/improve.json``); the third is collected again,
-because a deployment is a pure function of the pair deployed and its seeds, and the
-copy is checked against the figures recorded the first time, so a run continued this
-way learns from exactly the data it would have learned from had it never stopped.
+(``OUT/rounds/round-K/``, with their SHA-1 in ``OUT/improve.json``); the third is
+collected again, because a deployment is a pure function of the pair deployed and its
+seeds, and the copy is checked against the figures recorded the first time, so a run
+continued this way learns from exactly the data it would have learned from had it
+never stopped.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import shutil
 import time
+from dataclasses import asdict
 from pathlib import Path
-from typing import TYPE_CHECKING
 
-from app.atomic import save_atomic
-from policies.resources import shown_path
-
-if TYPE_CHECKING:
-    from app.experiments.improve import Improve
+from app.experiments.improve import BUNDLE, ROUND_FILES, Improve, ImproveConfig, _gate_spec, _portable
+from policies.resources import CHECKPOINTS, shown_path
 
 log = logging.getLogger(__name__)
-
-BUNDLE = "rounds"
-"""The folder below ``--out`` that holds each finished round's weights and cards."""
 
 REPLAYED = ("episodes", "interventions", "human_steps", "handovers", "stored_steps")
 """What a re-collected deployment must reproduce of the recorded one."""
 
 
 class RestoreError(ValueError):
-    """The results cannot restore this run (other settings, weights missing, or a
-    deployment that did not replay)."""
+    """The results cannot restore this run (other settings, files missing or changed,
+    or a deployment that did not replay)."""
 
 
-def bundle_round(folder: Path, r: int, out: Path) -> None:
-    """Copy round ``r``'s fine-tuned nav policy and re-fitted gate, with their cards, from
-    its work ``folder`` into ``out/rounds/round-r/`` (only what changed since the last
-    copy), so that the results alone can continue the run elsewhere."""
-    dest = out / BUNDLE / f"round-{r}"
-    for name in ("nav.pt", "nav.json", "gate.pt", "gate.json"):
-        src, target = folder / name, dest / name
-        if not src.exists():
-            continue
-        if target.exists() and target.stat().st_size == src.stat().st_size \
-                and target.stat().st_mtime >= src.stat().st_mtime:
-            continue
-        dest.mkdir(parents=True, exist_ok=True)
-        save_atomic(target, lambda f, p=src: f.write(p.read_bytes()))
-
-
-def restore(loop: "Improve", source: Path) -> dict:
+def restore(loop: Improve, source: Path) -> dict:
     """Start ``loop``'s empty work folder from the results in ``source`` (an ``--out``
-    folder of a run with the same settings): every finished round whose weights are
-    bundled is taken as recorded, and its deployment collected again and checked.
-    Returns what was restored: the rounds and the seconds the re-collection took."""
-    if loop.state.get("restored"):  # the same command, rerun to resume after a kill
-        return loop.state["restored"][-1]
-    if loop.state.get("rounds"):
-        raise RestoreError(f"{loop.work} already holds a run: restore only starts an empty work folder")
-    doc_path = source / "improve.json"
+    folder of a run with the same settings): every finished round up to ``loop``'s last
+    whose files are bundled is taken as recorded, and its deployment collected again and
+    checked. Returns what was restored: the source, the rounds, the seconds it took."""
+    done = loop.state.get("restored")
+    if done:  # the same command, rerun to resume after a kill
+        if done[-1]["from"] != shown_path(source):
+            log.warning("%s was restored from %s; --restore-from %s is ignored", loop.work, done[-1]["from"], source)
+        return done[-1]
+    if loop.state.get("rounds") or any(loop.work.glob("round-*")):
+        raise RestoreError(f"{loop.work} already holds a run: --restore-from only starts an empty work folder")
     try:
-        doc = json.loads(doc_path.read_text())
+        doc = json.loads((source / "improve.json").read_text())
     except FileNotFoundError:
         raise RestoreError(f"--restore-from {source}: no improve.json there") from None
     except json.JSONDecodeError as exc:
         raise RestoreError(f"--restore-from {source}: improve.json is not JSON ({exc})") from None
-    wanted = loop.state["settings"]
-    stored = {**{k: v for k, v in _defaults().items() if k in wanted}, **doc.get("settings", {})}
+    wanted = _portable(loop.state["settings"])  # as the results wrote them
+    defaults = _portable(json.loads(json.dumps(asdict(ImproveConfig()))))
+    stored = {**{k: v for k, v in defaults.items() if k in wanted}, **doc.get("settings", {})}
     differ = sorted(k for k in wanted if stored.get(k) != wanted[k])
     if differ:
         raise RestoreError(f"--restore-from {source}: that run had other settings ({', '.join(differ)}); "
                            f"give the same ones to continue it")
     rounds = doc.get("rounds", {})
-    kept: dict[str, dict] = {}
-    if "train_autonomous" in rounds.get("0", {}):
-        # round 0's pair is the shipped one, named afresh by this install
-        kept["0"] = {k: v for k, v in rounds["0"].items() if k not in ("nav", "gate")}
-    r = 1
-    while str(r) in rounds and "train_autonomous" in rounds[str(r)] and "0" in kept:
-        rd = rounds[str(r)]
-        bundle = source / BUNDLE / f"round-{r}"
-        own_nav = Path(rd["nav"]).parent.name == f"round-{r}"
-        if not (bundle / "gate.pt").exists() or (own_nav and not (bundle / "nav.pt").exists()):
-            break
-        kept[str(r)] = json.loads(json.dumps(rounds[str(r)]))
-        r += 1
-    if not kept:
+    if "train_autonomous" not in rounds.get("0", {}):
         raise RestoreError(f"--restore-from {source}: it holds no finished round")
-    from app.experiments.improve import _gate_spec, _resolve
-
-    nav, gate, _ = _resolve(loop.cfg)
-    kept["0"].update(nav=nav, gate=gate)
-    here = _namer(loop.work, nav, gate)
+    kept = {"0": json.loads(json.dumps(rounds["0"]))}
+    round0 = {kept["0"][k]: _shipped(kept["0"][k], source) for k in ("nav", "gate")}  # recorded -> here
+    kept["0"]["nav"], kept["0"]["gate"] = round0[kept["0"]["nav"]], round0[kept["0"]["gate"]]
+    work = Path(doc["settings"]["work_dir"])
+    for r in range(1, loop.cfg.rounds + 1):
+        rd = rounds.get(str(r), {})
+        if "train_autonomous" not in rd:
+            break
+        missing = _check_bundle(source / BUNDLE / f"round-{r}", rd)
+        if missing:
+            log.warning("round %d of %s is finished but %s: it and the rounds after it are run again", r, source,
+                        missing)
+            break
+        kept[str(r)] = json.loads(json.dumps(rd))
     for key, rd in kept.items():
         if key == "0":
             continue
-        rd["nav"], rd["gate"] = here(rd["nav"]), here(rd["gate"])
-        folder = loop.work / f"round-{key}"
-        folder.mkdir(parents=True, exist_ok=True)
-        for name in ("nav.pt", "nav.json", "gate.pt", "gate.json"):
+        for name in ROUND_FILES:
             if (source / BUNDLE / f"round-{key}" / name).exists():
-                shutil.copyfile(source / BUNDLE / f"round-{key}" / name, folder / name)
-        for cand in ("candidate", "incumbent"):
-            pick = rd.get("nav_select", {}).get(cand)
-            if pick:
-                pick["nav"] = here(pick["nav"])
-                loop.state.setdefault("nav_selection", {})[pick["nav"]] = {"success": pick["success"],
-                                                                           "spl": pick["spl"]}
-        if "nav_select" in rd:
-            rd["nav_select"]["kept"] = here(rd["nav_select"]["kept"])
+                (loop.work / f"round-{key}").mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(source / BUNDLE / f"round-{key}" / name, loop.work / f"round-{key}" / name)
+        here = _namer(work, loop.work, round0, source)
+        rd["nav"], rd["gate"] = here(rd["nav"]), here(rd["gate"])
+        pick = rd.get("nav_select")
+        if pick:
+            pick["kept"] = here(pick["kept"])
+            for cand in ("candidate", "incumbent"):
+                pick[cand]["nav"] = here(pick[cand]["nav"])
+                loop.state.setdefault("nav_selection", {})[pick[cand]["nav"]] = {
+                    "success": pick[cand]["success"], "spl": pick[cand]["spl"]}
     t0 = time.time()
-    for key in sorted((k for k in kept if k != "0"), key=int):
-        k = int(key)
-        prev, rd = kept[str(k - 1)], kept[key]
+    for k in range(1, len(kept)):
+        prev, rd = kept[str(k - 1)], kept[str(k)]
         again = loop._deploy(k, prev["nav"], _gate_spec(prev), prev["takeover"], loop.work / f"round-{k}")
         recorded = rd.get("deploy", {})
         off = {f: (recorded.get(f), again.get(f)) for f in REPLAYED if recorded.get(f) != again.get(f)}
@@ -128,36 +105,49 @@ def restore(loop: "Improve", source: Path) -> dict:
                                f"the weights or the code differ from the run's")
     loop.state["rounds"] = kept
     record = {"from": shown_path(source), "rounds": sorted(int(k) for k in kept), "replay_s": round(time.time() - t0, 1)}
-    loop.state["restored"] = loop.state.get("restored", []) + [record]
+    loop.state["restored"] = [record]
     loop._save()
     log.info("restored rounds %s from %s; their deployments replayed in %.0f s", record["rounds"], source,
              record["replay_s"])
     return record
 
 
-def _namer(work: Path, *shipped: str):
-    """A path as the results wrote it -> the file here: round 0's shipped checkpoints are
-    named by the results relative to where that run was started, or bare (an installed
-    package), and live wherever this install keeps them; the rounds' own files are below
-    the work folder, which the settings fix."""
-    by_name = {Path(p).name: p for p in shipped}
-    by_shown = {shown_path(Path(p)): p for p in shipped}
+def _check_bundle(bundle: Path, rd: dict) -> str:
+    """What is wrong with a finished round's bundled files ('' when nothing): its gate and
+    cards must be there, its nav policy too when the round kept its own, and each must be
+    the file the round recorded (its SHA-1, where the round recorded one)."""
+    own_nav = Path(rd["nav"]).parent.name == bundle.name
+    need = ["gate.pt", "gate.json"] + (["nav.pt", "nav.json"] if own_nav else [])
+    absent = [n for n in need if not (bundle / n).exists()]
+    if absent:
+        return f"{', '.join(absent)} {'is' if len(absent) == 1 else 'are'} not in {bundle}"
+    changed = [n for n, sha in rd.get("files", {}).items()
+               if (bundle / n).exists() and hashlib.sha1((bundle / n).read_bytes()).hexdigest() != sha]
+    if changed:
+        return f"{', '.join(changed)} in {bundle} {'is' if len(changed) == 1 else 'are'} not the round's own"
+    return ""
 
+
+def _shipped(recorded: str, source: Path) -> str:
+    """Round 0's checkpoint here: as recorded when that file exists, else the shipped one
+    of that name (results name shipped checkpoints relative to where the run started, or
+    bare), refused when neither exists; restoring must not swap in another pair."""
+    if Path(recorded).exists():
+        return str(Path(recorded).resolve())
+    here = CHECKPOINTS / Path(recorded).name
+    if here.exists():
+        return str(here)
+    raise RestoreError(f"--restore-from {source}: round 0 ran {recorded}, which is not here")
+
+
+def _namer(recorded_work: Path, work: Path, round0: dict[str, str], source: Path):
+    """A path as the results wrote it -> the file here: a round's own files are below the
+    work folder (the settings fix it), the rest is round 0's pair (``round0``: as
+    recorded -> here) or another shipped checkpoint."""
     def here(path: str) -> str:
-        if Path(path).resolve().is_relative_to(work.resolve()):
-            return path
-        if path in by_shown:
-            return by_shown[path]
-        if not Path(path).exists() and Path(path).name in by_name:
-            return by_name[Path(path).name]
-        return path
+        try:
+            return str(work / Path(path).relative_to(recorded_work))
+        except ValueError:
+            return round0[path] if path in round0 else _shipped(path, source)
 
     return here
-
-
-def _defaults() -> dict:
-    from dataclasses import asdict
-
-    from app.experiments.improve import ImproveConfig
-
-    return json.loads(json.dumps(asdict(ImproveConfig())))
