@@ -16,6 +16,7 @@ from app.experiments.improve import (
     Improve,
     ImproveConfig,
     _resolve,
+    better_on_val,
     better_than_round0,
     ship,
     tiny_improve_config,
@@ -172,6 +173,16 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     _, summary = run_many(split_episodes("val"), 1, 0, RunSpec(agent, gate, replace(SimConfig(), max_episode_steps=30),
                                                                TakeoverConfig.parse(takeover)), None)
     assert summary["n_episodes"] == 1 and summary["gate"] == gate
+    # Shipping the same pair again changes nothing; a pair that is not better on val than
+    # the improved pair shipping already does not replace it.
+    assert ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE) == shipped
+    card_path = (dest / IMPROVED_GATE).with_suffix(".json")
+    held = json.loads(card_path.read_text())
+    held["shipped"]["val"]["val_autonomous_success"], held["shipped"]["nav_sha1"] = 0.99, "0" * 40
+    card_path.write_text(json.dumps(held))
+    with pytest.raises(ValueError, match="alone succeeds .* on val, the shipped pair's 0.990"):
+        ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE)
+    assert (dest / IMPROVED_NAV).read_bytes() == nav_bytes
 
 
 @pytest.mark.timeout(600)
@@ -232,6 +243,11 @@ def test_the_shipping_rule_wants_a_better_nav_policy_and_a_cheaper_gate_at_090_o
     assert "operator-s" in better_than_round0([base, _row(1, 0.6, 0.95, 33.1)])[1]
     # The last round decides, not the best one.
     assert not better_than_round0([base, _row(1, 0.6, 0.95, 10.0), _row(2, 0.6, 0.95, 40.0)])[0]
+    # Against a pair shipping already, by the same counts.
+    held = _row(3, 0.64, 0.94, 23.9)
+    assert "the shipped pair's 0.640" in better_on_val(_row(3, 0.60, 0.925, 22.0), held, "the shipped pair's")[1]
+    assert "the shipped pair's 23.9" in better_on_val(_row(3, 0.66, 0.925, 24.0), held, "the shipped pair's")[1]
+    assert better_on_val(_row(3, 0.66, 0.925, 22.0), held, "the shipped pair's")[0]
 
 
 def test_the_default_gate_starts_improve_from_the_shipped_pair():

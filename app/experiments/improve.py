@@ -20,6 +20,7 @@ gate's PPO resumes from its last iteration). Each finished round's weights also 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import logging
 import shutil
@@ -382,8 +383,6 @@ ROUND_FILES = ("nav.pt", "nav.json", "gate.pt", "gate.json")
 def _fingerprints(folder: Path) -> dict[str, str]:
     """SHA-1 of each of a finished round's files, recorded in its state, so that a copy
     of them (the bundle, a restore) can be told from a stale or foreign one."""
-    import hashlib
-
     return {name: hashlib.sha1((folder / name).read_bytes()).hexdigest()
             for name in ROUND_FILES if (folder / name).exists()}
 
@@ -391,8 +390,6 @@ def _fingerprints(folder: Path) -> dict[str, str]:
 def bundle_round(folder: Path, files: dict[str, str], dest: Path) -> None:
     """Copy a finished round's files (``files``: name -> SHA-1) from its work ``folder``
     into ``dest``, each only when the copy there is not already that file."""
-    import hashlib
-
     for name, sha in files.items():
         target = dest / name
         if target.exists() and hashlib.sha1(target.read_bytes()).hexdigest() == sha:
@@ -411,16 +408,23 @@ def better_than_round0(rows: list[dict], min_success: float = 0.90) -> tuple[boo
     picked by it (the round is the last one, the operating point was chosen on deploy)."""
     if len(rows) < 2:
         return False, "no round after round 0"
-    first, last = rows[0], rows[-1]
-    if last["val_autonomous_success"] <= first["val_autonomous_success"]:
-        return False, (f"round {last['round']}'s nav policy alone succeeds {last['val_autonomous_success']:.3f} "
-                       f"on val, round 0's {first['val_autonomous_success']:.3f}")
-    if last["val_gate_success"] < min_success:
-        return False, f"round {last['round']}'s gate succeeds {last['val_gate_success']:.3f} < {min_success} on val"
-    if last["val_gate_operator_s"] >= first["val_gate_operator_s"]:
-        return False, (f"round {last['round']}'s gate costs {last['val_gate_operator_s']:.1f} operator-s per "
-                       f"episode on val, round 0's {first['val_gate_operator_s']:.1f}")
-    return True, f"round {last['round']} is better on val than round 0"
+    return better_on_val(rows[-1], rows[0], "round 0's", min_success)
+
+
+def better_on_val(row: dict, than: dict, whose: str, min_success: float = 0.90) -> tuple[bool, str]:
+    """Whether a round's pair (``row``, its improve.csv row) beats another's (``than``) on
+    val by the shipping rule's two counts: its nav policy alone succeeds more, and its
+    gate, at success >= ``min_success``, costs less operator time per episode."""
+    if row["val_autonomous_success"] <= than["val_autonomous_success"]:
+        return False, (f"round {row['round']}'s nav policy alone succeeds {row['val_autonomous_success']:.3f} "
+                       f"on val, {whose} {than['val_autonomous_success']:.3f}")
+    if row["val_gate_success"] < min_success:
+        return False, f"round {row['round']}'s gate succeeds {row['val_gate_success']:.3f} < {min_success} on val"
+    if row["val_gate_operator_s"] >= than["val_gate_operator_s"]:
+        return False, (f"round {row['round']}'s gate costs {row['val_gate_operator_s']:.1f} operator-s per "
+                       f"episode on val, {whose} {than['val_gate_operator_s']:.1f}")
+    other = whose.removesuffix("'s")
+    return True, f"round {row['round']} is better on val than {other}"
 
 
 def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
@@ -428,16 +432,29 @@ def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
     ``gate_name``, with cards that say where they came from, the gate's operating point
     (which :func:`app.defaults.default_policies` runs it at) and the nav weights' SHA-1
     the gate was fitted to, so the pair cannot be split unnoticed."""
-    import hashlib
-
     rows = improve.rows()
     ok, why = better_than_round0(rows)
     if not ok:
         raise ValueError(f"not shipped: {why}")
     r = rows[-1]["round"]
     rd = improve.state["rounds"][str(r)]
-    dest.mkdir(parents=True, exist_ok=True)
     nav_bytes = Path(rd["nav"]).read_bytes()
+    shipped_card = (dest / gate_name).with_suffix(".json")
+    if shipped_card.exists():
+        # Another run's improved pair ships already: this one replaces it only if it is
+        # better on val by the same counts, so a later run cannot put a worse default in
+        # place of a better one (both runs passed the rule against their own round 0).
+        held = json.loads(shipped_card.read_text()).get("shipped", {})
+        same = held.get("nav_sha1") == hashlib.sha1(nav_bytes).hexdigest() and \
+            (dest / gate_name).read_bytes() == Path(rd["gate"]).read_bytes()
+        if same:
+            log.info("round %d's pair ships already as %s and %s", r, nav_name, gate_name)
+            return {"round": r, "nav": nav_name, "gate": gate_name, "operating_point": held.get("operating_point", "")}
+        if "val" in held:
+            ok, why_not = better_on_val(rows[-1], held["val"], "the shipped pair's")
+            if not ok:
+                raise ValueError(f"not shipped: {why_not} ({held.get('command') or 'its run'})")
+    dest.mkdir(parents=True, exist_ok=True)
     provenance = {"round": r, "command": improve.command, "why": why, "val": rows[-1], "round0_val": rows[0]}
     for src, data, name, extra in (
             (Path(rd["nav"]), nav_bytes, nav_name, {}),
