@@ -29,6 +29,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 from app.atomic import atomic_write, save_atomic, write_text_atomic
+from app.executors.files import fingerprint
 from app.gates import STOP_CHECK, build_gate
 from app.interventions import describe
 from app.progress import episode_progress, progress_bar
@@ -383,8 +384,7 @@ ROUND_FILES = ("nav.pt", "nav.json", "gate.pt", "gate.json")
 def _fingerprints(folder: Path) -> dict[str, str]:
     """SHA-1 of each of a finished round's files, recorded in its state, so that a copy
     of them (the bundle, a restore) can be told from a stale or foreign one."""
-    return {name: hashlib.sha1((folder / name).read_bytes()).hexdigest()
-            for name in ROUND_FILES if (folder / name).exists()}
+    return {name: fingerprint(folder / name) for name in ROUND_FILES if (folder / name).exists()}
 
 
 def bundle_round(folder: Path, files: dict[str, str], dest: Path) -> None:
@@ -392,7 +392,7 @@ def bundle_round(folder: Path, files: dict[str, str], dest: Path) -> None:
     into ``dest``, each only when the copy there is not already that file."""
     for name, sha in files.items():
         target = dest / name
-        if target.exists() and hashlib.sha1(target.read_bytes()).hexdigest() == sha:
+        if fingerprint(target) == sha:
             continue
         dest.mkdir(parents=True, exist_ok=True)
         tmp = target.with_name(f".{name}.tmp")

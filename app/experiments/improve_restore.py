@@ -14,7 +14,6 @@ never stopped.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import shutil
@@ -22,6 +21,7 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+from app.executors.files import fingerprint
 from app.experiments.improve import BUNDLE, ROUND_FILES, Improve, ImproveConfig, _gate_spec, _portable
 from policies.resources import CHECKPOINTS, shown_path
 
@@ -78,6 +78,7 @@ def restore(loop: Improve, source: Path) -> dict:
                         missing)
             break
         kept[str(r)] = json.loads(json.dumps(rd))
+    here = _namer(work, loop.work, round0, source)
     for key, rd in kept.items():
         if key == "0":
             continue
@@ -85,7 +86,6 @@ def restore(loop: Improve, source: Path) -> dict:
             if (source / BUNDLE / f"round-{key}" / name).exists():
                 (loop.work / f"round-{key}").mkdir(parents=True, exist_ok=True)
                 shutil.copyfile(source / BUNDLE / f"round-{key}" / name, loop.work / f"round-{key}" / name)
-        here = _namer(work, loop.work, round0, source)
         rd["nav"], rd["gate"] = here(rd["nav"]), here(rd["gate"])
         pick = rd.get("nav_select")
         if pick:
@@ -122,7 +122,7 @@ def _check_bundle(bundle: Path, rd: dict) -> str:
     if absent:
         return f"{', '.join(absent)} {'is' if len(absent) == 1 else 'are'} not in {bundle}"
     changed = [n for n, sha in rd.get("files", {}).items()
-               if (bundle / n).exists() and hashlib.sha1((bundle / n).read_bytes()).hexdigest() != sha]
+               if (bundle / n).exists() and fingerprint(bundle / n) != sha]
     if changed:
         return f"{', '.join(changed)} in {bundle} {'is' if len(changed) == 1 else 'are'} not the round's own"
     return ""
