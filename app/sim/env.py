@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import gymnasium as gym
@@ -40,6 +40,16 @@ class EpisodeState:
     called_stop: bool = False
     success: bool = False
     done: bool = False
+
+
+@dataclass(frozen=True)
+class EnvSnapshot:
+    """A moment of an episode (:meth:`PointNavEnv.snapshot`): the task state and the pose."""
+
+    state: EpisodeState
+    x: float
+    y: float
+    heading: float
 
 
 class PointNavEnv(gym.Env):
@@ -127,6 +137,26 @@ class PointNavEnv(gym.Env):
     def close(self) -> None:
         if self._owns_sim:
             self.sim.close()
+
+    # -- counterfactuals ----------------------------------------------------------------------
+    def snapshot(self) -> EnvSnapshot:
+        """Everything the rest of the episode depends on: the task's counters and the
+        agent's pose. The world is otherwise static, so restoring a snapshot and stepping
+        replays exactly what stepping from the original moment would have done: what lets
+        a simulator answer what a person never can (would the robot have made it alone?)."""
+        if self.state is None:
+            raise RuntimeError("snapshot() before reset(): no episode to snapshot")
+        x, y = self.sim.position
+        return EnvSnapshot(replace(self.state), x, y, self.sim.heading)
+
+    def restore(self, snap: EnvSnapshot) -> dict[str, np.ndarray]:
+        """Return to ``snap`` (taken in this env, on the episode it is playing) and give the
+        observation there again."""
+        st = snap.state
+        self.sim.load_scene(st.episode.scene, st.episode.scene_key)  # a no-op on the same scene
+        self.sim.set_pose(snap.x, snap.y, snap.heading)
+        self.state = replace(st)
+        return self._observation()
 
     # -- internals --------------------------------------------------------------------------
     def _begin(self, episode: Episode) -> None:

@@ -59,6 +59,15 @@ class NavAgent:
     def observe(self, action: Action, by_helper: bool) -> None:
         self._prev = int(action)
 
+    def memory(self) -> tuple[torch.Tensor, int]:
+        """The recurrent state and the previous action: with the env's snapshot, all a
+        counterfactual future needs to start where this episode stands."""
+        return self._hidden.clone(), self._prev
+
+    def restore_memory(self, memory: tuple[torch.Tensor, int]) -> None:
+        hidden, prev = memory
+        self._hidden, self._prev = hidden.clone(), int(prev)
+
 
 def build_nav_agent(arg: str | None, config: SimConfig) -> NavAgent:
     """``nav``, ``nav:PATH``, ``nav:sample`` or ``nav:PATH:sample`` (sampled actions);

@@ -1,0 +1,63 @@
+"""A headless run kept on disk and keyed by everything it depends on.
+
+An experiment that runs many gates over the same episodes (a calibration grid, Table III)
+keeps each run in its own folder with a ``spec.json`` naming the agent, gate, takeover
+rules, episode pool, count and seed, and the SHA-1 of every file the policies were built
+from (``app.runner.policy_files``). A rerun with the same key reads the files instead of
+simulating; a retrained checkpoint changes the key, so a stale run is never reused.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+
+from app.atomic import write_text_atomic
+from app.progress import episode_progress, progress_bar
+from app.runner import RunSpec, policy_files, run_many
+from app.scenarios.loader import Episode
+from app.sim.config import SimConfig
+from app.takeover import TakeoverConfig
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class CachedRun:
+    folder: Path
+    summary: dict
+    rows: list[dict]
+    """``episodes.csv``'s rows, in plan order (the same episodes in every run of a pool and seed)."""
+
+    def column(self, name: str) -> list[float]:
+        return [float(r[name] == "True") if r[name] in ("True", "False") else float(r[name]) for r in self.rows]
+
+
+def run_key(agent: str, gate: str, takeover: str, pool_name: str, episodes: int, seed: int,
+            config: SimConfig = SimConfig()) -> dict:
+    spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover))
+    digests = {Path(name).name: hashlib.sha1(data).hexdigest() for name, data in sorted(policy_files(spec).items())}
+    return {"agent": agent, "gate": gate, "takeover": takeover, "pool": pool_name, "episodes": episodes,
+            "seed": seed, "files_sha1": digests}
+
+
+def cached_run(folder: Path, agent: str, gate: str, takeover: str, pool: list[Episode], pool_name: str,
+               episodes: int, seed: int, workers: int = 2, config: SimConfig = SimConfig()) -> CachedRun:
+    """The run in ``folder`` if its key matches, else the run, made and kept there."""
+    key = run_key(agent, gate, takeover, pool_name, episodes, seed, config)
+    spec_file = folder / "spec.json"
+    if not (spec_file.exists() and json.loads(spec_file.read_text()) == key and (folder / "summary.json").exists()):
+        with progress_bar(total=episodes, desc=folder.name, leave=False) as bar:
+            run_many(pool, episodes, seed, RunSpec(agent, gate, config, TakeoverConfig.parse(takeover)), folder,
+                     workers=workers, progress=episode_progress(bar))
+        write_text_atomic(spec_file, json.dumps(key, indent=1))  # last: it marks the run complete
+    summary = json.loads((folder / "summary.json").read_text())
+    with open(folder / "episodes.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    log.info("%s: success %.3f, operator %.1f s/episode", folder.name, summary["success"],
+             summary["operator_seconds_per_episode"])
+    return CachedRun(folder, summary, rows)

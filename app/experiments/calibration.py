@@ -1,0 +1,64 @@
+"""``askhelp calibrate``: the counterfactual gate run over a grid of thresholds on deploy's
+held-out scenes, the figures ``calibrated:TARGET`` and ``budget:MIN`` are set from.
+
+The episodes are deploy's calibration scenes (the half whose states the model never
+learned from, :func:`policies.gate.counterfactual_labels.deploy_halves`), each run at
+every threshold of the grid with the same episodes and seeds, so each episode's success
+is known as a function of the threshold: what conformal risk control needs
+(:mod:`policies.gate.conformal`). The file is written beside the checkpoint with its SHA-1,
+and the gates read it from there.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from pathlib import Path
+
+from app.atomic import write_text_atomic
+from app.experiments.cached_runs import cached_run
+from policies.gate.counterfactual_gate import calibration_path
+from policies.gate.counterfactual_labels import deploy_halves
+from policies.resources import shown_path
+
+log = logging.getLogger(__name__)
+
+THRESHOLDS = (0.0, 0.002, 0.005, 0.01, 0.02, 0.04)
+"""Predicted success gained per operator-second of help (ask above it): 0 asks wherever
+help is predicted to help at all; 0.04 only where it nearly doubles the odds within one
+takeover (7.3 operator-s). Fixed before any run."""
+EPISODES, SEED = 150, 0
+TAKEOVER = "sustained:min=4"
+"""The console's takeovers: at least 4 steps, then the gate hands back (or the operator)."""
+
+
+def gate_spec(checkpoint: Path, tau: float) -> str:
+    return f"counterfactual:{shown_path(checkpoint)}:ask={tau:g}"
+
+
+def calibrate(checkpoint: Path, nav: str, work: Path, thresholds: tuple[float, ...] = THRESHOLDS,
+              episodes: int = EPISODES, seed: int = SEED, takeover: str = TAKEOVER, workers: int = 2,
+              command: str | None = None) -> dict:
+    pool = deploy_halves()[1]
+    runs = [cached_run(work / f"ask-{tau:g}", f"nav:{nav}", gate_spec(checkpoint, tau), takeover, pool,
+                       "deploy (calibration scenes)", episodes, seed, workers) for tau in thresholds]
+    ids = [r["episode_id"] for r in runs[0].rows]
+    for run in runs[1:]:
+        if [r["episode_id"] for r in run.rows] != ids:
+            raise RuntimeError(f"{run.folder}: other episodes than {runs[0].folder}")
+    success = [[int(run.rows[i]["success"] == "True") for run in runs] for i in range(len(ids))]
+    seconds = [[float(run.rows[i]["operator_seconds"]) for run in runs] for i in range(len(ids))]
+    cal = {"checkpoint": checkpoint.name, "checkpoint_sha1": hashlib.sha1(checkpoint.read_bytes()).hexdigest(),
+           "nav": nav, "split": "deploy", "scenes": sorted({ep.scenario for ep in pool}),
+           "episodes": episodes, "seed": seed, "takeover": takeover, "thresholds": list(thresholds),
+           "episode_ids": ids, "success": success, "operator_seconds": seconds,
+           "per_threshold": [{"ask": tau, "success": run.summary["success"],
+                              "operator_seconds_per_episode": run.summary["operator_seconds_per_episode"],
+                              "handovers_per_episode": run.summary["handovers_per_episode"]}
+                             for tau, run in zip(thresholds, runs)],
+           "command": command}
+    out = calibration_path(checkpoint)
+    write_text_atomic(out, json.dumps(cal, indent=1) + "\n")
+    log.info("wrote %s", out)
+    return cal

@@ -1,0 +1,166 @@
+"""The counterfactual gate: its labels against direct rollouts, its threshold rules
+against hand-worked examples, and the gate itself in the step loop."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.episode import run_episode
+from app.agents import build_agent
+from app.helpers import ExpertHelper
+from app.sim.config import SimConfig
+from app.scenarios.loader import load_scenario
+from app.sim.env import PointNavEnv
+from policies.gate.conformal import budget_threshold, crc_threshold, monotone_losses
+from policies.gate.counterfactual_labels import LabelConfig, label_episode, load_labels, operator_cost, sample_steps
+from policies.nav.agent import build_nav_agent
+from tests.conftest import EXAMPLE
+
+CFG = SimConfig(max_episode_steps=120)
+"""A short step limit: the tiny scene's episodes are decided well within it, and the
+futures stay cheap."""
+
+
+class AskBetween:
+    """Asks at exactly the steps [first, first + k): help given "now" at step ``first``
+    in an ordinary episode, the direct rollout a label claims to have played. It also
+    keeps the proposal the agent made at each step."""
+
+    name = "ask-between"
+
+    def __init__(self, first: int, k: int) -> None:
+        self.first, self.k = first, k
+        self.proposals: dict[int, object] = {}
+
+    def reset(self, episode, seed) -> None:
+        self.proposals = {}
+
+    def ask(self, observation, proposal, ctx) -> bool:
+        self.proposals[ctx.step] = (observation, proposal, ctx.recent.features())  # recent: live, so copied
+        return self.first <= ctx.step < self.first + self.k
+
+
+def _direct(episode, seed: int, first: int, k: int):
+    env = PointNavEnv([episode], CFG)
+    gate = AskBetween(first, k)
+    try:
+        rec = run_episode(env, episode, seed, build_nav_agent("nav.pt", CFG), gate, ExpertHelper(CFG))
+    finally:
+        env.close()
+    return rec, gate
+
+
+@pytest.fixture(scope="module")
+def labelled(example_scenario):
+    cfg = LabelConfig(help_steps=3, stride=7, nav="nav.pt")
+    episode = example_scenario.episodes[1]
+    return episode, cfg, label_episode(episode, 11, cfg, CFG)
+
+
+def test_a_counterfactual_label_is_what_a_direct_rollout_gives(labelled):
+    episode, cfg, out = labelled
+    main = np.nonzero(out["handback"] == 0)[0]
+    assert len(main) >= 2
+    alone, _ = _direct(episode, 11, first=10 ** 6, k=0)  # never asks: the robot alone from the start
+    assert out["episode_length"][0] == alone.steps
+    assert out["autonomous_success"][0] == int(alone.success)
+    for row in main[:3]:  # each sampled state: both futures against replays from the episode's start
+        t = int(out["step"][row])
+        assert out["alone"][row] == int(alone.success)
+        helped, gate = _direct(episode, 11, first=t, k=cfg.help_steps)
+        assert out["helped"][row] == int(helped.success), f"state at step {t}"
+        assert out["help_actions"][row] == helped.human_steps
+        assert out["remaining_helped"][row] == helped.steps - t
+        obs, proposal, recent = gate.proposals[t]  # the gate's inputs there are the episode's own
+        np.testing.assert_allclose(out["visual"][row], proposal.features, rtol=1e-5, atol=1e-6)
+        np.testing.assert_allclose(out["nav_hidden"][row], proposal.extras["hidden"], rtol=1e-5, atol=1e-6)
+        np.testing.assert_allclose(out["pointgoal"][row], obs["pointgoal_with_gps_compass"])
+        np.testing.assert_allclose(out["recent"][row], recent, rtol=1e-6)
+        back = t + cfg.help_steps
+        if back < helped.steps:  # the hand-back sample: the state where the robot drives again
+            hb = [r for r in range(len(out["step"])) if out["handback"][r] == 1 and out["step"][r] == back]
+            assert len(hb) == 1
+            assert out["alone"][hb[0]] == int(helped.success) and out["helped"][hb[0]] == -1
+            _, proposal, recent = gate.proposals[back]
+            np.testing.assert_allclose(out["visual"][hb[0]], proposal.features, rtol=1e-5, atol=1e-6)
+            np.testing.assert_allclose(out["recent"][hb[0]], recent, rtol=1e-6)
+
+
+def test_states_are_sampled_from_a_seeded_offset():
+    steps = sample_steps(100, 30, seed=5)
+    assert steps == sample_steps(100, 30, seed=5)
+    assert all(b - a == 30 for a, b in zip(steps, steps[1:])) and 0 <= steps[0] < 30
+    assert operator_cost(np.array([0, 8])).tolist() == [0.0, pytest.approx(3.1 + 8 * 0.53)]
+
+
+def test_labels_resume_from_their_shards(tmp_path, example_scenario):
+    from policies.gate.counterfactual_labels import collect
+
+    cfg = LabelConfig(help_steps=2, stride=40, nav="nav.pt")
+    plan = [(example_scenario.episodes[2], 3)]
+    first = collect(plan, cfg, tmp_path, workers=1, sim=CFG)
+    assert first["collected_now"] == 1
+    again = collect(plan, cfg, tmp_path, workers=1, sim=CFG)
+    assert again["collected_now"] == 0 and again["collection_sessions"] == 1
+    data = load_labels(tmp_path, plan)
+    assert data["episode_index"].tolist() == [0] * len(data["alone"])
+    with pytest.raises(ValueError, match="other settings"):
+        collect(plan, LabelConfig(help_steps=3, stride=40, nav="nav.pt"), tmp_path, workers=1, sim=CFG)
+
+
+# -- the thresholds -----------------------------------------------------------------------------
+
+def test_conformal_risk_control_by_hand():
+    # 9 episodes at thresholds 0 < 1 < 2 (more help to the left). Success per episode:
+    s = np.array([[1, 1, 1]] * 6 + [[1, 1, 0]] * 2 + [[1, 0, 1]])  # the last breaks monotonicity
+    # envelope of the losses: [0,0,0]x6, [0,0,1]x2, [0,1,1] -> risks 0, 1/9, 3/9
+    assert monotone_losses(1 - s)[-1].tolist() == [0, 1, 1]
+    # bound = 9/10 * risk + 1/10: 0.1, 0.2, 0.4
+    tau, figs = crc_threshold([0, 1, 2], s, target=0.80)  # alpha 0.2: thresholds 0 and 1 qualify
+    assert tau == 1 and figs["bound"] == pytest.approx([0.1, 0.2, 0.4])
+    assert crc_threshold([0, 1, 2], s, target=0.85)[0] == 0
+    assert crc_threshold([0, 1, 2], s, target=0.95)[0] is None  # 1/(n+1) alone exceeds alpha
+    with pytest.raises(ValueError, match="ascending"):
+        crc_threshold([1, 0, 2], s, 0.8)
+
+
+def test_conformal_risk_control_holds_its_promise_on_exchangeable_draws():
+    """Simulated episodes whose success falls with the threshold: over many calibration
+    draws, success at the chosen threshold on fresh episodes averages at least the target."""
+    rng = np.random.default_rng(0)
+    taus = np.linspace(0, 1, 11)
+    def draw(n):  # an episode's difficulty d: it succeeds at every threshold below 1 - d
+        d = rng.beta(2, 5, size=n)
+        return (taus[None, :] < (1 - d)[:, None]).astype(int)
+    reached = []
+    for _ in range(300):
+        tau, _ = crc_threshold(taus, draw(100), target=0.8)
+        fresh = draw(200)
+        reached.append(fresh[:, list(taus).index(tau)].mean())
+    assert np.mean(reached) >= 0.8
+
+
+def test_budget_rule_takes_the_most_help_within_budget():
+    secs = np.array([[60.0, 30.0, 6.0], [30.0, 12.0, 0.0]])  # per-100 minutes: 75, 35, 5
+    assert budget_threshold([0, 1, 2], secs, 40)[0] == 1
+    assert budget_threshold([0, 1, 2], secs, 80)[0] == 0
+    assert budget_threshold([0, 1, 2], secs, 4)[0] is None
+
+
+def test_gate_refuses_an_agent_without_features(tmp_path):
+    from policies.gate.counterfactual_gate import CounterfactualGate
+    from policies.gate.risk_model import RiskNet, save_risk
+
+    path = tmp_path / "risk.pt"
+    save_risk(RiskNet(), path, {}, {})
+    gate = CounterfactualGate(path, ask_above=0.0)
+    ep = load_scenario(EXAMPLE).episodes[0]
+    env = PointNavEnv([ep], CFG)
+    try:
+        with pytest.raises(ValueError, match="--agent nav"):
+            run_episode(env, ep, 0, build_agent("expert", CFG), gate, ExpertHelper(CFG))
+        rec = run_episode(env, ep, 0, build_nav_agent("nav.pt", CFG), gate, ExpertHelper(CFG))
+        assert rec.steps > 0
+    finally:
+        env.close()
