@@ -18,6 +18,13 @@ Every run is cached like Table I's (same episodes, same seeds, keyed by its spec
 interrupted table resumes, and a finished one is rebuilt from its files. The operator
 figures are computed from each run's ``episodes.csv`` (handovers and helper actions), so
 they can be recomputed with another operator's T_switch and T_action.
+
+Every figure carries its 95 % interval over episodes (``app.intervals``): a row's from its
+episodes (a row of 3 draws pools them per episode); a family's operator time to reach
+the target and its success at the scarce budget, read off its frontier by the one
+reading rule (:func:`app.intervals.frontier`), from bootstrapping episodes through the
+whole reading, every run of every family resampled on the same episodes; and each
+family's difference and ratio to random takeovers, paired the same way.
 """
 
 from __future__ import annotations
@@ -25,18 +32,37 @@ from __future__ import annotations
 import csv
 import json
 import logging
+import math
 from dataclasses import dataclass
-from itertools import pairwise
 from pathlib import Path
 
 from app import metrics
 from app.atomic import save_atomic, write_text_atomic
 from app.experiments.table1 import run_cached
+from app.intervals import (
+    Episodes,
+    Interval,
+    bootstrap_readings,
+    difference,
+    frontier,
+    interpolate_at,
+    ratio,
+    run_interval,
+    success_at,
+)
 from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
+from app.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.resources import HANDOVER_GATE
 
 log = logging.getLogger(__name__)
+
+SCARCE_SUCCESS = 0.70
+"""The scarce budget is the operator time at which random takeovers reach this success."""
+ROW_INTERVALS = (("success", "success", 1.0), ("spl", "spl", 1.0), ("interaction_rate", "interaction_rate", 1.0),
+                 ("handovers_per_episode", "help_requests", 1.0),
+                 ("operator_minutes_per_100", "operator_seconds", 100 / 60))
+"""(row figure, per-episode column, scale): the figures a row gives an interval."""
 
 DRAWS = 3
 HELPER_RULE = "sustained:min=4,match=3,after=32"
@@ -124,17 +150,20 @@ def sweep(length: int = 8, openings: tuple[float, ...] = OPENINGS) -> list[Point
 
 def select_length(workers: int = 2, out: Path = Path("results"), target: float = 0.90,
                   episodes: int = SELECT_EPISODES, lengths: tuple[int, ...] = LENGTHS,
-                  openings: tuple[float, ...] = SELECT_OPENINGS) -> dict:
+                  openings: tuple[float, ...] = SELECT_OPENINGS, split: str = "train") -> dict:
     """Random opening's best fixed takeover length, chosen on train (100 episodes, seed
     1): the length whose sweep reaches ``target`` success with the least operator time
     (ties: the shorter). Random opening is the control Table II measures the learned gate
     against, so it gets its best length, and that choice is made where nothing is
-    reported. Cached in ``OUT/takeovers/random-length-train/`` with its ``selection.json``."""
-    folder = out / "takeovers" / "random-length-train"
-    pool = split_episodes("train")
+    reported. Cached in ``OUT/takeovers/random-length-train/`` with its ``selection.json``.
+    A selection: the sealed test split is refused (app.sealed), before any work."""
+    refuse_sealed(split, "selection (the random takeovers' length)")
+    folder = out / "takeovers" / f"random-length-{split}"
+    pool = split_episodes(split)
+    refuse_sealed_episodes(pool, "selection (the random takeovers' length)")  # by label: a copy elsewhere too
     pts = [p for length in lengths for p in random_points(length, openings=openings)]
     figures: dict[int, list[dict]] = {}
-    with progress_bar(total=len(pts), desc="takeover length (train)", unit="run") as bar:
+    with progress_bar(total=len(pts), desc=f"takeover length ({split})", unit="run") as bar:
         for p in pts:  # one draw each: a choice, not a reported figure
             run_cached(p.name, p.gate, pool, episodes, SELECT_SEED, workers, folder, bar, takeover=p.takeover)
             figures.setdefault(int(p.takeover.rsplit("=", 1)[1]), []).append(
@@ -147,7 +176,7 @@ def select_length(workers: int = 2, out: Path = Path("results"), target: float =
     else:  # a draw too small to reach the target (a smoke test): the most successful length
         log.warning("no takeover length reaches success %.2f on train; choosing the most successful", target)
         chosen = max(figures, key=lambda k: (max(f["success"] for f in figures[k]), -k))
-    result = {"split": "train", "episodes": episodes, "seed": SELECT_SEED, "target_success": target,
+    result = {"split": split, "episodes": episodes, "seed": SELECT_SEED, "target_success": target,
               "rule": "least operator time to the target success (frontier interpolation); ties: shorter; "
                       "if no length reaches it, the highest success",
               "operator_minutes_to_target": {str(k): v for k, v in to_target.items()},
@@ -175,45 +204,8 @@ def _mean_of(figs: list[dict]) -> dict:
     return {k: metrics.mean(f[k] for f in figs) for k in figs[0]}
 
 
-def frontier(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """The gate's operating curve: its points sorted by operator time, without the ones
-    another point beats on both axes (less or equal time, higher success). Whoever uses
-    the gate picks the knob value that does best for the time they have, so a dominated
-    point is never what a budget buys, and interpolating through it would let a gate's
-    worse settings pull its curve down."""
-    out: list[tuple[float, float]] = []
-    for x, y in sorted(points, key=lambda p: (p[0], -p[1])):
-        if not out or y > out[-1][1]:
-            out.append((x, y))
-    return out
-
-
-def interpolate_at(points: list[tuple[float, float]], target: float) -> float | None:
-    """Operator time at which the gate's :func:`frontier` first reaches ``target``
-    success (linear between its points); None if it never does. Reached at its cheapest
-    point already, that point's time (an upper bound: the sweep goes no lower)."""
-    pts = frontier(points)
-    if pts and pts[0][1] >= target:
-        return pts[0][0]
-    for (x0, y0), (x1, y1) in pairwise(pts):
-        if y0 < target <= y1:
-            return x0 + (target - y0) * (x1 - x0) / (y1 - y0)
-    return None
-
-
-def success_at(points: list[tuple[float, float]], x: float) -> float | None:
-    """The frontier's success at operator time ``x`` (None outside the swept range)."""
-    pts = frontier(points)
-    for (x0, y0), (x1, y1) in pairwise(pts):
-        if x0 <= x <= x1:
-            return y0 + (x - x0) * (y1 - y0) / (x1 - x0) if x1 > x0 else max(y0, y1)
-    if pts and x >= pts[-1][0]:
-        return pts[-1][1]  # more time than the sweep's most expensive point buys no less
-    return None
-
-
 def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
-                 out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = 0.70,
+                 out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = SCARCE_SUCCESS,
                  families: tuple[str, ...] = FAMILIES, lengths: tuple[int, ...] = LENGTHS,
                  select_openings: tuple[float, ...] = SELECT_OPENINGS,
                  openings: tuple[float, ...] = OPENINGS) -> dict:
@@ -230,6 +222,7 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
     runs_out = out if split == "val" else out / split
     points = [p for p in sweep(length, openings) if family_key(p.family) in families]
     rows: list[dict] = []
+    episodes_of: dict[str, list[Episodes]] = {}
     with progress_bar(total=sum(p.draws for p in points), desc="table2 runs", unit="run") as bar:
         for p in points:
             figs = []
@@ -238,8 +231,9 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
                 name = p.name + (f"-draw{k}" if k else "")
                 run_cached(name, gate, pool, episodes, seed, workers, runs_out, bar, takeover=p.takeover)
                 figs.append(operator_figures(runs_out / "runs" / name))
+                episodes_of.setdefault(p.name, []).append(Episodes.read(runs_out / "runs" / name))
             rows.append({"family": p.family, "name": p.name, "gate": p.gate, "takeover": p.takeover,
-                         "knob": p.knob, "draws": p.draws, **_mean_of(figs)})
+                         "knob": p.knob, "draws": p.draws, **_with_intervals(_mean_of(figs), episodes_of[p.name])})
     names = list(dict.fromkeys(r["family"] for r in rows))
     curves = {f: [(r["operator_minutes_per_100"], r["success"]) for r in rows if r["family"] == f] for f in names}
     random_family = next((f for f in names if f.startswith("random")), None)
@@ -247,10 +241,14 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
     summary = {f: {"operator_minutes_to_target": interpolate_at(curves[f], target),
                    "success_at_scarce_budget": None if scarce is None else success_at(curves[f], scarce)}
                for f in names}
+    read = read_intervals(rows, episodes_of, random_family, target, scarce_random_success)
+    for f in names:
+        summary[f].update(_summary_intervals(f, summary, random_family, read))
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": target,
               "random_takeover_length": length,
               "scarce_budget_operator_minutes": scarce, "operator_model": vars(metrics.OPERATOR),
-              "rows": rows, "families": summary}
+              "scarce_random_success": scarce_random_success, "scarce_budget_interval": _bounds(read.get("scarce")),
+              "intervals": INTERVALS_NOTE, "rows": rows, "families": summary}
     write_text_atomic(out / f"table2{suffix}.json", json.dumps(result, indent=2) + "\n")
     write_text_atomic(out / f"table2{suffix}.md", _markdown(result))
     _csv(out / f"table2{suffix}.csv", rows)
@@ -258,8 +256,125 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
     return result
 
 
+INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); a row of "
+                  "several draws pools them per episode; each family's readings (operator time to the target, "
+                  "success at the scarce budget) re-read off its frontier on every resample, all runs resampled on "
+                  "the same episodes, so the differences and ratios to random takeovers are paired; *_unreached: "
+                  "the share of resamples on which the reading has no value (the target not reached on the sweep, "
+                  "counted as more time than the sweep buys: an upper bound of Infinity)")
+
+
+def _with_intervals(figs: dict, draws: list[Episodes]) -> dict:
+    """A row's figures with the intervals of :data:`ROW_INTERVALS` beside them."""
+    out = {}
+    for key, value in figs.items():
+        out[key] = value
+        for name, column, scale in ROW_INTERVALS:
+            if name == key:
+                iv = run_interval(draws, column, scale)
+                out[f"{key}_lo"], out[f"{key}_hi"] = iv.lo, iv.hi
+    return out
+
+
+class _Sweeps:
+    """Every family's readings on one resample's figures, computed once per resample (the
+    readings below all ask for them)."""
+
+    def __init__(self, rows: list[dict], random_family: str | None, target: float, scarce_success: float) -> None:
+        self.points = {f: [r["name"] for r in rows if r["family"] == f] for f in dict.fromkeys(r["family"] for r in rows)}
+        self.random, self.target, self.scarce_success = random_family, target, scarce_success
+        self._figs, self._read = None, {}
+
+    def __call__(self, figs) -> dict:
+        if figs is not self._figs:  # a new resample (the reference held: no id reused)
+            curves = {f: [(100 * figs[n]["operator_seconds"] / 60, figs[n]["success"]) for n in names]
+                      for f, names in self.points.items()}
+            scarce = None if self.random is None else interpolate_at(curves[self.random], self.scarce_success)
+            self._figs = figs
+            self._read = {"scarce": scarce,
+                          **{("time", f): interpolate_at(c, self.target) for f, c in curves.items()},
+                          **{("scarce", f): success_at(c, scarce) for f, c in curves.items()}}
+        return self._read
+
+
+def read_intervals(rows: list[dict], episodes_of: dict[str, list[Episodes]], random_family: str | None,
+                   target: float, scarce_success: float) -> dict[str, Interval]:
+    """The intervals of the summary's readings, from bootstrapping episodes through them
+    (:func:`app.intervals.bootstrap_readings`): each family's operator minutes to
+    ``target`` (unreached: more than its sweep buys, so ``inf``), the scarce budget
+    (random takeovers' time to ``scarce_success``), each family's success there (no value
+    where its sweep does not come down to it: left out, and counted), and each family
+    against random takeovers: the difference and ratio of the times, the difference of
+    the successes."""
+    sweeps = _Sweeps(rows, random_family, target, scarce_success)
+    readings, none_as = {"scarce": lambda f: sweeps(f)["scarce"]}, {}
+    for fam in sweeps.points:
+        readings[f"time:{fam}"] = lambda f, fam=fam: sweeps(f)[("time", fam)]
+        none_as[f"time:{fam}"] = math.inf
+        readings[f"scarce:{fam}"] = lambda f, fam=fam: sweeps(f)[("scarce", fam)]
+        if random_family is not None and fam != random_family:
+            readings[f"time-random:{fam}"] = lambda f, fam=fam: difference(sweeps(f)[("time", fam)],
+                                                                           sweeps(f)[("time", random_family)])
+            readings[f"time/random:{fam}"] = lambda f, fam=fam: ratio(sweeps(f)[("time", fam)],
+                                                                      sweeps(f)[("time", random_family)])
+            readings[f"scarce-random:{fam}"] = lambda f, fam=fam: _minus(sweeps(f)[("scarce", fam)],
+                                                                         sweeps(f)[("scarce", random_family)])
+    return bootstrap_readings(readings, episodes_of, ("success", "operator_seconds"), none_as=none_as)
+
+
+def _minus(a: float | None, b: float | None) -> float | None:
+    return None if a is None or b is None else a - b
+
+
+def _bounds(iv: Interval | None) -> dict | None:
+    return None if iv is None else {"lo": iv.lo, "hi": iv.hi, "unreached": iv.unreached}
+
+
+def _summary_intervals(fam: str, summary: dict, random_family: str | None, read: dict[str, Interval]) -> dict:
+    """A family's summary intervals, and its paired comparison with random takeovers
+    (the figures on the episodes as they are, beside the intervals of the readings)."""
+    t, sc = read[f"time:{fam}"], read[f"scarce:{fam}"]
+    out = {"operator_minutes_to_target_lo": t.lo, "operator_minutes_to_target_hi": t.hi,
+           "operator_minutes_to_target_unreached": t.unreached,
+           "success_at_scarce_budget_lo": sc.lo, "success_at_scarce_budget_hi": sc.hi,
+           "success_at_scarce_budget_unreached": sc.unreached}
+    if random_family is None or fam == random_family:
+        return out
+    mine, theirs = summary[fam], summary[random_family]
+    compared = {
+        "operator_minutes_to_target_difference": (difference(mine["operator_minutes_to_target"],
+                                                             theirs["operator_minutes_to_target"]),
+                                                  read[f"time-random:{fam}"]),
+        "operator_minutes_to_target_ratio": (ratio(mine["operator_minutes_to_target"],
+                                                   theirs["operator_minutes_to_target"]), read[f"time/random:{fam}"]),
+        "success_at_scarce_budget_difference": (_minus(mine["success_at_scarce_budget"],
+                                                       theirs["success_at_scarce_budget"]),
+                                                read[f"scarce-random:{fam}"])}
+    out["vs_random"] = {k: {"value": v, "lo": iv.lo, "hi": iv.hi, "unreached": iv.unreached}
+                        for k, (v, iv) in compared.items()}
+    return out
+
+
 def _fmt(v: float | None, digits: int = 3) -> str:
     return "—" if v is None else f"{v:.{digits}f}"
+
+
+def _row_iv(r: dict, key: str) -> Interval:
+    return Interval(r[key], r.get(f"{key}_lo"), r.get(f"{key}_hi"))
+
+
+def _iv(d: dict | None, key: str | None = None) -> Interval:
+    """An interval from the summary's JSON: ``d[key]`` with ``key_lo``/``key_hi``, or a
+    ``{"value", "lo", "hi"}`` record."""
+    if d is None:
+        return Interval(None, None, None)
+    if key is None:
+        return Interval(d["value"], d["lo"], d["hi"], d.get("unreached", 0.0))
+    return Interval(d[key], d.get(f"{key}_lo"), d.get(f"{key}_hi"), d.get(f"{key}_unreached", 0.0))
+
+
+def _share(x: float) -> str:
+    return "0 %" if x == 0 else f"{100 * x:.1f} %"
 
 
 def _markdown(res: dict) -> str:
@@ -270,13 +385,43 @@ def _markdown(res: dict) -> str:
         if r["draws"] > 1:
             knob += f" ({r['draws']} draws)"
         lines.append(f"| {r['family']} | {knob} | "
-                     f"`{r['takeover']}` | {r['success']:.3f} | {r['spl']:.3f} | {r['interaction_rate']:.3f} | "
-                     f"{r['handovers_per_episode']:.2f} | {r['mean_takeover_length']:.1f} | "
-                     f"{r['operator_minutes_per_100']:.1f} |")
-    lines += ["", f"| gate | operator min / 100 ep to success {res['target_success']:.2f} | success at "
-              f"{_fmt(res['scarce_budget_operator_minutes'], 1)} operator min / 100 ep |", "|---|---|---|"]
+                     f"`{r['takeover']}` | {_row_iv(r, 'success').text()} | {_row_iv(r, 'spl').text()} | "
+                     f"{_row_iv(r, 'interaction_rate').text()} | {_row_iv(r, 'handovers_per_episode').text(2)} | "
+                     f"{r['mean_takeover_length']:.1f} | {_row_iv(r, 'operator_minutes_per_100').text(1)} |")
+    scarce = res["scarce_budget_operator_minutes"]
+    target = res["target_success"]
+    lines += ["", f"| gate | operator min / 100 ep to success {target:.2f} | resamples short of {target:.2f} | "
+              f"− random takeovers (paired) | ÷ random takeovers | success at {_fmt(scarce, 1)} operator min / 100 ep | "
+              f"− random takeovers (paired) |", "|---|---|---|---|---|---|---|"]
     for fam, s in res["families"].items():
-        lines.append(f"| {fam} | {_fmt(s['operator_minutes_to_target'], 1)} | {_fmt(s['success_at_scarce_budget'])} |")
+        vs = s.get("vs_random")
+        time = _iv(s, "operator_minutes_to_target")
+        reached = time.value is not None  # not reached on the sweep: no figure, and none to compare
+        cells = [time.text(1) if reached else "—", _share(time.unreached)]
+        if vs is None or not reached:
+            cells += ["—", "—"]
+        else:
+            cells += [_iv(vs["operator_minutes_to_target_difference"]).text(1, sign=True),
+                      _iv(vs["operator_minutes_to_target_ratio"]).text(2, 2)]
+        if s["success_at_scarce_budget"] is None:
+            cells.append("—")
+        elif vs is None:  # random takeovers' own success there is the one that sets the budget
+            cells.append(f"{s['success_at_scarce_budget']:.3f} (sets the budget)")
+        else:
+            cells.append(_iv(s, "success_at_scarce_budget").text())
+        cells.append("—" if vs is None or vs["success_at_scarce_budget_difference"]["value"] is None else
+                     _iv(vs["success_at_scarce_budget_difference"]).text(sign=True))
+        lines.append(f"| {fam} | " + " | ".join(cells) + " |")
+    b = res.get("scarce_budget_interval")
+    if b is not None:
+        lines += ["", f"Scarce budget: {Interval(scarce, b['lo'], b['hi']).text(1)} operator min / 100 ep, where "
+                      f"random takeovers reach {res.get('scarce_random_success', SCARCE_SUCCESS):.2f} on their frontier (re-read on every resample)."]
+    lines += ["", "Intervals: 95 % percentile bootstrap over episodes (10,000 resamples, seed 0; `app/intervals.py`); "
+                  "a row of several draws pools them per episode. Each family's readings come from bootstrapping "
+                  "episodes through the whole reading: every run resampled on the same episodes, every point "
+                  "recomputed, the family's frontier re-read (one reading rule: `app.intervals.frontier`); the "
+                  "differences and ratios to random takeovers are paired in the same way. A resample whose sweep "
+                  f"falls short of {target:.2f} counts as more time than the sweep buys (an unbounded end, ∞)."]
     return "\n".join(lines) + "\n"
 
 
