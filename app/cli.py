@@ -88,7 +88,9 @@ def _options(
 
 @app.command()
 def run(
-    split: Optional[str] = typer.Option(None, help="bundled split: train, val, transfer or deploy"),
+    split: Optional[str] = typer.Option(None, help="bundled split: train, val, transfer, deploy or test (sealed: for "
+                                                   "final reports only; every run on it is entered in "
+                                                   "results/test-ledger.csv)"),
     scenario: Optional[Path] = typer.Option(None, help="a scenario file or folder (instead of --split)"),
     agent: Optional[str] = typer.Option(None, help="expert (the default), random, nav[:CKPT]; with --gate default "
                                                    "the nav policy that gate was fitted to"),
@@ -182,7 +184,7 @@ def interventions_show(folder: Path = typer.Argument(..., help="an interventions
 @app.command()
 def improve(
     rounds: int = typer.Option(3, min=1, help="deploy / learn rounds after round 0 (what ships)"),
-    split: str = typer.Option("deploy", help="where the robot is deployed and helped (never val)"),
+    split: str = typer.Option("deploy", help="where the robot is deployed and helped (never val, transfer or test)"),
     gate: str = typer.Option("default", help="the learned gate deployed first (default: the console's, with "
                                              "the nav policy it reads)"),
     nav: Optional[str] = typer.Option(None, help="the nav checkpoint deployed first (default: the one the gate "
@@ -209,13 +211,19 @@ def improve(
                                                            "deployments again, and continue that run"),
     tiny: bool = typer.Option(False, help="a minutes-long smoke run (tiny budgets everywhere)"),
     ship: bool = typer.Option(False, help="then copy the last round's pair into the package's checkpoints as the "
-                                          "default, if it is better on val than round 0 (README)"),
+                                          "default, if it is better on deploy than round 0 (README)"),
 ) -> None:
     """Learn from the help the robot gets: each round deploys the nav policy and gate on
     the deploy split with the expert helping, fine-tunes the nav policy on every
     intervention so far (HG-DAgger), re-fits the gate, and measures both on val."""
     from app.experiments.improve import Improve, ImproveConfig, tiny_improve_config
+    from app.sealed import refuse_sealed
 
+    try:  # before any work: the sealed split is neither learned from nor shipped on
+        refuse_sealed(split, "shipping (askhelp improve --ship)" if ship else "learning from deployment "
+                      "(askhelp improve)")
+    except ValueError as exc:
+        _fail(str(exc))
     if split in ("val", "transfer"):
         _fail(f"--split {split}: improve learns from where it is deployed; val and transfer are only measured")
     try:
@@ -367,7 +375,8 @@ def replay(
 def evaluate(
     agent: str = typer.Option("nav", help="agent spec, as for run"),
     gate: str = typer.Option("never", help="gate spec, as for run"),
-    splits: str = typer.Option("train,val,transfer", help="comma-separated bundled splits"),
+    splits: str = typer.Option("train,val,transfer", help="comma-separated bundled splits (test: sealed, for final "
+                                                          "reports only; entered in results/test-ledger.csv)"),
     episodes: int = typer.Option(200, min=1),
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1),
@@ -519,7 +528,7 @@ def scenarios_generate(
 
 @scenarios_app.command("bundle")
 def scenarios_bundle(root: Path = typer.Option(Path("scenarios"), help="where the splits go")) -> None:
-    """Regenerate the committed train/val/transfer/deploy splits exactly as shipped."""
+    """Regenerate the committed train/val/transfer/deploy/test splits exactly as shipped."""
     from app.scenarios.generator import build_bundled_splits
 
     for name, files in build_bundled_splits(root, **SimConfig().navigability()).items():
@@ -574,8 +583,11 @@ def train_nav(
     base = ImitationConfig()
     cfg = given.over(tiny_config(base.work_dir, base.out) if tiny else base)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
-    with _executor(ray):
-        record = run_imitation(cfg, resume=resume, stage=stage, command=command)
+    try:
+        with _executor(ray):
+            record = run_imitation(cfg, resume=resume, stage=stage, command=command)
+    except ValueError as exc:  # a refusal (the sealed test split) or a bad setting
+        _fail(str(exc))
     typer.echo(json.dumps({"checkpoint": cfg.out, "stages": record["stages"],
                            "wall_time_s": record["wall_time_s"], "dataset_frames": record["dataset_frames"]}))
 
@@ -636,7 +648,8 @@ def train_novelty(
 
 @app.command()
 def table1(
-    split: str = typer.Option("val"),
+    split: str = typer.Option("val", help="the bundled split reported on (test: sealed, for final reports only; "
+                                          "entered in results/test-ledger.csv)"),
     episodes: int = typer.Option(200, min=1),
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1),
@@ -661,7 +674,8 @@ def table1(
 
 @app.command()
 def table2(
-    split: str = typer.Option("val"),
+    split: str = typer.Option("val", help="the bundled split reported on (test: sealed, for final reports only; "
+                                          "entered in results/test-ledger.csv)"),
     episodes: int = typer.Option(200, min=1),
     seed: int = typer.Option(0),
     workers: int = typer.Option(2, min=1),
@@ -687,7 +701,8 @@ def table2(
 @app.command("fleet-sim")
 def fleet_sim(
     robots: str = typer.Option("1,2,4,8", help="fleet sizes to simulate, comma-separated"),
-    split: str = typer.Option("val", help="bundled split"),
+    split: str = typer.Option("val", help="bundled split (test: sealed, for final reports only; entered in "
+                                          "results/test-ledger.csv)"),
     gate: list[str] = typer.Option(["default"], help="a gate (per-step help; GATE@TAKEOVER for sustained help) or "
                                                      "default (the console's gate, with its nav policy and "
                                                      "takeovers); repeatable: one row per gate and fleet size"),

@@ -26,6 +26,6 @@ def static_dir() -> Path:
 
 
 def scenarios_dir() -> Path:
-    """The bundled scenario splits (train, val, transfer), examples and study protocols."""
+    """The bundled scenario splits (train, val, transfer, deploy, test), examples and study protocols."""
     return _bundled("scenarios")
 

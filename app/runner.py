@@ -27,6 +27,7 @@ from app.interventions import InterventionWriter
 from app.records import CSV_COLUMNS, EpisodeRecord
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
+from app.sealed import SEALED_SPLIT, record_test_look
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from app.takeover import RELEASERS, TakeoverConfig
@@ -87,12 +88,29 @@ def policy_files(spec: RunSpec) -> dict[str, bytes]:
 
 def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: int = 1, *,
                  executor: executors.Executor | None = None,
-                 placed: Callable[[executors.Node, int], None] | None = None) -> Iterator[EpisodeRecord]:
+                 placed: Callable[[executors.Node, int], None] | None = None,
+                 seed: int | None = None) -> Iterator[EpisodeRecord]:
     """Records in plan order, computed in this process, a pool of ``workers``, or on the
-    executor a command installed (a Ray cluster); ``placed`` hears where each chunk ran."""
+    executor a command installed (a Ray cluster); ``placed`` hears where each chunk ran.
+    Every evaluation goes through here, so a plan that plays any episode of the sealed
+    test split is entered in the test ledger (app.sealed) before it starts; ``seed``, the
+    run's, is only written there."""
+    _ledger_test_look(plan, spec, seed)
     executor = executor or executors.current(workers)
     files = policy_files(spec) if executor.remote else None
     yield from executor.map(_run_planned, spec, plan, chunk_size=4, files=files, placed=placed)
+
+
+def _ledger_test_look(plan: Sequence[tuple[Episode, int]], spec: RunSpec, seed: int | None) -> None:
+    sealed = sum(ep.split == SEALED_SPLIT for ep, _ in plan)
+    if not sealed:
+        return
+    what = (f"run: agent={spec.agent} gate={spec.gate} takeover={spec.takeover.spec()} episodes={len(plan)}"
+            + (f" ({sealed} of them {SEALED_SPLIT})" if sealed < len(plan) else "")
+            + (f" seed={seed}" if seed is not None else "")
+            + (f" max_steps={spec.config.max_episode_steps}"
+               if spec.config.max_episode_steps != SimConfig.max_episode_steps else ""))
+    record_test_look(what)
 
 
 def summarize(records: Sequence[EpisodeRecord], **extra) -> dict:
@@ -147,7 +165,7 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
     writer = InterventionWriter(interventions, agent=spec.agent, gate=spec.gate, seed=seed,
                                 takeover=spec.takeover.spec()) if interventions is not None else None
     origin = str(out) if out is not None else str(interventions)
-    for index, rec in enumerate(iter_records(plan, spec, executor=executor, placed=placements.add)):
+    for index, rec in enumerate(iter_records(plan, spec, executor=executor, placed=placements.add, seed=seed)):
         if writer is not None:
             helped, rec.helped = rec.helped, None
             if helped is not None:

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -13,6 +15,21 @@ from app.scenarios.loader import load_scenario
 
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLE = REPO / "scenarios" / "examples" / "small-flat.yaml"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def scratch_test_ledger(tmp_path_factory) -> Iterator[Path]:
+    """The suite's looks at the sealed test split go to a scratch ledger, never the
+    committed results/test-ledger.csv; set in the environment before any test runs, so
+    the commands the tests start inherit it too."""
+    path = tmp_path_factory.mktemp("test-ledger") / "test-ledger.csv"
+    before = os.environ.get("ASKHELP_TEST_LEDGER")
+    os.environ["ASKHELP_TEST_LEDGER"] = str(path)
+    yield path
+    if before is None:
+        os.environ.pop("ASKHELP_TEST_LEDGER", None)
+    else:
+        os.environ["ASKHELP_TEST_LEDGER"] = before
 
 
 @pytest.fixture(scope="session")

@@ -103,3 +103,33 @@ def test_deploy_split_is_val_like_and_disjoint_from_every_other_split():
     assert clutter("deploy") > 1.3 * clutter("train") and abs(clutter("deploy") / clutter("val") - 1) < 0.25
     headers = {(split_path("deploy") / f"{s.name}.yaml").read_text().splitlines()[0] for s in deploy}
     assert all("--style val --seed 404" in h for h in headers)
+
+
+def test_test_split_is_sealed_val_like_and_disjoint_from_every_other_split(tmp_path):
+    """For final reports only (app.sealed): as many scenes and episodes as val, in val's
+    style with a seed no other split used (505), sharing no layout, scene or episode with
+    any other split; ``askhelp scenarios bundle`` writes it back byte for byte."""
+    test = load_scenarios(split_path("test"))
+    val = load_scenarios(split_path("val"))
+    assert len(test) == len(val) == 12
+    assert sum(len(s.episodes) for s in test) == sum(len(s.episodes) for s in val) == 240
+    assert {s.split for s in test} == {"test"} and {e.split for e in split_episodes("test")} == {"test"}
+    keys = lambda split: {e.scene_key for s in load_scenarios(split_path(split)) for e in s.episodes}  # noqa: E731
+    walls = lambda split: {repr(s.scene.walls) for s in load_scenarios(split_path(split))}  # noqa: E731
+    ids = lambda split: {e.episode_id for e in split_episodes(split)}  # noqa: E731
+    routes = lambda split: {(tuple(e.start), tuple(e.goal)) for e in split_episodes(split)}  # noqa: E731
+    for other in ("val", "train", "transfer", "deploy"):
+        assert not (keys("test") & keys(other)), other
+        assert not (walls("test") & walls(other)), other
+        assert not (ids("test") & ids(other)), other
+        assert not (routes("test") & routes(other)), other
+
+    def clutter(split):
+        scs = load_scenarios(split_path(split))
+        return sum(len(s.scene.obstacles) for s in scs) / sum(s.scene.size[0] * s.scene.size[1] for s in scs)
+    assert clutter("test") > 1.3 * clutter("train") and abs(clutter("test") / clutter("val") - 1) < 0.25
+    headers = {(split_path("test") / f"{s.name}.yaml").read_text().splitlines()[0] for s in test}
+    assert all("--style val --seed 505" in h for h in headers)
+    # The committed files are the generator's (one scene regenerated: each scene has its own stream).
+    again = generate_split("val", tmp_path, 1, 20, seed=505, split_label="test", name_prefix="test", **NAV)[0]
+    assert again.read_bytes() == (split_path("test") / "test-000.yaml").read_bytes()

@@ -36,6 +36,7 @@ from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
 from app.scenarios.sampling import select_episodes
+from app.sealed import refuse_sealed, refuse_sealed_episodes
 from app.sim.config import SimConfig
 from app.takeover import TakeoverConfig
 from policies.resources import parse_nav_arg, shipped_or_given, shown_path
@@ -140,6 +141,7 @@ def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
 class Improve:
     def __init__(self, cfg: ImproveConfig, command: str | None = None) -> None:
         self.cfg, self.command = cfg, command
+        refuse_sealed(cfg.split, "learning from deployment (askhelp improve)")  # before anything is written
         self.work = Path(cfg.work_dir)
         self.work.mkdir(parents=True, exist_ok=True)
         self.state_path = self.work / "state.json"
@@ -178,6 +180,7 @@ class Improve:
 
     # -- the loop ----------------------------------------------------------------------
     def run(self) -> list[dict]:
+        refuse_sealed_episodes(split_episodes(self.cfg.split), "learning from deployment (askhelp improve)")
         nav, gate, takeover = _resolve(self.cfg)
         r0 = self._round(0)
         r0.setdefault("nav", nav)

@@ -38,6 +38,7 @@ from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
+from app.sealed import refuse_sealed, refuse_sealed_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from app.takeover import TakeoverConfig
@@ -109,8 +110,12 @@ def run_cached(name: str, gate: str, pool: list[Episode], episodes: int, seed: i
     return Row(name, gate, summary)
 
 
-def calibrate_thresholds(episodes: int = 40, seed: int = 1) -> dict[str, list[float]]:
-    """Thresholds at the (1 - r) quantiles of train-split scores, r in TARGET_RATES."""
+def calibrate_thresholds(episodes: int = 40, seed: int = 1, split: str = "train") -> dict[str, list[float]]:
+    """Thresholds at the (1 - r) quantiles of train-split scores, r in TARGET_RATES. A
+    calibration: the sealed test split is refused (app.sealed), before any work."""
+    refuse_sealed(split, "calibration (the baselines' thresholds)")
+    pool = split_episodes(split)
+    refuse_sealed_episodes(pool, "calibration (the baselines' thresholds)")  # by label: a copy elsewhere too
     from policies.nav.agent import build_nav_agent
 
     cfg = SimConfig()
@@ -125,7 +130,6 @@ def calibrate_thresholds(episodes: int = 40, seed: int = 1) -> dict[str, list[fl
             novelty_scores.append(novelty.score(proposal.features))
 
     rec = DecidedGate(record=score)
-    pool = split_episodes("train")
     env = PointNavEnv(pool[:1], cfg)
     for ep, s in select_episodes(pool, episodes, seed):
         run = EpisodeRun(env, ep, s, agent, rec)

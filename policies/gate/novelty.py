@@ -16,6 +16,7 @@ from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
+from app.sealed import refuse_sealed_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from policies.gate.gates import NOVELTY_STATS, fit_novelty_stats
@@ -55,7 +56,9 @@ def fit_from_train_split(episodes: int = 150, seed: int = 0, stride: int = 3, na
     if executor.remote:
         with recording() as sent:
             build_nav_agent(nav, SimConfig())
-    plan = select_episodes(split_episodes("train"), episodes, seed)
+    pool = split_episodes("train")
+    refuse_sealed_episodes(pool, "fitting the novelty gate (askhelp train novelty)")  # by label: a copy too
+    plan = select_episodes(pool, episodes, seed)
     features: list[np.ndarray] = []
     step = 0  # over all episodes' steps, in plan order
     with progress_bar(total=episodes, desc="novelty: train-split episodes") as bar:

@@ -21,6 +21,7 @@ from torch.distributions import Categorical
 from app.atomic import save_atomic
 from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
+from app.sealed import refuse_sealed, refuse_sealed_episodes
 from app.sim.config import SimConfig
 from app.takeover import TakeoverConfig
 from policies.checkpoint_io import jsonable
@@ -51,6 +52,7 @@ def episode_returns(ep: GateEpisode, values: np.ndarray, cfg: GatePPOConfig) -> 
 # -- the run, in order -------------------------------------------------------------------------
 
 def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = None) -> dict:
+    refuse_sealed(cfg.split, "training (askhelp train gate)")
     torch.set_num_threads(1)
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
@@ -75,6 +77,7 @@ def train_gate(cfg: GatePPOConfig, resume: bool = True, command: str | None = No
         rng.bit_generator.state = saved["rng"]
         state = saved["state"]
     episodes = split_episodes(cfg.split)
+    refuse_sealed_episodes(episodes, "training (askhelp train gate)")  # by label: a copy elsewhere too
     pool = GateRolloutPool(cfg.workers, cfg.nav_checkpoint, cfg.sim, cfg.num_envs)
     t0 = time.time() - state["wall_s"]
     bar = progress_bar(total=cfg.total_steps, initial=state["steps"], unit="step", desc=f"gate lambda_h={cfg.lambda_h}",

@@ -23,6 +23,7 @@ import torch
 from app.atomic import save_atomic
 from app.interventions import InterventionSet
 from app.scenarios.bundled import split_episodes
+from app.sealed import refuse_sealed_episodes
 from app.setting_field import setting
 from app.sim.config import SimConfig
 from policies.checkpoint_io import jsonable
@@ -86,6 +87,7 @@ def train_data(cfg: FinetuneConfig, cache: Path) -> list[Trajectory]:
             return pickle.load(f)
     rng = np.random.default_rng([cfg.seed, 7])
     episodes = split_episodes("train")
+    refuse_sealed_episodes(episodes, "fine-tuning the nav policy")  # by label: a copy of the files too
     pool = [episodes[i] for i in rng.permutation(len(episodes))[: cfg.train_episodes]]
     seeds = [int(s) for s in rng.integers(0, 2**31 - 1, len(pool))]
     data = collect(pool, seeds, None, 1.0, cfg.sim, cfg.max_rollout_steps, cfg.workers, cfg.num_envs)

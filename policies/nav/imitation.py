@@ -23,6 +23,7 @@ from torch.nn import functional as F
 from app.atomic import save_atomic, write_text_atomic
 from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
+from app.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.checkpoint_io import jsonable
 from policies.nav.checkpoint import save_checkpoint
 from policies.nav.imitation_config import ImitationConfig
@@ -143,6 +144,7 @@ def _rollouts(policy, episodes, beta, cfg: ImitationConfig, rng, label: str) -> 
 
 def run_imitation(cfg: ImitationConfig, resume: bool = True, stage: str = "all", command: str | None = None) -> dict:
     """Behaviour cloning then DAgger; returns the training record written to the card."""
+    refuse_sealed(cfg.split, "training (askhelp train nav)")
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
@@ -153,6 +155,7 @@ def run_imitation(cfg: ImitationConfig, resume: bool = True, stage: str = "all",
     policy = NavPolicy(cfg.net)
     opt = torch.optim.AdamW(policy.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     episodes = split_episodes(cfg.split)
+    refuse_sealed_episodes(episodes, "training (askhelp train nav)")  # by label: a copy elsewhere too
     t_start = time.time()
     wall_before = state.get("wall_s", 0.0)
 
