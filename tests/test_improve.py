@@ -16,8 +16,9 @@ from app.experiments.improve import (
     Improve,
     ImproveConfig,
     _resolve,
-    better_on_val,
+    better_on_deploy,
     better_than_round0,
+    deploy_figures,
     ship,
     tiny_improve_config,
 )
@@ -142,12 +143,19 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
 
     # Shipping copies the last round's pair with cards that tie the gate to its nav
     # weights and carry the operating point. (The rule itself is tested below; here the
-    # round's val figures are set so that it passes.)
+    # rounds' deploy figures are set so that it passes, and the val figures so that val,
+    # were it read, would refuse.)
     state = json.loads(state_path.read_text())
     s0, s1 = state["rounds"]["0"], state["rounds"]["1"]
-    s1["val_autonomous"]["success"] = s0["val_autonomous"]["success"] + 0.1
-    s1["val_gate"].update(success=0.95, operator_seconds_per_episode=s0["val_gate"]["operator_seconds_per_episode"] - 1)
+    s1["val_autonomous"]["success"] = s0["val_autonomous"]["success"] - 0.1
+    state["nav_selection"] = {s0["nav"]: {"success": 0.3, "spl": 0.2}, s1["nav"]: {"success": 0.4, "spl": 0.3}}
+    for s, (success, op_s) in ((s0, (0.99, 30.0)), (s1, (0.95, 20.0))):
+        chosen = next(t for t in s["calibrate"]["tried"] if t["point"] == s["calibrate"]["chosen"])
+        chosen.update(success=success, operator_seconds_per_episode=op_s)
     state_path.write_text(json.dumps(state))
+    figures = [deploy_figures(Improve(cfg), r) for r in (0, 1)]
+    assert [(f["deploy_autonomous_success"], f["deploy_gate_success"], f["deploy_gate_operator_s"])
+            for f in figures] == [(0.3, 0.99, 30.0), (0.4, 0.95, 20.0)]
     dest = tmp_path / "ship"
     point = s1["operating_point"]
     shipped = ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE)
@@ -159,6 +167,8 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert card["shipped"]["nav"] == IMPROVED_NAV and card["shipped"]["nav_sha1"] == hashlib.sha1(nav_bytes).hexdigest()
     assert card["shipped"]["from"] == shown_path(work / "round-1" / "gate.pt")  # relative when below the cwd
     assert json.loads((dest / IMPROVED_NAV).with_suffix(".json").read_text())["shipped"]["round"] == 1
+    assert card["shipped"]["deploy"] == figures[1] and card["shipped"]["round0_deploy"] == figures[0]
+    assert card["shipped"]["why"] == "round 1 is better on deploy than round 0"
     # Shipped, the pair is the default, at its operating point, and drives an episode.
     agent, gate, takeover = default_policies(dest)
     assert (agent, gate, takeover) == (f"nav:{dest / IMPROVED_NAV}", f"learned:{dest / IMPROVED_GATE}{point}",
@@ -173,16 +183,35 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     _, summary = run_many(split_episodes("val"), 1, 0, RunSpec(agent, gate, replace(SimConfig(), max_episode_steps=30),
                                                                TakeoverConfig.parse(takeover)), None)
     assert summary["n_episodes"] == 1 and summary["gate"] == gate
-    # Shipping the same pair again changes nothing; a pair that is not better on val than
-    # the improved pair shipping already does not replace it.
+    # Shipping the same pair again changes nothing; a pair that is not better on deploy
+    # than the improved pair shipping already does not replace it.
     assert ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE) == shipped
     card_path = (dest / IMPROVED_GATE).with_suffix(".json")
     held = json.loads(card_path.read_text())
-    held["shipped"]["val"]["val_autonomous_success"], held["shipped"]["nav_sha1"] = 0.99, "0" * 40
+    held["shipped"]["deploy"]["deploy_autonomous_success"], held["shipped"]["nav_sha1"] = 0.99, "0" * 40
     card_path.write_text(json.dumps(held))
-    with pytest.raises(ValueError, match="alone succeeds .* on val, the shipped pair's 0.990"):
+    with pytest.raises(ValueError, match="alone succeeds .* on deploy, the shipped pair's 0.990"):
         ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE)
     assert (dest / IMPROVED_NAV).read_bytes() == nav_bytes
+    # A pair shipped when the rule read val has no deploy figures on its card: it is run
+    # on this run's deploy episodes (alone on the nav policy's, its gate on the last
+    # round's calibration episodes), once, and judged by the same counts.
+    del held["shipped"]["deploy"]
+    card_path.write_text(json.dumps(held))
+    try:
+        ship(Improve(cfg), dest, IMPROVED_NAV, IMPROVED_GATE)
+        refused = None
+    except ValueError as exc:
+        refused = str(exc)
+    (measured,) = json.loads(state_path.read_text())["held_on_deploy"].values()
+    runs = {name: json.loads((work / "ship-held" / name / "summary.json").read_text()) for name in ("alone", "gate")}
+    assert (runs["alone"]["gate"], runs["alone"]["n_episodes"], runs["gate"]["n_episodes"]) == ("never", 2, 2)
+    assert runs["gate"]["gate"] == f"learned:{dest / IMPROVED_GATE}{point}"
+    assert measured == {"round": 1, "deploy_autonomous_success": runs["alone"]["success"],
+                        "deploy_gate_success": runs["gate"]["success"],
+                        "deploy_gate_operator_s": runs["gate"]["operator_seconds_per_episode"]}
+    ok, why_not = better_on_deploy(figures[1], measured, "the shipped pair's")
+    assert (refused is None) == ok and (ok or why_not in refused)
 
 
 @pytest.mark.timeout(600)
@@ -231,23 +260,29 @@ def test_finetune_from_round0_starts_every_round_from_what_shipped_and_the_refit
 
 
 def _row(r, auto, gate_success, op_s):
-    return {"round": r, "val_autonomous_success": auto, "val_gate_success": gate_success, "val_gate_operator_s": op_s}
+    return {"round": r, "deploy_autonomous_success": auto, "deploy_gate_success": gate_success,
+            "deploy_gate_operator_s": op_s}
 
 
-def test_the_shipping_rule_wants_a_better_nav_policy_and_a_cheaper_gate_at_090_on_val():
+def test_the_shipping_rule_wants_a_better_nav_policy_and_a_cheaper_gate_at_090_on_deploy():
     base = _row(0, 0.395, 0.915, 33.1)
     assert better_than_round0([base, _row(1, 0.5, 0.9, 30.0), _row(2, 0.6, 0.91, 20.0)])[0]
     assert better_than_round0([base])[1] == "no round after round 0"
-    assert "alone succeeds" in better_than_round0([base, _row(1, 0.39, 0.95, 10.0)])[1]
-    assert "0.890 < 0.9" in better_than_round0([base, _row(1, 0.6, 0.89, 10.0)])[1]
-    assert "operator-s" in better_than_round0([base, _row(1, 0.6, 0.95, 33.1)])[1]
+    assert "alone succeeds 0.390 on deploy" in better_than_round0([base, _row(1, 0.39, 0.95, 10.0)])[1]
+    assert "0.890 < 0.9 on deploy" in better_than_round0([base, _row(1, 0.6, 0.89, 10.0)])[1]
+    assert "operator-s per episode on deploy" in better_than_round0([base, _row(1, 0.6, 0.95, 33.1)])[1]
+    assert better_than_round0([base, _row(1, 0.6, 0.95, 10.0)])[1] == "round 1 is better on deploy than round 0"
     # The last round decides, not the best one.
     assert not better_than_round0([base, _row(1, 0.6, 0.95, 10.0), _row(2, 0.6, 0.95, 40.0)])[0]
     # Against a pair shipping already, by the same counts.
     held = _row(3, 0.64, 0.94, 23.9)
-    assert "the shipped pair's 0.640" in better_on_val(_row(3, 0.60, 0.925, 22.0), held, "the shipped pair's")[1]
-    assert "the shipped pair's 23.9" in better_on_val(_row(3, 0.66, 0.925, 24.0), held, "the shipped pair's")[1]
-    assert better_on_val(_row(3, 0.66, 0.925, 22.0), held, "the shipped pair's")[0]
+    assert "the shipped pair's 0.640" in better_on_deploy(_row(3, 0.60, 0.925, 22.0), held, "the shipped pair's")[1]
+    assert "the shipped pair's 23.9" in better_on_deploy(_row(3, 0.66, 0.925, 24.0), held, "the shipped pair's")[1]
+    assert better_on_deploy(_row(3, 0.66, 0.925, 22.0), held, "the shipped pair's")[0]
+    # Val is not read: a round far ahead on val and behind on deploy is not shipped.
+    val_ahead = {**_row(1, 0.39, 0.95, 10.0), "val_autonomous_success": 0.9, "val_gate_success": 0.99,
+                 "val_gate_operator_s": 1.0}
+    assert not better_than_round0([base, val_ahead])[0]
 
 
 def test_the_default_gate_starts_improve_from_the_shipped_pair():

@@ -247,24 +247,31 @@ class Improve:
         (``nav_selection_episodes``): each is run alone on the same deploy episodes, once
         (the figures are kept in the state by checkpoint), and the fine-tune is kept
         unless it succeeds less. Deploy, not val: val is only measured."""
-        c = self.cfg
-        seen = self.state.setdefault("nav_selection", {})
-        for nav in (incumbent, candidate):
-            if nav not in seen:
-                name = f"{Path(nav).parent.name}-{Path(nav).stem}"
-                with progress_bar(total=c.nav_selection_episodes, desc=f"select nav: {name}") as bar:
-                    _, s = run_many(split_episodes(c.split), c.nav_selection_episodes, c.seed + 2000,
-                                    RunSpec(f"nav:{nav}", "never", self.sim, TakeoverConfig()),
-                                    self.work / "nav-select" / name, workers=c.workers,
-                                    progress=episode_progress(bar))
-                seen[nav] = {"success": s["success"], "spl": s["spl"]}
-                self._save()
+        seen = {nav: self.alone_on_deploy(nav) for nav in (incumbent, candidate)}
         kept = candidate if seen[candidate]["success"] >= seen[incumbent]["success"] else incumbent
         if kept == incumbent:
             log.info("the fine-tune succeeds %.3f alone on deploy, the last round's nav policy %.3f: keeping that",
                      seen[candidate]["success"], seen[incumbent]["success"])
         return {"kept": kept, "candidate": {"nav": candidate, **seen[candidate]},
                 "incumbent": {"nav": incumbent, **seen[incumbent]}}
+
+    def alone_on_deploy(self, nav: str) -> dict:
+        """``nav`` alone on the same deploy episodes whatever the round (seed ``seed +
+        2000``; ``nav_selection_episodes`` of them, or ``calibration_episodes`` when the run
+        selects no nav policy): run once per checkpoint and kept in the state, for the nav
+        selection and the shipping rule."""
+        c = self.cfg
+        n = c.nav_selection_episodes or c.calibration_episodes
+        seen = self.state.setdefault("nav_selection", {})
+        if nav not in seen:
+            name = f"{Path(nav).parent.name}-{Path(nav).stem}"
+            with progress_bar(total=n, desc=f"alone on deploy: {name}") as bar:
+                _, s = run_many(split_episodes(c.split), n, c.seed + 2000,
+                                RunSpec(f"nav:{nav}", "never", self.sim, TakeoverConfig()),
+                                self.work / "nav-select" / name, workers=c.workers, progress=episode_progress(bar))
+            seen[nav] = {"success": s["success"], "spl": s["spl"]}
+            self._save()
+        return seen[nav]
 
     def _refit(self, gate: str, nav: str, out: str, work: Path) -> dict:
         from policies.gate.ppo import train_gate
@@ -403,40 +410,91 @@ def bundle_round(folder: Path, files: dict[str, str], dest: Path) -> None:
         tmp.replace(target)
 
 
-def better_than_round0(rows: list[dict], min_success: float = 0.90) -> tuple[bool, str]:
-    """The shipping rule: the last round's pair
-    replaces the shipped one when its nav policy alone succeeds more on val than round
-    0's, and its gate, at val success >= ``min_success``, costs less operator time per
-    episode than round 0's. Val decides only this yes or no; no checkpoint or setting is
-    picked by it (the round is the last one, the operating point was chosen on deploy)."""
-    if len(rows) < 2:
+def deploy_figures(improve: "Improve", r: int) -> dict:
+    """What the shipping rule reads of round ``r``'s pair, all on deploy: its nav policy
+    alone on the same deploy episodes for every round (:meth:`Improve.alone_on_deploy`,
+    run now if the run has not yet), and its gate at the operating point the round chose,
+    as the calibration measured it on that round's calibration episodes (seed ``seed +
+    1000 + r``: other episodes each round, and the very ones the point was chosen on)."""
+    rd, c = improve.state["rounds"][str(r)], improve.cfg
+    cal = rd["calibrate"]
+    point = next(t for t in cal["tried"] if t["point"] == cal["chosen"])
+    alone = improve.alone_on_deploy(rd["nav"])
+    return {"round": r, "deploy_autonomous_success": alone["success"],
+            "deploy_autonomous_episodes": c.nav_selection_episodes or c.calibration_episodes,
+            "deploy_gate_success": point["success"], "deploy_gate_operator_s": point["operator_seconds_per_episode"],
+            "deploy_gate_episodes": c.calibration_episodes, "operating_point": _point_label(point["point"])}
+
+
+def better_than_round0(figures: list[dict], min_success: float = 0.90) -> tuple[bool, str]:
+    """The shipping rule: the last round's pair replaces the shipped one when its nav
+    policy alone succeeds more on deploy than round 0's, and its gate, at deploy success
+    >= ``min_success``, costs less operator time per episode than round 0's. ``figures``:
+    :func:`deploy_figures` of round 0 first and the last round last. Deploy decides, the
+    split the robot works and is selected on; val, transfer and test are only reported.
+    (The rule first read the same two counts on val, which made val a split chosen on.)"""
+    if len(figures) < 2:
         return False, "no round after round 0"
-    return better_on_val(rows[-1], rows[0], "round 0's", min_success)
+    return better_on_deploy(figures[-1], figures[0], "round 0's", min_success)
 
 
-def better_on_val(row: dict, than: dict, whose: str, min_success: float = 0.90) -> tuple[bool, str]:
-    """Whether a round's pair (``row``, its improve.csv row) beats another's (``than``) on
-    val by the shipping rule's two counts: its nav policy alone succeeds more, and its
-    gate, at success >= ``min_success``, costs less operator time per episode."""
-    if row["val_autonomous_success"] <= than["val_autonomous_success"]:
-        return False, (f"round {row['round']}'s nav policy alone succeeds {row['val_autonomous_success']:.3f} "
-                       f"on val, {whose} {than['val_autonomous_success']:.3f}")
-    if row["val_gate_success"] < min_success:
-        return False, f"round {row['round']}'s gate succeeds {row['val_gate_success']:.3f} < {min_success} on val"
-    if row["val_gate_operator_s"] >= than["val_gate_operator_s"]:
-        return False, (f"round {row['round']}'s gate costs {row['val_gate_operator_s']:.1f} operator-s per "
-                       f"episode on val, {whose} {than['val_gate_operator_s']:.1f}")
+def better_on_deploy(row: dict, than: dict, whose: str, min_success: float = 0.90) -> tuple[bool, str]:
+    """Whether a round's pair (``row``, its :func:`deploy_figures`) beats another's
+    (``than``) on deploy by the shipping rule's two counts: its nav policy alone succeeds
+    more, and its gate, at success >= ``min_success``, costs less operator time per episode."""
+    if row["deploy_autonomous_success"] <= than["deploy_autonomous_success"]:
+        return False, (f"round {row['round']}'s nav policy alone succeeds {row['deploy_autonomous_success']:.3f} "
+                       f"on deploy, {whose} {than['deploy_autonomous_success']:.3f}")
+    if row["deploy_gate_success"] < min_success:
+        return False, (f"round {row['round']}'s gate succeeds {row['deploy_gate_success']:.3f} < {min_success} "
+                       f"on deploy")
+    if row["deploy_gate_operator_s"] >= than["deploy_gate_operator_s"]:
+        return False, (f"round {row['round']}'s gate costs {row['deploy_gate_operator_s']:.1f} operator-s per "
+                       f"episode on deploy, {whose} {than['deploy_gate_operator_s']:.1f}")
     other = whose.removesuffix("'s")
-    return True, f"round {row['round']} is better on val than {other}"
+    return True, f"round {row['round']} is better on deploy than {other}"
+
+
+def held_on_deploy(improve: "Improve", dest: Path, nav_name: str, gate_name: str, r: int) -> dict:
+    """A pair shipping already whose card holds no deploy figures (it shipped when the rule
+    read val), measured as :func:`deploy_figures` measures round ``r``'s: its nav policy
+    alone on the same deploy episodes, and its gate at its operating point, with the
+    takeovers ``default`` runs it with, on round ``r``'s calibration episodes. Kept in the
+    state by the pair's SHA-1s, so a second ``--ship`` does not run them again."""
+    from app.defaults import CONSOLE_TAKEOVER
+
+    c = improve.cfg
+    nav, gate = dest / nav_name, dest / gate_name
+    point = json.loads(gate.with_suffix(".json").read_text()).get("shipped", {}).get("operating_point", "")
+    key = f"{fingerprint(nav)}+{fingerprint(gate)}{point}@{r}"
+    seen = improve.state.setdefault("held_on_deploy", {})
+    if key not in seen:
+        folder = improve.work / "ship-held"
+        spec = RunSpec(f"nav:{nav}", "never", improve.sim, TakeoverConfig())
+        _, alone = run_many(split_episodes(c.split), c.nav_selection_episodes or c.calibration_episodes,
+                            c.seed + 2000, spec, folder / "alone", workers=c.workers)
+        spec = RunSpec(f"nav:{nav}", f"learned:{gate}{point}", improve.sim, TakeoverConfig.parse(CONSOLE_TAKEOVER))
+        _, helped = run_many(split_episodes(c.split), c.calibration_episodes, c.seed + 1000 + r, spec,
+                             folder / "gate", workers=c.workers)
+        seen[key] = {"round": r, "deploy_autonomous_success": alone["success"],
+                     "deploy_gate_success": helped["success"],
+                     "deploy_gate_operator_s": helped["operator_seconds_per_episode"]}
+        improve._save()
+    return seen[key]
 
 
 def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
     """Copy the last round's nav policy and gate into ``dest`` as ``nav_name`` and
     ``gate_name``, with cards that say where they came from, the gate's operating point
     (which :func:`app.defaults.default_policies` runs it at) and the nav weights' SHA-1
-    the gate was fitted to, so the pair cannot be split unnoticed."""
+    the gate was fitted to, so the pair cannot be split unnoticed. The decision reads
+    deploy only (:func:`better_than_round0`); the sealed test split is refused."""
+    refuse_sealed(improve.cfg.split, "shipping (askhelp improve --ship)")
     rows = improve.rows()
-    ok, why = better_than_round0(rows)
+    if len(rows) < 2:
+        raise ValueError("not shipped: no round after round 0")
+    figures = [deploy_figures(improve, rows[0]["round"]), deploy_figures(improve, rows[-1]["round"])]
+    ok, why = better_than_round0(figures)
     if not ok:
         raise ValueError(f"not shipped: {why}")
     r = rows[-1]["round"]
@@ -445,7 +503,7 @@ def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
     shipped_card = (dest / gate_name).with_suffix(".json")
     if shipped_card.exists():
         # Another run's improved pair ships already: this one replaces it only if it is
-        # better on val by the same counts, so a later run cannot put a worse default in
+        # better on deploy by the same counts, so a later run cannot put a worse default in
         # place of a better one (both runs passed the rule against their own round 0).
         held = json.loads(shipped_card.read_text()).get("shipped", {})
         same = held.get("nav_sha1") == hashlib.sha1(nav_bytes).hexdigest() and \
@@ -453,12 +511,14 @@ def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
         if same:
             log.info("round %d's pair ships already as %s and %s", r, nav_name, gate_name)
             return {"round": r, "nav": nav_name, "gate": gate_name, "operating_point": held.get("operating_point", "")}
-        if "val" in held:
-            ok, why_not = better_on_val(rows[-1], held["val"], "the shipped pair's")
+        if held:
+            theirs = held.get("deploy") or held_on_deploy(improve, dest, nav_name, gate_name, r)
+            ok, why_not = better_on_deploy(figures[-1], theirs, "the shipped pair's")
             if not ok:
                 raise ValueError(f"not shipped: {why_not} ({held.get('command') or 'its run'})")
     dest.mkdir(parents=True, exist_ok=True)
-    provenance = {"round": r, "command": improve.command, "why": why, "val": rows[-1], "round0_val": rows[0]}
+    provenance = {"round": r, "command": improve.command, "why": why, "deploy": figures[-1],
+                  "round0_deploy": figures[0], "val": rows[-1], "round0_val": rows[0]}
     for src, data, name, extra in (
             (Path(rd["nav"]), nav_bytes, nav_name, {}),
             (Path(rd["gate"]), Path(rd["gate"]).read_bytes(), gate_name,
