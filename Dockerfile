@@ -20,9 +20,10 @@ RUN pip install --no-cache-dir . && rm -rf /tmp/askhelp
 
 WORKDIR /data
 VOLUME ["/data"]
-EXPOSE 8000 8080
-# The console, reachable from outside the container: it prints the driving token at start.
-#   docker run --rm -p 8000:8000 -p 8080:8080 -v "$PWD/runs:/data" askhelp
+EXPOSE 8000
+# The console, reachable from outside the container: it prints its two links (driving,
+# watching) with their tokens at start. viser stays inside, behind the console's port.
+#   docker run --rm -p 8000:8000 -v "$PWD/runs:/data" askhelp
 # Headless jobs override the command, e.g.
 #   docker run --rm -v "$PWD/runs:/data" askhelp askhelp run --split val --agent nav --episodes 200 --out /data/val
 CMD ["askhelp", "console", "--host", "0.0.0.0", "--db", "/data/console.db"]

@@ -2,16 +2,18 @@
 // that make a help request noticed (a chime, the tab's title and icon, a desktop
 // notification; which are on comes with the state: the protocol's operator_aids).
 // The viser page shows the frame and HUD; this script talks to the FastAPI server,
-// which checks the driving token and refuses input unless help is requested. With
+// which checks the page's right (its session cookie, where a token is needed) and refuses
+// input unless help is requested, or when it acted on a view the robot has since left on
+// its own (each action names the frame the page was last shown). With
 // several robots it also lays out a tile per robot beside the large view (viser's tile
 // images, placed over this script's tiles) and moves the operator between robots (Tab,
 // a gamepad shoulder button, a click on a tile).
 (function () {
   "use strict";
   const cfg = window.ASKHELP || {};
-  // The page's inline head script has already pointed viser at its server (?websocket=).
-  const params = new URLSearchParams(window.location.search);
-  const token = params.get("token") || "";
+  // The page's inline head script has already pointed viser at the console's /viser
+  // (?websocket=). No token is read here: the first visit with ?token= traded it for an
+  // HttpOnly session cookie, which the browser sends with this page's own requests.
   // The key map and the step-rate bounds are the server's (app/console/keymap.py and
   // app/console/settings.py), served in window.ASKHELP: the side panel's key table and
   // the API's limits come from the same definitions.
@@ -28,6 +30,7 @@
   let state = {};
   let socket = null;
   let serverSkew = 0; // this page's clock minus the server's, in seconds (from each push's sent_at)
+  let onRobot = null; // the robot this page's input goes to, as it was last told (a push, or a Tab's answer)
   const isFleet = () => !!(state.robots && state.robots.length > 1);
 
   // -- panel ------------------------------------------------------------------
@@ -37,6 +40,7 @@
     <div id="askhelp-mode" data-mode="idle">connecting…</div>
     <div id="askhelp-note"></div>
     <div id="askhelp-error" hidden></div>
+    <div id="askhelp-stale" hidden></div>
     <div class="askhelp-row">
       <button id="askhelp-start">Start</button>
       <button id="askhelp-pause">Pause</button>
@@ -91,7 +95,7 @@
     error.hidden = !state.error;
     error.textContent = state.error ? `session stopped by an error: ${state.error}` : "";
     if (state.may_drive === false) {
-      panel.querySelector("#askhelp-note").textContent = "watching only: open the link with the token to drive";
+      panel.querySelector("#askhelp-note").textContent = "watching only: open the driving link to drive";
     }
     const last = state.last_episode;
     panel.querySelector("#askhelp-summary").textContent = last
@@ -102,7 +106,6 @@
       rate.value = state.step_rate_hz;
       panel.querySelector("#askhelp-rate-value").textContent = state.step_rate_hz;
     }
-    if (token) panel.querySelector("#askhelp-csv").href = "/api/episodes.csv?token=" + encodeURIComponent(token);
     // Written only when it changes: render() runs on every pushed state, just as a new
     // frame arrives, and a rewritten label makes the browser lay the panel out again.
     const mute = panel.querySelector("#askhelp-mute");
@@ -214,7 +217,7 @@
   setInterval(() => { if (isFleet()) for (const r of state.robots) captionTile(r); }, 500);
 
   function take(robot) {
-    if (state.may_drive === false) { note("watching only: open the link with the token to drive"); return; }
+    if (state.may_drive === false) { note("watching only: open the driving link to drive"); return; }
     if (socket && socket.readyState === 1) {
       socket.send(JSON.stringify(robot === undefined ? { type: "take" } : { type: "take", robot }));
     }
@@ -415,28 +418,56 @@
   }
 
   // -- server ---------------------------------------------------------------------
+  // An action refused as stale: why, for a few seconds, over the fresh frame (viser has
+  // already drawn it; the page's state follows with its number).
+  const STALE_NOTE_MS = 4000;
+  function stale(msg) {
+    const el = panel.querySelector("#askhelp-stale");
+    el.textContent = msg.detail || "refused: the robot moved on its own since the view you acted on";
+    el.hidden = false;
+    document.body.dataset.askhelpStale = String(+msg.frame || 0);
+    clearTimeout(stale.t);
+    stale.t = setTimeout(() => { el.hidden = true; el.textContent = ""; delete document.body.dataset.askhelpStale; },
+      STALE_NOTE_MS);
+  }
+
   function connect() {
+    // The same scheme and host as the page: wss:// behind an HTTPS reverse proxy.
     const proto = window.location.protocol === "https:" ? "wss" : "ws";
-    socket = new WebSocket(`${proto}://${window.location.host}/ws` + (token ? `?token=${encodeURIComponent(token)}` : ""));
+    socket = new WebSocket(`${proto}://${window.location.host}/ws`);
+    let opened = false;
+    socket.onopen = () => { opened = true; };
     socket.onmessage = (ev) => {
       const msg = JSON.parse(ev.data);
       if (msg.type === "ignored") { note(msg.detail || "input ignored: the robot is driving"); return; }
       if (msg.type === "error") { note(msg.detail); return; }
+      if (msg.type === "stale") { stale(msg); return; }
       if (msg.type === "ack") return;
       if (msg.type === "handed_back") { note("control handed back to the robot"); return; }
-      if (msg.type === "taken") { note(`you are on robot ${+msg.robot}`); return; }
+      if (msg.type === "taken") { onRobot = +msg.robot; note(`you are on robot ${+msg.robot}`); return; }
       if (typeof msg.sent_at === "number") serverSkew = Date.now() / 1000 - msg.sent_at;
       state = msg;
+      onRobot = typeof state.driven === "number" ? state.driven : state.robot;
       window.askhelpState = state;
       render();
     };
-    socket.onclose = () => setTimeout(connect, 1000);
+    socket.onclose = () => {
+      if (!opened) refused();
+      setTimeout(connect, 1000);
+    };
+  }
+  function refused() {
+    // A handshake refused before it opened: most often a page without its right (no token).
+    fetch("/api/state").then((res) => {
+      if (res.status === 401) {
+        panel.querySelector("#askhelp-mode").textContent = "this console needs its link with a token: open the link printed where it was started";
+      }
+    }, () => {});
   }
   connect();
 
   async function call(method, path, body) {
     const headers = { "content-type": "application/json" };
-    if (token) headers["x-askhelp-token"] = token;
     const res = await fetch(path, { method, headers, body: body ? JSON.stringify(body) : undefined });
     if (!res.ok) note((await res.json().catch(() => ({}))).detail || res.statusText);
   }
@@ -466,7 +497,13 @@
       socket.send(JSON.stringify({ type: "hand_back" }));
       return;
     }
-    socket.send(JSON.stringify({ type: "action", action }));
+    // The frame this page was last shown of the robot its input goes to: the server refuses
+    // the action if that robot has moved on its own since (the page then says why).
+    const shown = (state.robots || []).find((r) => r.robot === onRobot);
+    const frame = shown ? shown.frame_seq : state.frame_seq;
+    const msg = { type: "action", action };
+    if (typeof frame === "number" && typeof onRobot === "number") { msg.frame = frame; msg.robot = onRobot; }
+    socket.send(JSON.stringify(msg));
     if (state.help_requested) answered();
   }
   // The takeover's running time, between the server's pushes.

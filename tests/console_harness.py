@@ -34,19 +34,30 @@ def free_port() -> int:
 
 
 class Console:
-    def __init__(self, proc: subprocess.Popen, port: int, viser_port: int, db: Path, token: str | None) -> None:
+    """A running console. ``http`` sends no token (what a stranger sends); ``state``,
+    ``get`` and ``post`` send the driving token when the console has one."""
+
+    def __init__(self, proc: subprocess.Popen, port: int, viser_port: int, db: Path, token: str | None,
+                 viewer_token: str | None = None) -> None:
         self.proc, self.port, self.viser_port, self.db, self.token = proc, port, viser_port, db, token
+        self.viewer_token = viewer_token
         self.url = f"http://127.0.0.1:{port}"
         self.http = httpx.Client(base_url=self.url, timeout=10)
 
-    def state(self) -> dict:
-        return self.http.get("/api/state").json()
-
-    def post(self, path: str, **kw) -> httpx.Response:
+    def _auth(self, kw: dict) -> dict:
         headers = dict(kw.pop("headers", {}))
         if self.token:
-            headers["x-askhelp-token"] = self.token
-        return self.http.post(path, headers=headers, **kw)
+            headers.setdefault("x-askhelp-token", self.token)
+        return headers
+
+    def state(self) -> dict:
+        return self.get("/api/state").json()
+
+    def get(self, path: str, **kw) -> httpx.Response:
+        return self.http.get(path, headers=self._auth(kw), **kw)
+
+    def post(self, path: str, **kw) -> httpx.Response:
+        return self.http.post(path, headers=self._auth(kw), **kw)
 
     def wait_for(self, predicate, timeout: float = 20.0, what: str = "condition") -> dict:
         deadline = time.time() + timeout
@@ -62,24 +73,28 @@ class Console:
 @contextlib.contextmanager
 def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host: str = "127.0.0.1",
             step_rate: float = 4.0, episodes: int = 3, token: str | None = None, scenario: Path | None = EXAMPLE,
-            db: Path | None = None, extra: list[str] | None = None, repo: Path = REPO) -> Iterator[Console]:
+            db: Path | None = None, extra: list[str] | None = None, repo: Path = REPO,
+            viewer_token: str | None = None, before: list[str] | None = None) -> Iterator[Console]:
     """A console process. ``scenario=None`` (with ``extra`` such as ``--resume ID`` or
     ``--protocol FILE --participant P``) leaves the session to those options. ``repo``: the
-    checkout whose code runs it (a benchmark's older version to compare with)."""
+    checkout whose code runs it (a benchmark's older version to compare with); ``before``:
+    the command's global options (``--log-level debug``)."""
     port, vport = free_port(), free_port()
     db = db or tmp_path / f"console-{port}.db"
-    cmd = [sys.executable, "-m", "app.cli", "console", "--host", host, "--port", str(port), "--viser-port", str(vport),
+    cmd = [sys.executable, "-m", "app.cli", *(before or []), "console", "--host", host, "--port", str(port), "--viser-port", str(vport),
            "--db", str(db), "--step-rate", str(step_rate)]
     if scenario is not None:
         cmd += ["--scenario", str(scenario), "--agent", agent, "--gate", gate or "always", "--episodes", str(episodes)]
     if token:
         cmd += ["--token", token]
+    if viewer_token:
+        cmd += ["--viewer-token", viewer_token]
     cmd += extra or []
     out = tmp_path / f"console-{port}.out"  # not .log: the console itself logs to <db>.log
     log = open(out, "w")
     env = None if repo == REPO else {**os.environ, "PYTHONPATH": str(repo)}
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=repo, env=env)
-    c = Console(proc, port, vport, db, token)
+    c = Console(proc, port, vport, db, token, viewer_token)
     try:
         wait_until_up(proc, c.http, out)
         yield c
@@ -122,7 +137,11 @@ def browser() -> Iterator[object]:
 
 
 def open_console_page(b, c: Console, query: str = ""):
+    """The console's page; on a console with a token, opened with the driving link (the
+    first visit trades it for the session cookie)."""
     page = b.new_page(viewport={"width": 1280, "height": 800})
+    if c.token and not query:
+        query = f"?token={c.token}"
     page.goto(c.url + "/" + query)
     page.wait_for_selector('img[src^="blob:"]', timeout=30000)
     page.wait_for_function("window.askhelpState !== undefined", timeout=30000)

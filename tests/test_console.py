@@ -142,7 +142,7 @@ def test_token_required_off_loopback(tmp_path):
         for path in ("/api/session/start", "/api/action", "/api/session/pause", "/api/session/skip"):
             r = c.http.post(path, json={"action": "move_forward"})
             assert r.status_code == 401, (path, r.status_code)
-        assert c.http.get("/api/state").status_code == 200  # watching needs no token
+        assert c.http.get("/api/state").status_code == 401  # off loopback, even watching needs a token
         assert c.post("/api/session/start").status_code == 200
         c.wait_for(lambda s: s.get("help_requested"), what="help request")
         assert c.http.post("/api/action", json={"action": "turn_left"}).status_code == 401

@@ -447,7 +447,7 @@ def test_a_format_3_recording_reads_as_robot_1_without_waits_and_migrates(tmp_pa
     assert [r["robot"] for r in rw.fleet_sessions("t")] == [2] and rw.fleet_sessions("s")[0]["robot"] == 1
     assert rw.episodes("s")[0]["total_wait_s"] == 0.5
     rw.close()
-    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 4
+    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 5
 
 
 def test_resume_continues_every_unfinished_robot_of_the_fleet(store):

@@ -39,11 +39,14 @@ class HandBackReceipt(BaseModel):
 
 
 class Health(BaseModel):
+    """Whether the console is up; to a request without a token (where one is needed),
+    nothing else: the session's id and state are session data."""
+
     status: str
-    session: str = Field(description="the session of the robot the operator's page shows")
-    session_status: str = Field(description="idle, running, paused, finished or stopped: the console's, over "
-                                            "every robot")
-    robots: int = Field(description="robots the console serves (each its own session)")
+    session: str | None = Field(None, description="the session of the robot the operator's page shows")
+    session_status: str | None = Field(None, description="idle, running, paused, finished or stopped: the "
+                                                         "console's, over every robot")
+    robots: int | None = Field(None, description="robots the console serves (each its own session)")
 
 
 class RobotTile(BaseModel):
@@ -138,10 +141,12 @@ class JPEGResponse(Response):
 
 _ERROR_TEXT = {
     400: "the request body could not be read",
-    401: "driving needs the token printed when the console started",
-    403: "the request came from a page of another origin",
+    401: "needs a token: the viewer token to watch, the driving token to drive",
+    403: "the request came from a page of another origin, or its token may only watch",
     404: "no such resource",
     409: "the session is not in a state that allows this",
+    413: "the request body is larger than the console takes",
+    429: "too many inputs too fast: wait and send again",
 }
 
 

@@ -2,7 +2,8 @@
 progress on a top-down map, end it, browse and replay recorded episodes, export CSVs.
 
 Coordinators may see the map; operators may not, so none of this is on the operator's
-page. Every route needs the driving token when the server is bound off loopback.
+page. Where tokens are needed (app/console/auth.py), every route needs one: the viewer
+token to watch and read, the driving token to start or end a session.
 """
 
 from __future__ import annotations
@@ -16,10 +17,11 @@ from typing import Any
 import cv2
 from fastapi import APIRouter, Depends, HTTPException, Query
 from fastapi import Path as PathParam
-from fastapi.responses import FileResponse, HTMLResponse
+from fastapi.responses import HTMLResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from app import metrics
+from app.console.access import Access
 from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
 from app.console.context import ConsoleContext
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
@@ -27,13 +29,11 @@ from app.console.session import Fleet
 from app.console.session_state import SessionNotRunning
 from app.console.store import episodes_csv, requests_csv, steps_csv
 from app.console.topdown import draw_map
-from app.resources import static_dir
 from app.scenarios.bundled import scenarios_root
 from app.studies.protocol import StudyError, load_protocol
 from app.studies.report import ReportError, StudyNotRecorded, build_report, protocol_for
 
 STUDIES = scenarios_root() / "studies"
-STATIC = static_dir()
 _ID = r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$"
 """Ids, names and participants: no path separators, and never ``.`` or ``..``."""
 REPLAY_CACHE = 4
@@ -56,12 +56,13 @@ def protocol_files(folder: Path = STUDIES) -> dict[str, Path]:
     return {p.stem: p for p in sorted(folder.glob("*.yaml"))} if folder.is_dir() else {}
 
 
-def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
-                              make_session: Callable[[Path, str], Fleet],
-                              studies: Path = STUDIES, needs_token: bool = False) -> APIRouter:
-    """``needs_token``: whether ``require_driver`` asks for the token (for the document)."""
-    r = APIRouter(dependencies=[Depends(require_driver)], tags=["coordinator"],
-                  responses=ERRORS(401) if needs_token else {})
+def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session: Callable[[Path, str], Fleet],
+                              studies: Path = STUDIES) -> APIRouter:
+    """Every route reads (``access.read``); starting and ending a session drive too. The
+    coordinator's page itself is app/console/page.py's."""
+    r = APIRouter(dependencies=[Depends(access.read)], tags=["coordinator"], responses=access.read_responses)
+    drive = [Depends(access.drive)]
+    guarded = access.drive_responses
     replays: OrderedDict[tuple[str, int, int | None], tuple[Replay, FrameRenderer]] = OrderedDict()
     lock = threading.Lock()
     report_lock = threading.Lock()
@@ -82,10 +83,6 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
             replays[key] = (rep, FrameRenderer(rep))
             return replays[key]
 
-    @r.get("/coordinator", include_in_schema=False)
-    def page() -> FileResponse:
-        return FileResponse(STATIC / "coordinator.html")
-
     @r.get("/api/coordinator/protocols", response_model=list[dict[str, Any]])
     def protocols() -> list[dict]:
         out = []
@@ -101,8 +98,9 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
                 out.append({"name": name, "error": str(exc)})
         return out
 
-    @r.post("/api/coordinator/session", **STATE,
-            responses=ERRORS(400, 403, 404, 409, e404="no such protocol", e409="a session is still running"))
+    @r.post("/api/coordinator/session", **STATE, dependencies=drive,
+            responses={**guarded, **ERRORS(400, 404, 409, 413, e404="no such protocol",
+                                           e409="a session is still running")})
     def start_session(body: StartBody) -> dict:
         path = protocol_files(studies).get(body.protocol)
         if path is None:
@@ -118,7 +116,7 @@ def create_coordinator_router(ctx: ConsoleContext, require_driver: Callable,
         ctx.desk.replace_fleet(fleet.robots, fleet.queue_order)
         return ctx.desk.state()
 
-    @r.post("/api/coordinator/end", **STATE, responses=ERRORS(403))
+    @r.post("/api/coordinator/end", **STATE, dependencies=drive, responses=guarded)
     def end_session() -> dict:
         ctx.desk.stop()
         return ctx.desk.state()

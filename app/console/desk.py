@@ -317,14 +317,19 @@ class OperatorDesk:
         for robot in robots:
             robot.attend(robot is driven, large=robot is shown)
 
-    def submit_action(self, action: Action | str | int) -> ActionTicket:
+    def submit_action(self, action: Action | str | int, frame: int | None = None,
+                      robot: int | None = None) -> ActionTicket:
         """The operator's action, for the robot they drive. Refused (NotInHelpMode) while
-        it does not ask; the robot refuses it too if it stopped asking meanwhile."""
-        act = Action.parse(action)
-        robot = self.helped()
-        if robot is None:
+        it does not ask; the robot refuses it too if it stopped asking meanwhile, and
+        (StaleInput) if it names the frame it acted on (``frame``, of robot ``robot``)
+        and that frame is older than the robot's last move of its own, or another
+        robot's: after the desk moved the operator, a key meant for one robot must not
+        move another they have not looked at."""
+        act = action if isinstance(action, Action) else Action.parse(action)
+        helped = self.helped()
+        if helped is None:
             raise NotInHelpMode(self._why_not_helping())
-        return robot.submit_action(act)
+        return helped.submit_action(act, seen_frame=frame, seen_robot=robot)
 
     def _why_not_helping(self) -> str:
         queue = self.waiting()

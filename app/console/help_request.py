@@ -25,6 +25,24 @@ class NotInHelpMode(RuntimeError):
     """An operator action arrived while the robot, not the operator, is driving."""
 
 
+class StaleInput(RuntimeError):
+    """An operator action acted on a view the robot has since left on its own.
+
+    Each action from the page names the frame the operator saw. If the robot has moved
+    by itself since that frame (an autonomous step, or the next episode's start: the
+    takeover began while the page still showed an older view, or the robot was handed
+    back and drove on), the action was meant for a place the robot is no longer at,
+    and is refused; the operator is shown why and the fresh frame. The operator's own
+    steps never make a frame stale: quick presses and held keys act on the view their
+    previous press led to."""
+
+    def __init__(self, detail: str, frame: int, robot: int) -> None:
+        super().__init__(detail)
+        self.frame = frame
+        """The robot's frame now: the one the operator should look at."""
+        self.robot = robot
+
+
 @dataclass
 class ActionTicket:
     """An operator action on its way to the robot. ``done`` is set once the step it
@@ -62,6 +80,9 @@ class HelpRecord:
     """From the moment the operator was on the asking robot to the request's end (0 if never)."""
     certainty: float | None
     """The gate's certainty c_t when it asked (gates that have one: the learned gate), else None."""
+    stale_inputs: int = 0
+    """The operator's actions refused while it was open because they acted on a view the
+    robot had left on its own (:class:`StaleInput`)."""
 
 
 class HelpRequest:
@@ -93,6 +114,8 @@ class HelpRequest:
         while the request is closed or the robot is not waiting."""
         self.queued_at_unix: float | None = None
         self.certainty: float | None = None
+        self.stale_inputs = 0
+        """Actions refused as stale while the request is open."""
         self._step = 0
         self._opened_at = 0.0
         self._wait = 0.0
@@ -118,6 +141,7 @@ class HelpRequest:
         self.since, self._unanswered = now, True
         self._step, self._opened_at, self.certainty = step, time.time(), certainty
         self._wait, self._served_at, self._response, self._helper_steps = 0.0, None, None, 0
+        self.stale_inputs = 0
         self._retime(now)
         return True
 
@@ -155,7 +179,8 @@ class HelpRequest:
         self.since = None
         self._retime(now)
         rec = HelpRecord(self._step, self._opened_at, self._wait, self._response, self._helper_steps,
-                         now - self._served_at if self._served_at is not None else 0.0, self.certainty)
+                         now - self._served_at if self._served_at is not None else 0.0, self.certainty,
+                         self.stale_inputs)
         self._unanswered, self.certainty = False, None
         return rec
 

@@ -37,7 +37,7 @@ from app.agents import build_agent
 from app.console.camera import DisplayCamera
 from app.console.episode_stream import EpisodeStream
 from app.console.frame import FrameSettings
-from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpRequest, NotInHelpMode
+from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpRequest, NotInHelpMode, StaleInput
 from app.console.listeners import Listener, Listeners
 from app.console.session_state import SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
@@ -61,6 +61,9 @@ _RENDER_AHEAD_AFTER_S = 0.05
 renders, so an input that follows the frame at once would otherwise wait for a
 speculative render before its own."""
 NO_TAKEOVER = "no takeover to hand back: the robot is driving"
+STALE_VIEW = ("refused: the robot moved on its own since the view you acted on (frame {seen}; it moved at frame "
+              "{moved}): look at the new view, then press again")
+OTHER_ROBOT = "refused: you are on robot {robot} now, not robot {seen}: look at its view, then press again"
 
 
 @dataclass
@@ -122,6 +125,10 @@ class Robot:
         self._aids = self._stream.first.aids
         """The aids of the episode being played (or, before the start, of the first)."""
         self._published_at = 0.0
+        self._own_move_frame = 0
+        """The first frame that showed the robot where it went by itself (its last
+        autonomous step, or the start of its episode): an action acting on an older
+        frame is stale (:class:`StaleInput`)."""
         self._listeners = Listeners(f"session {self.session_id}")
         self._thread: threading.Thread | None = None
         self.interrupted: list[tuple[int, int]] = []
@@ -221,13 +228,24 @@ class Robot:
             self.settings = replace(self.settings, step_rate_hz=hz)
             self._cv.notify_all()
 
-    def submit_action(self, action: Action | str | int) -> ActionTicket:
-        """The helper's input. Refused unless help is being requested right now. A newer
-        input replaces one not yet taken (which is settled as dropped)."""
-        act = Action.parse(action)
+    def submit_action(self, action: Action | str | int, seen_frame: int | None = None,
+                      seen_robot: int | None = None) -> ActionTicket:
+        """The helper's input. Refused (NotInHelpMode) unless help is being requested
+        right now, and (StaleInput, counted on the open request) when it names the frame
+        it acted on (``seen_frame``, of robot ``seen_robot``) and the robot has moved on
+        its own since, or the frame is another robot's. A newer input replaces one not
+        yet taken (which is settled as dropped)."""
+        act = action if isinstance(action, Action) else Action.parse(action)
         with self._cv:
             if self._life.state is not SessionState.RUNNING or self._run is None or not self._help.open:
                 raise NotInHelpMode(NOT_ASKING)
+            if seen_robot is not None and seen_robot != self.number:
+                self._help.stale_inputs += 1
+                raise StaleInput(OTHER_ROBOT.format(robot=self.number, seen=seen_robot), self.camera.seq, self.number)
+            if seen_frame is not None and seen_frame < self._own_move_frame:
+                self._help.stale_inputs += 1
+                raise StaleInput(STALE_VIEW.format(seen=seen_frame, moved=self._own_move_frame), self.camera.seq,
+                                 self.number)
             ticket = self._help.offer(act)
             self._cv.notify_all()
             return ticket
@@ -392,11 +410,16 @@ class Robot:
         """What the bearing dial draws, if the episode's aids show it."""
         return (float(pointgoal[0]), float(pointgoal[1])) if self._aids.bearing else None
 
-    def _publish(self, help_requested: bool) -> None:
+    def _publish(self, help_requested: bool, moved_itself: bool = False) -> None:
+        """Show the robot's view in the mode's border; ``moved_itself``: the view is where
+        the robot went by itself (an autonomous step, an episode's start), so every frame
+        before it is stale for the operator's input."""
         run = self._run
         assert run is not None
         self.camera.show("help" if help_requested else "autonomous",
                          self._bearing(run.observation["pointgoal_with_gps_compass"]))
+        if moved_itself:
+            self._own_move_frame = self.camera.seq
         self._listeners.notify()
         self._published_at = time.monotonic()
 
@@ -477,7 +500,7 @@ class Robot:
         if not self._advance():
             self._listeners.notify()
             return
-        self._publish(False)
+        self._publish(False, moved_itself=True)
         next_tick = time.monotonic()
         while True:
             with self._cv:
@@ -494,7 +517,7 @@ class Robot:
                 if not self._advance():
                     self._listeners.notify()
                     return
-                self._publish(False)
+                self._publish(False, moved_itself=True)
             run = self._run
             if run.decide().help_requested:
                 ticket, response, wait = self._wait_for_help(run)
@@ -572,7 +595,7 @@ class Robot:
         run = self._run
         assert run is not None
         if not run.done:
-            self._publish(help_shown)
+            self._publish(help_shown, moved_itself=not help_shown)
             asking = run.decide().help_requested
             with self._cv:
                 if asking:
@@ -586,4 +609,4 @@ class Robot:
             self._close_help()
             self._finish_episode("finished")
         self._advance()
-        self._publish(False)
+        self._publish(False, moved_itself=True)

@@ -1,10 +1,16 @@
-"""``askhelp console``: one process with the viser UI, the operator desk with its robot, and the FastAPI app."""
+"""``askhelp console``: one process with the viser UI, the operator desk with its robot, and the FastAPI app.
+
+Only the FastAPI app listens where ``--host`` says; viser listens on 127.0.0.1 and is
+reached through the app's ``/viser``. The tokens are shown once, on the terminal, and
+never logged: the log lines (on the terminal and in ``<db>.log``, which is copied and
+archived with the recording) show them as ``…``.
+"""
 
 from __future__ import annotations
 
 import logging
-import secrets
 import socket
+import sys
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -12,8 +18,10 @@ from pathlib import Path
 import uvicorn
 
 from app.console.api import create_app
+from app.console.auth import MASK, KeepOutOfLogs, Secrets
 from app.console.context import ConsoleContext
 from app.console.desk import OperatorDesk
+from app.console.limits import WS_MAX_BYTES
 from app.console.session import Fleet, new_fleet
 from app.console.settings import ConsoleOptions
 from app.console.store import SessionStore
@@ -22,17 +30,12 @@ from app.console.web_guard import OriginPolicy, default_hosts
 from app.net import is_loopback
 
 log = logging.getLogger(__name__)
-WS_MAX_BYTES = 64 * 1024
-"""Largest WebSocket frame uvicorn takes (its default is 16 MiB); operator messages are
-a few dozen bytes, and anything past ``MAX_WS_MESSAGE`` is refused anyway."""
 
 
 def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, ConsoleContext]:
     """The console: the robots the options ask for (one by default), each playing its
     session, at the operator's desk, and the viser page that shows them."""
-    token = opts.token
-    if token is None and not is_loopback(opts.host):
-        token = secrets.token_urlsafe(16)
+    keys = Secrets.for_console(opts.token, opts.viewer_token, is_loopback(opts.host))
     store = SessionStore(opts.db)
     try:
         fleet = new_fleet(opts, store)
@@ -40,11 +43,29 @@ def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, Consol
     except Exception:
         store.close()
         raise
-    ui = ConsoleUI(opts.host, opts.viser_port)
+    try:
+        ui = ConsoleUI(opts.viser_port)
+    except Exception:
+        desk.close()
+        store.close()
+        raise
+    keep_out_of_logs(keys.words() + (ui.secret,))
     ui.attach(desk)
-    ctx = ConsoleContext(desk, store, ui.port, token, hosts=tuple(default_hosts(opts.host, opts.allow_host)),
+    ctx = ConsoleContext(desk, store, ui.port, keys, ui.secret, hosts=tuple(default_hosts(opts.host, opts.allow_host)),
                          origins=OriginPolicy(opts.allow_origin))
     return desk, ui, ctx
+
+
+def keep_out_of_logs(words: tuple[str, ...]) -> None:
+    """Every handler of the process's logging (the terminal's and ``<db>.log``) masks these
+    secrets (the tokens, the cookies made of them, viser's), whoever logs them."""
+    for handler in logging.getLogger().handlers:
+        handler.addFilter(KeepOutOfLogs(words))
+
+
+def show_on_terminal(line: str) -> None:
+    """A line for the operator's eyes only: written to the terminal, not logged."""
+    print(line, file=sys.stdout, flush=True)
 
 
 def study_session_factory(opts: ConsoleOptions, store: SessionStore) -> Callable[[Path, str], Fleet]:
@@ -64,9 +85,14 @@ def serve(opts: ConsoleOptions) -> None:
     robot = robots[0]
     app = create_app(ctx, study_session_factory(opts, ctx.store), opts.studies)
     shown = opts.host if opts.host not in ("0.0.0.0", "::") else socket.gethostname()
-    url = f"http://{shown}:{opts.port}/" + (f"?token={ctx.token}" if ctx.token else "")
-    # The start-up lines are INFO records: on stdout at the default level, and in the log file.
-    log.info("askhelp console: open %s", url)
+    url = f"http://{shown}:{opts.port}/"
+    keys = ctx.secrets
+    # The start-up lines are INFO records: on stdout at the default level, and in the log
+    # file, with the token masked; the links with the tokens go to the terminal alone.
+    log.info("askhelp console: open %s", url + (f"?token={MASK}" if keys.needed else ""))
+    if keys.needed:
+        show_on_terminal(f"  driving link (read and drive; shown here only, never logged): {url}?token={keys.drive}")
+        show_on_terminal(f"  viewer link (watch and read only): {url}?token={keys.view}")
     st = robot.state()
     what = f"participant {robot.participant}, protocol {robot.protocol}, " if robot.protocol else ""
     log.info("  %sagent %s, gate %s, %d episode(s), session %s, recording to %s", what, st["agent"], st["gate"],
@@ -78,10 +104,7 @@ def serve(opts: ConsoleOptions) -> None:
         if r.interrupted:
             log.info("  resumed: interrupted attempt(s) %s of session %s marked; their episodes are played again",
                      r.interrupted, r.session_id)
-    if ctx.token:
-        log.info("  driving token: %s (pages without it can watch but not drive)", ctx.token)
-    log.info("  coordinator view: http://%s:%d/coordinator%s", shown, opts.port,
-             f"?token={ctx.token}" if ctx.token else "")
+    log.info("  coordinator view: %scoordinator%s", url, f" (with either link's ?token={MASK})" if keys.needed else "")
     try:
         # log_config=None: uvicorn's own records (a failing request's traceback among them)
         # go through askhelp's handlers, so they reach the console's log file too.

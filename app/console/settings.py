@@ -51,9 +51,11 @@ class ConsoleOptions:
     gate: str | None = setting(None, "default: the shipped default pair's gate (see README)")
     takeover: str | None = setting(None, "per-step, or sustained[:min=N]: how long help lasts once asked "
                                          "(default: the default gate's)")
-    host: str = setting("127.0.0.1", "bind address of both servers; non-loopback needs a token to drive")
-    port: int = setting(8000, "FastAPI port (open this one)")
-    viser_port: int = setting(8080, "viser port")
+    host: str = setting("127.0.0.1", "bind address of the console (off loopback, reading needs the viewer or the "
+                                      "driving token, driving the driving token)")
+    port: int = setting(8000, "the console's port (open this one; the page reaches viser through it)")
+    viser_port: int = setting(0, "viser's own port, on 127.0.0.1 whatever --host says, behind the console "
+                                 "(0: any free port)", min=0, max=65535)
     db: Path = setting(Path("runs/console.db"), "SQLite recording")
     episodes: int | None = setting(None, "how many episodes (default: all in the scenario)", min=1)
     seed: int = setting(0, "same seed, same episodes and same randomness")
@@ -66,6 +68,8 @@ class ConsoleOptions:
                                       "first) or uncertain (the lowest gate certainty c_t first); default oldest, "
                                       "or the protocol's queue:")
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
+    viewer_token: str | None = setting(None, "viewer token: watch and read, never drive (generated beside the "
+                                             "driving token)")
     resume: str | None = setting(None, "continue a recorded session, with every unfinished robot of its fleet: its "
                                        "id, or 'latest' (the newest unfinished)")
     protocol: Path | None = setting(None, "a study protocol (scenarios/studies/*.yaml)")

@@ -10,7 +10,7 @@ The per-episode CSV has the headless runner's columns plus the session, its flee
 robot, participant, condition, block, attempt, timestamps, the operator's response times
 to help requests, the robot's waits for the operator and the operator aids the episode
 was played with; the per-step CSV has every recorded step, and the per-request CSV every
-help request (its wait, response and takeover). Timestamps are stored as epoch seconds and exported as ISO 8601
+help request (its wait, response, takeover and the operator's inputs refused as stale). Timestamps are stored as epoch seconds and exported as ISO 8601
 UTC (``2026-12-13T08:25:54.123456+00:00``), which every spreadsheet and
 ``datetime.fromisoformat`` reads without a guess at the time zone; the epoch seconds
 follow as ``*_unix`` columns at the end of the row.
@@ -41,14 +41,16 @@ from app.studies.aids import AID_COLUMNS, OperatorAids
 
 log = logging.getLogger(__name__)
 
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 """3 added ``episodes.operator_aids``; 4 added the fleet: ``sessions.fleet`` and
 ``sessions.robot`` (which robot of which fleet played the session), ``steps.wait_s``
-and the ``help_requests`` table (each request's wait, response and takeover). An older
-file is migrated when a console opens it for writing (the columns and the table are
-added; the rows already recorded are one robot's, robot 1, with no waits measured) and
-read as it is by export and replay, so recordings from before stay usable."""
-READABLE_VERSIONS = (2, 3, 4)
+and the ``help_requests`` table (each request's wait, response and takeover); 5 added
+``help_requests.stale_inputs`` (the operator's actions refused because they acted on a
+view the robot had left on its own). An older file is migrated when a console opens it
+for writing (the columns and the table are added; the rows already recorded are one
+robot's, robot 1, with no waits measured and no stale inputs counted) and read as it is
+by export and replay, so recordings from before stay usable."""
+READABLE_VERSIONS = (2, 3, 4, 5)
 TABLES = frozenset({"sessions", "episodes", "steps"})
 
 SCHEMA = """
@@ -75,6 +77,7 @@ CREATE TABLE IF NOT EXISTS help_requests (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL, request INTEGER NOT NULL,
     step INTEGER NOT NULL, opened_at REAL NOT NULL, wait_s REAL NOT NULL, response_s REAL,
     takeover_steps INTEGER NOT NULL, takeover_s REAL NOT NULL, certainty REAL,
+    stale_inputs INTEGER NOT NULL DEFAULT 0,
     PRIMARY KEY (session_id, episode_index, attempt, request)
 );
 """
@@ -83,9 +86,10 @@ MIGRATIONS = (
     (4, "sessions", "fleet", "TEXT NOT NULL DEFAULT ''"),
     (4, "sessions", "robot", "INTEGER NOT NULL DEFAULT 1"),
     (4, "steps", "wait_s", "REAL"),
+    (5, "help_requests", "stale_inputs", "INTEGER NOT NULL DEFAULT 0"),
 )
 """(format, table, column, type): the columns each format added; ``help_requests`` is
-made by :data:`SCHEMA` itself."""
+made by :data:`SCHEMA` itself (with every column) where it is missing."""
 
 ENDED = ("finished", "skipped", "interrupted")
 """Attempt statuses that get a CSV row; a ``running`` attempt is still being played."""
@@ -101,7 +105,7 @@ STEP_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "cond
 
 REQUEST_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
                    "attempt", "episode_id", "request", "step", "opened_at", "wait_s", "response_s", "takeover_steps",
-                   "takeover_s", "certainty", "opened_at_unix"]
+                   "takeover_s", "certainty", "stale_inputs", "opened_at_unix"]
 """One row per help request (``askhelp export --requests``)."""
 
 _TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",
@@ -152,11 +156,12 @@ class SessionStore:
     def _migrate(self, version: int) -> None:
         """Add the columns formats after ``version`` brought (each only if it is missing)."""
         for since, table, column, kind in MIGRATIONS:
-            if since > version and column not in {r[1] for r in self._db.execute(f"PRAGMA table_info({table})")}:
+            present = {r[1] for r in self._db.execute(f"PRAGMA table_info({table})")}
+            if since > version and present and column not in present:  # a missing table: SCHEMA makes it whole
                 self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
-        log.info("%s: recording format %d migrated to %d (%s)", self.path, version, SCHEMA_VERSION,
-                 "operator aids per episode; robots, fleets and help requests" if version < 3
-                 else "robots, fleets and help requests")
+        added = ["operator aids per episode"] * (version < 3) + ["robots, fleets and help requests"] * (version < 4) \
+            + ["stale inputs per help request"]
+        log.info("%s: recording format %d migrated to %d (%s)", self.path, version, SCHEMA_VERSION, "; ".join(added))
 
     @property
     def _has_aids(self) -> bool:
@@ -165,6 +170,10 @@ class SessionStore:
     @property
     def _has_fleet(self) -> bool:
         return self._version >= 4
+
+    @property
+    def _has_stale_inputs(self) -> bool:
+        return self._version >= 5
 
     @classmethod
     def open_readonly(cls, path: str | Path) -> SessionStore:
@@ -314,9 +323,11 @@ class SessionStore:
 
     def record_request(self, session_id: str, index: int, attempt: int, request: int, rec: HelpRecord) -> None:
         """Help request number ``request`` (from 1) of an attempt, once it closed."""
-        self._write("INSERT OR REPLACE INTO help_requests VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        self._write("INSERT OR REPLACE INTO help_requests (session_id, episode_index, attempt, request, step, "
+                    "opened_at, wait_s, response_s, takeover_steps, takeover_s, certainty, stale_inputs) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (session_id, index, attempt, request, rec.step, rec.opened_at, rec.wait_s, rec.response_s,
-                     rec.helper_steps, rec.takeover_s, rec.certainty))
+                     rec.helper_steps, rec.takeover_s, rec.certainty, rec.stale_inputs))
 
     def _responses(self, session_id: str, index: int, attempt: int) -> list[float]:
         return [r[0] for r in self._read("SELECT response_s FROM steps WHERE session_id = ? AND episode_index = ? "
@@ -438,7 +449,8 @@ class SessionStore:
             return []
         q = (f"SELECT h.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
              "h.episode_index, h.attempt, e.episode_id, h.request, h.step, h.opened_at, h.wait_s, h.response_s, "
-             "h.takeover_steps, h.takeover_s, h.certainty FROM help_requests h "
+             f"h.takeover_steps, h.takeover_s, h.certainty, {'h.stale_inputs' if self._has_stale_inputs else 'NULL'} "
+             "FROM help_requests h "
              "JOIN episodes e ON e.session_id = h.session_id AND e.episode_index = h.episode_index "
              "AND e.attempt = h.attempt JOIN sessions s ON s.session_id = h.session_id WHERE 1 = 1")
         args: list = []

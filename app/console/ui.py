@@ -4,12 +4,19 @@ viser shows what the operator needs to see (the frame with its red or blue borde
 the HUD, the key map) as images and text in its side panel, never on its 3D canvas:
 the page's script moves the images where the operator looks (the large view, and in a
 fleet a tile per robot beside it). Everything that changes the session (start, pause,
-skip, taking a robot, the operator's actions) goes through the FastAPI routes instead,
-where the driving token is checked: viser itself has no authentication.
+skip, taking a robot, the operator's actions) goes through the FastAPI routes instead.
+
+viser itself checks no ``Host``, ``Origin`` or token, so no page ever reaches it
+directly: its server listens on 127.0.0.1 only, whatever address the console is bound
+to, and lets in only connections that show the secret the console's own ``/viser``
+proxy sends (:mod:`app.console.viser_proxy`, where the web rules are checked). Any
+other connection, a page of another origin on this machine included, is closed before
+viser sends it anything.
 """
 
 from __future__ import annotations
 
+import secrets
 import threading
 
 import numpy as np
@@ -59,9 +66,19 @@ def _fleet_lines(state: dict) -> list[str]:
     return [on, waits, ""]
 
 
+VISER_HOST = "127.0.0.1"
+PROXY_HEADER = "x-askhelp-viser"
+"""The header in which the console's proxy shows the viser server its secret."""
+
+
 class ConsoleUI:
-    def __init__(self, host: str, port: int) -> None:
-        self.server = viser.ViserServer(host=host, port=port, label="askhelp console", verbose=False)
+    """The viser page's content, on a viser server only the console's proxy can reach.
+    ``port`` 0: any free port."""
+
+    def __init__(self, port: int = 0, secret: str | None = None) -> None:
+        self.secret = secret or secrets.token_urlsafe(32)
+        self.server = viser.ViserServer(host=VISER_HOST, port=port, label="askhelp console", verbose=False)
+        self._admit_only_the_proxy()
         self.server.gui.configure_theme(control_width="large", dark_mode=False, show_logo=False)
         blank = np.zeros((SimConfig.display_height, SimConfig.display_width, 3), np.uint8)
         self.image = self.server.gui.add_image(blank, format="jpeg", jpeg_quality=85, label=None)
@@ -81,6 +98,26 @@ class ConsoleUI:
     @property
     def port(self) -> int:
         return self.server.get_port()
+
+    def _admit_only_the_proxy(self) -> None:
+        """Close every viser connection that does not show the proxy's secret, before its
+        first message. viser runs its connect callbacks before it starts sending (the
+        backlog of frames and the HUD included), and keeps the connection, with the
+        handshake's headers, where this callback can read them; registered before any
+        content exists, so a connection that slipped in earlier would have been sent
+        nothing anyway."""
+        infra = self.server._websock_server
+        expected = self.secret.encode()
+
+        @infra.on_client_connect
+        async def admit(conn: viser.infra.WebsockClientConnection) -> None:
+            connection = infra._live_connections.get(conn.client_id)
+            if connection is None:
+                return
+            request = connection.request
+            given = request.headers.get(PROXY_HEADER, "") if request is not None else ""
+            if not secrets.compare_digest(given.encode("utf-8", "replace"), expected):
+                await connection.close(1008, "only the console's own proxy may connect")
 
     def attach(self, desk: OperatorDesk) -> None:
         """Show the desk's robot from now on, whichever robot that is."""

@@ -1,0 +1,186 @@
+"""The operator's REST routes: the session's controls, the operator's input, the state
+and the per-episode data.
+
+Each route names its right once (``Access.read`` or ``Access.drive``); the desk
+(app/console/desk.py) routes the operator's input and the robot plays the session.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Any, Literal
+
+from fastapi import APIRouter, Depends, HTTPException, Request
+from pydantic import BaseModel, ConfigDict, Field
+
+from app.console.access import Access
+from app.console.api_models import (
+    ERRORS,
+    STATE,
+    ActionReceipt,
+    CSVResponse,
+    HandBackReceipt,
+    Health,
+    TakeBody,
+    csv_response,
+)
+from app.console.auth import Right
+from app.console.context import ConsoleContext
+from app.console.desk import NobodyWaiting, NoSuchRobot
+from app.console.help_request import ActionTicket, NotInHelpMode, StaleInput
+from app.console.limits import MAX_WAIT_S, Paces
+from app.console.session_state import SessionNotRunning
+from app.console.settings import STEP_RATE
+from app.console.store import episodes_csv
+from app.console.ws_messages import Frame, RobotNumber
+from app.sim.config import Action
+
+ACTION_WAIT_S = 5.0
+
+
+class ActionBody(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    action: Literal["move_forward", "turn_left", "turn_right", "stop"] = Field(
+        description="one discrete action, as in the paper")
+    frame: Frame | None = Field(None, description="the number (frame_seq) of the frame the operator acted on; "
+                                                  "refused (409) if the robot has moved on its own since")
+    robot: RobotNumber | None = Field(None, description="the robot that frame is of (default: the one driven)")
+
+
+class StepRateBody(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)  # no true-as-1.0
+    hz: float = Field(ge=STEP_RATE.min_hz, le=STEP_RATE.max_hz, allow_inf_nan=False,
+                      description="autonomous steps per second")
+
+
+def receipt(ticket: ActionTicket) -> ActionReceipt:
+    name = ticket.action.name.lower()
+    if ticket.status == "recorded":
+        return ActionReceipt(accepted=name, recorded=True, step=ticket.step)
+    detail = "dropped: the session paused, skipped or got a newer input first" if ticket.status == "dropped" \
+        else "taken but not yet recorded"
+    return ActionReceipt(accepted=name, recorded=False, detail=detail)
+
+
+async def paced(paces: Paces, request: Request) -> None:
+    """Wait for this client's turn (app.console.limits); 429 when the wait would be too long."""
+    pace = paces.of(request.client.host if request.client else "")
+    delay = pace.delay()
+    if delay > MAX_WAIT_S:
+        pace.give_back()
+        raise HTTPException(status_code=429, detail="slow down: more inputs than a person can press")
+    if delay > 0:
+        await asyncio.sleep(delay)
+
+
+def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
+    r = APIRouter()
+    read = {"dependencies": [Depends(access.read)], "responses": access.read_responses}
+    drive = {"dependencies": [Depends(access.drive)]}
+    guarded = access.drive_responses
+    paces = Paces()
+    inputs = {**ERRORS(413, 429, e429="more inputs than a person can press: wait and send again")}
+
+    @r.get("/api/health", response_model=Health, response_model_exclude_none=True)
+    def health(request: Request) -> dict:
+        """Up or not, for anyone the ``Host`` rule lets in; the session's id and state only
+        with a token where one is needed."""
+        if access.right_of_request(request) < Right.VIEW:
+            return {"status": "ok"}
+        desk = ctx.desk
+        return {"status": "ok", "session": desk.shown().session_id, "session_status": desk.status.value,
+                "robots": len(desk.robots)}
+
+    @r.get("/api/state", **STATE, **read)
+    def state() -> dict:
+        return ctx.desk.state()
+
+    @r.post("/api/session/start", **STATE, **drive,
+            responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
+    def start() -> dict:
+        """Starts every robot of the console (a fleet of one: its session)."""
+        try:
+            ctx.desk.start()
+        except SessionNotRunning as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        return ctx.desk.state()
+
+    @r.post("/api/session/pause", **STATE, responses=guarded, **drive)
+    def pause() -> dict:
+        ctx.desk.pause()
+        return ctx.desk.state()
+
+    @r.post("/api/session/resume", **STATE, responses=guarded, **drive)
+    def resume() -> dict:
+        ctx.desk.resume()
+        return ctx.desk.state()
+
+    @r.post("/api/session/skip", **STATE, responses=guarded, **drive)
+    def skip() -> dict:
+        """Ends the episode of the robot the page shows (the others go on)."""
+        ctx.desk.skip()
+        return ctx.desk.state()
+
+    @r.post("/api/session/stop", **STATE, responses=guarded, **drive)
+    def stop() -> dict:
+        ctx.desk.stop()
+        return ctx.desk.state()
+
+    @r.put("/api/session/step-rate", **STATE, responses={**guarded, **ERRORS(400, 413)}, **drive)
+    def step_rate(body: StepRateBody) -> dict:
+        ctx.desk.set_step_rate(body.hz)
+        return ctx.desk.state()
+
+    @r.post("/api/action", response_model=ActionReceipt, **drive,
+            responses={**guarded, **inputs, **ERRORS(400, 409, e409="help is not requested (the robot drives), or "
+                                                                    "the frame named is older than the robot's "
+                                                                    "last move of its own")})
+    async def action(body: ActionBody, request: Request) -> ActionReceipt:
+        """Answers once the step is taken and committed to the recording (or the input was
+        dropped: the session paused, skipped or got a newer input first)."""
+        await paced(paces, request)
+        try:
+            ticket = ctx.desk.submit_action(Action[body.action.upper()], frame=body.frame, robot=body.robot)
+        except (NotInHelpMode, StaleInput) as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
+        return receipt(ticket)
+
+    @r.post("/api/desk/take", **STATE, **drive,
+            responses={**guarded, **inputs, **ERRORS(400, 404, 409, e404="no robot with that number",
+                                                     e409="no robot is waiting for help")})
+    async def take(body: TakeBody, request: Request) -> dict:
+        """The operator moves to a robot: the one named, or the next in the help queue (the
+        page's Tab). The robot left, if it still asks, goes to the back of the queue."""
+        await paced(paces, request)
+        try:
+            await asyncio.to_thread(ctx.desk.take, body.robot)
+        except NoSuchRobot as exc:
+            raise HTTPException(status_code=404, detail=str(exc)) from None
+        except NobodyWaiting as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
+        return await asyncio.to_thread(ctx.desk.state)
+
+    @r.post("/api/hand-back", response_model=HandBackReceipt, **drive,
+            responses={**guarded, **inputs,
+                       **ERRORS(409, e409="no takeover is open, or it is shorter than its minimum")})
+    async def hand_back(request: Request) -> HandBackReceipt:
+        """The operator ends the open takeover (the page's R key): the robot drives the next step."""
+        await paced(paces, request)
+        why = await asyncio.to_thread(ctx.desk.hand_back)
+        if why is not None:
+            raise HTTPException(status_code=409, detail=why)
+        return HandBackReceipt(handed_back=True)
+
+    @r.get("/api/episodes", response_model=list[dict[str, Any]], **read)
+    def episodes() -> list[dict]:
+        """The ended episodes of every robot of the console, robot by robot."""
+        return ctx.store.episodes(sessions=ctx.desk.session_ids)
+
+    @r.get("/api/episodes.csv", response_class=CSVResponse, **read)
+    def episodes_csv_route() -> CSVResponse:
+        """The per-episode CSV of every robot's session, the same file ``askhelp export`` writes."""
+        sessions = ctx.desk.session_ids
+        return csv_response(episodes_csv(ctx.store.episodes(sessions=sessions)), f"askhelp-{sessions[0]}.csv")
+
+    return r

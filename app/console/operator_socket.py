@@ -1,0 +1,118 @@
+"""``/ws``: the operator's page's WebSocket. The state is pushed on change; the page's
+messages (:mod:`app.console.ws_messages`) come in, each parsed once here and answered.
+
+A handshake from a page of another origin, or (where tokens are needed) without one,
+is refused (HTTP 403) before anything is sent or received. A viewer's socket gets the
+state and ``may_drive: false``; only the driving right's may send input, at an
+operator's pace (:mod:`app.console.limits`).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+
+from fastapi import APIRouter, WebSocket, WebSocketDisconnect
+
+from app.console.access import WATCH_ONLY, Access
+from app.console.auth import Right
+from app.console.context import ConsoleContext
+from app.console.desk import NobodyWaiting, NoSuchRobot
+from app.console.help_request import NotInHelpMode, StaleInput
+from app.console.limits import MAX_WS_MESSAGE, Pace
+from app.console.operator_routes import ACTION_WAIT_S, receipt
+from app.console.ws_messages import ActionMessage, BadMessage, HandBackMessage, TakeMessage, parse_message
+
+PUSH_POLL_S = 0.02
+PUSH_AT_LEAST_S = 0.5
+
+
+def socket_router(ctx: ConsoleContext, access: Access) -> APIRouter:
+    r = APIRouter()
+
+    @r.websocket("/ws")
+    async def ws(socket: WebSocket) -> None:
+        """State pushed on change; operator input in (``{"type": "action", "action": ...,
+        "frame": N}``, ``{"type": "hand_back"}``, ``{"type": "take", "robot": N}``)."""
+        right = access.of_socket(socket)
+        if right is None or right < Right.VIEW:
+            await socket.close(code=1008)
+            return
+        await socket.accept()
+        may_drive = right >= Right.DRIVE
+        pusher = asyncio.create_task(_push(ctx, socket, may_drive))
+        if may_drive:
+            ctx.desk.operator_joined()
+        pace = Pace()
+        try:
+            while True:
+                frame = await socket.receive()
+                if frame["type"] == "websocket.disconnect":
+                    break
+                delay = pace.delay()
+                if delay > 0:  # faster than a person presses: this sender waits, no one else
+                    await asyncio.sleep(delay)
+                await socket.send_text(json.dumps(await _answer(ctx, frame.get("text"), may_drive)))
+        except (WebSocketDisconnect, RuntimeError):
+            pass  # the page went away (a RuntimeError is a send on a socket that just closed)
+        finally:
+            pusher.cancel()
+            if may_drive:
+                ctx.desk.operator_left()
+
+    return r
+
+
+async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool) -> None:
+    """The desk's state whenever it changed (and twice a second regardless). Built in a
+    worker thread: a robot busy beginning its next episode holds its lock for a while,
+    and the operator's input must not wait behind that."""
+    last = None
+    seen, built = -1, 0.0
+    while True:
+        if ctx.desk.version == seen and time.monotonic() - built < PUSH_AT_LEAST_S:
+            await asyncio.sleep(PUSH_POLL_S)
+            continue
+        seen, built = ctx.desk.version, time.monotonic()
+        st = await asyncio.to_thread(ctx.desk.state)
+        st["may_drive"] = may_drive
+        text = json.dumps(st)
+        if text != last:
+            # The server's clock rides along, outside the comparison: the page counts a
+            # robot's waiting time from ``waiting_since`` with it.
+            await socket.send_text(f'{text[:-1]}, "sent_at": {time.time():.3f}}}')
+            last = text
+        await asyncio.sleep(PUSH_POLL_S)
+
+
+async def _answer(ctx: ConsoleContext, raw: str | None, may_drive: bool) -> dict:
+    """The reply to one message of the page."""
+    if raw is None:
+        return {"type": "error", "detail": "send JSON text, not binary"}
+    if len(raw) > MAX_WS_MESSAGE:
+        return {"type": "error", "detail": "message too large"}
+    try:
+        msg = parse_message(raw)
+    except BadMessage as exc:
+        return {"type": "error", "detail": str(exc)}
+    if not may_drive:
+        return {"type": "error", "detail": WATCH_ONLY}
+    if isinstance(msg, TakeMessage):
+        try:
+            taken = ctx.desk.take(msg.robot)
+        except (NoSuchRobot, NobodyWaiting) as exc:
+            return {"type": "ignored", "detail": str(exc)}
+        return {"type": "taken", "robot": taken.number}
+    if isinstance(msg, HandBackMessage):
+        why = ctx.desk.hand_back()
+        return {"type": "handed_back"} if why is None else {"type": "ignored", "detail": why}
+    assert isinstance(msg, ActionMessage)
+    try:
+        ticket = ctx.desk.submit_action(msg.action, frame=msg.frame, robot=msg.robot)
+    except NotInHelpMode as exc:
+        return {"type": "ignored", "detail": str(exc)}
+    except StaleInput as exc:
+        return {"type": "stale", "detail": str(exc), "frame": exc.frame, "robot": exc.robot}
+    await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
+    return {"type": "ack", **receipt(ticket).model_dump()}
