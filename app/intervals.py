@@ -208,7 +208,7 @@ def percentile_interval(stats: np.ndarray, level: float = LEVEL) -> tuple[float,
     With infinite statistics among them (an unbounded reading), an end that falls
     between a finite and an infinite statistic takes the outer one."""
     stats = np.asarray(stats, dtype=float)
-    qs = (100 * (1 - level) / 2, 100 * (1 + level) / 2)
+    qs = (round(50 * (1 - level), 10), round(50 * (1 + level), 10))  # 2.5 and 97.5 exactly, not 2.5000000000000022
     if np.isfinite(stats).all():
         lo, hi = np.percentile(stats, qs)
         return float(lo), float(hi)
