@@ -11,7 +11,9 @@ import math
 import shutil
 import statistics
 
+import numpy as np
 import pytest
+from scipy import stats
 
 from app.experiments.table1 import (
     COMPARE_RATE,
@@ -19,6 +21,7 @@ from app.experiments.table1 import (
     MATCHED_DRAWS,
     PAPER,
     SWEEP_LAMBDAS,
+    TABLE_FIELDS,
     Row,
     _compared,
     build_table1,
@@ -49,7 +52,8 @@ def test_table_rows_and_files(tiny_table):
         rows = list(csv.DictReader(f))
     assert len(ALL_LAMBDAS) == len(LAMBDAS) + len(SWEEP_LAMBDAS)  # the sweep's checkpoints are committed
     assert [r["lambda_h"] for r in rows] == ["autonomous"] + [f"{lam}" for lam in ALL_LAMBDAS]
-    assert set(rows[0]) == {"lambda_h", "spl", "success", "interaction_rate", "xi"}
+    assert list(rows[0]) == TABLE_FIELDS  # each figure with its interval beside it
+    assert {"lambda_h", "spl", "success", "interaction_rate", "xi", "success_lo", "xi_hi"} <= set(rows[0])
     assert float(rows[0]["interaction_rate"]) == 0.0 and rows[0]["xi"] == ""
     assert (out / "pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     md = (out / "table1.md").read_text()
@@ -150,3 +154,79 @@ def test_rebuild_reuses_every_cached_run(tiny_table):
     assert ((out / "table1.csv").read_bytes(), (out / "pareto.csv").read_bytes()) == before
     assert json.dumps(again["comparison"]) == json.dumps(result["comparison"])  # NaN-safe
     assert json.dumps(again["sweep_comparison"]) == json.dumps(result["sweep_comparison"])
+
+
+# -- intervals, on the committed runs ------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def real_table1(tmp_path_factory, repo_root):
+    """The committed Table I (val, 200 episodes) rebuilt from copies of its cached runs:
+    nothing is simulated, so the intervals are checked on the real episodes."""
+    out = tmp_path_factory.mktemp("table1-real")
+    shutil.copytree(repo_root / "results" / "runs", out / "runs")
+    shutil.copy(repo_root / "results" / "thresholds.json", out / "thresholds.json")
+    stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")}
+    result = build_table1("val", episodes=200, seed=0, workers=1, out=out, sweeps=True)
+    assert {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")} == stamps  # nothing rerun
+    return out, result
+
+
+def _col(folder, key):
+    with (folder / "episodes.csv").open(newline="") as f:
+        return np.array([float(r[key] == "True") if key == "success" else float(r[key]) for r in csv.DictReader(f)])
+
+
+IDX = np.random.default_rng(0).integers(0, 200, size=(10_000, 200))
+"""The resampled episodes, by hand: seed 0, 10,000 resamples of 200 episode indices."""
+
+
+def test_table_one_intervals_are_the_bootstrap_of_its_episodes(real_table1):
+    out, result = real_table1
+    row = next(r for r in result["table"] if r["lambda_h"] == 0.5)
+    runs = out / "runs"
+    s, ir = _col(runs / "learned-lh0.5", "success"), _col(runs / "learned-lh0.5", "interaction_rate")
+    base = _col(runs / "autonomous", "success")
+    assert (row["success_lo"], row["success_hi"]) == pytest.approx(
+        tuple(np.percentile(s[IDX].mean(axis=1), [2.5, 97.5])), rel=1e-9)
+    xi = (s[IDX].mean(axis=1) - base[IDX].mean(axis=1)) / ir[IDX].mean(axis=1)  # both runs on the same resamples
+    assert (row["xi_lo"], row["xi_hi"]) == pytest.approx(tuple(np.percentile(xi, [2.5, 97.5])), rel=1e-9)
+    # a closed-form check: the normal approximation to a success rate's interval
+    half = 1.96 * math.sqrt(row["success"] * (1 - row["success"]) / 200)
+    assert row["success_lo"] == pytest.approx(row["success"] - half, abs=0.01)
+    assert row["success_hi"] == pytest.approx(row["success"] + half, abs=0.01)
+    spl = _col(runs / "learned-lh0.5", "spl")
+    ref = stats.bootstrap((spl,), np.mean, n_resamples=10_000, method="percentile",
+                          rng=np.random.default_rng(1)).confidence_interval
+    assert row["spl_lo"] == pytest.approx(ref.low, abs=0.005) and row["spl_hi"] == pytest.approx(ref.high, abs=0.005)
+    md = (out / "table1.md").read_text()
+    assert f"| 0.5 | {row['spl']:.3f} [{row['spl_lo']:.2f}, {row['spl_hi']:.2f}] |" in md
+
+
+def test_the_matched_comparison_is_paired_over_episodes_with_the_draws_pooled(real_table1):
+    out, result = real_table1
+    runs = out / "runs"
+    learned = np.mean([_col(runs / n, "success") for n in ("learned-lh0.5", "learned-lh0.5-draw1",
+                                                           "learned-lh0.5-draw2")], axis=0)
+    rnd = np.mean([_col(runs / n, "success") for n in ("random-matched", "random-matched-draw1",
+                                                       "random-matched-draw2")], axis=0)
+    cmp_ = result["comparison"]
+    lo, hi = np.percentile((learned - rnd)[IDX].mean(axis=1), [2.5, 97.5])
+    assert (cmp_["learned_minus_random_lo"], cmp_["learned_minus_random_hi"]) == pytest.approx((lo, hi), rel=1e-9)
+    mid = next(r for r in result["sweep_comparison"]["rows"] if r["lambda_h"] == 0.5)
+    assert (mid["learned_minus_random_lo"], mid["learned_minus_random_hi"]) == pytest.approx((lo, hi), rel=1e-9)
+    # entropy, interpolated at the learned gate's rate, re-read on every resample
+    ent = [n.name for n in sorted(runs.glob("entropy-0.*"))]
+    pts = [(_col(runs / n, "interaction_rate")[IDX].mean(axis=1), _col(runs / n, "success")[IDX].mean(axis=1))
+           for n in ent]
+    rate = np.mean([_col(runs / n, "interaction_rate") for n in ("learned-lh0.5", "learned-lh0.5-draw1",
+                                                                 "learned-lh0.5-draw2")], axis=0)[IDX].mean(axis=1)
+    diffs = []
+    for b in range(len(IDX)):
+        xs = sorted((x[b], y[b]) for x, y in pts)
+        if xs[0][0] <= rate[b] <= xs[-1][0]:
+            diffs.append(learned[IDX[b]].mean() - np.interp(rate[b], [p[0] for p in xs], [p[1] for p in xs]))
+    assert cmp_["learned_minus_entropy_unreached"] == pytest.approx(1 - len(diffs) / len(IDX))
+    assert (cmp_["learned_minus_entropy_lo"], cmp_["learned_minus_entropy_hi"]) == pytest.approx(
+        tuple(np.percentile(diffs, [2.5, 97.5])), rel=1e-6)
+    md = (out / "table1.md").read_text()
+    assert f"{signed(cmp_['learned_minus_random'])} [{cmp_['learned_minus_random_lo']:+.2f}, " in md

@@ -32,6 +32,14 @@ from app import metrics
 from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.episode import EpisodeRun
 from app.gates import DecidedGate, build_gate
+from app.intervals import (
+    Episodes,
+    Interval,
+    bootstrap_reading,
+    bootstrap_readings,
+    paired_difference,
+    run_interval,
+)
 from app.policy_api import Proposal
 from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many
@@ -79,6 +87,11 @@ class Row:
     name: str
     gate: str
     summary: dict
+    folder: Path | None = None
+    """The run's folder (its ``episodes.csv``), for the intervals over its episodes."""
+
+    def episodes(self) -> Episodes:
+        return Episodes.read(self.folder)
 
 
 def run_cached(name: str, gate: str, pool: list[Episode], episodes: int, seed: int, workers: int, out: Path,
@@ -98,7 +111,7 @@ def run_cached(name: str, gate: str, pool: list[Episode], episodes: int, seed: i
     if spec_file.exists() and json.loads(spec_file.read_text()) == spec and (folder / "summary.json").exists():
         log.debug("%s: cached in %s", name, folder)
         bar.update(1)
-        return Row(name, gate, json.loads((folder / "summary.json").read_text()))
+        return Row(name, gate, json.loads((folder / "summary.json").read_text()), folder)
     with progress_bar(total=episodes, desc=name, leave=False) as episodes_bar:
         spec_run = RunSpec("nav", gate, SimConfig(), TakeoverConfig.parse(takeover))
         _, summary = run_many(pool, episodes, seed, spec_run, folder, workers=workers,
@@ -107,7 +120,7 @@ def run_cached(name: str, gate: str, pool: list[Episode], episodes: int, seed: i
     log.info(f"{name:>24}  success {summary['success']:.3f}  spl {summary['spl']:.3f}  "
              f"interaction {summary['interaction_rate']:.3f}")
     bar.update(1)
-    return Row(name, gate, summary)
+    return Row(name, gate, summary, folder)
 
 
 def calibrate_thresholds(episodes: int = 40, seed: int = 1, split: str = "train") -> dict[str, list[float]]:
@@ -226,25 +239,27 @@ def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path,
     learned = [run_cached(f"learned-lh{lam:g}", f"learned:{shown_path(default_gate_path(lam))}", pool, episodes, seed,
                           workers, out, bar) for lam in lambdas]
     # -- Table I
-    table = [{"lambda_h": "autonomous", "spl": baseline.summary["spl"], "success": base_success,
-              "interaction_rate": baseline.summary["interaction_rate"], "xi": ""}]
+    table = [{"lambda_h": "autonomous", **_row_figures(baseline), "xi": "", "xi_lo": "", "xi_hi": ""}]
     for lam, row in zip(lambdas, learned):
         s = row.summary
-        table.append({"lambda_h": lam, "spl": s["spl"], "success": s["success"],
-                      "interaction_rate": s["interaction_rate"],
-                      "xi": metrics.efficiency(s["success"], base_success, s["interaction_rate"])})
+        xi = _xi_interval(row, baseline)
+        table.append({"lambda_h": lam, **_row_figures(row),
+                      "xi": metrics.efficiency(s["success"], base_success, s["interaction_rate"]),
+                      "xi_lo": xi.lo, "xi_hi": xi.hi})
     with atomic_write(out / "table1.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["lambda_h", "spl", "success", "interaction_rate", "xi"])
+        w = csv.DictWriter(f, fieldnames=TABLE_FIELDS)
         w.writeheader()
         for r in table:
             w.writerow({k: (round(v, 4) if isinstance(v, float) else v) for k, v in r.items()})
     md = ["| λ_h | SPL ↑ | Success ↑ | Interaction rate ↓ | ξ ↑ |", "|---|---|---|---|---|"]
     for r in table[1:]:
-        md.append(f"| {r['lambda_h']:g} | {r['spl']:.3f} | {r['success']:.3f} | {r['interaction_rate']:.3f} | "
-                  f"{r['xi']:.3f} |")
-    md.append(f"| autonomous | {table[0]['spl']:.3f} | {table[0]['success']:.3f} | "
+        md.append(f"| {r['lambda_h']:g} | {_iv(r, 'spl').text()} | {_iv(r, 'success').text()} | "
+                  f"{_iv(r, 'interaction_rate').text()} | {_iv(r, 'xi').text()} |")
+    md.append(f"| autonomous | {_iv(table[0], 'spl').text()} | {_iv(table[0], 'success').text()} | "
               f"{table[0]['interaction_rate']:.3f} | — |")
-    result = {"split": split, "episodes": episodes, "seed": seed, "table": table, "table_md": "\n".join(md)}
+    md += ["", INTERVALS_MD]
+    result = {"split": split, "episodes": episodes, "seed": seed, "table": table, "table_md": "\n".join(md),
+              "intervals": INTERVALS_NOTE}
     result["monotonic"] = monotonic_rates(lambdas, [r.summary["interaction_rate"] for r in learned])
     result["monotonic_md"] = _monotonic_md(result["monotonic"])
     if sweeps:
@@ -257,6 +272,41 @@ def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path,
     write_text_atomic(out / "table1.json", json.dumps(result, indent=2, default=float) + "\n")
     return result
 
+
+TABLE_FIELDS = ["lambda_h", "spl", "spl_lo", "spl_hi", "success", "success_lo", "success_hi", "interaction_rate",
+                "interaction_rate_lo", "interaction_rate_hi", "xi", "xi_lo", "xi_hi"]
+"""``table1.csv``: each figure with its 95 % interval over episodes beside it."""
+INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); ξ re-read "
+                  "from the gate's and the autonomous run's episodes resampled together; comparisons paired over "
+                  "the same episodes (episode_id, seed), each gate's draws pooled per episode (its mean over the "
+                  "draws), so the interval covers the episodes' spread and the SE the draws'")
+INTERVALS_MD = ("Intervals: 95 % percentile bootstrap over the episodes (10,000 resamples, seed 0; "
+                "`app/intervals.py`); ξ from the gate's and the autonomous run's episodes resampled together.")
+
+
+def _row_figures(row: Row) -> dict:
+    """A run's SPL, success and interaction rate, each with its interval over episodes."""
+    eps = row.episodes()
+    out = {}
+    for key in ("spl", "success", "interaction_rate"):
+        iv = run_interval(eps, key)
+        out.update({key: row.summary[key], f"{key}_lo": iv.lo, f"{key}_hi": iv.hi})
+    return out
+
+
+def _xi_interval(row: Row, baseline: Row) -> Interval:
+    """ξ = (success − autonomous success) / interaction rate, re-read on episodes resampled
+    together for both runs (the same episodes: the gain is paired)."""
+    def xi(f):
+        v = metrics.efficiency(f["gate"]["success"], f["autonomous"]["success"], f["gate"]["interaction_rate"])
+        return None if math.isnan(v) else v
+
+    return bootstrap_reading(xi, {"gate": row.episodes(), "autonomous": baseline.episodes()},
+                             ("success", "interaction_rate"))
+
+
+def _iv(r: dict, key: str) -> Interval:
+    return Interval(r[key], r.get(f"{key}_lo"), r.get(f"{key}_hi"))
 
 def _mean(rows: list[Row], key: str) -> float:
     return metrics.mean(r.summary[key] for r in rows)
@@ -297,7 +347,22 @@ def _compared(lam: float, learned_draws: list[Row], random_draws: list[Row]) -> 
             "random": {"gate": random_draws[0].gate, "interaction_rate": _mean(random_draws, "interaction_rate"),
                        "success": metrics.mean(rs), "draws": _draw_list(random_draws)},
             "learned_minus_random": round(metrics.mean(ls) - metrics.mean(rs), 12) + 0.0,  # no -0.0 from rounding
-            "se": math.sqrt(_sd(ls) ** 2 / n + _sd(rs) ** 2 / len(rs))}
+            "se": math.sqrt(_sd(ls) ** 2 / n + _sd(rs) ** 2 / len(rs)), **_paired(learned_draws, random_draws)}
+
+
+def _paired_text(r: dict) -> str:
+    if r.get("learned_minus_random_lo") is None:
+        return "—"
+    return Interval(None, r["learned_minus_random_lo"], r["learned_minus_random_hi"]).text(sign=True).removeprefix("— ")
+
+
+def _paired(learned_draws: list[Row], random_draws: list[Row]) -> dict:
+    """The 95 % interval of learned − random success over episodes, paired over the same
+    episodes, each gate's draws pooled per episode (runs without their files: none)."""
+    if any(r.folder is None for r in learned_draws + random_draws):
+        return {}
+    iv = paired_difference([r.episodes() for r in learned_draws], [r.episodes() for r in random_draws], "success")
+    return {"learned_minus_random_lo": iv.lo, "learned_minus_random_hi": iv.hi}
 
 
 def _sweep_comparison(pool, episodes, seed, workers, out: Path, lambdas: tuple[float, ...], learned: list[Row],
@@ -331,16 +396,21 @@ def _sweep_comparison(pool, episodes, seed, workers, out: Path, lambdas: tuple[f
           f"help at its own rate ({n} draws each); SE: standard error of the difference of the means, "
           f"√(s_L²/{n} + s_R²/{n}) with s the standard deviation of success over each gate's {n} draws.",
           "",
+          f"95 % interval: learned − random paired over the same episodes, each gate's {n} draws pooled per "
+          f"episode (bootstrap over episodes, 10,000 resamples, seed 0; the SE covers the draws, the interval the "
+          f"episodes).",
+          "",
           "| λ_h | learned rate | learned success (mean) | each draw | random gate | random rate | "
-          "random success (mean) | each draw | learned − random | SE |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "random success (mean) | each draw | learned − random | SE | 95 % interval (paired) |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lrn, rnd = r["learned"], r["random"]
         md.append(f"| {r['lambda_h']:g} | {lrn['interaction_rate']:.3f} | {lrn['success']:.3f} | "
                   f"{_each_drawn(lrn['draws'])} | {rnd['gate']} | "
                   f"{rnd['interaction_rate']:.3f} | {rnd['success']:.3f} | "
                   f"{_each_drawn(rnd['draws'])} | "
-                  f"{signed(r['learned_minus_random'])} | {r['se']:.3f} |")
+                  f"{signed(r['learned_minus_random'])} | {r['se']:.3f} | "
+                  f"{_paired_text(r)} |")
     if left_out:
         md.append("")
         md.append(f"Not compared (asking above {COMPARE_RATE:.2f}): " + "; ".join(
@@ -372,10 +442,12 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, lambdas: tu
     for q in RANDOM_RATES:
         r = run_cached(f"random-{q:g}", f"random:{q:g}", pool, episodes, seed, workers, out, bar)
         curves["random"].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
+    swept: dict[str, list[Row]] = {"entropy": [], "novelty": []}
     for kind in ("entropy", "novelty"):
         for t in thresholds.get(kind, []):
             r = run_cached(f"{kind}-{t:g}", f"{kind}:{t:g}", pool, episodes, seed, workers, out, bar)
             curves[kind].append((r.summary["interaction_rate"], r.summary["success"], r.gate))
+            swept[kind].append(r)
     comparison = {
         "draws": MATCHED_DRAWS,
         "learned_lh0.5": {"interaction_rate": rate, "success": _mean(learned_draws, "success"),
@@ -387,15 +459,31 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, lambdas: tu
         "novelty_interpolated_success": _interpolate([(a, b) for a, b, _ in curves["novelty"]], rate),
     }
     comparison["learned_minus_random"] = comparison["learned_lh0.5"]["success"] - comparison["random_matched"]["success"]
+    for key, value in _matched_intervals(learned_draws, random_draws, swept).items():
+        if isinstance(value, dict):
+            comparison[key].update(value)
+        else:
+            comparison[key] = value
     n = MATCHED_DRAWS
-    cmd = [f"| gate at the learned λ_h=0.5 rate | interaction rate | success (mean of {n} draws) | each draw |",
-           "|---|---|---|---|",
-           (f"| learned λ_h=0.5 | {rate:.3f} | {comparison['learned_lh0.5']['success']:.3f} | "
-            f"{_each(learned_draws, 'success')} |"),
-           (f"| random:{p} | {comparison['random_matched']['interaction_rate']:.3f} | "
-            f"{comparison['random_matched']['success']:.3f} | {_each(random_draws, 'success')} |"),
-           _sweep_line("entropy", rate, comparison["entropy_interpolated_success"], curves["entropy"]) + " — |",
-           _sweep_line("novelty", rate, comparison["novelty_interpolated_success"], curves["novelty"]) + " — |"]
+    lrn, rnd = comparison["learned_lh0.5"], comparison["random_matched"]
+    cmd = [f"| gate at the learned λ_h=0.5 rate | interaction rate | success (mean of {n} draws) | each draw | "
+           f"learned − this gate (paired over episodes) |",
+           "|---|---|---|---|---|",
+           (f"| learned λ_h=0.5 | {rate:.3f} | {_iv(lrn, 'success').text()} | "
+            f"{_each(learned_draws, 'success')} | — |"),
+           (f"| random:{p} | {rnd['interaction_rate']:.3f} | "
+            f"{_iv(rnd, 'success').text()} | {_each(random_draws, 'success')} | "
+            f"{_iv(comparison, 'learned_minus_random').text(sign=True)} |")]
+    for kind in ("entropy", "novelty"):
+        value = comparison[f"{kind}_interpolated_success"]
+        line = _sweep_line(kind, rate, value, curves[kind])
+        if not math.isnan(value):  # its interpolated success, re-read on every resample, with its interval
+            line = line.rsplit(" | ", 1)[0] + f" | {_iv(comparison, f'{kind}_interpolated_success').text()} |"
+        diff = comparison[f"learned_minus_{kind}"]
+        cmd.append(line + " — | " + ("— |" if diff is None else f"{_iv(comparison, f'learned_minus_{kind}').text(sign=True)} |"))
+    cmd += ["", f"Intervals: 95 % bootstrap over episodes, each gate's {n} draws pooled per episode (its mean over "
+                f"the draws); the differences paired over the same episodes; entropy and novelty re-read off their "
+                f"sweeps at the learned gate's rate on every resample."]
     sweep = _sweep_comparison(pool, episodes, seed, workers, out, lambdas, learned, (learned_draws, random_draws),
                               bar)
     with atomic_write(out / "pareto.csv", "w", newline="") as f:
@@ -422,6 +510,39 @@ def _pareto(pool, episodes, seed, workers, out: Path, baseline: Row, lambdas: tu
             "comparison_md": "\n".join(cmd), **sweep,
             "paper": {"table": {f"{lam:g}": p for lam, p in PAPER.items()},
                       "autonomous_success": PAPER_AUTONOMOUS_SUCCESS}}
+
+
+def _matched_intervals(learned_draws: list[Row], random_draws: list[Row], swept: dict[str, list[Row]]) -> dict:
+    """The matched comparison's intervals: each gate's success (its draws pooled per
+    episode), learned − random paired over the same episodes, and each swept family's
+    success interpolated at the learned gate's rate (both re-read on every resample, all
+    runs resampled on the same episodes) with learned − it."""
+    lrn, rnd = [r.episodes() for r in learned_draws], [r.episodes() for r in random_draws]
+    ls, rs = run_interval(lrn, "success"), run_interval(rnd, "success")
+    diff = paired_difference(lrn, rnd, "success")
+    out = {"learned_minus_random_lo": diff.lo, "learned_minus_random_hi": diff.hi}
+    for key, iv in (("learned_lh0.5", ls), ("random_matched", rs)):
+        out[key] = {"success_lo": iv.lo, "success_hi": iv.hi}
+    for kind, rows in swept.items():
+        runs = {"learned": lrn, **{f"{kind}{k}": r.episodes() for k, r in enumerate(rows)}}
+
+        def at_rate(f, rows=rows, kind=kind):
+            v = _interpolate([(f[f"{kind}{k}"]["interaction_rate"], f[f"{kind}{k}"]["success"])
+                              for k in range(len(rows))], f["learned"]["interaction_rate"])
+            return None if math.isnan(v) else v
+
+        if not rows:
+            out.update({f"{kind}_interpolated_success_lo": None, f"{kind}_interpolated_success_hi": None,
+                        f"learned_minus_{kind}": None})
+            continue
+        read = bootstrap_readings({"at": at_rate, "minus": lambda f, at=at_rate: None if at(f) is None else
+                                   f["learned"]["success"] - at(f)}, runs, ("success", "interaction_rate"))
+        at, minus = read["at"], read["minus"]
+        out.update({f"{kind}_interpolated_success_lo": at.lo, f"{kind}_interpolated_success_hi": at.hi,
+                    f"{kind}_interpolated_success_unreached": at.unreached,
+                    f"learned_minus_{kind}": minus.value, f"learned_minus_{kind}_lo": minus.lo,
+                    f"learned_minus_{kind}_hi": minus.hi, f"learned_minus_{kind}_unreached": minus.unreached})
+    return out
 
 
 _LABEL_AT = {0.0: (7, -11, "left"), 0.5: (-8, 0, "right"), 1.0: (-8, -9, "right"), 2.0: (-8, 0, "right"),
