@@ -9,7 +9,19 @@ import sys
 
 import pytest
 
-from app.experiments.fleet_sim import COLUMNS, EpisodeOutline, FleetTimes, saturation, simulate
+import numpy as np
+
+from app.experiments.fleet_sim import (
+    COLUMNS,
+    FLEET_INTERVALS,
+    EpisodeOutline,
+    FleetTimes,
+    fleet_markdown,
+    resampled_rows,
+    saturation,
+    simulate,
+)
+from app.intervals import percentile_interval
 from app.metrics import OperatorModel
 from app.records import EpisodeRecord, StepRecord
 
@@ -68,6 +80,10 @@ def test_fleet_sim_command_writes_the_table_and_plot_the_same_for_a_seed(tmp_pat
     assert {r["successes"] for r in rows if r["gate"] == "always"} == {"5"}  # the expert always helping succeeds
     assert all(float(r["mean_wait_s"]) == 0 for r in rows if r["robots"] == "1")
     assert (outs[0] / "fleet.png").stat().st_size > 1000 and list((outs[0] / "fleet-runs").glob("*.json"))
+    for r in rows:  # every figure with its interval (a queue's figure need not lie inside it: it is not a mean)
+        assert all(float(r[f"{k}_lo"]) <= float(r[f"{k}_hi"]) for k in FLEET_INTERVALS)
+    md = (outs[0] / "fleet.md").read_text()
+    assert md == (outs[1] / "fleet.md").read_text() and "| always | 1 | 1.000 [1.00, 1.00] |" in md
 
 
 def test_fleet_sim_gives_each_gate_its_own_takeover_and_refuses_a_bad_one(tmp_path, repo_root):
@@ -109,3 +125,41 @@ def test_played_episodes_are_reused_only_for_the_weights_that_played_them(tmp_pa
     assert file.stat().st_mtime_ns != stamp
     weights = json.loads(file.read_text())["spec"]["weights"]
     assert weights["gate.pt"] == hashlib.sha1(gate.read_bytes()).hexdigest() and "nav.pt" in weights
+
+
+def test_fleet_intervals_bootstrap_episodes_through_the_simulation():
+    """Resampled by hand (seed 0), each resample dealt out and simulated again; and with one
+    robot, where nobody waits, the figure in closed form: successes over the summed time."""
+    rng = np.random.default_rng(4)
+    outlines = [EpisodeOutline(f"e{k}", bool(rng.random() < 0.7), tuple(int(x) for x in rng.integers(0, 6, 5)))
+                for k in range(12)]
+    got = resampled_rows(outlines, (1, 3), TIMES, resamples=300)
+    idx = np.random.default_rng(0).integers(0, 12, size=(300, 12))
+    for n in (1, 3):
+        by_hand = np.array([simulate([outlines[i] for i in row], n, TIMES).row()["successes_per_operator_hour"]
+                            for row in idx])
+        assert np.array_equal(got[n]["successes_per_operator_hour"], by_hand)
+        assert percentile_interval(by_hand) == tuple(np.percentile(by_hand, [2.5, 97.5]))
+
+    def alone_s(o):  # one robot: its own steps and its own help, one after the other
+        return sum(n * (TIMES.step_s if k % 2 == 0 else TIMES.operator.t_action_s)
+                   + (TIMES.operator.t_switch_s if k % 2 and n else 0) for k, n in enumerate(o.runs))
+
+    closed = np.array([sum(outlines[i].success for i in row) / (sum(alone_s(outlines[i]) for i in row) / 3600)
+                       for row in idx])
+    assert got[1]["successes_per_operator_hour"] == pytest.approx(closed)
+
+
+def test_the_fleet_markdown_gives_each_figure_its_interval_and_pairs_the_gates():
+    rows = [{"gate": g, "robots": 1, "success_rate": 0.9, "successes_per_operator_hour": v,
+             **{f"{k}_{e}": 0.0 for k in FLEET_INTERVALS for e in ("lo", "hi")},
+             "operator_busy_fraction": 0.5, "robot_time_waiting_fraction": 0.0, "mean_wait_s": 0.0, "p95_wait_s": 0.0}
+            for g, v in (("a", 20.0), ("b", 50.0))]
+    rows[0].update(success_rate_lo=0.86, success_rate_hi=0.94, successes_per_operator_hour_lo=18.0,
+                   successes_per_operator_hour_hi=23.0)
+    resampled = {("a", 1): {"successes_per_operator_hour": np.array([10.0, 20.0, 40.0])},
+                 ("b", 1): {"successes_per_operator_hour": np.array([30.0, 50.0, 60.0])}}
+    md = fleet_markdown(rows, resampled)
+    assert "| a | 1 | 0.900 [0.86, 0.94] | 20.0 [18.0, 23.0] | 50 [0, 0] |" in md
+    lo, hi = np.percentile([3.0, 2.5, 1.5], [2.5, 97.5])
+    assert f"| b | 1 | 2.50 [{lo:.2f}, {hi:.2f}] |" in md  # the ratio on each resample, paired

@@ -41,7 +41,7 @@ import heapq
 import json
 import logging
 import re
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -50,6 +50,7 @@ import numpy as np
 from app import metrics
 from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.fleet import deal
+from app.intervals import SEED, Interval, percentile_interval, resample_indices
 from app.records import EpisodeRecord
 from app.runner import RunSpec, iter_records
 from app.scenarios.bundled import split_episodes
@@ -59,10 +60,23 @@ from app.takeover import TakeoverConfig
 
 log = logging.getLogger(__name__)
 
+FLEET_INTERVALS = ("success_rate", "successes_per_operator_hour", "operator_busy_fraction",
+                   "robot_time_waiting_fraction", "mean_wait_s", "p95_wait_s")
+"""The figures given a 95 % interval, from bootstrapping episodes through the simulation."""
+FLEET_RESAMPLES = 1_000
+"""Resamples of the episodes, each simulated again at every fleet size. The simulation is a
+pure function of the outlines, so the interval covers the whole figure (queueing
+included), but one simulation of 200 episodes takes about 10 ms here with a per-step gate
+(a request per helped step), so the 10,000 resamples of the other tables would take 20
+minutes on two cores for the three gates at four sizes. With 1,000, the ends of the
+committed table's intervals moved by up to about 6 % of their width between resampling
+seeds 0 and 1 (their own Monte Carlo error), well inside the intervals."""
+
 COLUMNS = ["gate", "takeover", "robots", "episodes", "successes", "success_rate", "help_requests", "shift_h",
            "operator_busy_fraction", "successes_per_operator_hour", "robot_time_waiting_fraction", "mean_wait_s",
-           "p95_wait_s"]
-"""``fleet.csv``: one row per gate and fleet size (units in the README)."""
+           "p95_wait_s"] + [f"{k}_{end}" for k in FLEET_INTERVALS for end in ("lo", "hi")]
+"""``fleet.csv``: one row per gate and fleet size (units in the README), each figure of
+:data:`FLEET_INTERVALS` with its 95 % interval (``_lo``, ``_hi``) after the figures."""
 
 
 @dataclass(frozen=True)
@@ -220,13 +234,19 @@ class GateRun:
 
 def fleet_table(gates: Sequence[GateRun], robots: Sequence[int], split: str, agent: str, episodes: int, seed: int,
                 workers: int, out: Path, times: FleetTimes = FleetTimes()) -> list[dict]:
-    """Every gate at every fleet size: ``out/fleet.csv`` and ``out/fleet.png``; returns the rows."""
-    rows = []
+    """Every gate at every fleet size: ``out/fleet.csv``, ``out/fleet.md`` (with each figure's
+    95 % interval from bootstrapping episodes through the simulation, :func:`resampled_rows`)
+    and ``out/fleet.png``; returns the rows."""
+    rows, resampled = [], {}
     for g in gates:
         outlines = play_outlines(split, g.agent or agent, g.gate, g.takeover, episodes, seed, workers, out / "fleet-runs")
+        stats = resampled_rows(outlines, robots, times)
         for n in robots:
             res = simulate(outlines, n, times)
             rows.append({"gate": g.label, "takeover": g.takeover, **res.row()})
+            for k in FLEET_INTERVALS:
+                rows[-1][f"{k}_lo"], rows[-1][f"{k}_hi"] = percentile_interval(stats[n][k])
+            resampled[(g.label, n)] = stats[n]
             log.info("%s, %d robot(s): %.1f successes per operator-hour, waiting %.0f %% of robot time", g.label, n,
                      rows[-1]["successes_per_operator_hour"], 100 * rows[-1]["robot_time_waiting_fraction"])
     out.mkdir(parents=True, exist_ok=True)
@@ -235,8 +255,65 @@ def fleet_table(gates: Sequence[GateRun], robots: Sequence[int], split: str, age
         w.writeheader()
         for r in rows:
             w.writerow({k: round(v, 6) if isinstance(v, float) else v for k, v in r.items()})
+    write_text_atomic(out / "fleet.md", fleet_markdown(rows, resampled))
     plot_fleet(rows, out / "fleet.png")
     return rows
+
+
+def resampled_rows(outlines: Sequence[EpisodeOutline], robots: Sequence[int], times: FleetTimes = FleetTimes(),
+                   resamples: int = FLEET_RESAMPLES, seed: int = SEED) -> dict[int, dict[str, np.ndarray]]:
+    """Every figure of :data:`FLEET_INTERVALS` on each resample of the episodes, per fleet
+    size: the episodes are drawn with replacement (``app.intervals.resample_indices``: the
+    same draws for every gate over as many episodes, so gates are compared on the same
+    resampled episodes), dealt out in the order drawn, and the fleet simulated again."""
+    idx = resample_indices(len(outlines), resamples, seed)
+    out = {n: {k: np.empty(resamples) for k in FLEET_INTERVALS} for n in robots}
+    for b, row in enumerate(idx):
+        drawn = [outlines[i] for i in row]
+        for n in robots:
+            figs = simulate(drawn, n, times).row()
+            for k in FLEET_INTERVALS:
+                out[n][k][b] = figs[k]
+    return out
+
+
+def fleet_markdown(rows: Sequence[dict], resampled: Mapping[tuple[str, int], Mapping[str, np.ndarray]]) -> str:
+    """The fleet table with each figure's 95 % interval, and every gate's successes per
+    operator-hour against the first gate's at the same fleet size: their ratio, paired
+    (both simulated on the same resampled episodes)."""
+    def iv(r: dict, k: str, digits: int, scale: float = 1.0) -> str:
+        return Interval(r[k] * scale, r[f"{k}_lo"] * scale, r[f"{k}_hi"] * scale).text(digits, digits if digits < 2
+                                                                                     else None)
+
+    lines = ["| gate | robots | success | successes per operator-hour | operator busy (%) | robot time waiting (%) | "
+             "mean wait (s) | p95 wait (s) |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['gate']} | {r['robots']} | {iv(r, 'success_rate', 3)} | "
+                     f"{iv(r, 'successes_per_operator_hour', 1)} | {iv(r, 'operator_busy_fraction', 0, 100)} | "
+                     f"{iv(r, 'robot_time_waiting_fraction', 0, 100)} | {iv(r, 'mean_wait_s', 1)} | "
+                     f"{iv(r, 'p95_wait_s', 1)} |")
+    gates = list(dict.fromkeys(r["gate"] for r in rows))
+    if len(gates) > 1:
+        first = gates[0]
+        lines += ["", f"Successes per operator-hour against {first}, at the same fleet size (ratio, paired: both "
+                      f"gates simulated on the same resampled episodes):", "",
+                  "| gate | robots | ratio |", "|---|---|---|"]
+        by = {(r["gate"], r["robots"]): r for r in rows}
+        for g in gates[1:]:
+            for n in sorted({r["robots"] for r in rows if r["gate"] == g}):
+                if (first, n) not in by:
+                    continue
+                a, b = resampled[(g, n)]["successes_per_operator_hour"], resampled[(first, n)]["successes_per_operator_hour"]
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    ratios = a / b
+                value = by[(g, n)]["successes_per_operator_hour"] / by[(first, n)]["successes_per_operator_hour"] \
+                    if by[(first, n)]["successes_per_operator_hour"] else float("nan")
+                ratios = ratios[~np.isnan(ratios)]
+                bounds = percentile_interval(ratios) if len(ratios) else (None, None)
+                lines.append(f"| {g} | {n} | {Interval(value, *bounds).text(2, 2)} |")
+    lines += ["", f"Intervals: 95 % percentile bootstrap over episodes ({FLEET_RESAMPLES:,} resamples, seed {SEED}; "
+                  f"`app/intervals.py`), each resample's episodes dealt out and the fleet simulated again."]
+    return "\n".join(lines) + "\n"
 
 
 def saturation(rows: Sequence[dict], gate: str, gain: float = 0.05) -> int | None:
