@@ -107,6 +107,8 @@ def run(
     max_steps: int = typer.Option(SimConfig.max_episode_steps, min=1, help="step limit per episode"),
     record_interventions: Optional[Path] = typer.Option(
         None, help="folder to write every helped step into, with its frame (askhelp interventions show DIR)"),
+    helper: str = typer.Option("expert", help="expert, or expert:wrong=P (presses a wrong driving key with "
+                                              "probability P)"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from app.progress import episode_progress, progress_bar
@@ -128,8 +130,10 @@ def run(
 
             agent, gate, takeover = with_default_gate(agent, takeover)
         agent = agent or "expert"
-        build_agent(agent, config), build_gate(gate, config)  # fail fast on a bad spec, before any work
-        spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"))
+        from app.helpers import build_helper
+
+        build_agent(agent, config), build_gate(gate, config), build_helper(helper, config)  # fail fast, before any work
+        spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"), helper=helper)
         with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
             _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar),
                                   interventions=record_interventions)
@@ -768,6 +772,97 @@ def fleet_sim(
         typer.echo(f"{r.label}: successes per operator-hour " +
                    (f"stop growing (by 5 % or more) past {n} robot(s)" if n else "still grow at the largest fleet"))
     typer.echo(f"wrote {out / 'fleet.csv'} and {out / 'fleet.png'}")
+
+
+@train_app.command("counterfactual")
+def train_counterfactual_cmd(
+    out: Path = typer.Option(Path("policies/checkpoints/gate-cf.pt"), help="the model (its card beside it)"),
+    work_dir: Path = typer.Option(Path("runs/train-counterfactual"), help="the labels, one shard per episode: "
+                                  "a rerun resumes where a killed one stopped"),
+    workers: int = typer.Option(2, min=1, help="processes to play the futures in"),
+    train_episodes: int = typer.Option(60, min=0, help="train-split episodes labelled"),
+    deploy_episodes: int = typer.Option(150, min=0, help="episodes of deploy's label scenes labelled"),
+    help_steps: int = typer.Option(8, min=1, help="expert steps in the helped future"),
+    stride: int = typer.Option(30, min=1, help="one labelled state every STRIDE steps of an episode"),
+    nav: str = typer.Option("nav-deploy.pt", help="the nav policy whose states are labelled (the gate reads it)"),
+    ray: str | None = _ray_option(),
+) -> None:
+    """Label states of the nav policy's own episodes by playing both futures (alone; the
+    expert helping now, then alone), then fit P(success alone) and P(success helped)."""
+    from policies.gate.counterfactual_labels import LabelConfig
+    from policies.gate.counterfactual_train import train_counterfactual
+
+    command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
+    try:
+        with _executor(ray):
+            card = train_counterfactual(out, work_dir, workers, LabelConfig(help_steps, stride, True, nav),
+                                        train_episodes, deploy_episodes, command=command)
+    except ValueError as exc:
+        _fail(str(exc))
+    typer.echo(json.dumps({"checkpoint": str(out), "labels": card["labels"], "cost": card["cost"]}, indent=2))
+
+
+@app.command()
+def calibrate(
+    gate: str = typer.Option("gate-cf.pt", help="the counterfactual model to calibrate"),
+    episodes: int = typer.Option(150, min=10, help="episodes of deploy's calibration scenes"),
+    seed: int = typer.Option(0),
+    work_dir: Path = typer.Option(Path("runs/calibrate"), help="the runs, one folder per threshold (cached)"),
+    workers: int = typer.Option(2, min=1),
+    ray: str | None = _ray_option(),
+) -> None:
+    """Run the counterfactual gate over its threshold grid on deploy's calibration scenes
+    and write <model>-calibration.json, which calibrated:TARGET and budget:MIN read."""
+    from app.experiments.calibration import THRESHOLDS
+    from app.experiments.calibration import calibrate as run_calibration
+    from policies.gate.counterfactual_gate import calibration_path
+    from policies.gate.risk_model import load_risk
+    from policies.resources import shipped_or_given
+
+    path = shipped_or_given(gate)
+    command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["calibrate"] else None
+    try:
+        load_risk(path)
+        card = json.loads(path.with_suffix(".json").read_text())
+        nav = card.get("nav", "nav.pt")
+        with _executor(ray):
+            cal = run_calibration(path, nav, work_dir, THRESHOLDS, episodes, seed, workers=workers, command=command)
+    except (ValueError, OSError) as exc:
+        _fail(str(exc))
+    import numpy as np
+
+    from policies.gate.conformal import crc_threshold
+
+    for row in cal["per_threshold"]:
+        typer.echo(f"ask > {row['ask']:<6g} success {row['success']:.3f}  operator {row['operator_seconds_per_episode']:.1f} s/ep")
+    for target in (0.85, 0.90, 0.95):
+        tau, _ = crc_threshold(cal["thresholds"], np.asarray(cal["success"]), target)
+        typer.echo(f"calibrated:{target:g} -> " + ("not certifiable on this grid" if tau is None else f"ask > {tau:g}"))
+    typer.echo(f"wrote {calibration_path(path)}")
+
+
+@app.command()
+def table3(
+    split: str = typer.Option("test", help="test (sealed: entered in results/test-ledger.csv) or transfer"),
+    episodes: int = typer.Option(200, min=1),
+    seed: int = typer.Option(0),
+    workers: int = typer.Option(2, min=1),
+    out: Path = typer.Option(Path("results"), help="table3-SPLIT.md/.csv/.json, table3-runs/SPLIT/"),
+    families: str = typer.Option("counterfactual,random-deploy,default,paper,handover,stuck,entropy,novelty,random",
+                                 help="which families to run, comma-separated"),
+    ray: str | None = _ray_option(),
+) -> None:
+    """Table III: the counterfactual gate against every other gate and random takeovers with
+    the same nav policy, operator time to reach 0.90 with paired intervals, and calibrated:T."""
+    from app.experiments.table3 import build_table3
+
+    try:
+        with _executor(ray):
+            build_table3(split, episodes, seed, workers, out,
+                         families=tuple(f.strip() for f in families.split(",") if f.strip()))
+    except (ScenarioError, ValueError) as exc:
+        _fail(str(exc))
+    typer.echo((out / f"table3-{split}.md").read_text())
 
 
 def main() -> None:

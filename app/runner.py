@@ -22,7 +22,7 @@ from app.atomic import atomic_write, write_text_atomic
 from app.episode import run_episode
 from app.executors.files import recording
 from app.gates import build_gate
-from app.helpers import ExpertHelper
+from app.helpers import build_helper
 from app.interventions import InterventionWriter
 from app.records import CSV_COLUMNS, EpisodeRecord
 from app.scenarios.loader import Episode
@@ -44,6 +44,8 @@ class RunSpec:
     """Keep each record's per-step trajectory (who acted at every step: the fleet simulation needs it)."""
     record_help: bool = False
     """Return each episode's helped steps with their frames, for ``--record-interventions``."""
+    helper: str = "expert"
+    """Who helps headless: the shortest-path expert, or one slipping (``expert:wrong=P``)."""
 
 
 EXECUTION_FILE = "execution.json"
@@ -60,7 +62,7 @@ def _worker_parts(spec: RunSpec):
             _WORKER["env"].close()
         cfg = spec.config
         _WORKER.update(spec=spec, agent=build_agent(spec.agent, cfg), gate=build_gate(spec.gate, cfg),
-                       helper=ExpertHelper(cfg), env=None)
+                       helper=build_helper(spec.helper, cfg), env=None)
     return _WORKER
 
 
@@ -106,6 +108,7 @@ def _ledger_test_look(plan: Sequence[tuple[Episode, int]], spec: RunSpec, seed: 
     if not sealed:
         return
     what = (f"run: agent={spec.agent} gate={spec.gate} takeover={spec.takeover.spec()} episodes={len(plan)}"
+            + (f" helper={spec.helper}" if spec.helper != "expert" else "")
             + (f" ({sealed} of them {SEALED_SPLIT})" if sealed < len(plan) else "")
             + (f" seed={seed}" if seed is not None else "")
             + (f" max_steps={spec.config.max_episode_steps}"

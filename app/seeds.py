@@ -21,6 +21,10 @@ LEARNED_GATE_SALT = 0x6A7E
 """The learned gate's sampled decisions, at evaluation (``learned``) and in PPO rollouts."""
 
 
+HELPER_SLIP_SALT = 0x5117
+"""A slipping helper's wrong keys (``expert:wrong=P``)."""
+
+
 def draw_seed(seed: int, salt: int, draw: int = 0) -> list[int]:
     """The seed of one role's stream in one episode. ``draw`` K > 0 picks an independent
     stream over the same episodes (``random:P:draw=K``, ``learned:...:draw=K``); draw 0

@@ -6,11 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.episode import run_episode
 from app.agents import build_agent
+from app.episode import run_episode
 from app.helpers import ExpertHelper
-from app.sim.config import SimConfig
 from app.scenarios.loader import load_scenario
+from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from policies.gate.conformal import budget_threshold, crc_threshold, monotone_losses
 from policies.gate.counterfactual_labels import LabelConfig, label_episode, load_labels, operator_cost, sample_steps
@@ -164,3 +164,30 @@ def test_gate_refuses_an_agent_without_features(tmp_path):
         assert rec.steps > 0
     finally:
         env.close()
+
+
+def test_a_slipping_helper_presses_wrong_driving_keys_at_its_rate(example_scenario):
+    from app.helpers import ExpertHelper, SlippingHelper, build_helper
+    from app.policy_api import StepContext
+    from app.sim.config import Action
+
+    ep = example_scenario.episodes[0]
+    right, slip = ExpertHelper(CFG), build_helper("expert:wrong=0.2", CFG)
+    assert isinstance(slip, SlippingHelper) and slip.name == "expert:wrong=0.2"
+    wrong = 0
+    for seed in range(40):
+        right.reset(ep, seed)
+        slip.reset(ep, seed)
+        for k in range(10):
+            ctx = StepContext(ep, CFG, k, (ep.start[0], ep.start[1] + 0.01 * k), 0.3 * k)
+            a, b = right.act({}, ctx), slip.act({}, ctx)
+            assert b != Action.STOP or a == Action.STOP and b == a
+            wrong += a != b
+    assert 40 <= wrong <= 120  # 400 presses at 0.2: 80 expected
+    slip.reset(ep, 3)
+    first = [slip.act({}, StepContext(ep, CFG, k, ep.start, 0.0)) for k in range(20)]
+    slip.reset(ep, 3)
+    assert first == [slip.act({}, StepContext(ep, CFG, k, ep.start, 0.0)) for k in range(20)]
+    for bad in ("expert:wrong=2", "expert:often=0.2", "person", "expert:wrong=x"):
+        with pytest.raises(ValueError):
+            build_helper(bad, CFG)

@@ -38,21 +38,24 @@ class CachedRun:
 
 
 def run_key(agent: str, gate: str, takeover: str, pool_name: str, episodes: int, seed: int,
-            config: SimConfig = SimConfig()) -> dict:
-    spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover))
+            config: SimConfig = SimConfig(), helper: str = "expert") -> dict:
+    spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover), helper=helper)
     digests = {Path(name).name: hashlib.sha1(data).hexdigest() for name, data in sorted(policy_files(spec).items())}
-    return {"agent": agent, "gate": gate, "takeover": takeover, "pool": pool_name, "episodes": episodes,
-            "seed": seed, "files_sha1": digests}
+    key = {"agent": agent, "gate": gate, "takeover": takeover, "pool": pool_name, "episodes": episodes,
+           "seed": seed, "files_sha1": digests}
+    return key if helper == "expert" else {**key, "helper": helper}
 
 
 def cached_run(folder: Path, agent: str, gate: str, takeover: str, pool: list[Episode], pool_name: str,
-               episodes: int, seed: int, workers: int = 2, config: SimConfig = SimConfig()) -> CachedRun:
+               episodes: int, seed: int, workers: int = 2, config: SimConfig = SimConfig(),
+               helper: str = "expert") -> CachedRun:
     """The run in ``folder`` if its key matches, else the run, made and kept there."""
-    key = run_key(agent, gate, takeover, pool_name, episodes, seed, config)
+    key = run_key(agent, gate, takeover, pool_name, episodes, seed, config, helper)
     spec_file = folder / "spec.json"
     if not (spec_file.exists() and json.loads(spec_file.read_text()) == key and (folder / "summary.json").exists()):
         with progress_bar(total=episodes, desc=folder.name, leave=False) as bar:
-            run_many(pool, episodes, seed, RunSpec(agent, gate, config, TakeoverConfig.parse(takeover)), folder,
+            run_many(pool, episodes, seed, RunSpec(agent, gate, config, TakeoverConfig.parse(takeover), helper=helper),
+                     folder,
                      workers=workers, progress=episode_progress(bar))
         write_text_atomic(spec_file, json.dumps(key, indent=1))  # last: it marks the run complete
     summary = json.loads((folder / "summary.json").read_text())

@@ -196,9 +196,12 @@ def collect(planned: Sequence[tuple[Episode, int]], cfg: LabelConfig, work: Path
     there (a resumed collection), and return the collection's record (its cost among it)."""
     shards = work / "shards"
     shards.mkdir(parents=True, exist_ok=True)
-    settings = {"labels": asdict(cfg), "episodes": [[ep.episode_id, int(s)] for ep, s in planned]}
+    # Shards are named by plan position, episode and seed, so a longer plan with the same
+    # beginning (more episodes asked for) reuses every shard already made; other label
+    # settings would not, and are refused.
+    settings = {"labels": asdict(cfg), "sim": asdict(sim)}
     spec_file = work / "labels-spec.json"
-    if spec_file.exists() and json.loads(spec_file.read_text()) != settings:
+    if spec_file.exists() and json.loads(spec_file.read_text()) != json.loads(json.dumps(settings)):
         raise ValueError(f"{work}: holds labels collected with other settings; use another --work-dir")
     write_text_atomic(spec_file, json.dumps(settings))
     todo = [(i, ep, s) for i, (ep, s) in enumerate(planned) if not (shards / shard_name(i, ep, s)).exists()]

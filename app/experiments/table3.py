@@ -1,0 +1,279 @@
+"""Table III: does asking at the right moment save a person's time, on draws nobody tuned on?
+
+On the sealed ``test`` split (and on ``transfer``), 200 episodes, every gate family swept
+over its knob with the expert helping, the same episodes and seeds for every run:
+
+- the **counterfactual gate** (:mod:`policies.gate.counterfactual_gate`) over the
+  calibration grid of thresholds, with the nav policy it reads (``nav-deploy.pt``);
+- **random takeovers** with that same nav policy, at the takeover length Table II chose on
+  train, 3 draws: the control a learned *when* must beat;
+- the **console default** pair (its one operating point, chosen on deploy);
+- Table II's families with the frozen ``nav.pt``: the paper's per-step gate, the PPO
+  handover-aware gate, stuck, entropy with hysteresis, novelty, and random takeovers with
+  ``nav.pt`` (their control).
+
+Each family's operator minutes per 100 episodes to reach 0.90 is read by the one rule
+(:mod:`app.intervals`: linear on the family's frontier), with its interval from
+bootstrapping episodes through the whole reading; each family is compared with random
+takeovers *driving the same nav policy*, paired over the same episodes (difference and
+ratio of the times, with intervals), so a better nav policy is never credited to the
+gate. ``calibrated:0.85 / 0.90 / 0.95`` give the success reached at the threshold
+conformal risk control chose on deploy (the counterfactual gate is deterministic, so
+that run is the sweep's run at that threshold).
+
+Nothing here is chosen on the split it reports: the thresholds, grids and lengths are
+fixed in code or chosen on train/deploy; a look at ``test`` is entered in the ledger by
+the runner.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from app import metrics
+from app.atomic import write_text_atomic
+from app.defaults import default_policies
+from app.experiments.cached_runs import cached_run
+from app.experiments.calibration import TAKEOVER, THRESHOLDS
+from app.experiments.table2 import (
+    FAMILIES,
+    OPENINGS,
+    _mean_of,
+    _with_intervals,
+    family_key,
+    operator_figures,
+    random_points,
+    sweep,
+)
+from app.intervals import (
+    Episodes,
+    Interval,
+    bootstrap_readings,
+    difference,
+    paired_difference,
+    ratio,
+    run_interval,
+    time_to_reach,
+)
+from app.progress import progress_bar
+from app.scenarios.bundled import split_episodes
+from policies.gate.counterfactual_gate import COUNTERFACTUAL_GATE, calibrated_threshold
+from policies.resources import CHECKPOINTS, IMPROVED_NAV
+
+log = logging.getLogger(__name__)
+
+TARGET = 0.90
+CALIBRATED_TARGETS = (0.85, 0.90, 0.95)
+SLIPPING_HELPER = "expert:wrong=0.2"
+"""The robustness column's helper: presses a wrong driving key 20 % of the time."""
+RANDOM_LENGTH = 8
+"""Random takeovers' length: the one Table II chose on train (results/takeovers/random-length-train)."""
+TABLE3_FAMILIES = ("counterfactual", "random-deploy", "default") + FAMILIES
+"""``askhelp table3 --families``: the counterfactual gate, random takeovers and the console
+default with ``nav-deploy.pt``, then Table II's families with ``nav.pt``."""
+CF_FAMILY = f"counterfactual ({IMPROVED_NAV})"
+RANDOM_DEPLOY = f"random, {RANDOM_LENGTH}-step takeovers ({IMPROVED_NAV})"
+
+
+@dataclass(frozen=True)
+class Point:
+    family: str
+    name: str
+    agent: str
+    gate: str
+    takeover: str
+    knob: float
+    draws: int = 1
+    control: str = RANDOM_DEPLOY
+    """The random-takeover family with the same nav policy, the family's comparison."""
+
+
+def points(families: tuple[str, ...]) -> list[Point]:
+    nav = f"nav:{IMPROVED_NAV}"
+    out: list[Point] = []
+    if "counterfactual" in families:
+        out += [Point(CF_FAMILY, f"cf-ask-{t:g}", nav, f"counterfactual:{COUNTERFACTUAL_GATE}:ask={t:g}", TAKEOVER, t)
+                for t in THRESHOLDS]
+    if "random-deploy" in families:
+        out += [Point(RANDOM_DEPLOY, f"deploy-{p.name}", nav, p.gate, p.takeover, p.knob, p.draws, RANDOM_DEPLOY)
+                for p in random_points(RANDOM_LENGTH, RANDOM_DEPLOY, OPENINGS)]
+    if "default" in families:
+        agent, gate, takeover = default_policies()
+        out.append(Point(f"console default ({gate}, {agent.partition(':')[2] or 'nav.pt'})", "default", agent, gate,
+                         takeover, math.nan))
+    nav_random = f"random, {RANDOM_LENGTH}-step takeovers (length chosen on train)"
+    for p in sweep(RANDOM_LENGTH, OPENINGS):
+        if family_key(p.family) in families and family_key(p.family) != "ablations":
+            out.append(Point(p.family, p.name, "nav", p.gate, p.takeover, p.knob, p.draws, nav_random))
+    return out
+
+
+def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, workers: int = 2,
+                 out: Path = Path("results"), families: tuple[str, ...] = TABLE3_FAMILIES,
+                 checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE) -> dict:
+    unknown = sorted(set(families) - set(TABLE3_FAMILIES))
+    if unknown:
+        raise ValueError(f"unknown Table III families {', '.join(unknown)} (known: {', '.join(TABLE3_FAMILIES)})")
+    pool = split_episodes(split)
+    runs_dir = out / "table3-runs" / split
+    pts = points(families)
+    rows, episodes_of = [], {}
+    with progress_bar(total=sum(p.draws for p in pts), desc=f"table3 runs ({split})", unit="run") as bar:
+        for p in pts:
+            figs = []
+            for k in range(p.draws):
+                name = p.name + (f"-draw{k}" if k else "")
+                gate = p.gate + (f":draw={k}" if k else "")
+                run = cached_run(runs_dir / name, p.agent, gate, p.takeover, pool, split, episodes, seed, workers)
+                figs.append(operator_figures(run.folder))
+                episodes_of.setdefault(p.name, []).append(Episodes.read(run.folder / "episodes.csv"))
+                bar.update(1)
+            rows.append({"family": p.family, "name": p.name, "agent": p.agent, "gate": p.gate,
+                         "takeover": p.takeover, "knob": p.knob, "draws": p.draws,
+                         **_with_intervals(_mean_of(figs), episodes_of[p.name])})
+    controls = {p.family: p.control for p in pts}
+    summary = _readings(rows, episodes_of, controls)
+    robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers)
+    calibrated = _calibrated(rows, episodes_of, checkpoint) if "counterfactual" in families else []
+    result = {"split": split, "episodes": episodes, "seed": seed, "target_success": TARGET,
+              "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(metrics.OPERATOR),
+              "rows": rows, "families": summary, "calibrated": calibrated,
+              "robustness": robust, "slipping_helper": SLIPPING_HELPER,
+              "intervals": "95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); "
+                           "readings re-read off each family's frontier on every resample with the same resampled "
+                           "episodes for every run, so differences and ratios are paired; a time not reached on a "
+                           "resample counts as more than the sweep buys (Infinity)"}
+    write_text_atomic(out / f"table3-{split}.json", json.dumps(result, indent=2) + "\n")
+    write_text_atomic(out / f"table3-{split}.md", markdown(result))
+    _csv(out / f"table3-{split}.csv", rows)
+    return result
+
+
+def _readings(rows: list[dict], episodes_of: dict[str, list[Episodes]], controls: dict[str, str]) -> dict:
+    names = {f: [r["name"] for r in rows if r["family"] == f] for f in dict.fromkeys(r["family"] for r in rows)}
+    cache: dict = {"figs": None}
+
+    def times(figs) -> dict[str, float | None]:
+        if cache["figs"] is not figs:
+            cache["figs"] = figs
+            cache["t"] = {f: time_to_reach([(100 * figs[n]["operator_seconds"] / 60, figs[n]["success"]) for n in ns],
+                                           TARGET) for f, ns in names.items()}
+        return cache["t"]
+
+    readings, none_as = {}, {}
+    for fam in names:
+        readings[f"time:{fam}"] = lambda f, fam=fam: times(f)[fam]
+        none_as[f"time:{fam}"] = math.inf
+        ctrl = controls.get(fam)
+        if ctrl in names and ctrl != fam:
+            readings[f"diff:{fam}"] = lambda f, fam=fam, c=ctrl: difference(times(f)[fam], times(f)[c])
+            readings[f"ratio:{fam}"] = lambda f, fam=fam, c=ctrl: ratio(times(f)[fam], times(f)[c])
+    ivs = bootstrap_readings(readings, episodes_of, ("success", "operator_seconds"), none_as=none_as)
+    out = {}
+    for fam in names:
+        entry = {"control": controls.get(fam), **ivs[f"time:{fam}"].fields("operator_minutes_to_target", True)}
+        for key in ("diff", "ratio"):
+            if f"{key}:{fam}" in ivs:
+                entry.update(ivs[f"{key}:{fam}"].fields(f"{key}_to_control", True))
+        out[fam] = entry
+    return out
+
+
+def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[Episodes]], runs_dir: Path,
+                pool, split: str, episodes: int, seed: int, workers: int) -> list[dict]:
+    """Each family at its operating point for 0.90 (by the fixed rule: its cheapest run
+    whose success is at least 0.90; none, no entry) run again with a helper who presses a
+    wrong key 20 % of the time: the success kept, paired with the clean run."""
+    out = []
+    by_name = {p.name: p for p in pts}
+    for fam in dict.fromkeys(r["family"] for r in rows):
+        reached = [r for r in rows if r["family"] == fam and r["success"] >= TARGET]
+        if not reached:
+            continue
+        row = min(reached, key=lambda r: (r["operator_minutes_per_100"], r["name"]))
+        p = by_name[row["name"]]
+        slipped = []
+        for k in range(p.draws):
+            name = p.name + (f"-draw{k}" if k else "") + "-slip"
+            gate = p.gate + (f":draw={k}" if k else "")
+            run = cached_run(runs_dir / name, p.agent, gate, p.takeover, pool, split, episodes, seed, workers,
+                             helper=SLIPPING_HELPER)
+            slipped.append(Episodes.read(run.folder / "episodes.csv"))
+        out.append({"family": fam, "run": p.name, "clean_success": row["success"],
+                    **run_interval(slipped, "success").fields("slipping_success"),
+                    **paired_difference(slipped, episodes_of[p.name], "success").fields("slipping_minus_clean"),
+                    **run_interval(slipped, "operator_seconds", 100 / 60).fields("slipping_operator_minutes_per_100")})
+    return out
+
+
+def _calibrated(rows: list[dict], episodes_of: dict[str, list[Episodes]], checkpoint: Path) -> list[dict]:
+    out = []
+    for target in CALIBRATED_TARGETS:
+        try:
+            tau = calibrated_threshold(checkpoint, target)
+        except ValueError as exc:
+            out.append({"gate": f"calibrated:{target:g}", "target": target, "threshold": None, "note": str(exc)})
+            continue
+        name = f"cf-ask-{tau:g}"
+        row = next(r for r in rows if r["name"] == name)
+        iv = run_interval(episodes_of[name], "success")
+        secs = run_interval(episodes_of[name], "operator_seconds", 100 / 60)
+        out.append({"gate": f"calibrated:{target:g}", "target": target, "threshold": tau, "run": name,
+                    **iv.fields("success"), **secs.fields("operator_minutes_per_100"),
+                    "meets_target_minus_0.02": bool(row["success"] >= target - 0.02)})
+    return out
+
+
+def _iv(entry: dict, key: str, digits: int = 1, sign: bool = False) -> str:
+    return Interval(entry.get(key), entry.get(f"{key}_lo"), entry.get(f"{key}_hi")).text(digits, digits, sign)
+
+
+def markdown(res: dict) -> str:
+    lines = [f"Table III on `{res['split']}` ({res['episodes']} episodes, seed {res['seed']}); 95 % intervals "
+             f"over episodes. Operator minutes per 100 episodes to reach success {res['target_success']:.2f} "
+             "(the frontier reading of app.intervals); the control is random takeovers with the same nav policy, "
+             "paired over the same episodes.", "",
+             "| family | operator min / 100 ep to 0.90 | control | − control | ÷ control |", "|---|---|---|---|---|"]
+    for fam, e in res["families"].items():
+        paired = "diff_to_control" in e
+        lines.append(f"| {fam} | {_iv(e, 'operator_minutes_to_target')} | {e['control'] if paired else '—'} "
+                     f"| {_iv(e, 'diff_to_control', 1, True) if paired else '—'} "
+                     f"| {_iv(e, 'ratio_to_control', 2) if 'ratio_to_control' in e else '—'} |")
+    lines += ["", "| run | family | success | SPL | handovers / ep | operator min / 100 ep |", "|---|---|---|---|---|---|"]
+    for r in res["rows"]:
+        lines.append(f"| {r['name']} | {r['family']} | {_iv(r, 'success', 3)} | {_iv(r, 'spl', 3)} | "
+                     f"{_iv(r, 'handovers_per_episode', 2)} | {_iv(r, 'operator_minutes_per_100', 1)} |")
+    if res["calibrated"]:
+        lines += ["", "| gate | threshold (set on deploy) | success | target − 0.02 met | operator min / 100 ep |",
+                  "|---|---|---|---|---|"]
+        for c in res["calibrated"]:
+            if c.get("threshold") is None:
+                lines.append(f"| {c['gate']} | — | {c['note']} | — | — |")
+                continue
+            lines.append(f"| {c['gate']} | ask > {c['threshold']:g} | {_iv(c, 'success', 3)} | "
+                         f"{'yes' if c['meets_target_minus_0.02'] else 'no'} | {_iv(c, 'operator_minutes_per_100')} |")
+    if res.get("robustness"):
+        lines += ["", f"Robustness: each family at its cheapest run reaching {res['target_success']:.2f}, helped by "
+                  f"`{res['slipping_helper']}` (a wrong driving key 20 % of the time), paired with the clean run.", "",
+                  "| family | run | success, clean | success, slipping helper | slipping − clean | operator min / 100 ep |",
+                  "|---|---|---|---|---|---|"]
+        for r in res["robustness"]:
+            lines.append(f"| {r['family']} | {r['run']} | {r['clean_success']:.3f} | {_iv(r, 'slipping_success', 3)} | "
+                         f"{_iv(r, 'slipping_minus_clean', 3, True)} | {_iv(r, 'slipping_operator_minutes_per_100')} |")
+    return "\n".join(lines) + "\n"
+
+
+def _csv(path: Path, rows: list[dict]) -> None:
+    cols = list(dict.fromkeys(k for r in rows for k in r))
+    import io
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=cols)
+    w.writeheader()
+    w.writerows(rows)
+    write_text_atomic(path, buf.getvalue())
