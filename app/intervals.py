@@ -85,14 +85,15 @@ class Interval:
     resamples: int = RESAMPLES
 
     def text(self, digits: int = 3, bound_digits: int | None = None, sign: bool = False) -> str:
-        """``0.905 [0.86, 0.94]``: the bounds one digit shorter than the figure (they are
-        less sure than it), ``∞`` for an unbounded end; ``—`` for no figure."""
+        """``0.905 [0.85, 0.94]``: the bounds one digit shorter than the figure (they are
+        less sure than it) and rounded outward (the printed interval holds the computed
+        one), ``∞`` for an unbounded end; ``—`` for no figure."""
         bd = max(digits - 1, 1) if bound_digits is None else bound_digits
         head = _num(self.value, digits, sign)
         if self.lo is None or self.hi is None:
             return head
-        left = "(-∞" if self.lo == -math.inf else f"[{_num(self.lo, bd, sign)}"
-        right = "∞)" if self.hi == math.inf else f"{_num(self.hi, bd, sign)}]"
+        left = "(-∞" if self.lo == -math.inf else f"[{_num(_outward(self.lo, bd, -1), bd, sign)}"
+        right = "∞)" if self.hi == math.inf else f"{_num(_outward(self.hi, bd, 1), bd, sign)}]"
         return f"{head} {left}, {right}"
 
     def fields(self, name: str, unreached: bool = False) -> dict:
@@ -101,6 +102,18 @@ class Interval:
         if unreached:
             out[f"{name}_unreached"] = self.unreached
         return out
+
+
+def _outward(x: float, digits: int, direction: int) -> float:
+    """``x`` rounded down (direction −1) or up (+1) to ``digits`` decimals; a bound within
+    1e-9 of the grid (float noise: 0.9400000000000003) stays on it."""
+    if not math.isfinite(x):
+        return x
+    scaled = x * 10 ** digits
+    near = round(scaled)
+    if abs(scaled - near) < 1e-9 * max(1.0, abs(scaled)):
+        return near / 10 ** digits
+    return (math.floor(scaled) if direction < 0 else math.ceil(scaled)) / 10 ** digits
 
 
 def _num(x: float | None, digits: int, sign: bool) -> str:
@@ -184,16 +197,24 @@ def _unique(keys: Sequence[Key]) -> None:
 # -- the resamples ----------------------------------------------------------------------------
 
 @lru_cache(maxsize=8)
-def resample_weights(n: int, resamples: int = RESAMPLES, seed: int = SEED) -> np.ndarray:
-    """Each resample's weight on each of ``n`` episodes, shape (resamples, n): the times an
-    episode was drawn over n, so that ``weights @ x`` is every resample's mean of x.
-    The draws are ``default_rng(seed).integers(0, n, size=(resamples, n))``, one row per
-    resample; every figure over n episodes shares them."""
+def resample_counts(n: int, resamples: int = RESAMPLES, seed: int = SEED) -> np.ndarray:
+    """How many times each resample drew each of ``n`` episodes, shape (resamples, n), so
+    that ``counts @ x / n`` is every resample's mean of x (summed as counts, then divided
+    once: a success rate comes out as k / n exactly). The draws are
+    ``default_rng(seed).integers(0, n, size=(resamples, n))``, one row per resample
+    (:func:`resample_indices`); every figure over n episodes shares them."""
     idx = resample_indices(n, resamples, seed)
     counts = np.bincount((np.arange(resamples)[:, None] * n + idx).ravel(), minlength=resamples * n)
-    w = counts.reshape(resamples, n) / n
-    w.flags.writeable = False
-    return w
+    c = counts.reshape(resamples, n).astype(float)
+    c.flags.writeable = False
+    return c
+
+
+def resampled_means(x: np.ndarray, resamples: int = RESAMPLES, seed: int = SEED) -> np.ndarray:
+    """Every resample's mean of each column of ``x`` (episodes first): shape (resamples, ...)."""
+    x = np.asarray(x, dtype=float)
+    n = x.shape[0]
+    return (resample_counts(n, resamples, seed) @ x.reshape(n, -1)).reshape((resamples,) + x.shape[1:]) / n
 
 
 def resample_indices(n: int, resamples: int = RESAMPLES, seed: int = SEED) -> np.ndarray:
@@ -233,7 +254,7 @@ def mean_interval(values: Sequence[float] | np.ndarray, resamples: int = RESAMPL
     """The per-episode mean of ``values`` (success as 0/1, SPL, the interaction rate,
     handovers, operator seconds, ...) with its percentile interval over episodes."""
     x = np.asarray(values, dtype=float)
-    stats = resample_weights(len(x), resamples, seed) @ x
+    stats = resampled_means(x, resamples, seed)
     return Interval(float(x.mean()), *percentile_interval(stats, level), level=level, resamples=resamples)
 
 
@@ -291,10 +312,9 @@ def bootstrap_readings(readings: Mapping[str, Reading], runs: Mapping[str, Episo
         raise ValueError("no runs to read")
     keys = next(iter(named.values())).keys
     named = {name: r.aligned(keys) for name, r in named.items()}
-    w = resample_weights(len(keys), resamples, seed)
     names = list(named)
     stacked = np.stack([named[n][m] for n in names for m in metrics], axis=1)  # (episodes, runs x metrics)
-    means = (w @ stacked).reshape(resamples, len(names), len(metrics))
+    means = resampled_means(stacked, resamples, seed).reshape(resamples, len(names), len(metrics))
     point = stacked.mean(axis=0).reshape(len(names), len(metrics))
 
     def figures(table: np.ndarray) -> dict[str, dict[str, float]]:

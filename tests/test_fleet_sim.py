@@ -21,7 +21,7 @@ from app.experiments.fleet_sim import (
     saturation,
     simulate,
 )
-from app.intervals import percentile_interval
+from app.intervals import Interval, percentile_interval
 from app.metrics import OperatorModel
 from app.records import EpisodeRecord, StepRecord
 
@@ -162,4 +162,4 @@ def test_the_fleet_markdown_gives_each_figure_its_interval_and_pairs_the_gates()
     md = fleet_markdown(rows, resampled)
     assert "| a | 1 | 0.900 [0.86, 0.94] | 20.0 [18.0, 23.0] | 50 [0, 0] |" in md
     lo, hi = np.percentile([3.0, 2.5, 1.5], [2.5, 97.5])
-    assert f"| b | 1 | 2.50 [{lo:.2f}, {hi:.2f}] |" in md  # the ratio on each resample, paired
+    assert f"| b | 1 | {Interval(2.5, lo, hi).text(2, 2)} |" in md  # the ratio on each resample, paired

@@ -166,6 +166,8 @@ def test_the_reading_rule_and_how_figures_are_written():
     assert difference(None, 3.0) == math.inf and difference(3.0, None) == -math.inf and difference(None, None) is None
     assert ratio(None, 2.0) == math.inf and ratio(1.0, None) == 0.0 and ratio(1.0, 2.0) == 0.5
     assert Interval(0.905, 0.861, 0.94).text() == "0.905 [0.86, 0.94]"
-    assert Interval(-0.0002, -0.05, 0.041).text(sign=True) == "0.000 [-0.05, +0.04]"
+    assert Interval(0.9, 0.855, 0.9450000000000003).text() == "0.900 [0.85, 0.95]"  # outward
+    assert Interval(0.9, 0.8550000000000002, 0.9400000000000003).text() == "0.900 [0.85, 0.94]"  # float noise: on the grid
+    assert Interval(-0.0002, -0.05, 0.041).text(sign=True) == "0.000 [-0.05, +0.05]"
     assert Interval(None, None, None).text() == "—"
     assert Interval(0.9, 0.86, 0.94).fields("success") == {"success": 0.9, "success_lo": 0.86, "success_hi": 0.94}

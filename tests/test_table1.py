@@ -28,6 +28,7 @@ from app.experiments.table1 import (
     monotonic_rates,
     signed,
 )
+from app.intervals import Interval
 from policies.gate.checkpoint import default_gate_path
 
 ALL_LAMBDAS = LAMBDAS + tuple(lam for lam in SWEEP_LAMBDAS if default_gate_path(lam).exists())
@@ -199,7 +200,7 @@ def test_table_one_intervals_are_the_bootstrap_of_its_episodes(real_table1):
                           rng=np.random.default_rng(1)).confidence_interval
     assert row["spl_lo"] == pytest.approx(ref.low, abs=0.005) and row["spl_hi"] == pytest.approx(ref.high, abs=0.005)
     md = (out / "table1.md").read_text()
-    assert f"| 0.5 | {row['spl']:.3f} [{row['spl_lo']:.2f}, {row['spl_hi']:.2f}] |" in md
+    assert f"| 0.5 | {Interval(row['spl'], row['spl_lo'], row['spl_hi']).text()} |" in md
 
 
 def test_the_matched_comparison_is_paired_over_episodes_with_the_draws_pooled(real_table1):
@@ -229,4 +230,4 @@ def test_the_matched_comparison_is_paired_over_episodes_with_the_draws_pooled(re
     assert (cmp_["learned_minus_entropy_lo"], cmp_["learned_minus_entropy_hi"]) == pytest.approx(
         tuple(np.percentile(diffs, [2.5, 97.5])), rel=1e-6)
     md = (out / "table1.md").read_text()
-    assert f"{signed(cmp_['learned_minus_random'])} [{cmp_['learned_minus_random_lo']:+.2f}, " in md
+    assert Interval(cmp_["learned_minus_random"], lo, hi).text(sign=True) in md

@@ -13,6 +13,7 @@ import pytest
 from scipy import stats
 
 from app import metrics
+from app.intervals import Interval
 from app.experiments.table2 import (
     DRAWS,
     FAMILIES,
@@ -162,7 +163,7 @@ def test_a_rows_intervals_are_the_percentile_bootstrap_of_its_episodes(real_tabl
                           rng=np.random.default_rng(1)).confidence_interval
     assert row["spl_lo"] == pytest.approx(ref.low, abs=0.005) and row["spl_hi"] == pytest.approx(ref.high, abs=0.005)
     md = (out / "table2.md").read_text()
-    assert f"| {row['success']:.3f} [{row['success_lo']:.2f}, {row['success_hi']:.2f}] |" in md
+    assert f"| {Interval(row['success'], row['success_lo'], row['success_hi']).text()} |" in md
     # three draws over the same episodes: pooled per episode, then resampled
     pooled = np.mean([_column(out / "runs" / n, "success")
                       for n in ("random-l8-0.02", "random-l8-0.02-draw1", "random-l8-0.02-draw2")], axis=0)
