@@ -822,6 +822,10 @@ def calibrate(
     path = shipped_or_given(gate)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["calibrate"] else None
     try:
+        from app.sealed import refuse_sealed_episodes
+        from policies.gate.counterfactual_labels import deploy_halves
+
+        refuse_sealed_episodes([ep for half in deploy_halves() for ep in half], "calibration")  # before any work
         load_risk(path)
         card = json.loads(path.with_suffix(".json").read_text())
         nav = card.get("nav", "nav.pt")

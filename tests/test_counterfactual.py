@@ -191,3 +191,45 @@ def test_a_slipping_helper_presses_wrong_driving_keys_at_its_rate(example_scenar
     for bad in ("expert:wrong=2", "expert:often=0.2", "person", "expert:wrong=x"):
         with pytest.raises(ValueError):
             build_helper(bad, CFG)
+
+
+def test_calibration_sets_the_gates_threshold_and_belongs_to_its_checkpoint(tmp_path):
+    """Deploy's calibration scenes through the grid, then calibrated:T and budget:M read
+    the file: each gets a threshold the CRC and budget rules give on the recorded figures,
+    and a retrained checkpoint is refused the old calibration."""
+    import json
+
+    from app.experiments.calibration import calibrate
+    from app.gates import build_gate
+    from policies.gate.counterfactual_gate import calibration_path
+    from policies.gate.counterfactual_labels import deploy_halves
+    from policies.gate.risk_model import RiskNet, save_risk
+
+    torch = pytest.importorskip("torch")
+    torch.manual_seed(0)
+    ckpt = tmp_path / "cf.pt"
+    save_risk(RiskNet(), ckpt, {}, {"nav": "nav.pt"})
+    grid = (-1.0, 0.0, 1.0)  # ask everywhere, where help is predicted to help, nowhere
+    cal = calibrate(ckpt, "nav.pt", tmp_path / "runs", grid, episodes=3, seed=0, workers=1,
+                    config=SimConfig(max_episode_steps=40))
+    assert cal["thresholds"] == list(grid) and len(cal["success"]) == 3 and cal["split"] == "deploy"
+    labelled = {ep.scenario for ep in deploy_halves()[0]}
+    assert cal["scenes"] and set(cal["scenes"]).isdisjoint(labelled)  # never the scenes the model learned from
+    secs = np.asarray(cal["operator_seconds"])
+    assert secs[:, 0].min() > 0 and secs[:, 2].max() == 0  # asking everywhere costs; asking nowhere is free
+    data = json.loads(calibration_path(ckpt).read_text())
+    assert data["checkpoint_sha1"] and data["episode_ids"] == cal["episode_ids"]
+    budget = 100 * secs[:, 1].mean() / 60 + 0.01
+    want, _ = budget_threshold(grid, secs, budget)
+    assert build_gate(f"budget:{budget}:{ckpt}", CFG).ask_above == want
+    s = np.asarray(cal["success"])
+    target = 0.5
+    want, _ = crc_threshold(grid, s, target)
+    if want is None:
+        with pytest.raises(ValueError, match="cannot be certified"):
+            build_gate(f"calibrated:{target}:{ckpt}", CFG)
+    else:
+        assert build_gate(f"calibrated:{target}:{ckpt}", CFG).ask_above == want
+    save_risk(RiskNet(), ckpt, {"retrained": True}, {})  # other weights: the calibration is not theirs
+    with pytest.raises(ValueError, match="SHA-1 differs"):
+        build_gate(f"budget:{budget}:{ckpt}", CFG)

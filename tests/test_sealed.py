@@ -130,3 +130,21 @@ def test_improve_and_shipping_refuse_the_test_split(tmp_path):
                str(tmp_path / "o"), timeout=60)
     assert res.returncode == 2 and "not for shipping (askhelp improve --ship)" in res.stderr, res.stderr[-2000:]
     assert not (tmp_path / "w").exists() and not (tmp_path / "o").exists()
+
+
+def test_the_counterfactual_labels_and_calibration_refuse_the_test_split(tmp_path):
+    """Both read deploy (and train) by name: a scenarios root whose deploy and train hold
+    the test split's files is refused by their label, by the commands, before any work."""
+    root = tmp_path / "scenarios"
+    for split in ("train", "deploy"):
+        (root / split).mkdir(parents=True)
+        for k in range(2):
+            shutil.copy(split_path("test") / f"test-00{k}.yaml", root / split / f"test-00{k}.yaml")
+    env = {"ASKHELP_SCENARIOS": str(root)}
+    res = _cli("calibrate", "--gate", "gate-cf.pt", "--work-dir", str(tmp_path / "cal"), env=env, timeout=120)
+    assert res.returncode == 2 and "not for calibration" in res.stderr and "Traceback" not in res.stderr, \
+        res.stderr[-2000:]
+    res = _cli("train", "counterfactual", "--work-dir", str(tmp_path / "cf"), "--out", str(tmp_path / "cf.pt"),
+               env=env, timeout=120)
+    assert res.returncode == 2 and "not for training" in res.stderr, res.stderr[-2000:]
+    assert not (tmp_path / "cal").exists() and not (tmp_path / "cf").exists() and not (tmp_path / "cf.pt").exists()

@@ -18,6 +18,8 @@ from pathlib import Path
 
 from app.atomic import write_text_atomic
 from app.experiments.cached_runs import cached_run
+from app.sealed import refuse_sealed_episodes
+from app.sim.config import SimConfig
 from policies.gate.counterfactual_gate import calibration_path
 from policies.gate.counterfactual_labels import deploy_halves
 from policies.resources import shown_path
@@ -39,10 +41,13 @@ def gate_spec(checkpoint: Path, tau: float) -> str:
 
 def calibrate(checkpoint: Path, nav: str, work: Path, thresholds: tuple[float, ...] = THRESHOLDS,
               episodes: int = EPISODES, seed: int = SEED, takeover: str = TAKEOVER, workers: int = 2,
-              command: str | None = None) -> dict:
-    pool = deploy_halves()[1]
+              command: str | None = None, config: SimConfig = SimConfig()) -> dict:
+    """Run the grid (each threshold's run cached in ``work``) and write the calibration
+    file beside ``checkpoint``; ``config``: another step limit, for a quick check."""
+    labelled, pool = deploy_halves()
+    refuse_sealed_episodes(labelled + pool, "calibration")  # deploy's files replaced by test's (ASKHELP_SCENARIOS) too
     runs = [cached_run(work / f"ask-{tau:g}", f"nav:{nav}", gate_spec(checkpoint, tau), takeover, pool,
-                       "deploy (calibration scenes)", episodes, seed, workers) for tau in thresholds]
+                       "deploy (calibration scenes)", episodes, seed, workers, config) for tau in thresholds]
     ids = [r["episode_id"] for r in runs[0].rows]
     for run in runs[1:]:
         if [r["episode_id"] for r in run.rows] != ids:
@@ -57,7 +62,7 @@ def calibrate(checkpoint: Path, nav: str, work: Path, thresholds: tuple[float, .
                               "operator_seconds_per_episode": run.summary["operator_seconds_per_episode"],
                               "handovers_per_episode": run.summary["handovers_per_episode"]}
                              for tau, run in zip(thresholds, runs)],
-           "command": command}
+           "max_episode_steps": config.max_episode_steps, "command": command}
     out = calibration_path(checkpoint)
     write_text_atomic(out, json.dumps(cal, indent=1) + "\n")
     log.info("wrote %s", out)

@@ -283,6 +283,9 @@ def label_plan(train_episodes: int = 60, deploy_episodes: int = 150, seed: int =
     never val, transfer or test (those are reported, not learned from)."""
     from app.scenarios.bundled import split_episodes
     from app.scenarios.sampling import select_episodes
+    from app.sealed import refuse_sealed_episodes
 
-    return select_episodes(split_episodes("train"), train_episodes, seed) + \
+    plan = select_episodes(split_episodes("train"), train_episodes, seed) + \
         select_episodes(deploy_halves()[0], deploy_episodes, seed)
+    refuse_sealed_episodes([ep for ep, _ in plan], "training (counterfactual labels)")
+    return plan

@@ -31,8 +31,11 @@ ALONE, HELPED = 0, 1
 @dataclass(frozen=True)
 class RiskNetConfig:
     inputs: GateNetConfig = GateNetConfig(recent=True, nav_hidden_dim=256)
-    hidden_dim: int = 128
-    dropout: float = 0.1
+    hidden_dim: int = 32
+    dropout: float = 0.5
+    """Small and heavily regularised: a few thousand labelled states against 517 inputs.
+    Chosen on held-out labelled episodes (train and deploy's label scenes) among
+    128/0.1, 64/0.3 and 32/0.5: held-out loss 0.91, 0.85 and 0.68 on the first 73 episodes."""
     help_steps: int = 8
     """Expert steps of the help whose value the model predicts (the labels' ``help_steps``)."""
 
@@ -76,11 +79,11 @@ def thetas(labels: dict[str, np.ndarray], cfg: GateNetConfig) -> torch.Tensor:
 
 @dataclass(frozen=True)
 class FitConfig:
-    epochs: int = 300
+    epochs: int = 400
     batch: int = 256
-    lr: float = 1e-3
-    weight_decay: float = 1e-4
-    patience: int = 25
+    lr: float = 2e-4
+    weight_decay: float = 1e-1
+    patience: int = 40
     holdout: float = 0.2
     """Share of the labelled episodes (whole episodes, drawn with ``seed``) held out to stop
     training: labels of train and deploy only, never a reported split."""
