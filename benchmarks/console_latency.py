@@ -24,9 +24,10 @@ while the other N - 1 drive themselves (``never``, at the console's 4 steps/s, e
 after episode); key press -> new frame of the large view (the driven robot), paced as
 above; the frames per second each driving robot's tile shows meanwhile; and, in the
 same run, the single-robot paced measurement beside it; with ``--baseline REV`` the
-single-robot console of that git revision too (a worktree of it, removed afterwards),
-interleaved with this version's, so "not worse than before" is measured, not remembered.
-Writes ``benchmarks/results/console_latency_fleet.json``.
+fleet and the single-robot console of that git revision too (a worktree of it, removed
+afterwards), each interleaved with this version's, so "not worse than before" is
+measured, not remembered. Writes ``benchmarks/results/console_latency_fleet.json``
+(``--out`` another file).
 """
 
 from __future__ import annotations
@@ -230,14 +231,15 @@ def _fleet_protocol(tmp: Path, robots: int) -> Path:
     return path
 
 
-def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> dict:
+def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: int = 0, repo: Path = REPO) -> dict:
     """Paced key-to-frame latency of the driven robot while the others drive, and each
-    driving robot's tile frames per second over the same time."""
+    driving robot's tile frames per second over the same time (``repo``: the checkout
+    whose console runs)."""
     import random
 
     rng = random.Random(seed)
-    with console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots)), "--participant", "p1"]) \
-            as c, browser() as b:
+    with console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots)), "--participant", "p1"],
+                 repo=repo) as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 800})
         page.goto(c.url + "/")
         page.wait_for_function(f"document.querySelectorAll('img[data-askhelp-tile]').length === {robots}",
@@ -254,8 +256,31 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
         assert all(r["status"] == "running" for r in st["robots"]), st["robots"]
     fps = {k: round(len([t for t in v if t0 <= t <= t1]) / ((t1 - t0) / 1000), 2) for k, v in tiles.items()
            if k != "1"}
-    return {"key_to_frame_ms": {**_stats(out), "gap_ms": gap_ms}, "tile_frames_per_s_while_driving": fps,
-            "seconds": round((t1 - t0) / 1000, 1)}
+    return {"latencies": out, "tile_frames_per_s_while_driving": fps, "seconds": round((t1 - t0) / 1000, 1)}
+
+
+def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baseline: Path | None) -> dict:
+    """The fleet's paced latency of this version and, with ``baseline``, of an older
+    checkout, in interleaved halves (this, older, older, this)."""
+    if baseline is None:
+        run = fleet_key_to_frame(robots, trials, tmp, gap_ms)
+        return {"fleet": {"key_to_frame_ms": {**_stats(run.pop("latencies")), "gap_ms": gap_ms}, **run}}
+    half = max(1, trials // 2)
+    runs: dict[str, list[dict]] = {"now": [], "old": []}
+    for k, (repo, into) in enumerate([(REPO, "now"), (baseline, "old"), (baseline, "old"), (REPO, "now")]):
+        runs[into].append(fleet_key_to_frame(robots, half, tmp, gap_ms, seed=k // 2, repo=repo))
+
+    def merged(parts: list[dict]) -> dict:
+        lat = [x for p in parts for x in p["latencies"]]
+        fps = {k: round(statistics.mean(p["tile_frames_per_s_while_driving"][k] for p in parts), 2)
+               for k in parts[0]["tile_frames_per_s_while_driving"]}
+        return {"key_to_frame_ms": {**_stats(lat), "gap_ms": gap_ms}, "tile_frames_per_s_while_driving": fps,
+                "seconds": round(sum(p["seconds"] for p in parts), 1)}
+
+    now, old = merged(runs["now"]), merged(runs["old"])
+    a, b = now["key_to_frame_ms"], old["key_to_frame_ms"]
+    return {"fleet": now, "fleet_baseline": old,
+            "fleet_ratio_now_over_baseline": {"p50": round(a["p50"] / b["p50"], 3), "p95": round(a["p95"] / b["p95"], 3)}}
 
 
 @contextlib.contextmanager
@@ -291,13 +316,14 @@ def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Pat
 def fleet_main(args) -> None:
     with tempfile.TemporaryDirectory() as d, contextlib.ExitStack() as stack:
         baseline = stack.enter_context(checkout(args.baseline)) if args.baseline else None
-        fleet = fleet_key_to_frame(args.robots, args.trials, Path(d), args.gap_ms)
+        fleet = fleet_side_by_side(args.robots, args.trials, Path(d), args.gap_ms, baseline)
         single = single_robot_side_by_side(args.trials, Path(d), args.gap_ms, baseline)
     extra = (f" --trials {args.trials}" if args.trials != 60 else "") + (
         f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "") + (
-        f" --baseline {args.baseline}" if args.baseline else "")
+        f" --baseline {args.baseline}" if args.baseline else "") + (
+        f" --out {_shown(args.out)}" if args.out else "")
     res = {"command": f"python benchmarks/console_latency.py --robots {args.robots}" + extra,
-           "robots": args.robots, "step_rate_hz": 4.0, "fleet": fleet, **single}
+           "robots": args.robots, "step_rate_hz": 4.0, **fleet, **single}
     if args.baseline:
         res["baseline"] = {"rev": args.baseline, "commit": subprocess.run(
             ["git", "-C", str(REPO), "rev-parse", args.baseline], capture_output=True, text=True, check=True).stdout.strip()}
@@ -305,6 +331,14 @@ def fleet_main(args) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(res, indent=2) + "\n")
     print(json.dumps(res, indent=2))
+
+
+def _shown(path: Path) -> str:
+    """A path as a command line in a results file names it: relative to the checkout."""
+    try:
+        return str(path.resolve().relative_to(REPO))
+    except ValueError:
+        return path.name
 
 
 def main() -> None:
@@ -315,7 +349,8 @@ def main() -> None:
                     help="trials per configuration for aids on against off (a few-percent difference needs many)")
     ap.add_argument("--robots", type=int, default=1, help="N >= 2: measure a fleet of N robots (see above)")
     ap.add_argument("--baseline", default=None, metavar="REV",
-                    help="with --robots: also measure this git revision's single-robot console, side by side")
+                    help="with --robots: also measure this git revision's fleet and single-robot console, side by "
+                         "side")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     if args.robots > 1:

@@ -13,7 +13,6 @@ from the request is written into any page.
 
 from __future__ import annotations
 
-import html
 import json
 from pathlib import Path
 from urllib.parse import urlencode
@@ -88,5 +87,5 @@ def console_page() -> str:
     inject = (f'<link rel="stylesheet" href="/static/console.css">'
               f'<script>window.ASKHELP = {cfg};{point}</script><script src="/static/console.js" defer></script>')
     # The tab's own name (viser's page calls itself "Viser"); the help-request aid changes it.
-    page = page.replace("<title>Viser</title>", f"<title>{html.escape('askhelp console')}</title>", 1)
+    page = page.replace("<title>Viser</title>", "<title>askhelp console</title>", 1)
     return page.replace("</head>", inject + "</head>", 1)

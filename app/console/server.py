@@ -79,7 +79,15 @@ def study_session_factory(opts: ConsoleOptions, store: SessionStore) -> Callable
     return make
 
 
+GIL_SWITCH_S = 0.001
+"""How long a thread may hold the interpreter before a waiting one gets it (Python's
+default is 5 ms). A frame crosses two of the console's threads on its way to the page
+(viser's, then the app's ``/viser`` proxy), each of which may wait for a robot's thread
+running its policy or gate; a shorter interval keeps those waits short."""
+
+
 def serve(opts: ConsoleOptions) -> None:
+    sys.setswitchinterval(GIL_SWITCH_S)
     desk, ui, ctx = build_console(opts)
     robots = desk.robots
     robot = robots[0]

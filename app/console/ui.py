@@ -16,6 +16,8 @@ viser sends it anything.
 
 from __future__ import annotations
 
+import contextlib
+import io
 import secrets
 import threading
 
@@ -77,7 +79,10 @@ class ConsoleUI:
 
     def __init__(self, port: int = 0, secret: str | None = None) -> None:
         self.secret = secret or secrets.token_urlsafe(32)
-        self.server = viser.ViserServer(host=VISER_HOST, port=port, label="askhelp console", verbose=False)
+        # viser prints a banner with its own address whatever ``verbose`` says; no one is
+        # to open that address (the console's link is the one to open), so it is not shown.
+        with contextlib.redirect_stdout(io.StringIO()):
+            self.server = viser.ViserServer(host=VISER_HOST, port=port, label="askhelp console", verbose=False)
         self._admit_only_the_proxy()
         self.server.gui.configure_theme(control_width="large", dark_mode=False, show_logo=False)
         blank = np.zeros((SimConfig.display_height, SimConfig.display_width, 3), np.uint8)
