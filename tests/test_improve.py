@@ -315,3 +315,84 @@ def test_improve_refuses_a_gate_it_cannot_refit_and_a_split_it_may_not_learn_on(
                               bad, "--tiny", "--work-dir", str(tmp_path / "w")], capture_output=True, text=True,
                              timeout=60, cwd=REPO)
         assert res.returncode == 2 and "--stop-check-thresholds" in res.stderr, (bad, res.stderr[-500:])
+
+
+# -- the table's intervals ---------------------------------------------------------------------
+
+def _write_episodes(folder: Path, success, spl, rate, hand, human) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    with open(folder / "episodes.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["episode_id", "seed", "success", "spl", "interaction_rate", "help_requests", "human_steps"])
+        for k, row in enumerate(zip(success, spl, rate, hand, human)):
+            w.writerow([f"val-{k:03d}/000", 1000 + k, str(bool(row[0])), *row[1:]])
+
+
+def _stage(success, spl, rate=None, hand=None, human=None) -> dict:
+    import numpy as np
+
+    figs = {"success": float(np.mean(success)), "spl": float(np.mean(spl)), "n_episodes": len(success)}
+    if rate is not None:
+        figs.update(interaction_rate=float(np.mean(rate)), handovers_per_episode=float(np.mean(hand)),
+                    operator_seconds_per_episode=float(np.mean([3.1 * h + 0.53 * a for h, a in zip(hand, human)])))
+    return figs
+
+
+def test_the_improve_table_has_intervals_from_the_kept_episodes_or_from_the_success_counts(tmp_path):
+    import numpy as np
+
+    from app.experiments.improve import table_rows
+
+    rng = np.random.default_rng(9)
+    n, work, rounds = 40, tmp_path / "work", {}
+    for r in (0, 1):
+        s = rng.random(n) < 0.5 + 0.3 * r
+        spl = s * rng.random(n)
+        rate, hand, human = rng.random(n) * 0.3, rng.integers(0, 8, n), rng.integers(0, 40, n)
+        _write_episodes(work / f"round-{r}" / "eval" / "val-gate", s, spl, rate, hand, human)
+        _write_episodes(work / f"round-{r}" / "eval" / "val-autonomous", s, spl, np.zeros(n), np.zeros(n, int),
+                        np.zeros(n, int))
+        rounds[str(r)] = {"nav": "policies/checkpoints/nav.pt", "gate": "policies/checkpoints/gate-ho-lh1.pt",
+                          "val_gate": _stage(s, spl, rate, hand, human), "val_autonomous": _stage(s, spl),
+                          "train_autonomous": {"success": 0.84, "spl": 0.7, "n_episodes": 100}}
+    rows = table_rows(rounds, 1, work)
+    idx = np.random.default_rng(0).integers(0, n, size=(10_000, n))  # the resamples, by hand
+
+    def col(r, name, key):
+        with open(work / f"round-{r}" / "eval" / name / "episodes.csv") as f:
+            return np.array([float(x[key] == "True") if key == "success" else float(x[key]) for x in csv.DictReader(f)])
+
+    spl1 = col(1, "val-gate", "spl")
+    assert (rows[1]["val_gate_spl_lo"], rows[1]["val_gate_spl_hi"]) == pytest.approx(
+        tuple(np.percentile(spl1[idx].mean(axis=1), [2.5, 97.5])))
+    secs = [3.1 * col(r, "val-gate", "help_requests") + 0.53 * col(r, "val-gate", "human_steps") for r in (0, 1)]
+    assert (rows[1]["val_gate_operator_s_vs_round0_lo"], rows[1]["val_gate_operator_s_vs_round0_hi"]) == pytest.approx(
+        tuple(np.percentile((secs[1] - secs[0])[idx].mean(axis=1), [2.5, 97.5])))  # paired over the same episodes
+    assert rows[1]["val_gate_operator_s_vs_round0"] == pytest.approx(secs[1].mean() - secs[0].mean())
+    # train's episodes are not kept: its success's interval from the count, 84 of 100
+    lo, hi = rows[1]["train_autonomous_success_lo"], rows[1]["train_autonomous_success_hi"]
+    half = 1.96 * (0.84 * 0.16 / 100) ** 0.5  # the normal approximation agrees
+    assert lo == pytest.approx(0.84 - half, abs=0.015) and hi == pytest.approx(0.84 + half, abs=0.015)
+    assert rows[1]["val_autonomous_spl_lo"] is not None and "train_autonomous_spl_lo" not in rows[1]
+    # a per-episode file that is not the recorded run (another success rate) is not read
+    rounds["1"]["val_gate"]["success"] += 0.1
+    again = table_rows(rounds, 1, work)
+    assert again[1]["val_gate_spl_lo"] is None and "val_gate_success_vs_round0" not in again[1]
+    assert again[1]["val_gate_success_lo"] is not None  # from the count still
+
+
+def test_the_committed_improve_table_is_rewritten_from_its_json_with_nothing_run(tmp_path, repo_root):
+    from app.experiments.improve import rewrite_results
+
+    for name in ("improve.json", "improve.csv", "improve.png"):
+        shutil.copy(repo_root / "results" / name, tmp_path / name)
+    old = json.loads((tmp_path / "improve.json").read_text())
+    rows = rewrite_results(tmp_path)
+    new = json.loads((tmp_path / "improve.json").read_text())
+    assert [{k: r[k] for k in o} for o, r in zip(old["rows"], new["rows"])] == old["rows"]  # no figure moved
+    assert {k: v for k, v in new.items() if k != "rows"} == {k: v for k, v in old.items() if k != "rows"}
+    with open(tmp_path / "improve.csv") as f:
+        table = list(csv.DictReader(f))
+    assert list(table[0]) == CSV_FIELDS and len(table) == len(rows) == len(old["rows"])
+    for r in rows:
+        assert r["val_gate_success_lo"] <= r["val_gate_success"] <= r["val_gate_success_hi"]

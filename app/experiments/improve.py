@@ -31,6 +31,7 @@ from pathlib import Path
 from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.executors.files import fingerprint
 from app.gates import STOP_CHECK, build_gate
+from app.intervals import Episodes, mean_interval, paired_difference, run_interval
 from app.interventions import describe
 from app.progress import episode_progress, progress_bar
 from app.runner import RunSpec, run_many
@@ -48,7 +49,25 @@ CSV_FIELDS = [
     "help_handovers", "help_operator_minutes", "val_autonomous_success", "val_autonomous_spl",
     "train_autonomous_success", "val_gate_success", "val_gate_spl", "val_gate_interaction_rate",
     "val_gate_handovers", "val_gate_operator_s", "operating_point", "round_wall_s",
-]
+] + [f"{k}_{end}" for k in ("val_autonomous_success", "val_autonomous_spl", "train_autonomous_success",
+                            "val_gate_success", "val_gate_spl", "val_gate_interaction_rate", "val_gate_handovers",
+                            "val_gate_operator_s") for end in ("lo", "hi")] + [
+    f"{k}_vs_round0{end}" for k in ("val_autonomous_success", "val_gate_success", "val_gate_operator_s")
+    for end in ("", "_lo", "_hi")]
+"""``improve.csv``'s columns: the figures, then their 95 % intervals over episodes
+(:func:`_intervals`), then each round's paired difference to round 0 on val."""
+INTERVAL_FIELDS = CSV_FIELDS[CSV_FIELDS.index("round_wall_s") + 1:]
+
+INTERVAL_SOURCES = {  # row figure -> (stage, its run's folder below the round's eval/, per-episode column)
+    "val_autonomous_success": ("val_autonomous", "val-autonomous", "success"),
+    "val_autonomous_spl": ("val_autonomous", "val-autonomous", "spl"),
+    "train_autonomous_success": ("train_autonomous", "train-autonomous", "success"),
+    "val_gate_success": ("val_gate", "val-gate", "success"),
+    "val_gate_spl": ("val_gate", "val-gate", "spl"),
+    "val_gate_interaction_rate": ("val_gate", "val-gate", "interaction_rate"),
+    "val_gate_handovers": ("val_gate", "val-gate", "help_requests"),
+    "val_gate_operator_s": ("val_gate", "val-gate", "operator_seconds"),
+}
 
 
 @dataclass
@@ -340,37 +359,13 @@ class Improve:
 
     # -- results -----------------------------------------------------------------------
     def rows(self) -> list[dict]:
-        rows, used = [], 0
-        for r in range(self.cfg.rounds + 1):
-            rd = self.state["rounds"].get(str(r))
-            if not rd or "train_autonomous" not in rd:
-                break
-            dep = rd.get("deploy", {})
-            used += dep.get("interventions", 0)
-            va, vg, ta = rd["val_autonomous"], rd["val_gate"], rd["train_autonomous"]
-            rows.append({
-                "round": r, "nav": shown_path(Path(rd["nav"])), "gate": shown_path(Path(rd["gate"])),
-                "deploy_episodes": dep.get("episodes", 0), "interventions_new": dep.get("interventions", 0),
-                "interventions_used": used if r else 0, "help_human_steps": dep.get("human_steps", 0),
-                "help_handovers": dep.get("handovers", 0),
-                "help_operator_minutes": round(dep.get("operator_seconds", 0.0) / 60, 2),
-                "val_autonomous_success": va["success"], "val_autonomous_spl": va["spl"],
-                "train_autonomous_success": ta["success"], "val_gate_success": vg["success"], "val_gate_spl": vg["spl"],
-                "val_gate_interaction_rate": vg["interaction_rate"], "val_gate_handovers": vg["handovers_per_episode"],
-                "val_gate_operator_s": vg["operator_seconds_per_episode"],
-                "operating_point": _point_label(rd.get("operating_point", "")),
-                "round_wall_s": round(sum(rd.get("wall_s", {}).values()), 1),
-            })
-        return rows
+        return table_rows(self.state["rounds"], self.cfg.rounds, self.work)
 
     def _write_results(self, rows: list[dict]) -> None:
         out = Path(self.cfg.out)
-        out.mkdir(parents=True, exist_ok=True)
-        with atomic_write(out / "improve.csv", "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=CSV_FIELDS)
-            w.writeheader()
-            for row in rows:
-                w.writerow({k: (round(v, 4) if isinstance(v, float) else v) for k, v in row.items()})
+        _write_table(out, rows)
+        for row in rows:  # each figure's interval, kept with the round it was computed for
+            self.state["rounds"][str(row["round"])]["intervals"] = {k: row[k] for k in INTERVAL_FIELDS if k in row}
         for row in rows[1:]:  # before the record that names them, so a kill leaves no dangling round
             rd = self.state["rounds"][str(row["round"])]
             rd["files"] = _fingerprints(self.work / f"round-{row['round']}")
@@ -381,6 +376,115 @@ class Improve:
         write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
         if rows:
             _plot(out / "improve.png", rows)
+
+
+def table_rows(rounds: dict, n_rounds: int, work: Path) -> list[dict]:
+    """The table: one row per finished round (``rounds``: the state's, or an improve.json's),
+    with the 95 % intervals of its figures (:func:`_intervals`, from the round's per-episode
+    files below ``work`` where they are kept) and its paired differences to round 0; a round
+    whose intervals the results writer recorded (``intervals``) keeps those, so a run
+    continued elsewhere (``--restore-from``, without the episodes) shows the same table."""
+    rows, used = [], 0
+    for r in range(n_rounds + 1):
+        rd = rounds.get(str(r))
+        if not rd or "train_autonomous" not in rd:
+            break
+        dep = rd.get("deploy", {})
+        used += dep.get("interventions", 0)
+        va, vg, ta = rd["val_autonomous"], rd["val_gate"], rd["train_autonomous"]
+        rows.append({
+            "round": r, "nav": shown_path(Path(rd["nav"])), "gate": shown_path(Path(rd["gate"])),
+            "deploy_episodes": dep.get("episodes", 0), "interventions_new": dep.get("interventions", 0),
+            "interventions_used": used if r else 0, "help_human_steps": dep.get("human_steps", 0),
+            "help_handovers": dep.get("handovers", 0),
+            "help_operator_minutes": round(dep.get("operator_seconds", 0.0) / 60, 2),
+            "val_autonomous_success": va["success"], "val_autonomous_spl": va["spl"],
+            "train_autonomous_success": ta["success"], "val_gate_success": vg["success"], "val_gate_spl": vg["spl"],
+            "val_gate_interaction_rate": vg["interaction_rate"], "val_gate_handovers": vg["handovers_per_episode"],
+            "val_gate_operator_s": vg["operator_seconds_per_episode"],
+            "operating_point": _point_label(rd.get("operating_point", "")),
+            "round_wall_s": round(sum(rd.get("wall_s", {}).values()), 1),
+        })
+        recorded = rd.get("intervals")  # as first computed from the episodes (kept across a restore)
+        if recorded is None:
+            recorded = _intervals(rd, work / f"round-{r}" / "eval")
+            if r:
+                recorded.update(_vs_round0(work / f"round-{r}" / "eval", work / "round-0" / "eval", rd, rounds["0"],
+                                           rows[-1], rows[0]))
+        rows[-1].update(recorded)
+    return rows
+
+
+def _intervals(rd: dict, eval_dir: Path) -> dict:
+    """Each figure's 95 % interval over episodes (``app.intervals``: 10,000 resamples, seed 0),
+    from the run's ``episodes.csv`` below ``eval_dir`` where the work folder keeps it. Without
+    it (a results folder alone: the work folder is not committed), a success rate still has
+    its interval, from its count: the bootstrap of a 0/1 figure depends only on how many of
+    the n episodes succeeded, so k ones and n − k zeros resample as the episodes would; the
+    other figures' intervals need the episodes and are left empty."""
+    out = {}
+    for key, (stage, folder, column) in INTERVAL_SOURCES.items():
+        figs, iv = rd.get(stage, {}), None
+        eps = _recorded_episodes(eval_dir / folder, figs)
+        if eps is not None:
+            iv = run_interval(eps, column)
+        elif column == "success" and figs.get("n_episodes"):
+            n = int(figs["n_episodes"])
+            k = round(figs["success"] * n)
+            iv = mean_interval([1.0] * k + [0.0] * (n - k))
+        out[f"{key}_lo"], out[f"{key}_hi"] = (iv.lo, iv.hi) if iv else (None, None)
+    return out
+
+
+def _vs_round0(eval_dir: Path, round0_dir: Path, rd: dict, rd0: dict, row: dict, first: dict) -> dict:
+    """A round's val figures minus round 0's, paired over the same val episodes (both are
+    measured on the same episodes and seeds), with the 95 % interval of the difference;
+    empty where either round's per-episode files are not kept."""
+    out = {}
+    for key in ("val_autonomous_success", "val_gate_success", "val_gate_operator_s"):
+        stage, folder, column = INTERVAL_SOURCES[key]
+        mine = _recorded_episodes(eval_dir / folder, rd[stage])
+        theirs = _recorded_episodes(round0_dir / folder, rd0[stage])
+        if mine is not None and theirs is not None:
+            iv = paired_difference(mine, theirs, column)
+            out.update({f"{key}_vs_round0": row[key] - first[key], f"{key}_vs_round0_lo": iv.lo,
+                        f"{key}_vs_round0_hi": iv.hi})
+    return out
+
+
+def _recorded_episodes(folder: Path, figs: dict) -> Episodes | None:
+    """The per-episode file of a stage's run, if it is the run the stage recorded (as many
+    episodes, the same success rate): a work folder reused by another run, or a run killed
+    and made again, is not read for this one's intervals."""
+    if not (folder / "episodes.csv").exists() or not figs:
+        return None
+    eps = Episodes.read(folder)
+    same = len(eps) == figs.get("n_episodes") and abs(float(eps["success"].mean()) - figs.get("success", -1)) < 1e-9
+    return eps if same else None
+
+
+def rewrite_results(out: Path) -> list[dict]:
+    """Rewrite ``out/improve.{csv,json,png}`` from ``out/improve.json``'s recorded rounds,
+    running nothing: the table as :meth:`Improve.rows` builds it now (with the intervals
+    the recorded figures allow, and those of the per-episode files where the run's work
+    folder is here). The recorded command, settings and rounds stay as they are."""
+    doc = json.loads((out / "improve.json").read_text())
+    rounds = doc["rounds"]
+    rows = table_rows(rounds, max(int(k) for k in rounds), Path(doc["settings"]["work_dir"]))
+    _write_table(out, rows)
+    write_text_atomic(out / "improve.json", json.dumps(_portable({**doc, "rows": rows}), indent=2) + "\n")
+    if rows:
+        _plot(out / "improve.png", rows)
+    return rows
+
+
+def _write_table(out: Path, rows: list[dict]) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    with atomic_write(out / "improve.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=CSV_FIELDS)
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: (round(v, 4) if isinstance(v, float) else v) for k, v in row.items()})
 
 
 BUNDLE = "rounds"
