@@ -805,10 +805,12 @@ def train_counterfactual_cmd(
 @app.command()
 def calibrate(
     gate: str = typer.Option("gate-cf.pt", help="the counterfactual model to calibrate"),
-    episodes: int = typer.Option(150, min=10, help="episodes of deploy's calibration scenes"),
+    episodes: int = typer.Option(100, min=10, help="episodes of deploy's calibration scenes"),
     seed: int = typer.Option(0),
     work_dir: Path = typer.Option(Path("runs/calibrate"), help="the runs, one folder per threshold (cached)"),
     workers: int = typer.Option(2, min=1),
+    default: bool = typer.Option(True, help="also run the console default on the same episodes and say whether "
+                                            "calibrated:0.9 beats it on deploy (<model>-vs-default.json)"),
     ray: str | None = _ray_option(),
 ) -> None:
     """Run the counterfactual gate over its threshold grid on deploy's calibration scenes
@@ -843,6 +845,14 @@ def calibrate(
         tau, _ = crc_threshold(cal["thresholds"], np.asarray(cal["success"]), target)
         typer.echo(f"calibrated:{target:g} -> " + ("not certifiable on this grid" if tau is None else f"ask > {tau:g}"))
     typer.echo(f"wrote {calibration_path(path)}")
+    if default:
+        from app.atomic import write_text_atomic
+        from app.experiments.calibration import against_default
+
+        verdict = against_default(cal, work_dir, workers=workers)
+        write_text_atomic(calibration_path(path).with_name(path.stem + "-vs-default.json"),
+                          json.dumps(verdict, indent=1) + "\n")
+        typer.echo(json.dumps(verdict, indent=1))
 
 
 @app.command()
@@ -854,6 +864,8 @@ def table3(
     out: Path = typer.Option(Path("results"), help="table3-SPLIT.md/.csv/.json, table3-runs/SPLIT/"),
     families: str = typer.Option("counterfactual,random-deploy,default,paper,handover,stuck,entropy,novelty,random",
                                  help="which families to run, comma-separated"),
+    robustness: bool = typer.Option(True, help="also run each family's 0.90 point with a helper who presses a "
+                                               "wrong key 20 % of the time"),
     ray: str | None = _ray_option(),
 ) -> None:
     """Table III: the counterfactual gate against every other gate and random takeovers with
@@ -863,7 +875,7 @@ def table3(
     try:
         with _executor(ray):
             build_table3(split, episodes, seed, workers, out,
-                         families=tuple(f.strip() for f in families.split(",") if f.strip()))
+                         families=tuple(f.strip() for f in families.split(",") if f.strip()), robustness=robustness)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
     typer.echo((out / f"table3-{split}.md").read_text())

@@ -30,7 +30,7 @@ THRESHOLDS = (0.0, 0.002, 0.005, 0.01, 0.02, 0.04)
 """Predicted success gained per operator-second of help (ask above it): 0 asks wherever
 help is predicted to help at all; 0.04 only where it nearly doubles the odds within one
 takeover (7.3 operator-s). Fixed before any run."""
-EPISODES, SEED = 150, 0
+EPISODES, SEED = 100, 0
 TAKEOVER = "sustained:min=4"
 """The console's takeovers: at least 4 steps, then the gate hands back (or the operator)."""
 
@@ -67,3 +67,38 @@ def calibrate(checkpoint: Path, nav: str, work: Path, thresholds: tuple[float, .
     write_text_atomic(out, json.dumps(cal, indent=1) + "\n")
     log.info("wrote %s", out)
     return cal
+
+
+def against_default(cal: dict, work: Path, target: float = 0.90, workers: int = 2,
+                    config: SimConfig = SimConfig()) -> dict:
+    """Whether ``calibrated:TARGET`` would beat the console default on deploy: the default
+    pair run on the same calibration episodes, both paired episode by episode (success and
+    operator time, with intervals). It replaces the default only if it is no less
+    successful and costs less operator time there, the shipping rule's two counts read on
+    deploy; these are the episodes its threshold was set on, which favours it, so the
+    verdict is a necessary condition, not the evidence (that is Table III, on test)."""
+    import numpy as np
+
+    from app.defaults import default_policies
+    from app.intervals import Episodes, paired_difference, run_interval
+    from policies.gate.conformal import crc_threshold
+
+    tau, _ = crc_threshold(cal["thresholds"], np.asarray(cal["success"]), target)
+    if tau is None:
+        return {"target": target, "replaces_default": False, "why": "the target is not certifiable on deploy"}
+    labelled, pool = deploy_halves()
+    agent, gate, takeover = default_policies()
+    default = cached_run(work / "default", agent, gate, takeover, pool, "deploy (calibration scenes)",
+                         cal["episodes"], cal["seed"], workers, config)
+    mine = Episodes.read(work / f"ask-{tau:g}" / "episodes.csv")
+    theirs = Episodes.read(default.folder / "episodes.csv")
+    d_success = paired_difference(mine, theirs, "success")
+    d_time = paired_difference(mine, theirs, "operator_seconds")
+    better = d_success.value is not None and d_success.value >= 0 and d_time.value < 0
+    return {"target": target, "threshold": tau, "default": {"agent": agent, "gate": gate, "takeover": takeover},
+            **run_interval(mine, "success").fields("calibrated_success"),
+            **run_interval(theirs, "success").fields("default_success"),
+            **run_interval(mine, "operator_seconds").fields("calibrated_operator_seconds"),
+            **run_interval(theirs, "operator_seconds").fields("default_operator_seconds"),
+            **d_success.fields("success_difference"), **d_time.fields("operator_seconds_difference"),
+            "replaces_default": bool(better)}

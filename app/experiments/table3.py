@@ -115,7 +115,7 @@ def points(families: tuple[str, ...]) -> list[Point]:
 
 def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), families: tuple[str, ...] = TABLE3_FAMILIES,
-                 checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE) -> dict:
+                 checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE, robustness: bool = True) -> dict:
     unknown = sorted(set(families) - set(TABLE3_FAMILIES))
     if unknown:
         raise ValueError(f"unknown Table III families {', '.join(unknown)} (known: {', '.join(TABLE3_FAMILIES)})")
@@ -138,7 +138,7 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
                          **_with_intervals(_mean_of(figs), episodes_of[p.name])})
     controls = {p.family: p.control for p in pts}
     summary = _readings(rows, episodes_of, controls)
-    robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers)
+    robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers) if robustness else []
     calibrated = _calibrated(rows, episodes_of, checkpoint) if "counterfactual" in families else []
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": TARGET,
               "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(metrics.OPERATOR),
