@@ -48,7 +48,7 @@ class ConsoleOptions:
     scenario: Path | None = setting(None, "scenario file or folder (default: the 14 fixed transfer episodes)")
     split: str | None = setting(None, "a bundled split instead of --scenario")
     agent: str | None = setting(None, "default: the nav policy the gate was fitted to (expert if none is shipped)")
-    gate: str | None = setting(None, "default: the shipped default pair's gate (see README)")
+    gate: str | None = setting(None, "default: the shipped default pair's gate (see the docs, \"The operator console\")")
     takeover: str | None = setting(None, "per-step, or sustained[:min=N]: how long help lasts once asked "
                                          "(default: the default gate's)")
     host: str = setting("127.0.0.1", "bind address of the console (off loopback, reading needs the viewer or the "

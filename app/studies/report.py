@@ -392,7 +392,7 @@ at all: with 4 participants the Wilcoxon test cannot go below 0.125, whatever th
 <li>The mixed model reads success per episode with one random intercept per participant; "singular" or
 "boundary" notes mean the data cannot support it (for example every episode of a condition succeeded).</li>
 <li>Metric definitions: success, SPL, interaction rate, handovers and operator time as in askhelp's per-episode
-CSV (README, "Metrics").</li>
+CSV (askhelp's docs, "Metrics").</li>
 </ul>"""
 
 
