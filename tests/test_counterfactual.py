@@ -233,3 +233,64 @@ def test_calibration_sets_the_gates_threshold_and_belongs_to_its_checkpoint(tmp_
     save_risk(RiskNet(), ckpt, {"retrained": True}, {})  # other weights: the calibration is not theirs
     with pytest.raises(ValueError, match="SHA-1 differs"):
         build_gate(f"budget:{budget}:{ckpt}", CFG)
+
+
+def test_table3_pairs_every_family_with_random_takeovers_driving_the_same_nav_policy():
+    """A better nav policy must never be credited to the gate: each family's control is
+    the random-takeover family whose runs drive with the family's own nav policy."""
+    from app.experiments.table3 import TABLE3_FAMILIES, points
+
+    pts = points(TABLE3_FAMILIES)
+    agents = {}
+    for p in pts:
+        agents.setdefault(p.family, set()).add(p.agent)
+    assert all(len(a) == 1 for a in agents.values())
+    families = set(agents)
+    for p in pts:
+        assert p.control in families, p
+        assert agents[p.control] == agents[p.family], (p.family, p.control)
+        assert p.control.startswith("random"), p.control
+    cf = [p for p in pts if p.family.startswith("counterfactual")]
+    from app.experiments.calibration import THRESHOLDS
+
+    assert [p.knob for p in cf] == list(THRESHOLDS)  # the test sweep is the calibration grid
+    randoms = [p for p in pts if p.family == cf[0].control]
+    assert randoms and all(p.draws == 3 and p.takeover == "sustained:min=8,after=8" for p in randoms)
+
+
+def test_table3_reads_each_family_by_the_frontier_rule_with_paired_intervals():
+    """Two synthetic families on the same 40 episodes: the table's reading equals
+    time_to_reach on the figures as they are, and the ratio's interval equals re-reading
+    the same resampled episodes by hand."""
+    import math
+
+    from app.experiments.table3 import _readings
+    from app.intervals import Episodes, percentile_interval, resample_indices, time_to_reach
+
+    rng = np.random.default_rng(3)
+    keys = tuple((f"e/{i}", i) for i in range(40))
+
+    def run(p_success, secs):
+        vals = {"success": (rng.random(40) < p_success).astype(float), "operator_seconds": rng.exponential(secs, 40)}
+        vals.update({m: np.zeros(40) for m in ("spl", "interaction_rate", "help_requests", "human_steps")})
+        return Episodes(keys, vals)
+
+    runs = {"a1": run(0.8, 10), "a2": run(0.97, 30), "r1": run(0.7, 15), "r2": run(0.95, 50)}
+    rows = [{"family": "gate", "name": "a1"}, {"family": "gate", "name": "a2"},
+            {"family": "random", "name": "r1"}, {"family": "random", "name": "r2"}]
+    out = _readings(rows, {k: [v] for k, v in runs.items()}, {"gate": "random", "random": "random"})
+
+    def curve(names, idx):
+        return [(100 * runs[n]["operator_seconds"][idx].mean() / 60, runs[n]["success"][idx].mean()) for n in names]
+
+    every = np.arange(40)
+    want = time_to_reach(curve(["a1", "a2"], every), 0.90)
+    assert out["gate"]["operator_minutes_to_target"] == pytest.approx(want)
+    ratios = []
+    for idx in resample_indices(40):
+        a, r = time_to_reach(curve(["a1", "a2"], idx), 0.9), time_to_reach(curve(["r1", "r2"], idx), 0.9)
+        ratios.append(math.inf if a is None and r is not None else (0.0 if r is None and a is not None else
+                                                                    (a / r if a is not None else math.nan)))
+    ratios = np.array(ratios)
+    lo, hi = percentile_interval(ratios[~np.isnan(ratios)])
+    assert (out["gate"]["ratio_to_control_lo"], out["gate"]["ratio_to_control_hi"]) == pytest.approx((lo, hi))

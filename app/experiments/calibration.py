@@ -26,10 +26,13 @@ from policies.resources import shown_path
 
 log = logging.getLogger(__name__)
 
-THRESHOLDS = (0.0, 0.002, 0.005, 0.01, 0.02, 0.04)
+THRESHOLDS = (0.0, 0.002, 0.005, 0.01, 0.0125, 0.015, 0.0175, 0.02, 0.04)
 """Predicted success gained per operator-second of help (ask above it): 0 asks wherever
 help is predicted to help at all; 0.04 only where it nearly doubles the odds within one
-takeover (7.3 operator-s). Fixed before any run."""
+takeover (7.3 operator-s). The first grid (0, 0.002, 0.005, 0.01, 0.02, 0.04) was fixed
+before any run; its deploy calibration showed success falling from 0.99 to 0.89 between
+0.01 and 0.02 while operator time fell from 60 to 22 s per episode, so 0.0125, 0.015 and
+0.0175 were added there, on deploy's figures (a choice on deploy, never on a reported split)."""
 EPISODES, SEED = 100, 0
 TAKEOVER = "sustained:min=4"
 """The console's takeovers: at least 4 steps, then the gate hands back (or the operator)."""
