@@ -138,8 +138,7 @@ def label_episode(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig 
         helper.reset(episode, seed)
         recent = RecentProgress()
         recent.start(obs["pointgoal_with_gps_compass"])
-        moments: list[tuple[Moment, dict[str, np.ndarray]]] = []
-        proposals = []
+        proposals: list[tuple[Moment, dict[str, np.ndarray], Action]] = []
         step = 0
         done = False
         while not done:  # the autonomous episode, each state kept cheaply (pose, counters, memory)
@@ -160,9 +159,8 @@ def label_episode(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig 
         chosen = set(sample_steps(length, cfg.stride, seed))
         if cfg.sample_stop and proposals and proposals[-1][2] == Action.STOP:
             chosen.add(length - 1)
-        moments = [(proposals[t][0], proposals[t][1]) for t in sorted(chosen)]
         rows: list[dict] = []
-        for moment, inputs in moments:
+        for moment, inputs, _ in (proposals[t] for t in sorted(chosen)):
             handback: dict = {}
             helped_ok, helped_n, played = play(env, episode, agent, helper, moment, cfg.help_steps, handback)
             rows.append({**inputs, "alone": int(alone), "helped": int(helped_ok), "help_actions": helped_n,
