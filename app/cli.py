@@ -866,6 +866,8 @@ def table3(
                                  help="which families to run, comma-separated"),
     robustness: bool = typer.Option(True, help="also run each family's 0.90 point with a helper who presses a "
                                                "wrong key 20 % of the time"),
+    cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
+                                                 "the missing ones"),
     ray: str | None = _ray_option(),
 ) -> None:
     """Table III: the counterfactual gate against every other gate and random takeovers with
@@ -875,7 +877,8 @@ def table3(
     try:
         with _executor(ray):
             build_table3(split, episodes, seed, workers, out,
-                         families=tuple(f.strip() for f in families.split(",") if f.strip()), robustness=robustness)
+                         families=tuple(f.strip() for f in families.split(",") if f.strip()), robustness=robustness,
+                         cached_only=cached_only)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
     typer.echo((out / f"table3-{split}.md").read_text())

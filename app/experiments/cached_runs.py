@@ -48,11 +48,14 @@ def run_key(agent: str, gate: str, takeover: str, pool_name: str, episodes: int,
 
 def cached_run(folder: Path, agent: str, gate: str, takeover: str, pool: list[Episode], pool_name: str,
                episodes: int, seed: int, workers: int = 2, config: SimConfig = SimConfig(),
-               helper: str = "expert") -> CachedRun:
-    """The run in ``folder`` if its key matches, else the run, made and kept there."""
+               helper: str = "expert", cached_only: bool = False) -> CachedRun | None:
+    """The run in ``folder`` if its key matches, else the run, made and kept there
+    (``cached_only``: else None, and nothing is run)."""
     key = run_key(agent, gate, takeover, pool_name, episodes, seed, config, helper)
     spec_file = folder / "spec.json"
     if not (spec_file.exists() and json.loads(spec_file.read_text()) == key and (folder / "summary.json").exists()):
+        if cached_only:
+            return None
         with progress_bar(total=episodes, desc=folder.name, leave=False) as bar:
             run_many(pool, episodes, seed, RunSpec(agent, gate, config, TakeoverConfig.parse(takeover), helper=helper),
                      folder,

@@ -115,27 +115,37 @@ def points(families: tuple[str, ...]) -> list[Point]:
 
 def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), families: tuple[str, ...] = TABLE3_FAMILIES,
-                 checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE, robustness: bool = True) -> dict:
+                 checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE, robustness: bool = True,
+                 cached_only: bool = False) -> dict:
+    """Run (or read from ``OUT/table3-runs/SPLIT/``) every point, read the table, write it.
+    ``cached_only``: run nothing; a point with none of its draws run yet is left out and a
+    point with some is read on those, and the table names every run it is missing."""
     unknown = sorted(set(families) - set(TABLE3_FAMILIES))
     if unknown:
         raise ValueError(f"unknown Table III families {', '.join(unknown)} (known: {', '.join(TABLE3_FAMILIES)})")
     pool = split_episodes(split)
     runs_dir = out / "table3-runs" / split
     pts = points(families)
-    rows, episodes_of = [], {}
+    rows, episodes_of, missing = [], {}, []
     with progress_bar(total=sum(p.draws for p in pts), desc=f"table3 runs ({split})", unit="run") as bar:
         for p in pts:
             figs = []
             for k in range(p.draws):
                 name = p.name + (f"-draw{k}" if k else "")
                 gate = p.gate + (f":draw={k}" if k else "")
-                run = cached_run(runs_dir / name, p.agent, gate, p.takeover, pool, split, episodes, seed, workers)
+                run = cached_run(runs_dir / name, p.agent, gate, p.takeover, pool, split, episodes, seed, workers,
+                                 cached_only=cached_only)
+                bar.update(1)
+                if run is None:
+                    missing.append(name)
+                    continue
                 figs.append(operator_figures(run.folder))
                 episodes_of.setdefault(p.name, []).append(Episodes.read(run.folder / "episodes.csv"))
-                bar.update(1)
-            rows.append({"family": p.family, "name": p.name, "agent": p.agent, "gate": p.gate,
-                         "takeover": p.takeover, "knob": p.knob, "draws": p.draws,
-                         **_with_intervals(_mean_of(figs), episodes_of[p.name])})
+            if figs:
+                rows.append({"family": p.family, "name": p.name, "agent": p.agent, "gate": p.gate,
+                             "takeover": p.takeover, "knob": p.knob, "draws": len(figs),
+                             **_with_intervals(_mean_of(figs), episodes_of[p.name])})
+    pts = [p for p in pts if p.name in episodes_of]
     controls = {p.family: p.control for p in pts}
     summary = _readings(rows, episodes_of, controls)
     robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers) if robustness else []
@@ -143,7 +153,7 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": TARGET,
               "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(metrics.OPERATOR),
               "rows": rows, "families": summary, "calibrated": calibrated,
-              "robustness": robust, "slipping_helper": SLIPPING_HELPER,
+              "robustness": robust, "slipping_helper": SLIPPING_HELPER, "missing_runs": missing,
               "intervals": "95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); "
                            "readings re-read off each family's frontier on every resample with the same resampled "
                            "episodes for every run, so differences and ratios are paired; a time not reached on a "
@@ -220,7 +230,11 @@ def _calibrated(rows: list[dict], episodes_of: dict[str, list[Episodes]], checkp
             out.append({"gate": f"calibrated:{target:g}", "target": target, "threshold": None, "note": str(exc)})
             continue
         name = f"cf-ask-{tau:g}"
-        row = next(r for r in rows if r["name"] == name)
+        row = next((r for r in rows if r["name"] == name), None)
+        if row is None:
+            out.append({"gate": f"calibrated:{target:g}", "target": target, "threshold": tau,
+                        "note": f"its run ({name}) is not made yet"})
+            continue
         iv = run_interval(episodes_of[name], "success")
         secs = run_interval(episodes_of[name], "operator_seconds", 100 / 60)
         out.append({"gate": f"calibrated:{target:g}", "target": target, "threshold": tau, "run": name,
@@ -239,21 +253,27 @@ def markdown(res: dict) -> str:
              "(the frontier reading of app.intervals); the control is random takeovers with the same nav policy, "
              "paired over the same episodes.", "",
              "| family | operator min / 100 ep to 0.90 | control | − control | ÷ control |", "|---|---|---|---|---|"]
+    if res.get("missing_runs"):
+        lines[1:1] = ["", f"**Partial:** {len(res['missing_runs'])} runs are not made yet and the table is read "
+                      f"without them: {', '.join(res['missing_runs'])}. A row's `draws` says how many of its draws "
+                      "it holds."]
     for fam, e in res["families"].items():
         paired = "diff_to_control" in e
         lines.append(f"| {fam} | {_iv(e, 'operator_minutes_to_target')} | {e['control'] if paired else '—'} "
                      f"| {_iv(e, 'diff_to_control', 1, True) if paired else '—'} "
                      f"| {_iv(e, 'ratio_to_control', 2) if 'ratio_to_control' in e else '—'} |")
-    lines += ["", "| run | family | success | SPL | handovers / ep | operator min / 100 ep |", "|---|---|---|---|---|---|"]
+    lines += ["", "| run | family | draws | success | SPL | handovers / ep | operator min / 100 ep |",
+              "|---|---|---|---|---|---|---|"]
     for r in res["rows"]:
-        lines.append(f"| {r['name']} | {r['family']} | {_iv(r, 'success', 3)} | {_iv(r, 'spl', 3)} | "
+        lines.append(f"| {r['name']} | {r['family']} | {r['draws']} | {_iv(r, 'success', 3)} | {_iv(r, 'spl', 3)} | "
                      f"{_iv(r, 'handovers_per_episode', 2)} | {_iv(r, 'operator_minutes_per_100', 1)} |")
     if res["calibrated"]:
         lines += ["", "| gate | threshold (set on deploy) | success | target − 0.02 met | operator min / 100 ep |",
                   "|---|---|---|---|---|"]
         for c in res["calibrated"]:
-            if c.get("threshold") is None:
-                lines.append(f"| {c['gate']} | — | {c['note']} | — | — |")
+            if "note" in c:
+                where = "—" if c["threshold"] is None else f"ask > {c['threshold']:g}"
+                lines.append(f"| {c['gate']} | {where} | {c['note']} | — | — |")
                 continue
             lines.append(f"| {c['gate']} | ask > {c['threshold']:g} | {_iv(c, 'success', 3)} | "
                          f"{'yes' if c['meets_target_minus_0.02'] else 'no'} | {_iv(c, 'operator_minutes_per_100')} |")
