@@ -109,6 +109,7 @@ def fuzz(url: str, headers: dict[str, str] | None = None, per_mode: int = EXAMPL
     return codes, digest.hexdigest()[:16]
 
 
+@pytest.mark.slow
 def test_schemathesis_finds_no_failure_on_the_console_api(fuzz_console, capsys):
     c = fuzz_console
     codes, cases = fuzz(c.url)
@@ -123,6 +124,7 @@ def test_schemathesis_finds_no_failure_on_the_console_api(fuzz_console, capsys):
     assert {200, 404, 422} <= set(codes), codes  # the fuzz reached real handlers, not only the router
 
 
+@pytest.mark.slow
 def test_schemathesis_with_the_driving_token(tmp_path):
     """Bound off loopback the drive routes declare the token (APIKeyHeader): schemathesis
     checks that a request without it is refused and one with it is not."""

@@ -25,6 +25,7 @@ def is_blue(c):
     return c[2] > 170 and c[0] < 110
 
 
+@pytest.mark.browser
 def test_red_border_while_autonomous_and_input_is_ignored(tmp_path):
     with console(tmp_path, gate="never", step_rate=0.25) as c, browser() as b:
         page = open_console_page(b, c)
@@ -45,6 +46,7 @@ def test_red_border_while_autonomous_and_input_is_ignored(tmp_path):
         assert c.post("/api/action", json={"action": "move_forward"}).status_code == 409
 
 
+@pytest.mark.browser
 def test_blue_border_and_keyboard_drives_when_help_is_requested(tmp_path):
     with console(tmp_path, gate="always") as c, browser() as b:
         page = open_console_page(b, c)
@@ -63,6 +65,7 @@ def test_blue_border_and_keyboard_drives_when_help_is_requested(tmp_path):
         assert st3["position"] != st2["position"]
 
 
+@pytest.mark.browser
 def test_gamepad_drives_when_help_is_requested(tmp_path):
     with console(tmp_path, gate="always") as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 800})
@@ -80,6 +83,7 @@ def test_gamepad_drives_when_help_is_requested(tmp_path):
         assert st2["human_steps"] >= 1 and st2["position"] != st["position"]
 
 
+@pytest.mark.browser
 def test_page_takes_step_rate_bounds_and_keys_from_the_server(tmp_path):
     """The slider's range is the one the API enforces, and the page drives with the key
     map the server hands it (the one the side panel's table is rendered from)."""
@@ -105,6 +109,7 @@ def test_page_takes_step_rate_bounds_and_keys_from_the_server(tmp_path):
         assert abs(((st2["heading_deg"] - st["heading_deg"]) + 180) % 360 - 180 + 10) < 1e-6
 
 
+@pytest.mark.browser
 def test_csv_identical_from_page_api_and_cli(tmp_path):
     with console(tmp_path, gate="always", episodes=2) as c, browser() as b:
         page = open_console_page(b, c)

@@ -177,6 +177,7 @@ def _fleet_page(b, c):
     return page
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(300)
 def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
     """Acceptance: ``--robots 3``; robots ask at once; the operator serves the waiting ones
@@ -284,6 +285,7 @@ def is_blue(c) -> bool:
     return _blue(c)
 
 
+@pytest.mark.browser
 @pytest.mark.timeout(300)
 def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_no_tiles(tmp_path):
     from tests.console_harness import FAKE_GAMEPAD, browser, console, open_console_page

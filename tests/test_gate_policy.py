@@ -63,6 +63,7 @@ def _train(tiny_nav, tmp_path, lam, mode="cumulative"):
     return out, json.loads(out.with_suffix(".json").read_text())
 
 
+@pytest.mark.slow
 def test_higher_penalty_means_less_help(tiny_nav, tmp_path):
     """After a few thousand steps, lambda_h = 0 asks more than a heavy penalty does. (The per-step
     distance reward is used: with the cumulative one, a few thousand steps do not separate them.)"""
@@ -72,6 +73,7 @@ def test_higher_penalty_means_less_help(tiny_nav, tmp_path):
     assert tail(free) > tail(costly) + 0.1, (tail(free), tail(costly))
 
 
+@pytest.mark.slow
 def test_learned_and_baseline_gates_run(tiny_nav, tmp_path, example_scenario):
     from app.runner import RunSpec, run_many
 

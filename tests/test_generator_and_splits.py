@@ -53,7 +53,8 @@ def test_split_sizes():
     assert not (keys(train) & keys(val)) and not (keys(train) & keys(transfer))
 
 
-@pytest.mark.parametrize("split", ["train", "val", "transfer"])
+# transfer's large office floors make its case the slow one
+@pytest.mark.parametrize("split", ["train", "val", pytest.param("transfer", marks=pytest.mark.slow)])
 def test_most_episodes_are_not_straight_lines(split):
     eps = split_episodes(split)[::5]
     ratios = []
@@ -105,6 +106,7 @@ def test_deploy_split_is_val_like_and_disjoint_from_every_other_split():
     assert all("--style val --seed 404" in h for h in headers)
 
 
+@pytest.mark.slow
 def test_test_split_is_sealed_val_like_and_disjoint_from_every_other_split(tmp_path):
     """For final reports only (app.sealed): as many scenes and episodes as val, in val's
     style with a seed no other split used (505), sharing no layout, scene or episode with

@@ -233,6 +233,7 @@ loader checks form, not reachability), and the episode fails when the session lo
 starts it, as a scenario edited by hand can."""
 
 
+@pytest.mark.browser
 def test_session_loop_error_is_logged_with_traceback_and_shown(tmp_path):
     from app.scenarios.loader import load_scenario
     from app.scenarios.sampling import select_episodes

@@ -35,6 +35,7 @@ def _cfg(tmp_path, **kw) -> ImproveConfig:
                                              **kw))
 
 
+@pytest.mark.slow
 @pytest.mark.timeout(600)
 def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped(tmp_path):
     # Low thresholds: a tiny run reaches no target, so the cheapest point is chosen, and it must still ask.
@@ -214,6 +215,7 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert (refused is None) == ok and (ok or why_not in refused)
 
 
+@pytest.mark.slow
 @pytest.mark.timeout(600)
 def test_finetune_from_round0_starts_every_round_from_what_shipped_and_the_refit_takes_its_own_lambda_h(tmp_path):
     from dataclasses import replace

@@ -93,6 +93,7 @@ def test_run_records_every_helped_step_and_changes_no_result(tmp_path, takeover)
             np.testing.assert_array_equal(e.asked, e.helped)
 
 
+@pytest.mark.slow
 @pytest.mark.timeout(300)
 def test_a_console_session_s_help_exports_and_teaches_the_nav_policy(tmp_path):
     """The path from human help: a scripted operator drives a console session when asked,

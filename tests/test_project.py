@@ -7,6 +7,8 @@ import re
 import subprocess
 import sys
 
+import pytest
+
 
 def readme_test_command(repo_root) -> str:
     text = (repo_root / "README.md").read_text()
@@ -33,6 +35,7 @@ def test_quickstart_has_two_commands(repo_root):
     assert len(blocks) == 2 and all(len(b.strip().splitlines()) == 1 for b in blocks)
 
 
+@pytest.mark.slow
 def test_sim_benchmark_smoke(tmp_path, repo_root):
     out = tmp_path / "bench.json"
     res = subprocess.run([sys.executable, "benchmarks/sim_throughput.py", "--quick", "--out", str(out)],

@@ -122,6 +122,7 @@ def test_sent_files_come_before_the_disk(tmp_path):
         files._RECEIVED.clear()
 
 
+@pytest.mark.slow
 def test_run_on_two_nodes_writes_the_local_files(cluster, tmp_path):
     """``askhelp run --ray ADDRESS`` gives byte-identical episodes.csv and summary.json,
     ran on both nodes (execution.json), with user checkpoints the workers cannot see."""
@@ -151,6 +152,7 @@ def test_run_on_two_nodes_writes_the_local_files(cluster, tmp_path):
     assert {n["ip"] for n in execution["nodes"]} == {"127.0.0.1"}
 
 
+@pytest.mark.slow
 def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
     """A worker process killed while it runs a chunk: Ray runs the chunk again, and the
     CSV has every episode once, the same rows as a local run."""
@@ -191,6 +193,7 @@ def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
     assert sum(n["episodes"] for n in execution["nodes"]) == 8
 
 
+@pytest.mark.slow
 def test_tiny_gate_ppo_on_ray_equals_local(cluster, tmp_path):
     """Rollout workers as actors (the gate's weights through the object store each
     iteration) train the same gate as local processes, given the same worker count."""
@@ -212,6 +215,7 @@ def test_tiny_gate_ppo_on_ray_equals_local(cluster, tmp_path):
     assert len(local) >= 2 and remote == local
 
 
+@pytest.mark.slow
 def test_ctrl_c_cancels_the_run(cluster, tmp_path):
     """SIGINT to a command running on the cluster: it stops, writes no results, and
     leaves no chunk running."""

@@ -147,6 +147,7 @@ class _store:
 
 # -- a dropped operator page ----------------------------------------------------------------
 
+@pytest.mark.browser
 def test_closed_browser_pauses_and_reconnect_continues(tmp_path):
     with console(tmp_path, gate="always", agent="expert", episodes=2, step_rate=30) as c, browser() as b:
         page = open_console_page(b, c)
@@ -177,6 +178,7 @@ def test_closed_browser_pauses_and_reconnect_continues(tmp_path):
 
 # -- a whole study, and replay ---------------------------------------------------------------
 
+@pytest.mark.slow
 def test_two_participants_two_conditions_end_to_end_then_replay(tmp_path):
     studies = tmp_path / "studies"
     studies.mkdir()

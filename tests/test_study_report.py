@@ -85,6 +85,8 @@ def independent_summary(export_csv: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+@pytest.mark.slow
+@pytest.mark.browser
 def test_a_scripted_study_through_the_server_gives_the_known_answer(tmp_path):
     studies = tmp_path / "studies"
     studies.mkdir()

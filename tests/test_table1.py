@@ -47,6 +47,7 @@ def tiny_table(tmp_path_factory, repo_root):
     return out, result
 
 
+@pytest.mark.slow
 def test_table_rows_and_files(tiny_table):
     out, result = tiny_table
     with (out / "table1.csv").open() as f:
@@ -67,6 +68,7 @@ def test_table_rows_and_files(tiny_table):
         assert 0.0 <= r["success"] <= 1.0 and 0.0 <= r["interaction_rate"] <= 1.0
 
 
+@pytest.mark.slow
 def test_matched_comparison_averages_independent_draws(tiny_table):
     out, result = tiny_table
     cmp_ = result["comparison"]
@@ -87,6 +89,7 @@ def test_matched_comparison_averages_independent_draws(tiny_table):
     assert fams.count("paper") == len(PAPER) + 1
 
 
+@pytest.mark.slow
 def test_sweep_comparison_covers_every_gate_at_or_below_the_rate(tiny_table):
     out, result = tiny_table
     sweep = json.loads((out / "table1.json").read_text())["sweep_comparison"]
@@ -115,6 +118,7 @@ def test_sweep_comparison_covers_every_gate_at_or_below_the_rate(tiny_table):
         assert mid["random"]["draws"] == result["comparison"]["random_matched"]["draws"]
 
 
+@pytest.mark.slow
 def test_monotonic_flag_follows_the_table(tiny_table):
     out, result = tiny_table
     saved = json.loads((out / "table1.json").read_text())
@@ -145,6 +149,7 @@ def test_compared_row_difference_and_its_standard_error():
     assert [signed(x) for x in (0.05, -0.0222, 1e-16, -0.0004)] == ["+0.050", "-0.022", "0.000", "0.000"]
 
 
+@pytest.mark.slow
 def test_rebuild_reuses_every_cached_run(tiny_table):
     out, result = tiny_table
     stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")}

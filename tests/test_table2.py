@@ -64,6 +64,7 @@ def test_the_sweep_holds_every_family():
         build_table2("val", episodes=1, families=("stuck", "nope"))
 
 
+@pytest.mark.slow
 def test_the_chosen_families_are_swept_and_written(tiny_table2):
     out, result = tiny_table2
     chosen = [p for p in sweep(result["random_takeover_length"], SMOKE["openings"])
@@ -81,6 +82,7 @@ def test_the_chosen_families_are_swept_and_written(tiny_table2):
                    for k in range(DRAWS))
 
 
+@pytest.mark.slow
 def test_takeover_length_is_chosen_on_train(tiny_table2):
     out, result = tiny_table2
     selection = json.loads((out / "takeovers" / "random-length-train" / "selection.json").read_text())
@@ -90,6 +92,7 @@ def test_takeover_length_is_chosen_on_train(tiny_table2):
     assert {p.takeover for p in chosen} == {f"sustained:min={selection['chosen_length']},after={selection['chosen_length']}"}
 
 
+@pytest.mark.slow
 def test_operator_figures_come_from_the_csv(tiny_table2):
     out, _ = tiny_table2
     folder = out / "runs" / "stuck-10"
@@ -103,6 +106,7 @@ def test_operator_figures_come_from_the_csv(tiny_table2):
     assert spec["takeover"].startswith("sustained") and spec["gate"] == "stuck:10"
 
 
+@pytest.mark.slow
 def test_rebuild_reuses_every_cached_run(tiny_table2):
     out, result = tiny_table2
     stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/summary.json")}

@@ -195,6 +195,7 @@ def _train(tiny_nav, tmp_path, lambda_s: float) -> dict:
     return json.loads(out.with_suffix(".json").read_text())
 
 
+@pytest.mark.slow
 def test_handover_cost_means_fewer_handovers(tiny_nav, tmp_path):
     """A few thousand PPO steps under sustained takeovers: a heavy per-handover cost
     makes the gate open takeovers far less readily (handovers per step the robot drove)
@@ -213,6 +214,7 @@ def test_handover_cost_means_fewer_handovers(tiny_nav, tmp_path):
 
 # -- the console: hand-back key, gamepad and button, in the real browser -------------------------
 
+@pytest.mark.browser
 def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
     import csv
     import io

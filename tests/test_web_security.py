@@ -79,6 +79,7 @@ def hostile_site(html: str) -> Iterator[str]:
         server.server_close()
 
 
+@pytest.mark.browser
 def test_reflected_token_runs_no_script(asking_console):
     c = asking_console
     raw = c.http.get("/", params={"token": INJECTION}).text
@@ -125,6 +126,7 @@ def test_foreign_origin_can_neither_post_nor_drive(asking_console):
     assert c.state()["steps"] == before["steps"] + 2
 
 
+@pytest.mark.browser
 def test_hostile_page_in_the_browser_moves_nothing(asking_console):
     """A real page of another origin, open in the operator's browser, fires every kind of
     cross-site request it can: simple form-style POSTs, a text/plain action, a WebSocket."""
@@ -161,6 +163,7 @@ def test_foreign_host_is_refused(asking_console):
     assert c.http.get("/api/state", headers={"host": f"localhost:{c.port}"}).status_code == 200
 
 
+@pytest.mark.browser
 def test_the_console_page_itself_still_drives(asking_console):
     c = asking_console
     before = asking(c)["steps"]
@@ -323,6 +326,7 @@ def test_every_port_the_console_opens_gives_a_foreign_page_nothing(open_console)
                     additional_headers={"x-askhelp-token": VIEW}) > 10_000
 
 
+@pytest.mark.browser
 def test_the_token_becomes_a_strict_httponly_cookie_and_leaves_the_url(open_console):
     c = open_console
     with browser() as b:
@@ -430,6 +434,7 @@ def tls_terminator(target: int, tmp: Path) -> Iterator[int]:
         server.close()
 
 
+@pytest.mark.browser
 def test_the_page_works_behind_an_https_reverse_proxy(open_console, tmp_path):
     """Behind TLS the page asks for ``wss://`` of its own origin for both WebSockets (its
     state and viser's frames), and everything arrives through the proxy."""
