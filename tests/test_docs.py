@@ -118,3 +118,33 @@ def test_api_reference_has_every_route(repo_root):
 def test_every_topic_has_its_page_in_the_nav(repo_root, page):
     assert (repo_root / "docs" / page).is_file()
     assert f": {page}" in (repo_root / "mkdocs.yml").read_text()
+
+
+def test_the_readme_is_short_and_its_links_lead_somewhere(repo_root):
+    """The README stays an entry point (the rest lives in docs/), and every file it links
+    to exists."""
+    text = (repo_root / "README.md").read_text()
+    assert len(text.splitlines()) <= 250
+    links = re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text)
+    local = [link for link in links if "://" not in link]
+    assert "docs/console-help.png" in local and "docs/counterfactual.md" in local
+    missing = [link for link in local if not (repo_root / link).exists()]
+    assert not missing, f"the README links to files that are not there: {missing}"
+
+
+SPLITS = ("train", "val", "transfer", "deploy", "test")
+
+
+def test_the_results_index_names_everything_in_results(repo_root):
+    """results/README.md names every table, plot and run folder in results/ (a table of a
+    split by its pattern, ``table3-<split>``), so nothing lies there unexplained."""
+    index = (repo_root / "results" / "README.md").read_text()
+    unnamed = []
+    for entry in sorted((repo_root / "results").iterdir()):
+        if entry.name == "README.md":
+            continue
+        stem = entry.stem if entry.is_file() else entry.name
+        pattern = re.sub(rf"-({'|'.join(SPLITS)})$", "-<split>", stem)
+        if stem not in index and pattern not in index:
+            unnamed.append(entry.name)
+    assert not unnamed, f"results/README.md does not say what these are: {unnamed}"
