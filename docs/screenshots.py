@@ -1,4 +1,4 @@
-"""Make the README's console pictures: the operator page in each state, its aids, and the coordinator view.
+"""Make the docs' console pictures (the README shows one): the operator page in each state, its aids, and the coordinator view.
 
 Run from the repository root: ``python docs/screenshots.py``. It starts a real console on the
 bundled default scenario with the shipped policies, opens it in headless Chromium and writes
