@@ -239,7 +239,7 @@ def _calibrated(rows: list[dict], episodes_of: dict[str, list[Episodes]], checkp
         secs = run_interval(episodes_of[name], "operator_seconds", 100 / 60)
         out.append({"gate": f"calibrated:{target:g}", "target": target, "threshold": tau, "run": name,
                     **iv.fields("success"), **secs.fields("operator_minutes_per_100"),
-                    "meets_target_minus_0.02": bool(row["success"] >= target - 0.02)})
+                    "meets_target_minus_0.02": bool(round(row["success"], 9) >= round(target - 0.02, 9))})
     return out
 
 
