@@ -868,6 +868,7 @@ def table3(
                                                "wrong key 20 % of the time"),
     cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
                                                  "the missing ones"),
+    draw_zero_first: bool = typer.Option(False, help="make every point's first draw before any second draw"),
     ray: str | None = _ray_option(),
 ) -> None:
     """Table III: the counterfactual gate against every other gate and random takeovers with
@@ -878,7 +879,7 @@ def table3(
         with _executor(ray):
             build_table3(split, episodes, seed, workers, out,
                          families=tuple(f.strip() for f in families.split(",") if f.strip()), robustness=robustness,
-                         cached_only=cached_only)
+                         cached_only=cached_only, draw_zero_first=draw_zero_first)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
     typer.echo((out / f"table3-{split}.md").read_text())

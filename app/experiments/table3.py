@@ -116,16 +116,21 @@ def points(families: tuple[str, ...]) -> list[Point]:
 def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), families: tuple[str, ...] = TABLE3_FAMILIES,
                  checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE, robustness: bool = True,
-                 cached_only: bool = False) -> dict:
+                 cached_only: bool = False, draw_zero_first: bool = False) -> dict:
     """Run (or read from ``OUT/table3-runs/SPLIT/``) every point, read the table, write it.
     ``cached_only``: run nothing; a point with none of its draws run yet is left out and a
-    point with some is read on those, and the table names every run it is missing."""
+    point with some is read on those, and the table names every run it is missing.
+    ``draw_zero_first``: make every point's first draw before any second one."""
     unknown = sorted(set(families) - set(TABLE3_FAMILIES))
     if unknown:
         raise ValueError(f"unknown Table III families {', '.join(unknown)} (known: {', '.join(TABLE3_FAMILIES)})")
     pool = split_episodes(split)
     runs_dir = out / "table3-runs" / split
     pts = points(families)
+    if draw_zero_first and not cached_only:  # a partial table is then most useful (the ledger's queue3.py)
+        for p, k in [(p, 0) for p in pts] + [(p, k) for p in pts for k in range(1, p.draws)]:
+            cached_run(runs_dir / (p.name + (f"-draw{k}" if k else "")), p.agent, p.gate + (f":draw={k}" if k else ""),
+                       p.takeover, pool, split, episodes, seed, workers)
     rows, episodes_of, missing = [], {}, []
     with progress_bar(total=sum(p.draws for p in pts), desc=f"table3 runs ({split})", unit="run") as bar:
         for p in pts:
