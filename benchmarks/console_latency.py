@@ -188,6 +188,27 @@ def _stats(lat: list[float]) -> dict:
             "max": round(s[-1], 1), "trials": len(s)}
 
 
+def _ratio(now: list[float], old: list[float]) -> dict:
+    """This version's p50 and p95 over the older one's, each with its 95 % interval: a
+    percentile bootstrap (scipy, 10,000 resamples, seed 0) resampling each version's
+    trials apart, since the two are separate runs and not paired press by press. "No
+    worse" reads as an interval that reaches 1 or below."""
+    import numpy as np
+    from scipy.stats import bootstrap
+
+    out = {}
+    for name, q in (("p50", 50), ("p95", 95)):
+        def stat(a, b, axis=-1, q=q):
+            return np.percentile(a, q, axis=axis) / np.percentile(b, q, axis=axis)
+
+        res = bootstrap((np.asarray(now), np.asarray(old)), stat, n_resamples=10_000, method="percentile",
+                        vectorized=True, random_state=0)
+        out[name] = round(float(stat(np.asarray(now), np.asarray(old))), 3)
+        out[f"{name}_ci95"] = [round(float(res.confidence_interval.low), 3),
+                               round(float(res.confidence_interval.high), 3)]
+    return out
+
+
 def driving_fps(seconds: float, tmp: Path) -> float:
     with console(tmp, gate="never", step_rate=15, episodes=50) as c, browser() as b:
         page = open_console_page(b, c)
@@ -278,9 +299,9 @@ def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baselin
                 "seconds": round(sum(p["seconds"] for p in parts), 1)}
 
     now, old = merged(runs["now"]), merged(runs["old"])
-    a, b = now["key_to_frame_ms"], old["key_to_frame_ms"]
     return {"fleet": now, "fleet_baseline": old,
-            "fleet_ratio_now_over_baseline": {"p50": round(a["p50"] / b["p50"], 3), "p95": round(a["p95"] / b["p95"], 3)}}
+            "fleet_ratio_now_over_baseline": _ratio([x for p in runs["now"] for x in p["latencies"]],
+                                                    [x for p in runs["old"] for x in p["latencies"]])}
 
 
 @contextlib.contextmanager
@@ -309,8 +330,7 @@ def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Pat
     a, b = _stats(now), _stats(old)
     return {"single_robot_key_to_frame_ms": {**a, "gap_ms": gap_ms},
             "single_robot_baseline_key_to_frame_ms": {**b, "gap_ms": gap_ms},
-            "single_robot_ratio_now_over_baseline": {"p50": round(a["p50"] / b["p50"], 3),
-                                                      "p95": round(a["p95"] / b["p95"], 3)}}
+            "single_robot_ratio_now_over_baseline": _ratio(now, old)}
 
 
 def fleet_main(args) -> None:

@@ -114,10 +114,14 @@ def serve(opts: ConsoleOptions) -> None:
                      r.interrupted, r.session_id)
     log.info("  coordinator view: %scoordinator%s", url, f" (with either link's ?token={MASK})" if keys.needed else "")
     try:
+        # ws_per_message_deflate=False: the frames are JPEG/PNG, which deflate cannot shrink,
+        # and compressing each on the /viser proxy's thread cost the page more than the hop
+        # itself (docs/performance.md); viser's own server does not compress either.
         # log_config=None: uvicorn's own records (a failing request's traceback among them)
         # go through askhelp's handlers, so they reach the console's log file too.
         uvicorn.run(app, host=opts.host, port=opts.port, log_config=None,
-                    log_level="debug" if log.isEnabledFor(logging.DEBUG) else "warning", ws_max_size=WS_MAX_BYTES)
+                    log_level="debug" if log.isEnabledFor(logging.DEBUG) else "warning", ws_max_size=WS_MAX_BYTES,
+                    ws_per_message_deflate=False)
     finally:
         desk.close()
         ui.stop()
