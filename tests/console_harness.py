@@ -37,12 +37,12 @@ class Console:
     """A running console. ``http`` sends no token (what a stranger sends); ``state``,
     ``get`` and ``post`` send the driving token when the console has one."""
 
-    def __init__(self, proc: subprocess.Popen, port: int, viser_port: int, db: Path, token: str | None,
-                 viewer_token: str | None = None) -> None:
+    def __init__(self, proc: subprocess.Popen | None, port: int, viser_port: int, db: Path, token: str | None,
+                 viewer_token: str | None = None, http: httpx.Client | None = None) -> None:
         self.proc, self.port, self.viser_port, self.db, self.token = proc, port, viser_port, db, token
         self.viewer_token = viewer_token
         self.url = f"http://127.0.0.1:{port}"
-        self.http = httpx.Client(base_url=self.url, timeout=10)
+        self.http = http or httpx.Client(base_url=self.url, timeout=10)
 
     def _auth(self, kw: dict) -> dict:
         headers = dict(kw.pop("headers", {}))
@@ -101,6 +101,35 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
     finally:
         stop_process(proc)
         log.close()
+
+
+@contextlib.contextmanager
+def in_process_console(tmp_path: Path, gate: str | None = None, agent: str = "expert", step_rate: float = 4.0,
+                       episodes: int = 3, token: str | None = None, scenario: Path | None = EXAMPLE,
+                       db: Path | None = None, **options) -> Iterator[Console]:
+    """The console's app in this process, reached through FastAPI's ``TestClient``: the
+    same desk, robots, recording and routes as :func:`console` builds (``build_console``
+    and ``create_app``, as ``askhelp console`` calls them), without a process to start or
+    a port to serve. For API and recording tests, where the process boundary is not the
+    point; ``options``: any other :class:`~app.console.settings.ConsoleOptions` field."""
+    from fastapi.testclient import TestClient
+
+    from app.console.api import create_app
+    from app.console.server import build_console, study_session_factory
+    from app.console.settings import ConsoleOptions
+
+    db = db or tmp_path / f"console-{free_port()}.db"
+    given = {"scenario": scenario, "agent": agent, "gate": gate or "always", "episodes": episodes} if scenario else {}
+    opts = ConsoleOptions(db=db, step_rate_hz=step_rate, token=token, **given, **options)
+    desk, ui, ctx = build_console(opts)
+    try:
+        app = create_app(ctx, study_session_factory(opts, ctx.store), opts.studies)
+        with TestClient(app, base_url="http://127.0.0.1:8000") as client:
+            yield Console(None, 8000, ui.port, db, token, opts.viewer_token, http=client)
+    finally:
+        desk.close()
+        ui.stop()
+        ctx.store.close()
 
 
 def wait_until_up(proc: subprocess.Popen, http: httpx.Client, output: Path, timeout: float = 60.0) -> None:

@@ -155,7 +155,9 @@ def test_token_required_off_loopback(tmp_path):
 
 
 def test_bad_requests_get_clear_4xx(tmp_path):
-    with console(tmp_path, gate="always") as c:
+    from tests.console_harness import in_process_console
+
+    with in_process_console(tmp_path, gate="always") as c:
         assert c.post("/api/action", json={"action": "fly"}).status_code == 422
         assert c.post("/api/action", content=b"not json", headers={"content-type": "application/json"}).status_code == 422
         r = c.http.put("/api/session/step-rate", json={"hz": 1000})

@@ -130,9 +130,9 @@ def test_console_serves_three_robots_and_exports_every_robots_episodes(tmp_path)
     import subprocess
     import sys
 
-    from tests.console_harness import REPO, console
+    from tests.console_harness import REPO, in_process_console
 
-    with console(tmp_path, gate="never", episodes=3, step_rate=30, extra=["--robots", "3"]) as c:
+    with in_process_console(tmp_path, gate="never", episodes=3, step_rate=30, robots=3) as c:
         health = c.http.get("/api/health").json()
         assert health["robots"] == 3 and health["session_status"] == "idle"
         st = c.state()
@@ -177,6 +177,7 @@ def _fleet_page(b, c):
     return page
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 @pytest.mark.timeout(300)
 def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
@@ -285,6 +286,7 @@ def is_blue(c) -> bool:
     return _blue(c)
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 @pytest.mark.timeout(300)
 def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_no_tiles(tmp_path):

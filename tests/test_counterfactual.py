@@ -193,6 +193,7 @@ def test_a_slipping_helper_presses_wrong_driving_keys_at_its_rate(example_scenar
             build_helper(bad, CFG)
 
 
+@pytest.mark.slow
 def test_calibration_sets_the_gates_threshold_and_belongs_to_its_checkpoint(tmp_path):
     """Deploy's calibration scenes through the grid, then calibrated:T and budget:M read
     the file: each gets a threshold the CRC and budget rules give on the recorded figures,

@@ -36,6 +36,7 @@ def test_train_ppo(tmp_path, repo_root):
     assert "success 0/1" in out or "success 1/1" in out
 
 
+@pytest.mark.slow
 def test_custom_gate(tmp_path, repo_root):
     # seed 2 draws two val episodes in which the nav policy presses against walls
     out = run_example(repo_root, "custom_gate.py", "--split", "val", "--episodes", "2", "--seed", "2",

@@ -62,6 +62,7 @@ def test_csv_and_summary_columns(tmp_path, example_scenario):
     assert {"n_episodes", "success", "spl", "interaction_rate"} <= set(s)
 
 
+@pytest.mark.slow
 def test_random_gate_rate_and_random_agent_fails():
     pool = pooled_episodes(split_path("val"))
     _, s = run_many(pool, 40, 0, RunSpec("random", "random:0.3"), None)

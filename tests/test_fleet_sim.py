@@ -61,6 +61,7 @@ def test_saturation_names_the_fleet_size_past_which_the_operators_hour_stops_str
     assert saturation(rows[:2], "g") is None
 
 
+@pytest.mark.slow
 def test_fleet_sim_command_writes_the_table_and_plot_the_same_for_a_seed(tmp_path, repo_root):
     outs = []
     for k in range(2):
@@ -86,6 +87,7 @@ def test_fleet_sim_command_writes_the_table_and_plot_the_same_for_a_seed(tmp_pat
     assert md == (outs[1] / "fleet.md").read_text() and "| always | 1 | 1.000 [1.00, 1.00] |" in md
 
 
+@pytest.mark.slow
 def test_fleet_sim_gives_each_gate_its_own_takeover_and_refuses_a_bad_one(tmp_path, repo_root):
     out = tmp_path / "out"
     res = subprocess.run([sys.executable, "-m", "app.cli", "fleet-sim", "--robots", "1,2", "--split", "val",

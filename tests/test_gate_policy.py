@@ -89,6 +89,7 @@ def test_learned_and_baseline_gates_run(tiny_nav, tmp_path, example_scenario):
         run_many(eps, 1, 0, RunSpec("random", f"learned:{out}"), None)  # the random agent has no features
 
 
+@pytest.mark.slow
 def test_anneal_lr_decays_the_step_size_over_the_run_and_resumes_on_its_schedule(tmp_path):
     """A few PPO iterations with the frozen nav policy: annealed, each iteration's step
     size is lr x (1 - steps done / total_steps); a run stopped and resumed carries on

@@ -83,6 +83,7 @@ def test_gymnasium_make_on_a_split():
     env.close()
 
 
+@pytest.mark.slow
 def test_deploy_split_is_val_like_and_disjoint_from_every_other_split():
     """Where the robot is deployed and helped (``askhelp improve``): at least 24 scenes and
     600 episodes in val's style, sharing no layout, scene seed or episode with val (which

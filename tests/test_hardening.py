@@ -49,6 +49,7 @@ while True:
 """
 
 
+@pytest.mark.slow
 def test_sigkill_during_checkpoint_writes_leaves_the_previous_checkpoint_whole(tmp_path):
     import torch
 

@@ -17,7 +17,7 @@ from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action, SimConfig
 from app.takeover import TakeoverConfig
-from tests.console_harness import EXAMPLE, REPO, ScriptedOperator, console
+from tests.console_harness import EXAMPLE, REPO, ScriptedOperator, in_process_console
 
 
 def _log(n: int, helped: set[int], seed: int = 0) -> StepLog:
@@ -100,7 +100,7 @@ def test_a_console_session_s_help_exports_and_teaches_the_nav_policy(tmp_path):
     the recording's interventions are exported (frames and the agent's proposals
     re-created by replay) and a tiny fine-tune learns from them."""
     db = tmp_path / "session.db"
-    with console(tmp_path, gate="random:0.4", agent="nav", episodes=2, step_rate=30, db=db) as c:
+    with in_process_console(tmp_path, gate="random:0.4", agent="nav", episodes=2, step_rate=30, db=db) as c:
         op = ScriptedOperator(c, EXAMPLE)
         assert c.post("/api/session/start").status_code == 200
         op.drive(lambda s: s["status"] == "finished", timeout=240)

@@ -51,6 +51,7 @@ def tiny_checkpoint(tmp_path_factory):
     return d / "nav.pt"
 
 
+@pytest.mark.slow
 def test_tiny_training_loss_falls(tiny_checkpoint):
     import json
 
@@ -61,6 +62,7 @@ def test_tiny_training_loss_falls(tiny_checkpoint):
     assert card["training"]["command"].startswith("askhelp train nav")
 
 
+@pytest.mark.slow
 def test_training_resumes_without_redoing_stages(tiny_checkpoint):
     work = tiny_checkpoint.parent / "work"
     res = subprocess.run([sys.executable, "-m", "app.cli", "train", "nav", "--tiny", "--work-dir", str(work),
@@ -73,6 +75,7 @@ def test_training_resumes_without_redoing_stages(tiny_checkpoint):
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
+@pytest.mark.slow
 def test_nav_agent_runs_in_the_runner(tiny_checkpoint, example_scenario):
     from app.runner import RunSpec, run_many
 

@@ -193,6 +193,7 @@ def test_bearing_arrow_matches_the_sensor_and_is_off_when_the_protocol_says(tmp_
     assert len(_arrow_pixels(frames[1])[0]) < 15
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_help_request_titles_the_tab_chimes_and_notifies_until_it_ends(tmp_path):
     """The chime is observed from the page's own AudioContext, the notification through a

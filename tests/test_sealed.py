@@ -92,6 +92,7 @@ def test_calibration_and_selection_refuse_the_test_split(tmp_path):
     assert not any(tmp_path.iterdir())
 
 
+@pytest.mark.slow
 def test_training_refuses_the_test_split_even_under_another_name(tmp_path):
     """Training reads the train split by name; a scenarios root whose train split holds
     the test split's files is refused by their label, before any rollout."""

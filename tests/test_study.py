@@ -15,7 +15,7 @@ import pytest
 
 from app.console.store import CONSOLE_COLUMNS, SessionStore
 from app.studies.protocol import StudyError, balanced_latin_square, load_protocol
-from tests.console_harness import EXAMPLE, REPO, ScriptedOperator, browser, console, open_console_page
+from tests.console_harness import EXAMPLE, REPO, ScriptedOperator, browser, console, in_process_console, open_console_page
 
 PROTOCOL = f"""
 format: askhelp-study/1
@@ -91,6 +91,7 @@ def test_participant_plans_follow_the_square(tmp_path):
 
 # -- crash safety ------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_sigkill_mid_episode_then_resume_loses_and_duplicates_nothing(tmp_path):
     db = tmp_path / "study.db"
     with console(tmp_path, gate="random:0.5", agent="expert", episodes=3, step_rate=30, db=db) as c:
@@ -147,6 +148,7 @@ class _store:
 
 # -- a dropped operator page ----------------------------------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_closed_browser_pauses_and_reconnect_continues(tmp_path):
     with console(tmp_path, gate="always", agent="expert", episodes=2, step_rate=30) as c, browser() as b:
@@ -184,9 +186,8 @@ def test_two_participants_two_conditions_end_to_end_then_replay(tmp_path):
     studies.mkdir()
     (studies / "twobytwo.yaml").write_text(PROTOCOL)
     db = tmp_path / "study.db"
-    with console(tmp_path, scenario=None, db=db, step_rate=30,
-                 extra=["--protocol", str(studies / "twobytwo.yaml"), "--participant", "p1",
-                        "--studies", str(studies)]) as c:
+    with in_process_console(tmp_path, scenario=None, db=db, step_rate=30, protocol=studies / "twobytwo.yaml",
+                            participant="p1", studies=studies) as c:
         op = ScriptedOperator(c, EXAMPLE)
         assert c.post("/api/session/start").status_code == 200
         op.drive(lambda s: s["status"] == "finished", timeout=240)

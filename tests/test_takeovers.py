@@ -214,6 +214,7 @@ def test_handover_cost_means_fewer_handovers(tiny_nav, tmp_path):
 
 # -- the console: hand-back key, gamepad and button, in the real browser -------------------------
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
     import csv
