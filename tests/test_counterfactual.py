@@ -295,3 +295,19 @@ def test_table3_reads_each_family_by_the_frontier_rule_with_paired_intervals():
     ratios = np.array(ratios)
     lo, hi = percentile_interval(ratios[~np.isnan(ratios)])
     assert (out["gate"]["ratio_to_control_lo"], out["gate"]["ratio_to_control_hi"]) == pytest.approx((lo, hi))
+
+
+def test_table3_cached_only_runs_nothing_not_even_the_robustness_runs(tmp_path):
+    """``askhelp table3 --cached-only`` reads what is there: a family whose clean run
+    reaches 0.90 but whose slipping-helper run was never made is named missing, and no
+    run (no look at the split) is made for it."""
+    from app.experiments.table3 import build_table3
+
+    first = build_table3("val", episodes=1, seed=0, workers=1, out=tmp_path, families=("default",),
+                         robustness=False)
+    assert [r["name"] for r in first["rows"]] == ["default"]
+    assert first["rows"][0]["success"] == 1.0  # the precondition: the 0.90 point exists, so a slip run is wanted
+    again = build_table3("val", episodes=1, seed=0, workers=1, out=tmp_path, families=("default",),
+                         cached_only=True)
+    assert again["robustness"] == [] and again["missing_runs"] == ["default-slip"]
+    assert not (tmp_path / "table3-runs" / "val" / "default-slip").exists()

@@ -153,7 +153,8 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
     pts = [p for p in pts if p.name in episodes_of]
     controls = {p.family: p.control for p in pts}
     summary = _readings(rows, episodes_of, controls)
-    robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers) if robustness else []
+    robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers, cached_only,
+                         missing) if robustness else []
     calibrated = _calibrated(rows, episodes_of, checkpoint) if "counterfactual" in families else []
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": TARGET,
               "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(metrics.OPERATOR),
@@ -200,10 +201,13 @@ def _readings(rows: list[dict], episodes_of: dict[str, list[Episodes]], controls
 
 
 def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[Episodes]], runs_dir: Path,
-                pool, split: str, episodes: int, seed: int, workers: int) -> list[dict]:
+                pool, split: str, episodes: int, seed: int, workers: int, cached_only: bool = False,
+                missing: list[str] | None = None) -> list[dict]:
     """Each family at its operating point for 0.90 (by the fixed rule: its cheapest run
     whose success is at least 0.90; none, no entry) run again with a helper who presses a
-    wrong key 20 % of the time: the success kept, paired with the clean run."""
+    wrong key 20 % of the time: the success kept, paired with the clean run.
+    ``cached_only``: run nothing; a family with any of its slipping runs not yet made has
+    no entry, and those runs are added to ``missing``."""
     out = []
     by_name = {p.name: p for p in pts}
     for fam in dict.fromkeys(r["family"] for r in rows):
@@ -212,13 +216,20 @@ def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[
             continue
         row = min(reached, key=lambda r: (r["operator_minutes_per_100"], r["name"]))
         p = by_name[row["name"]]
-        slipped = []
+        slipped, lacking = [], []
         for k in range(p.draws):
             name = p.name + (f"-draw{k}" if k else "") + "-slip"
             gate = p.gate + (f":draw={k}" if k else "")
             run = cached_run(runs_dir / name, p.agent, gate, p.takeover, pool, split, episodes, seed, workers,
-                             helper=SLIPPING_HELPER)
+                             helper=SLIPPING_HELPER, cached_only=cached_only)
+            if run is None:
+                lacking.append(name)
+                continue
             slipped.append(Episodes.read(run.folder / "episodes.csv"))
+        if lacking:
+            if missing is not None:
+                missing.extend(lacking)
+            continue
         out.append({"family": fam, "run": p.name, "clean_success": row["success"],
                     **run_interval(slipped, "success").fields("slipping_success"),
                     **paired_difference(slipped, episodes_of[p.name], "success").fields("slipping_minus_clean"),
