@@ -305,20 +305,28 @@ def export(
     steps: bool = typer.Option(False, "--steps", help="one row per step instead of per episode"),
     requests: bool = typer.Option(False, "--requests", help="one row per help request (its wait, response and "
                                                             "takeover) instead of per episode"),
+    questionnaires: bool = typer.Option(False, "--questionnaires", help="one row per questionnaire answer and one "
+                                                                        "per score (raw and weighted TLX, SUS) "
+                                                                        "instead of per episode"),
 ) -> None:
-    """Write the per-episode (or per-step, or per-help-request) CSV of a console recording;
-    the per-episode one is the same file the page downloads. The recording is opened
-    read-only, so a live console can keep writing and a copied or archived file is left
-    as it is."""
+    """Write the per-episode (or per-step, per-help-request or per-questionnaire-answer)
+    CSV of a console recording; the per-episode one is the same file the page downloads.
+    The recording is opened read-only, so a live console can keep writing and a copied or
+    archived file is left as it is."""
+    from app.console.questionnaire_records import export_questionnaires
     from app.console.store import RecordingError, export_csv
 
-    if steps and requests:
-        _fail("give at most one of --steps and --requests")
+    if steps + requests + questionnaires > 1:
+        _fail("give at most one of --steps, --requests and --questionnaires")
     try:
-        n = export_csv(db, out, session, participant, study, per_step=steps, per_request=requests)
+        if questionnaires:
+            n = export_questionnaires(str(db), str(out), session, participant, study)
+        else:
+            n = export_csv(db, out, session, participant, study, per_step=steps, per_request=requests)
     except (FileNotFoundError, ValueError, RecordingError) as exc:
         _fail(str(exc), code=1)
-    typer.echo(f"wrote {out} ({n} {'step' if steps else 'help request' if requests else 'episode'} row(s))")
+    what = "step" if steps else "help request" if requests else "questionnaire" if questionnaires else "episode"
+    typer.echo(f"wrote {out} ({n} {what} row(s))")
 
 
 @app.command("operator-model")
@@ -453,8 +461,8 @@ def scenarios_validate(
 def study_validate(
     path: Path = typer.Argument(..., help="a study protocol file (askhelp-study/1)"),
 ) -> None:
-    """Check a protocol: format, fields, gates and agents, its scenario and episodes; print
-    each participant's condition order."""
+    """Check a protocol: format, fields, gates and agents, its scenario and episodes, its
+    questionnaires; print each participant's condition order."""
     from app.scenarios.validate import validate_path
     from app.studies.protocol import StudyError, load_protocol
 
@@ -477,6 +485,11 @@ def study_validate(
         typer.echo(f"  {who}: {' -> '.join(c.name for c in order)}")
     for cond in proto.conditions:
         typer.echo(f"  operator aids under {cond.name}: {', '.join(proto.aids(cond).on()) or 'none'}")
+    for q in proto.questionnaires:
+        form = f"{q.title}{', weighted' if q.weighted else ''}"
+        typer.echo(f"  questionnaire {q.id}: {form}, {len(q.items)} item(s), after each {q.after}"
+                   if q.after != "session" else f"  questionnaire {q.id}: {form}, {len(q.items)} item(s), "
+                                                f"after the session")
 
 
 @study_app.command("report")
@@ -488,8 +501,10 @@ def study_report(
                                                        "(default: scenarios/studies/<study>.yaml if there)"),
 ) -> None:
     """A study's results: per condition with intervals over participants, paired tests,
-    order effects and response times, in DIR/report.html and DIR/summary.csv. A study in
+    order effects, response times and questionnaire scores (NASA-TLX, SUS), in
+    DIR/report.html and DIR/summary.csv. A study in
     progress gets a report on what is recorded, with what is missing."""
+    from app.console.questionnaire_records import QuestionnaireRecords
     from app.console.store import RecordingError, SessionStore
     from app.scenarios.bundled import scenarios_root
     from app.studies.protocol import StudyError, load_protocol
@@ -501,7 +516,7 @@ def study_report(
     except (StudyError, RecordingError) as exc:
         _fail(str(exc), code=1)
     try:
-        report = build_report(store, study, proto, note)
+        report = build_report(store, study, proto, note, QuestionnaireRecords(store).pages(protocol=study))
         page, table = write_report(report, out)
     except (ReportError, OSError) as exc:
         _fail(str(exc), code=1)

@@ -4,7 +4,10 @@ The recording is made first, headless (tests/study_recording.py): each of the pi
 protocol's six participants plays their whole plan (6 episodes x 3 conditions, in
 their Latin-square order) with the shipped policies, the shortest-path expert as their
 hands, a seeded chance of slipping per action and seeded response times. It is kept
-in ``--work`` and reused on the next run (``--fresh`` records it again). The figure is
+in ``--work`` and reused on the next run (``--fresh`` records it again; so does a change
+to the pilot protocol). Each scripted participant answers the protocol's questionnaires
+(NASA-TLX after each condition, SUS at the end) with seeded answers, so the report holds
+the questionnaire section a real pilot's would. The figure is
 the wall time of the command a coordinator runs, start to finish in a new process
 (imports, reading the recording, the statistics, the plots, writing both files),
 median of ``--repeats`` runs.
@@ -17,6 +20,8 @@ Run: ``python benchmarks/study_report.py [--repeats 3] [--screenshot docs/study-
 from __future__ import annotations
 
 import argparse
+import csv
+import hashlib
 import json
 import os
 import statistics
@@ -58,6 +63,16 @@ def report_once(db: Path, out: Path) -> tuple[float, str]:
     return wall, res.stdout.splitlines()[0]
 
 
+def scores(summary: Path) -> list[dict]:
+    """The report's questionnaire rows (raw TLX per condition, SUS for the session), with
+    their 95 % intervals over participants, as summary.csv holds them."""
+    with summary.open() as f:
+        rows = [r for r in csv.DictReader(f) if r["metric"] in ("raw_tlx", "weighted_tlx", "sus")]
+    return [{"condition": r["condition"], "score": r["metric"], "mean": round(float(r["mean"]), 1),
+             "ci": [round(float(r["ci_low"]), 1), round(float(r["ci_high"]), 1)] if r["ci_low"] else None,
+             "participants": int(r["n_participants"])} for r in rows]
+
+
 def screenshot(page_html: Path, png: Path) -> None:
     with browser() as b:
         page = b.new_page(viewport={"width": 1200, "height": 900})
@@ -77,7 +92,13 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args()
     db = args.work / "pilot.db"
-    recording_s = record(db, args.max_slip) if args.fresh or not db.exists() else None
+    # A recording of another version of the pilot protocol (other conditions, no
+    # questionnaires) is not this benchmark's: record it again.
+    made_for = args.work / "pilot.sha1"
+    protocol_sha = hashlib.sha1(PILOT.read_bytes()).hexdigest()
+    stale = not made_for.exists() or made_for.read_text().strip() != protocol_sha
+    recording_s = record(db, args.max_slip) if args.fresh or stale or not db.exists() else None
+    made_for.write_text(protocol_sha + "\n")
     walls, headline = [], ""
     for _ in range(args.repeats):
         wall, headline = report_once(db, args.work / "report")
@@ -93,6 +114,7 @@ def main() -> None:
                              "runs": [round(w, 2) for w in walls]},
            "limit_s": LIMIT_S, "within_limit": max(walls) <= LIMIT_S,
            "report_html_bytes": (args.work / "report" / "report.html").stat().st_size,
+           "questionnaire_scores": scores(args.work / "report" / "summary.csv"),
            "cpu_cores": os.cpu_count(), "load_average_1min": round(os.getloadavg()[0], 1)}
     # The load says how busy the machine was: on shared cores the figure moves with it.
     if args.screenshot:

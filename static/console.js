@@ -450,6 +450,7 @@
       onRobot = typeof state.driven === "number" ? state.driven : state.robot;
       window.askhelpState = state;
       render();
+      document.dispatchEvent(new CustomEvent("askhelp:state", { detail: state })); // questionnaire.js
     };
     socket.onclose = () => {
       if (!opened) refused();
@@ -513,6 +514,8 @@
   const held = {};
   const MUTE = new Set(KEYMAP.mute.keys);
   window.addEventListener("keydown", (ev) => {
+    // An open questionnaire (questionnaire.js) takes every key: the robots wait for it.
+    if (document.body.dataset.askhelpQuestionnaire === "open") return;
     if (ev.key === KEYMAP.overlayKey) { ev.preventDefault(); if (!ev.repeat) toggleKeys(); return; }
     if (ev.key === "Escape" && !overlay.hidden) { toggleKeys(false); return; }
     if (MUTE.has(ev.code)) { ev.preventDefault(); if (!ev.repeat) toggleMute(); return; }

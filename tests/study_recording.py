@@ -7,7 +7,10 @@ the way the console writes it: sessions with their plans, attempts, steps, and a
 response time on the first action after each help request. Response times are drawn
 from a log-normal distribution with a per-participant median, and each participant slips
 (a random move instead of the expert's) with their own small probability, both seeded,
-so participants differ the way people do and the recording is the same on every run. A crash can be
+so participants differ the way people do and the recording is the same on every run. Where
+the protocol asks questionnaires, each participant answers them when they are due, with
+seeded answers that follow what they went through (more workload where they drove more);
+each page is recorded as the console records it. A crash can be
 staged: an attempt is begun, a few steps are recorded, and the attempt is marked
 interrupted as ``--resume`` would mark it.
 
@@ -22,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from app.agents import build_agent
+from app.console.questionnaire_records import QuestionnaireRecords
 from app.console.store import SessionStore
 from app.episode import EpisodeRun
 from app.gates import build_gate
@@ -29,6 +33,7 @@ from app.helpers import ExpertHelper
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 from app.studies.protocol import Protocol
+from app.studies.questionnaires import Questionnaire
 from app.takeover import TakeoverConfig
 
 _MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
@@ -47,8 +52,11 @@ def record_participant(store: SessionStore, protocol: Protocol, participant: str
     median = median_response_s if median_response_s is not None else float(rng.uniform(0.6, 1.8))
     config = SimConfig()
     sid = uuid.uuid4().hex[:12]
+    schedule = protocol.schedule(participant)
     store.start_session(sid, str(protocol.scenario_path), plan[0].agent, plan[0].gate, participant, protocol.name,
-                        [it.spec() for it in plan])
+                        [it.spec() for it in plan], questionnaires=schedule.to_json() if schedule else "")
+    records = QuestionnaireRecords(store)
+    driven: dict[str, list[float]] = {}
     env = PointNavEnv([plan[0].episode], config)
     helper = ExpertHelper(config)
     policies: dict = {}
@@ -78,6 +86,15 @@ def record_participant(store: SessionStore, protocol: Protocol, participant: str
                 store.record_step(sid, index, attempt, run.execute(action), response)
             if not cut:
                 store.finish_episode(sid, index, attempt, run.record)
+                driven.setdefault(item.condition, []).append(run.record.human_steps / max(run.record.steps, 1))
+                here = schedule.segment_of(item.block, item.condition)
+                nxt = schedule.segment_of(plan[index + 1].block, plan[index + 1].condition) \
+                    if index + 1 < len(plan) else len(schedule.segments)
+                for due in schedule.due:
+                    if here <= due.boundary < nxt:
+                        share = float(np.mean(driven.get(due.condition, [0.0]))) if due.condition else None
+                        records.record_page(sid, due, scripted_answers(due.questionnaire, rng, share), sid,
+                                            participant, protocol.name)
         if crash_after_steps is not None and n < len(plan):
             store.mark_interrupted(sid)
         elif n == len(plan):
@@ -85,6 +102,26 @@ def record_participant(store: SessionStore, protocol: Protocol, participant: str
     finally:
         env.close()
     return sid
+
+
+def scripted_answers(q: Questionnaire, rng: np.random.Generator, driven: float | None) -> dict:
+    """A scripted participant's answers: TLX ratings that rise with the share of steps
+    they drove (``driven``; None after a block or the session), SUS ratings leaning
+    positive, the first option of a choice and a short text; all seeded."""
+    base = 25.0 + 50.0 * (driven if driven is not None else 0.3)
+    out: dict = {}
+    for item in q.items:
+        if item.type == "rating":
+            out[item.id] = int(np.clip(round((base + rng.normal(0, 10)) / 5) * 5, 0, 100))
+        elif item.type == "likert":
+            negative = item.id.startswith("sus") and int(item.id[3:]) % 2 == 0  # SUS's even items
+            lean = 2 if negative else 4  # agree with the positive items, disagree with the negative ones
+            out[item.id] = int(np.clip(lean + rng.integers(-1, 2), 1, item.scale))
+        elif item.type == "choice":
+            out[item.id] = (item.options or [""])[int(rng.integers(len(item.options or [""])))]
+        else:
+            out[item.id] = None if item.optional else "scripted"
+    return out
 
 
 def record_study(db: Path, protocol: Protocol, participants: list[str] | None = None, seed: int = 0,

@@ -7,9 +7,8 @@ import csv
 import subprocess
 import sys
 
-import pytest
-
 import numpy as np
+import pytest
 
 from app.experiments.fleet_sim import (
     COLUMNS,

@@ -15,7 +15,15 @@ import pytest
 
 from app.console.store import CONSOLE_COLUMNS, SessionStore
 from app.studies.protocol import StudyError, balanced_latin_square, load_protocol
-from tests.console_harness import EXAMPLE, REPO, ScriptedOperator, browser, console, in_process_console, open_console_page
+from tests.console_harness import (
+    EXAMPLE,
+    REPO,
+    ScriptedOperator,
+    browser,
+    console,
+    in_process_console,
+    open_console_page,
+)
 
 PROTOCOL = f"""
 format: askhelp-study/1
@@ -41,7 +49,8 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
 def test_bundled_protocol_validates():
     res = _cli("study", "validate", "scenarios/studies/pilot.yaml")
     assert res.returncode == 0, res.stderr
-    assert "p01: learned -> entropy -> manual" in res.stdout
+    assert "p01: default -> per-step -> manual" in res.stdout
+    assert "questionnaire tlx: NASA Task Load Index (NASA-TLX), 6 item(s), after each condition" in res.stdout
 
 
 @pytest.mark.parametrize("damage, where, reason", [

@@ -13,7 +13,6 @@ import pytest
 from scipy import stats
 
 from app import metrics
-from app.intervals import Interval
 from app.experiments.table2 import (
     DRAWS,
     FAMILIES,
@@ -25,6 +24,7 @@ from app.experiments.table2 import (
     success_at,
     sweep,
 )
+from app.intervals import Interval
 
 
 def test_interpolation_on_a_sweep():

@@ -23,6 +23,7 @@ from app.console.limits import BodyLimit
 from app.console.operator_routes import operator_router
 from app.console.operator_socket import socket_router
 from app.console.page import STATIC, pages_router
+from app.console.questionnaire_routes import questionnaire_router
 from app.console.session import Fleet
 from app.console.viser_proxy import viser_router
 
@@ -45,6 +46,7 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Fleet] |
 
         app.include_router(create_coordinator_router(ctx, access, make_session, studies or STUDIES))
     app.include_router(operator_router(ctx, access))
+    app.include_router(questionnaire_router(ctx, access))
     app.include_router(pages_router(ctx, with_coordinator=make_session is not None))
     app.include_router(socket_router(ctx, access))
     app.include_router(viser_router(ctx, access))

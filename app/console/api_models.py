@@ -21,7 +21,7 @@ class ActionReceipt(BaseModel):
     detail: str = ""
 
 
-def _whole_number(value: Any) -> Any:
+def whole_number(value: Any) -> Any:
     """JSON's integers: 5 and 5.0 (JSON Schema counts both), never true or "5"."""
     if isinstance(value, float) and value.is_integer():
         return int(value)
@@ -30,7 +30,7 @@ def _whole_number(value: Any) -> Any:
 
 class TakeBody(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)  # no true-as-1, no "5"
-    robot: Annotated[int, Field(ge=1, le=MAX_ROBOTS), BeforeValidator(_whole_number)] | None = Field(
+    robot: Annotated[int, Field(ge=1, le=MAX_ROBOTS), BeforeValidator(whole_number)] | None = Field(
         None, description="the robot to drive; left out: the next robot in the help queue")
 
 
@@ -125,6 +125,8 @@ class ConsoleState(BaseModel):
     queue: list[int] = Field(description="the robots waiting for the operator, in queue order")
     queue_order: str = Field(description="oldest (the robot waiting longest first) or uncertain (the lowest "
                                          "certainty c_t first)")
+    questionnaire: dict[str, Any] | None = Field(None, description="the questionnaire the participant is asked now "
+                                                                   "(its key, items and what it follows), or null")
 
 
 class CSVResponse(Response):

@@ -24,6 +24,7 @@ from app import metrics
 from app.console.access import Access
 from app.console.api_models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
 from app.console.context import ConsoleContext
+from app.console.questionnaire_records import QuestionnaireRecords
 from app.console.replay import FrameRenderer, Replay, ReplayError, load_replay, replay_map
 from app.console.session import Fleet
 from app.console.session_state import SessionNotRunning
@@ -175,7 +176,8 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
         proto, note = protocol_for(name, studies)
         with report_lock:  # one at a time: fits and plots are CPU-bound, and the session loop needs the CPU
             try:
-                report = build_report(ctx.store, name, proto, note)
+                report = build_report(ctx.store, name, proto, note,
+                                      QuestionnaireRecords(ctx.store).pages(protocol=name))
             except StudyNotRecorded as exc:
                 raise HTTPException(status_code=404, detail=str(exc)) from None
             except ReportError as exc:

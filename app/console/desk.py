@@ -32,10 +32,11 @@ lock held), so no two locks are ever taken in opposite orders.
 from __future__ import annotations
 
 import threading
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from app.console.help_request import NOT_ASKING, ActionTicket, NotInHelpMode
 from app.console.listeners import Listener, Listeners
+from app.console.questionnaire_desk import NOT_OPEN, QuestionnaireDesk, QuestionnaireNotOpen
 from app.console.robot import NO_TAKEOVER, Robot
 from app.console.session_state import SessionNotRunning, SessionState
 from app.sim.config import Action
@@ -344,12 +345,31 @@ class OperatorDesk:
         robot = self.helped()
         return NO_TAKEOVER if robot is None else robot.hand_back()
 
+    # -- the participant's questionnaires -------------------------------------------------
+    @property
+    def questions(self) -> QuestionnaireDesk | None:
+        """The fleet's questionnaires (a study session's), or None."""
+        return next((r.questions for r in self.robots if r.questions is not None), None)
+
+    def submit_questionnaire(self, key: str, answers: Mapping[str, object]) -> bool:
+        """Record the participant's answers to the open questionnaire ``key`` (see
+        :meth:`QuestionnaireDesk.submit`); QuestionnaireNotOpen when none is asked."""
+        questions = self.questions
+        if questions is None:
+            raise QuestionnaireNotOpen(NOT_OPEN)
+        written = questions.submit(key, answers)
+        self._changed()
+        return written
+
     def state(self) -> dict:
         """What the page and ``GET /api/state`` show: the shown robot's session, the
-        operator's pages, the help queue, and a line on every robot of the fleet (its tile)."""
+        operator's pages, the help queue, a line on every robot of the fleet (its tile)
+        and the questionnaire the participant is asked now (or None)."""
         shown = self.shown()
         driven = self._driven
+        questions = self.questions
         return {**shown.state(), "operators": self.operators, "fleet_status": self.status.value,
+                "questionnaire": questions.page() if questions is not None else None,
                 "driven": driven.number if driven is not None else None,
                 "queue": [r.number for r in self.waiting()], "queue_order": self.queue_order,
                 "robots": [{**r.tile_state(), "driven": r is driven} for r in self.robots]}

@@ -1,7 +1,9 @@
 """How much a client may send the console, and how fast.
 
 - **Sizes.** A request body is at most :data:`MAX_BODY_BYTES` (the largest the API takes
-  is a few dozen bytes); a longer one is answered 413 before any route reads it. A
+  is a few dozen bytes), a questionnaire page's at most :data:`QUESTIONNAIRE_BODY_BYTES`
+  (the most its schema allows: 60 answers of 2,000 characters, each escaped by JSON); a
+  longer one is answered 413 before any route reads it. A
   WebSocket message to ``/ws`` is at most :data:`MAX_WS_MESSAGE` characters (longer
   ones get an error reply), and uvicorn closes any WebSocket (``/ws`` and ``/viser``)
   whose frame passes :data:`WS_MAX_BYTES` (close code 1009) before buffering it.
@@ -22,6 +24,9 @@ from collections import OrderedDict
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 MAX_BODY_BYTES = 16 * 1024
+QUESTIONNAIRE_BODY_BYTES = 2 * 1024 * 1024
+LARGER_BODIES = {"/api/questionnaire": QUESTIONNAIRE_BODY_BYTES}
+"""The routes that take more than :data:`MAX_BODY_BYTES`, and how much."""
 MAX_WS_MESSAGE = 4096
 WS_MAX_BYTES = 64 * 1024
 """Largest WebSocket frame uvicorn takes (its default is 16 MiB); an operator's messages
@@ -75,20 +80,22 @@ class BodyLimit:
     ``content-length`` or, sent in chunks, as soon as it does; the body is read here, so
     no route ever holds more than ``limit`` bytes of it."""
 
-    def __init__(self, app: ASGIApp, limit: int = MAX_BODY_BYTES) -> None:
-        self.app, self.limit = app, limit
+    def __init__(self, app: ASGIApp, limit: int = MAX_BODY_BYTES, larger: dict[str, int] | None = None) -> None:
+        self.app, self.default_limit = app, limit
+        self.larger = LARGER_BODIES if larger is None else larger
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
+        limit = self.larger.get(scope.get("path", ""), self.default_limit)
         length = dict(scope.get("headers") or []).get(b"content-length")
         try:
-            too_long = length is not None and int(length) > self.limit
+            too_long = length is not None and int(length) > limit
         except ValueError:
             too_long = False  # the server itself refuses a malformed length
         if too_long:
-            await self._refuse(send)
+            await self._refuse(send, limit)
             return
         chunks: list[bytes] = []
         size = 0
@@ -98,8 +105,8 @@ class BodyLimit:
                 return
             chunk = message.get("body", b"")
             size += len(chunk)
-            if size > self.limit:
-                await self._refuse(send)
+            if size > limit:
+                await self._refuse(send, limit)
                 return
             chunks.append(chunk)
             if not message.get("more_body", False):
@@ -116,8 +123,8 @@ class BodyLimit:
 
         await self.app(scope, replay, send)
 
-    async def _refuse(self, send: Send) -> None:
-        text = json.dumps({"detail": f"the request body is larger than {self.limit} bytes"}).encode()
+    async def _refuse(self, send: Send, limit: int) -> None:
+        text = json.dumps({"detail": f"the request body is larger than {limit} bytes"}).encode()
         await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(text)).encode()),
                                 (b"connection", b"close")]})

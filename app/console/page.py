@@ -85,7 +85,8 @@ def console_page() -> str:
              "if(p.get('websocket')!==a.viserUrl){p.set('websocket',a.viserUrl);"
              "history.replaceState(history.state,'',l.pathname+'?'+p.toString()+l.hash);}})();")
     inject = (f'<link rel="stylesheet" href="/static/console.css">'
-              f'<script>window.ASKHELP = {cfg};{point}</script><script src="/static/console.js" defer></script>')
+              f'<script>window.ASKHELP = {cfg};{point}</script><script src="/static/console.js" defer></script>'
+              f'<script src="/static/questionnaire.js" defer></script>')
     # The tab's own name (viser's page calls itself "Viser"); the help-request aid changes it.
     page = page.replace("<title>Viser</title>", "<title>askhelp console</title>", 1)
     return page.replace("</head>", inject + "</head>", 1)

@@ -39,7 +39,8 @@ from app.console.episode_stream import EpisodeStream
 from app.console.frame import FrameSettings
 from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpRequest, NotInHelpMode, StaleInput
 from app.console.listeners import Listener, Listeners
-from app.console.session_state import SessionLifecycle, SessionState
+from app.console.questionnaire_desk import QuestionnaireDesk
+from app.console.session_state import QUESTIONNAIRE, SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
 from app.episode import EpisodeRun
@@ -98,7 +99,8 @@ class Robot:
     def __init__(self, plan: Sequence[PlanItem], store: SessionStore, scenario: str = "",
                  config: SimConfig | None = None, settings: RobotSettings | None = None,
                  session_id: str | None = None, participant: str = "", protocol: str = "",
-                 resume: bool = False, number: int = 1, fleet: str = "") -> None:
+                 resume: bool = False, number: int = 1, fleet: str = "",
+                 questions: QuestionnaireDesk | None = None) -> None:
         self._stream = EpisodeStream(plan)
         self.number = number
         """The robot's number in its fleet (1, 2, ...; a console of one robot has robot 1)."""
@@ -131,6 +133,8 @@ class Robot:
         frame is stale (:class:`StaleInput`)."""
         self._listeners = Listeners(f"session {self.session_id}")
         self._thread: threading.Thread | None = None
+        self.questions = questions
+        """The participant's questionnaires (a study session's; shared by its fleet), or None."""
         self.interrupted: list[tuple[int, int]] = []
         if resume:
             self.interrupted = store.mark_interrupted(self.session_id)
@@ -139,7 +143,10 @@ class Robot:
         else:
             first = self._stream.first
             store.start_session(self.session_id, scenario, first.agent, first.gate, participant, protocol,
-                                [it.spec() for it in self._stream.plan], fleet=fleet, robot=number)
+                                [it.spec() for it in self._stream.plan], fleet=fleet, robot=number,
+                                questionnaires=questions.schedule.to_json() if questions else "")
+        if questions is not None:
+            questions.join(number, self.session_id, self._next_segment(), self.help_line_changed)
         self._show_ready()
 
     # -- who listens, who answers --------------------------------------------------------
@@ -438,12 +445,48 @@ class Robot:
             self._policies[key] = (build_agent(item.agent, self.config), build_gate(item.gate, self.config))
         return self._policies[key]
 
+    def _next_segment(self) -> int:
+        """Where the questionnaire desk places this robot: the segment of its next episode."""
+        assert self.questions is not None
+        upcoming = self._stream.upcoming()
+        return self.questions.segment_of(upcoming.block if upcoming else None,
+                                         upcoming.condition if upcoming else None)
+
+    def _wait_for_questionnaires(self) -> bool:
+        """Before the next episode (or the session's end), wait, paused, until what the
+        participant is asked before it is answered; False if the session ended meanwhile.
+        A pause the operator chose stays when the questionnaire is answered."""
+        if self.questions is None:
+            return True
+        segment = self._next_segment()
+        self.questions.reached(self.number, segment)
+        resumed = False
+        while True:
+            paused = False
+            with self._cv:
+                if self._life.state.ended:
+                    return False
+                if not self.questions.pending_before(segment):
+                    resumed = self._life.resume(only_after=QUESTIONNAIRE)
+                    break
+                paused = self._life.pause(QUESTIONNAIRE)
+                if not paused:
+                    self._cv.wait(0.25)
+            if paused:
+                self._listeners.notify()
+        if resumed:
+            self._listeners.notify()
+        return True
+
     def _advance(self) -> bool:
-        """Begin the plan's next episode. False when there is none (the session is then
-        finished) or the session has ended meanwhile. The next condition's policies are
-        built first without the lock (loading a checkpoint takes a while, and the page's
-        state must not wait for it); only the loop thread moves the plan, so what it
-        reads of it without the lock cannot change."""
+        """Begin the plan's next episode, once the questionnaires due before it are
+        answered. False when there is none (the session is then finished) or the session
+        has ended meanwhile. The next condition's policies are built first without the
+        lock (loading a checkpoint takes a while, and the page's state must not wait for
+        it); only the loop thread moves the plan, so what it reads of it without the lock
+        cannot change."""
+        if not self._wait_for_questionnaires():
+            return False
         upcoming = self._stream.upcoming()
         if upcoming is not None:
             self._policies_for(upcoming)

@@ -14,6 +14,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from app.console.questionnaire_desk import QuestionnaireDesk
+from app.console.questionnaire_records import QuestionnaireRecords
 from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions
@@ -25,6 +27,7 @@ from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
 from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem, StudyError, load_protocol
+from app.studies.questionnaires import Schedule
 from app.takeover import TakeoverConfig
 
 DEFAULT_SCENARIO = "transfer/stata-fixed.yaml"  # the paper puts its human on the Stata Center episodes
@@ -78,18 +81,32 @@ def resume_fleet(store: SessionStore, session_id: str, **kwargs) -> list[Robot]:
     not finished (a robot that finished its share stays done), each as :func:`resume_robot`."""
     if store.session(session_id) is None:
         raise SessionNotRunning(f"no session {session_id!r} in {store.path}")
-    unfinished = [row["session_id"] for row in store.fleet_sessions(session_id) if row["status"] != "finished"]
+    rows = store.fleet_sessions(session_id)
+    unfinished = [row["session_id"] for row in rows if row["status"] != "finished"]
     if not unfinished:
         raise SessionNotRunning(f"session {session_id} is already finished")
+    questions = recorded_questions(store, rows)
     made: list[Robot] = []
     try:
         for sid in unfinished:
-            made.append(resume_robot(store, sid, **kwargs))
+            made.append(resume_robot(store, sid, questions=questions, **kwargs))
     except Exception:
         for robot in made:
             robot.close()
         raise
     return made
+
+
+def recorded_questions(store: SessionStore, rows: Sequence[dict]) -> QuestionnaireDesk | None:
+    """The questionnaire desk of a recorded fleet (``rows``: its sessions), with what its
+    participant has answered already; None when the sessions ask nothing."""
+    text = next((r.get("questionnaires") for r in rows if r.get("questionnaires")), "")
+    if not text:
+        return None
+    first = rows[0]
+    return QuestionnaireDesk(Schedule.from_json(text), QuestionnaireRecords(store),
+                             first.get("fleet") or first["session_id"], first.get("participant") or "",
+                             first.get("protocol") or "")
 
 
 def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
@@ -109,7 +126,11 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
             raise StudyError("--protocol needs --participant")
         proto = load_protocol(opts.protocol)
         plan, robots, queue = proto.plan(opts.participant), proto.model.robots, proto.model.queue
-        kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name}
+        schedule = proto.schedule(opts.participant)
+        questions = QuestionnaireDesk(schedule, QuestionnaireRecords(store), fleet, opts.participant,
+                                      proto.name) if schedule else None
+        kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name,
+                  "questions": questions}
     else:
         path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
         if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise

@@ -18,6 +18,11 @@ from app.console.store import SessionStore
 log = logging.getLogger(__name__)
 
 
+QUESTIONNAIRE = "questionnaire: answer it to go on"
+"""The pause reason of a robot whose participant has a questionnaire to answer before the
+next condition (app.console.questionnaire_desk): only the answer resumes it."""
+
+
 class SessionState(StrEnum):
     """The states the page and the API report (``status``); a ``str``, so it compares
     equal to and serialises as its value."""
@@ -79,6 +84,8 @@ class SessionLifecycle:
         helper who was missing came back, while a pause the operator chose stays)."""
         if self.state is not SessionState.PAUSED or only_after not in (None, self.pause_reason):
             return False
+        if self.pause_reason == QUESTIONNAIRE and only_after != QUESTIONNAIRE:
+            return False  # the page's Resume cannot skip the questionnaire
         self.state, self.pause_reason = SessionState.RUNNING, ""
         return True
 

@@ -29,7 +29,8 @@ import logging
 import sqlite3
 import threading
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
+from contextlib import contextmanager
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -41,16 +42,18 @@ from app.studies.aids import AID_COLUMNS, OperatorAids
 
 log = logging.getLogger(__name__)
 
-SCHEMA_VERSION = 5
+SCHEMA_VERSION = 6
 """3 added ``episodes.operator_aids``; 4 added the fleet: ``sessions.fleet`` and
 ``sessions.robot`` (which robot of which fleet played the session), ``steps.wait_s``
 and the ``help_requests`` table (each request's wait, response and takeover); 5 added
 ``help_requests.stale_inputs`` (the operator's actions refused because they acted on a
-view the robot had left on its own). An older file is migrated when a console opens it
+view the robot had left on its own); 6 added questionnaires: ``sessions.questionnaires`` (a
+study session's schedule, app.studies.questionnaires) and the ``questionnaire_pages`` and
+``questionnaire_answers`` tables (app.console.questionnaire_records). An older file is migrated when a console opens it
 for writing (the columns and the table are added; the rows already recorded are one
 robot's, robot 1, with no waits measured and no stale inputs counted) and read as it is
 by export and replay, so recordings from before stay usable."""
-READABLE_VERSIONS = (2, 3, 4, 5)
+READABLE_VERSIONS = (2, 3, 4, 5, 6)
 TABLES = frozenset({"sessions", "episodes", "steps"})
 
 SCHEMA = """
@@ -58,7 +61,8 @@ CREATE TABLE IF NOT EXISTS sessions (
     session_id TEXT PRIMARY KEY, started_at REAL NOT NULL, ended_at REAL,
     scenario TEXT, agent TEXT, gate TEXT, participant TEXT NOT NULL DEFAULT '',
     protocol TEXT NOT NULL DEFAULT '', plan_json TEXT NOT NULL DEFAULT '[]',
-    status TEXT NOT NULL DEFAULT 'running', fleet TEXT NOT NULL DEFAULT '', robot INTEGER NOT NULL DEFAULT 1
+    status TEXT NOT NULL DEFAULT 'running', fleet TEXT NOT NULL DEFAULT '', robot INTEGER NOT NULL DEFAULT 1,
+    questionnaires TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE IF NOT EXISTS episodes (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
@@ -80,6 +84,17 @@ CREATE TABLE IF NOT EXISTS help_requests (
     stale_inputs INTEGER NOT NULL DEFAULT 0,
     PRIMARY KEY (session_id, episode_index, attempt, request)
 );
+CREATE TABLE IF NOT EXISTS questionnaire_pages (
+    fleet TEXT NOT NULL, due_key TEXT NOT NULL, session_id TEXT NOT NULL, participant TEXT NOT NULL DEFAULT '',
+    protocol TEXT NOT NULL DEFAULT '', questionnaire TEXT NOT NULL, kind TEXT NOT NULL, after TEXT NOT NULL,
+    block INTEGER, condition TEXT NOT NULL DEFAULT '', definition TEXT NOT NULL, shown_at REAL,
+    submitted_at REAL NOT NULL,
+    PRIMARY KEY (fleet, due_key)
+);
+CREATE TABLE IF NOT EXISTS questionnaire_answers (
+    fleet TEXT NOT NULL, due_key TEXT NOT NULL, item TEXT NOT NULL, position INTEGER NOT NULL, value TEXT,
+    PRIMARY KEY (fleet, due_key, item)
+);
 """
 MIGRATIONS = (
     (3, "episodes", "operator_aids", "TEXT"),
@@ -87,6 +102,7 @@ MIGRATIONS = (
     (4, "sessions", "robot", "INTEGER NOT NULL DEFAULT 1"),
     (4, "steps", "wait_s", "REAL"),
     (5, "help_requests", "stale_inputs", "INTEGER NOT NULL DEFAULT 0"),
+    (6, "sessions", "questionnaires", "TEXT NOT NULL DEFAULT ''"),
 )
 """(format, table, column, type): the columns each format added; ``help_requests`` is
 made by :data:`SCHEMA` itself (with every column) where it is missing."""
@@ -109,7 +125,7 @@ REQUEST_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "c
 """One row per help request (``askhelp export --requests``)."""
 
 _TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",
-                 "opened_at": "opened_at_unix"}
+                 "opened_at": "opened_at_unix", "shown_at": "shown_at_unix", "submitted_at": "submitted_at_unix"}
 """Timestamp columns (ISO 8601 UTC in the CSV) and the epoch-seconds column each gets."""
 
 
@@ -160,7 +176,7 @@ class SessionStore:
             if since > version and present and column not in present:  # a missing table: SCHEMA makes it whole
                 self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
         added = ["operator aids per episode"] * (version < 3) + ["robots, fleets and help requests"] * (version < 4) \
-            + ["stale inputs per help request"]
+            + ["stale inputs per help request"] * (version < 5) + ["questionnaires"]
         log.info("%s: recording format %d migrated to %d (%s)", self.path, version, SCHEMA_VERSION, "; ".join(added))
 
     @property
@@ -174,6 +190,32 @@ class SessionStore:
     @property
     def _has_stale_inputs(self) -> bool:
         return self._version >= 5
+
+    def has_table(self, name: str) -> bool:
+        """Whether the file has this table (a read-only recording from an older format may not)."""
+        return bool(self._read("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?", (name,)))
+
+    @contextmanager
+    def transaction(self) -> Iterator[sqlite3.Connection]:
+        """One write transaction (BEGIN IMMEDIATE ... COMMIT) for records kept beside the
+        store's own (a questionnaire page: app.console.questionnaire_records), so a page
+        of answers is in the file whole or not at all. Rolled back if the block raises."""
+        self._writable()
+        with self._lock:
+            self._db.execute("BEGIN IMMEDIATE")
+            try:
+                yield self._db
+                self._db.execute("COMMIT")
+            except BaseException:
+                self._db.execute("ROLLBACK")
+                raise
+
+    def rows(self, sql: str, args: tuple = ()) -> list[dict]:
+        """A read query's rows as dicts (for the records kept beside the store's own)."""
+        with self._lock:
+            cur = self._db.execute(sql, args)
+            cols = [c[0] for c in cur.description]
+            return [dict(zip(cols, r)) for r in cur.fetchall()]
 
     @classmethod
     def open_readonly(cls, path: str | Path) -> SessionStore:
@@ -243,13 +285,15 @@ class SessionStore:
 
     # -- sessions -------------------------------------------------------------------
     def start_session(self, session_id: str, scenario: str, agent: str, gate: str, participant: str = "",
-                      protocol: str = "", plan: list[dict] | None = None, fleet: str = "", robot: int = 1) -> None:
+                      protocol: str = "", plan: list[dict] | None = None, fleet: str = "", robot: int = 1,
+                      questionnaires: str = "") -> None:
         """A new session: robot ``robot`` of the fleet ``fleet`` (the sessions that run side
-        by side under one operator share it) plays ``plan``."""
+        by side under one operator share it) plays ``plan``; ``questionnaires``: the
+        participant's questionnaire schedule (JSON, app.studies.questionnaires), if any."""
         self._write("INSERT OR IGNORE INTO sessions (session_id, started_at, scenario, agent, gate, participant, "
-                    "protocol, plan_json, fleet, robot) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    "protocol, plan_json, fleet, robot, questionnaires) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (session_id, time.time(), scenario, agent, gate, participant, protocol, json.dumps(plan or []),
-                     fleet, robot))
+                     fleet, robot, questionnaires))
 
     def fleet_sessions(self, session_id: str) -> list[dict]:
         """The sessions of ``session_id``'s fleet, in robot order (just itself when it has
@@ -490,7 +534,8 @@ def iso_utc(t: float | None) -> str | None:
     return datetime.fromtimestamp(t, UTC).isoformat(timespec="microseconds")
 
 
-def _csv(rows: list[dict], columns: list[str]) -> str:
+def csv_text(rows: list[dict], columns: list[str]) -> str:
+    """Rows as CSV text: timestamps as ISO 8601 UTC with their ``*_unix`` twins, floats to 6 places."""
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
@@ -505,15 +550,15 @@ def _csv(rows: list[dict], columns: list[str]) -> str:
 
 def episodes_csv(rows: list[dict]) -> str:
     """The per-episode CSV text; the same bytes from the page, the API and the CLI."""
-    return _csv(rows, CONSOLE_COLUMNS)
+    return csv_text(rows, CONSOLE_COLUMNS)
 
 
 def steps_csv(rows: list[dict]) -> str:
-    return _csv(rows, STEP_COLUMNS)
+    return csv_text(rows, STEP_COLUMNS)
 
 
 def requests_csv(rows: list[dict]) -> str:
-    return _csv(rows, REQUEST_COLUMNS)
+    return csv_text(rows, REQUEST_COLUMNS)
 
 
 def export_csv(db_path: str | Path, out: str | Path, session_id: str | None = None, participant: str | None = None,

@@ -2,7 +2,9 @@
 
 A protocol names one scenario file (or folder), the episodes every participant does,
 the conditions (the gate, and optionally the agent, that decide when the robot asks),
-how many blocks, and how condition order is counterbalanced across participants. It is
+how many blocks, how condition order is counterbalanced across participants, and
+(optionally) the questionnaires participants answer after each condition, block or the
+session (:mod:`app.studies.questionnaires`; a file without them is as valid as before). It is
 validated like a scenario file: every problem is reported with the file, the field and
 the reason, before any participant sits down.
 
@@ -22,6 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from app.fleet import MAX_ROBOTS
 from app.scenarios.loader import Episode, ScenarioError, _format_location
 from app.studies.aids import OperatorAids
+from app.studies.questionnaires import Questionnaire, QuestionnaireSpec, Schedule
 from app.yaml_files import parse_yaml, read_text
 
 FORMAT_ID = "askhelp-study/1"
@@ -63,6 +66,9 @@ class ProtocolFile(_Strict):
     queue: Literal["oldest", "uncertain"] = Field("oldest", description="with several robots, which asking robot "
                                                   "the operator's Tab takes first: the one waiting longest, or the "
                                                   "one whose gate was least certain (c_t)")
+    questionnaires: list[QuestionnaireSpec] = Field(
+        default_factory=list, description="what participants are asked, after each condition, block or the "
+                                          "session (app.studies.questionnaires)")
 
     @field_validator("episodes")
     @classmethod
@@ -90,6 +96,10 @@ class ProtocolFile(_Strict):
         dupes = sorted({n for n in names if names.count(n) > 1})
         if dupes:
             raise ValueError(f"conditions: names repeat: {', '.join(dupes)}")
+        qids = [q.id for q in self.questionnaires]
+        qdupes = sorted({q for q in qids if qids.count(q) > 1})
+        if qdupes:
+            raise ValueError(f"questionnaires: ids repeat: {', '.join(qdupes)}")
         if self.order == "latin-square" and not self.participants:
             raise ValueError("participants: a latin-square order needs the list of participant ids")
         return self
@@ -147,6 +157,15 @@ class Protocol:
         """The aids under ``condition``: the protocol's, overridden where the condition names one."""
         base = self.model.operator_aids
         return condition.operator_aids.over(base) if condition.operator_aids is not None else base
+
+    @property
+    def questionnaires(self) -> list[Questionnaire]:
+        return [Questionnaire.from_spec(q) for q in self.model.questionnaires]
+
+    def schedule(self, participant: str) -> Schedule:
+        """When ``participant`` is asked what: after each segment of their plan (one
+        condition in one block, in their order)."""
+        return Schedule.build([(it.block, it.condition) for it in self.plan(participant)], self.questionnaires)
 
     def plan(self, participant: str) -> list[PlanItem]:
         out = []

@@ -5,7 +5,9 @@ condition, success, SPL, interaction rate, handovers, operator time and the
 operators' response times, with intervals over participants; how they spread across
 participants; whether condition order (the Latin square) or the block mattered; and
 whether one condition differs from another with each participant compared with
-themselves. It works on a study in progress (it says who and what is missing) and
+themselves; and, where the protocol asks questionnaires, what participants said
+(NASA-TLX and SUS scores per condition, with the same intervals and paired tests:
+:mod:`app.studies.questionnaire_analysis`). It works on a study in progress (it says who and what is missing) and
 leaves out attempts a crash cut short, counting them.
 
 ``report.html`` is self-contained (inline styles, plots as base64 PNG, no script), so
@@ -30,6 +32,8 @@ from app.atomic import write_text_atomic
 from app.studies import analysis, stats
 from app.studies.analysis import METRIC, METRICS, ReportError, StudyAnalysis, StudyNotRecorded
 from app.studies.protocol import Protocol
+from app.studies.questionnaire_analysis import QuestionnaireAnalysis, analyse_questionnaires, sus_reference
+from app.studies.questionnaires import SCORE_LABELS
 
 __all__ = ["ReportError", "StudyNotRecorded", "StudyReport", "build_report", "protocol_for", "write_report"]
 
@@ -39,6 +43,7 @@ class StudyReport:
     analysis: StudyAnalysis
     html: str
     summary_csv: str
+    questionnaires: QuestionnaireAnalysis | None = None
 
     def headline(self) -> str:
         """One line for the terminal: how much of the study the report covers."""
@@ -51,11 +56,45 @@ class StudyReport:
 
 
 def build_report(recording: analysis.StudyRecording, name: str, protocol: Protocol | None = None,
-                 protocol_note: str = "") -> StudyReport:
+                 protocol_note: str = "", questionnaire_pages: list[dict] | None = None) -> StudyReport:
     """The report of study ``name`` in ``recording`` (the console's store, read-only is
-    enough). ``protocol`` lists the participants who have not started yet."""
+    enough). ``protocol`` lists the participants who have not started yet;
+    ``questionnaire_pages``: the study's recorded questionnaire pages
+    (app.console.questionnaire_records), whose scores the report adds."""
     result = analysis.analyse(analysis.load_study(recording, name, protocol, protocol_note))
-    return StudyReport(result, render_html(result), analysis.summary_csv(result))
+    said = _questionnaires(result, protocol, questionnaire_pages or [])
+    return StudyReport(result, render_html(result, said), analysis.summary_csv(result) + _score_rows(said), said)
+
+
+def _questionnaires(a: StudyAnalysis, protocol: Protocol | None, pages: list[dict]) -> QuestionnaireAnalysis | None:
+    asked = [(q.id, q.after) for q in protocol.model.questionnaires] if protocol is not None else \
+        list(dict.fromkeys((str(p["questionnaire"]), str(p["after"])) for p in pages))
+    if not asked and not pages:
+        return None
+    played: dict[str, set[str]] = {}
+    for r in a.data.episodes:
+        played.setdefault(str(r["participant"]), set()).add(str(r["condition"]))
+    finished = [p.participant for p in a.data.participants if p.started and not p.missing]
+    return analyse_questionnaires(pages, a.data.conditions, played, asked, finished)
+
+
+def _score_rows(q: QuestionnaireAnalysis | None) -> str:
+    """summary.csv's rows of the questionnaire scores (``n_episodes`` empty: a score is a
+    participant's, not an episode's; ``condition`` is ``session`` or ``block K`` for a
+    score asked after the session or a block)."""
+    if q is None:
+        return ""
+    import csv
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=analysis.SUMMARY_COLUMNS, lineterminator="\n")
+    cells = [(c, s, iv) for s in q.scores for c in q.conditions for iv in [q.intervals[(s, c)]]]
+    cells += [(what, s, iv) for s, what, iv in q.overall]
+    for cond, score, iv in cells:
+        row = {"condition": cond, "metric": score, "unit": SCORE_LABELS.get(score, (score, ""))[1], "mean": iv.mean,
+               "ci_low": iv.low, "ci_high": iv.high, "n_participants": iv.n, "n_episodes": None, "sd": iv.sd}
+        w.writerow({k: ("" if v is None else round(v, 6) if isinstance(v, float) else v) for k, v in row.items()})
+    return buf.getvalue()
 
 
 def write_report(report: StudyReport, out: Path) -> tuple[Path, Path]:
@@ -206,13 +245,15 @@ ul.notes li { color: #8a4b00; }
 """
 
 
-def render_html(a: StudyAnalysis) -> str:
+def render_html(a: StudyAnalysis, said: QuestionnaireAnalysis | None = None) -> str:
     """The whole report page."""
     d = a.data
     parts = [f"<h1>Study report: {_e(d.name)}</h1>", _overview(d), _status(d)]
-    if a.notes:
-        parts.append("<h2>Notes</h2><ul class=notes>" + "".join(f"<li>{_e(n)}</li>" for n in a.notes) + "</ul>")
-    parts += [_per_condition(a), _comparisons(a), _participants(a), _order(a), _responses(a), _reading()]
+    notes = a.notes + (said.notes if said is not None else [])
+    if notes:
+        parts.append("<h2>Notes</h2><ul class=notes>" + "".join(f"<li>{_e(n)}</li>" for n in notes) + "</ul>")
+    parts += [_per_condition(a), _said(said), _comparisons(a), _participants(a), _order(a), _responses(a),
+              _reading()]
     return ("<!doctype html><html lang=en><head><meta charset=utf-8>"
             "<meta name=viewport content='width=device-width, initial-scale=1'>"
             "<link rel=icon href='data:,'>"
@@ -275,6 +316,109 @@ def _per_condition(a: StudyAnalysis) -> str:
         out.append(f"<p><img alt='success and operator time per condition, one line per participant' "
                    f"src='data:image/png;base64,{plot}'></p>")
     return "\n".join(out)
+
+
+def _score(v: float | None) -> str:
+    return "—" if v is None or not math.isfinite(v) else f"{v:.1f}"
+
+
+def _score_interval(iv: stats.Interval) -> str:
+    if iv.mean is None:
+        return "—"
+    if iv.low is None:
+        return _score(iv.mean)
+    return f"{_score(iv.mean)} <span class=ci>[{_score(iv.low)}, {_score(iv.high)}]</span>"
+
+
+def score_plot(q: QuestionnaireAnalysis) -> str | None:
+    """Each condition-level score per condition (one thin line per participant, the mean
+    with its interval in black), and the session's scores with SUS's published average."""
+    panels = [("cond", s) for s in q.scores] + [("overall", s) for s in dict.fromkeys(s for s, _, _ in q.overall)]
+    if not panels:
+        return None
+    fig, axes = _figure(3.6 * len(panels), 3.6, len(panels))
+    for ax, (kind, score) in zip(axes, panels, strict=True):
+        label = SCORE_LABELS.get(score, (score, ""))[0]
+        if kind == "cond":
+            conds = q.conditions
+            people = sorted({w for s, w, _ in q.per_participant if s == score})
+            x = np.arange(len(conds))
+            for p in people:
+                ax.plot(x, [q.per_participant.get((score, p, c), np.nan) for c in conds], "-o", color="#8aa4c8",
+                        lw=1, ms=3.5, alpha=0.8, zorder=1, label="one line per participant" if p == people[0] else None)
+            for i, c in enumerate(conds):
+                iv = q.intervals[(score, c)]
+                if iv.mean is None:
+                    continue
+                err = [[iv.mean - (iv.low if iv.low is not None else iv.mean)],
+                       [(iv.high if iv.high is not None else iv.mean) - iv.mean]]
+                ax.errorbar([i + 0.15], [iv.mean], yerr=err, fmt="o", color="black", ms=6, capsize=4, lw=1.6,
+                            zorder=3, label=f"mean, {stats.CONFIDENCE:.0%} interval" if i == 0 else None)
+            ax.set_xticks(x, [_label(c) for c in conds])
+            ax.set_xlim(-0.5, len(conds) - 0.3)
+            ax.set_title(f"{label} per condition")
+        else:
+            rows = [(what, iv) for s, what, iv in q.overall if s == score and iv.mean is not None]
+            for i, (what, iv) in enumerate(rows):
+                err = [[iv.mean - (iv.low if iv.low is not None else iv.mean)],
+                       [(iv.high if iv.high is not None else iv.mean) - iv.mean]]
+                ax.errorbar([i], [iv.mean], yerr=err, fmt="o", color="black", ms=6, capsize=4, lw=1.6)
+            ax.set_xticks(range(len(rows)), [_label(w) for w, _ in rows])
+            ax.set_xlim(-0.7, max(len(rows), 1) - 0.3)
+            ref = sus_reference(score)
+            if ref is not None:
+                ax.axhline(ref, color="#b05a35", ls="--", lw=1, label=f"published average ({ref:.0f})")
+            ax.set_title(label)
+        ax.set_ylim(-5, 105)
+        ax.set_ylabel(f"{label} (0-100)")
+        ax.grid(axis="y", alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="best", fontsize=8, frameon=False)
+    return _png(fig)
+
+
+def _said(q: QuestionnaireAnalysis | None) -> str:
+    if q is None:
+        return ""
+    out = ["<h2>What participants said</h2>"]
+    if q.empty:
+        return out[0] + "<p>No questionnaire is answered yet.</p>"
+    out.append("<p class=small>Questionnaire scores (0-100): raw TLX is the mean of the six NASA-TLX ratings "
+               "(higher: more workload), weighted TLX weighs them by the 15 pairwise comparisons, SUS is Brooke's "
+               f"score (higher: more usable; {SUS_AVERAGE_TEXT}). Mean over participants of each participant's "
+               f"score, [{stats.CONFIDENCE:.0%} interval over participants]; n participants. The answers "
+               "themselves: <code>askhelp export --questionnaires</code>.</p>")
+    if q.scores:
+        rows = [[_e(SCORE_LABELS.get(s, (s, ""))[0]),
+                 *[f"{_score_interval(q.intervals[(s, c)])}<br><span class=small>n = {q.intervals[(s, c)].n}</span>"
+                   for c in q.conditions]] for s in q.scores]
+        out.append(_table(["score", *[_e(c) for c in q.conditions]], rows))
+        if len(q.conditions) > 1:
+            crows = [[_e(SCORE_LABELS.get(c.score, (c.score, ""))[0]), f"{_e(c.a)} − {_e(c.b)}", str(c.result.n),
+                      "—" if c.result.estimate is None else f"{c.result.estimate:+.1f}", _e(c.result.test),
+                      _num(c.result.statistic), _p(c.result.p), _p(c.p_holm),
+                      f"<span class=note>{_e(c.result.note)}</span>"] for c in q.comparisons]
+            out.append("<h3>Paired comparisons of the scores</h3><p class=small>As for the behaviour metrics: each "
+                       "participant compared with themselves; Holm's adjustment over the pairs of conditions for "
+                       "each score.</p>")
+            out.append(_table(["score", "difference", "n", "mean difference", "test", "statistic", "p", "p (Holm)",
+                               "note"], crows))
+    if q.overall:
+        rows = []
+        for s, what, iv in q.overall:
+            ref = sus_reference(s)
+            rows.append([_e(SCORE_LABELS.get(s, (s, ""))[0]), _e(what), _score_interval(iv), str(iv.n),
+                         f"published average {ref:.0f}" if ref is not None else ""])
+        out.append("<h3>Asked after a block or the session</h3>")
+        out.append(_table(["score", "covers", "mean", "n", "reference"], rows))
+    plot = score_plot(q)
+    if plot:
+        out.append(f"<p><img alt='questionnaire scores per condition, one line per participant' "
+                   f"src='data:image/png;base64,{plot}'></p>")
+    return "\n".join(out)
+
+
+SUS_AVERAGE_TEXT = "68 is the published average"
 
 
 def _comparisons(a: StudyAnalysis) -> str:
