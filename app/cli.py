@@ -734,11 +734,22 @@ def fleet_sim(
     t_switch: Optional[float] = typer.Option(None, min=0, help="seconds per handover (default: the operator-time "
                                                                "model's T_switch)"),
     t_action: Optional[float] = typer.Option(None, min=0, help="seconds per helper action (default: T_action)"),
+    operators: Optional[str] = typer.Option(None, help="a control room instead: operator counts, comma-separated "
+                                                       "(each against every --robots size at least as large), "
+                                                       "one shift each; writes fleet-room.*"),
+    allocation: str = typer.Option("oldest", help="with --operators: which asking robot a free operator takes, "
+                                                  "comma-separated: oldest, uncertain, cur (Fleet-DAgger's C.U.R.)"),
+    shift_h: float = typer.Option(1.0, min=0.01, help="with --operators: the shift each cell plays, hours"),
+    resamples: int = typer.Option(100, min=1, help="with --operators: bootstrap resamples of the episodes"),
     ray: str | None = _ray_option(),
 ) -> None:
     """N robots and one simulated operator (the expert, paying T_switch per handover and
     T_action per action; requests queue while it is busy) in simulated time: successes per
-    operator-hour, robot time spent waiting, queue waits, per fleet size."""
+    operator-hour, robot time spent waiting, queue waits, per fleet size. With --operators,
+    a control room: M operators over N robots for a shift, an allocation deciding which
+    asking robot a free operator takes, reported with Fleet-DAgger's return on human
+    effort (ROHE), utilisation, idle time, handovers and waits (fleet-room.*)."""
+    from app.allocation import ALLOCATIONS
     from app.defaults import default_policies, nav_for_gate
     from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, saturation
     from app.fleet import MAX_ROBOTS
@@ -749,7 +760,20 @@ def fleet_sim(
         sizes = sorted({int(k) for k in robots.split(",") if k.strip()})
     except ValueError:
         _fail(f"--robots wants whole numbers separated by commas, got {robots!r}")
-    if not sizes or not all(1 <= k <= 64 for k in sizes):
+    room = None
+    if operators is not None:
+        try:
+            room = sorted({int(k) for k in operators.split(",") if k.strip()})
+        except ValueError:
+            _fail(f"--operators wants whole numbers separated by commas, got {operators!r}")
+        allocs = [a.strip() for a in allocation.split(",") if a.strip()]
+        bad = [a for a in allocs if a not in ALLOCATIONS]
+        if not room or min(room) < 1 or bad or not allocs:
+            _fail(f"--operators: counts from 1; --allocation: {', '.join(ALLOCATIONS)}"
+                  + (f" (not {', '.join(bad)})" if bad else ""))
+        if not sizes or max(sizes) > episodes or min(sizes) < 1:
+            _fail(f"--robots: from 1 to --episodes ({episodes}): every robot needs an episode")
+    elif not sizes or not all(1 <= k <= 64 for k in sizes):
         _fail(f"--robots: fleet sizes from 1 to 64 (the console itself serves up to {MAX_ROBOTS})")
     runs = []
     for spec in gate:
@@ -773,6 +797,10 @@ def fleet_sim(
             build_agent(r.agent or agent, SimConfig()), build_gate(r.gate, SimConfig())
             TakeoverConfig.parse(r.takeover)
         with _executor(ray):
+            if room is not None:
+                _fleet_room(runs, room, sizes, allocs, split, agent, episodes, seed, workers, out, times, shift_h,
+                            resamples)
+                return
             rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
@@ -787,6 +815,31 @@ def fleet_sim(
         typer.echo(f"{r.label}: successes per operator-hour " +
                    (f"stop growing (by 5 % or more) past {n} robot(s)" if n else "still grow at the largest fleet"))
     typer.echo(f"wrote {out / 'fleet.csv'} and {out / 'fleet.png'}")
+
+
+def _fleet_room(runs, operators, robots, allocations, split, agent, episodes, seed, workers, out, times, shift_h,
+                resamples) -> None:
+    """``fleet-sim --operators``: the control-room table (app.experiments.fleet_room)."""
+    from app.experiments.fleet_room import most_robots_per_operator, paired_difference, room_table, write_room
+    from app.experiments.fleet_sim import play_outlines
+
+    named = [(r.label, play_outlines(split, r.agent or agent, r.gate, r.takeover, episodes, seed, workers,
+                                     out / "fleet-runs")) for r in runs]
+    rows, draws = room_table(named, operators, robots, allocations, shift_h * 3600, times, resamples, workers)
+    write_room(rows, draws, out)
+    for name, _ in named:
+        for alloc in allocations:
+            most = most_robots_per_operator(rows, name, alloc)
+            if most["rows"]:
+                served = f"up to {most['largest']} robot(s)" if most["largest"] else "none of the fleet sizes"
+                typer.echo(f"{name}, {alloc}: one operator serves {served} in the table with each robot waiting at "
+                           f"most 25 % of its time")
+        if {"cur", "oldest"} <= set(allocations) and max(operators) <= max(robots):
+            cell = (max(operators), max(robots))
+            d = paired_difference(draws, rows, name, (*cell, "cur"), (*cell, "oldest"), "rohe")
+            typer.echo(f"{name}, {cell[0]} x {cell[1]}: ROHE C.U.R. - oldest = {1000 * d.value:+.3f} x 1e-3 "
+                       f"[{1000 * d.lo:+.3f}, {1000 * d.hi:+.3f}]")
+    typer.echo(f"wrote {out / 'fleet-room.csv'}, {out / 'fleet-room.md'} and {out / 'fleet-room.png'}")
 
 
 @train_app.command("counterfactual")

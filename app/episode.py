@@ -34,6 +34,16 @@ class Decision:
     help_requested: bool
 
 
+def gate_reading(gate: object) -> tuple[float | None, float | None]:
+    """The gate's certainty c_t and P(ask) in its last decision, where it has them (a
+    learned gate does; a heuristic does not): what an allocation ranks robots by."""
+    out = []
+    for name in ("last_certainty", "last_p_ask"):
+        v = getattr(gate, name, None)
+        out.append(float(v) if v is not None and math.isfinite(v) else None)
+    return out[0], out[1]
+
+
 class EpisodeRun:
     """One episode in progress. Call :meth:`decide`, then :meth:`execute`, until :attr:`done`."""
 
@@ -163,7 +173,7 @@ class EpisodeRun:
         self._update_rates()
         x, y = info["position"]
         srec = StepRecord(rec.steps, x, y, info["heading"], taken.name.lower(), actor, decision.help_requested,
-                          bool(info["collided"]), float(info["distance_to_goal"]), reward)
+                          bool(info["collided"]), float(info["distance_to_goal"]), reward, *gate_reading(self.gate))
         rec.trajectory.append(srec)
         self.observation, self.info = obs, info
         if terminated or truncated:

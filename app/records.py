@@ -22,6 +22,10 @@ class StepRecord:
     collided: bool
     distance_to_goal: float
     reward: float
+    certainty: float | None = None
+    """The gate's certainty c_t (0-1) in the decision of this step, for gates that have one."""
+    p_ask: float | None = None
+    """The gate's P(ask) in that decision (its risk, for an allocation), for gates that have one."""
 
 
 @dataclass

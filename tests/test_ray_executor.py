@@ -194,6 +194,26 @@ def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
 
 
 @pytest.mark.slow
+def test_the_control_room_on_two_nodes_equals_local(cluster, tmp_path):
+    """``fleet-sim --operators``: its episodes played across the cluster's two nodes give the
+    same outlines, and so the same room table, as the local pool (a small grid)."""
+    from app.experiments.fleet_room import room_table
+    from app.experiments.fleet_sim import FleetTimes, play_outlines
+
+    _, executor = cluster
+
+    def table(where: str) -> list[dict]:
+        outlines = play_outlines("val", "nav", "learned", "per-step", 6, 0, 2, tmp_path / where)
+        rows, _ = room_table([("learned", outlines)], [1, 2], [2, 3], ["oldest", "cur"], 600.0, FleetTimes(),
+                             resamples=5)
+        return rows
+
+    local = table("local")
+    with executors.using(executor):
+        remote = table("cluster")
+    assert len(local) == 2 * 2 * 2 and remote == local
+
+
 def test_tiny_gate_ppo_on_ray_equals_local(cluster, tmp_path):
     """Rollout workers as actors (the gate's weights through the object store each
     iteration) train the same gate as local processes, given the same worker count."""

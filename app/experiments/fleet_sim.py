@@ -48,6 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from app import metrics
+from app.allocation import stuck
 from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.fleet import deal
 from app.intervals import SEED, Interval, percentile_interval, resample_indices
@@ -87,16 +88,27 @@ class EpisodeOutline:
     episode_id: str
     success: bool
     runs: tuple[int, ...]
+    requests: tuple[tuple[bool, float | None, float | None], ...] = ()
+    """Each help request (a helper run, in order) as an allocation sees it when it asks:
+    (constraint violation: the robot collided on the step before, or is stuck; the gate's
+    certainty c_t; its P(ask)). Empty in outlines cached before requests were kept."""
 
     @classmethod
     def of(cls, record: EpisodeRecord) -> EpisodeOutline:
-        runs, actor = [0], "agent"
+        runs, actor, requests = [0], "agent", []
+        distances: list[float] = []
+        previous = None
         for step in record.trajectory:
             if step.actor != actor:
                 runs.append(0)
                 actor = step.actor
+                if actor == "human":
+                    violation = bool(previous is not None and previous.collided) or stuck(distances)
+                    requests.append((violation, step.certainty, step.p_ask))
             runs[-1] += 1
-        return cls(record.episode_id, record.success, tuple(runs))
+            distances.append(step.distance_to_goal)
+            previous = step
+        return cls(record.episode_id, record.success, tuple(runs), tuple(requests))
 
     def segments(self) -> Iterator[tuple[str, int]]:
         """("drive", steps) and ("help", actions), in order, empty runs left out."""
@@ -183,6 +195,11 @@ def _slug(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-")
 
 
+OUTLINE_FORMAT = 2
+"""2 keeps each request's reading for the allocations (EpisodeOutline.requests): a cache
+of format 1 lacks it and is played again."""
+
+
 def play_outlines(split: str, agent: str, gate: str, takeover: str, episodes: int, seed: int, workers: int,
                   cache: Path | None = None) -> list[EpisodeOutline]:
     """The episodes of ``split`` (``episodes`` drawn with ``seed``) played headless with the
@@ -191,10 +208,12 @@ def play_outlines(split: str, agent: str, gate: str, takeover: str, episodes: in
     spec = {"split": split, "agent": agent, "gate": gate, "takeover": takeover, "episodes": episodes, "seed": seed}
     path = cache / f"{_slug('-'.join(str(v) for v in spec.values()))}.json" if cache is not None else None
     spec["weights"] = _weights(agent, gate)
+    spec["outline"] = OUTLINE_FORMAT
     if path is not None and path.exists():
         data = json.loads(path.read_text())
         if data.get("spec") == spec:
-            return [EpisodeOutline(o["episode_id"], o["success"], tuple(o["runs"])) for o in data["outlines"]]
+            return [EpisodeOutline(o["episode_id"], o["success"], tuple(o["runs"]),
+                                   tuple(tuple(q) for q in o.get("requests", ()))) for o in data["outlines"]]
     plan = select_episodes(split_episodes(split), episodes, seed)
     run = RunSpec(agent, gate, SimConfig(), TakeoverConfig.parse(takeover), keep_trajectory=True)
     outlines = [EpisodeOutline.of(rec) for rec in iter_records(plan, run, workers)]
