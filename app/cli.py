@@ -286,8 +286,10 @@ def console(given: Given[ConsoleOptions]) -> None:
     if opts.protocol and (opts.robots or opts.queue):
         _fail("--protocol sets how many robots a participant looks after and their queue order (its robots: and "
               "queue:): it takes no --robots or --queue")
-    if opts.queue not in (None, "oldest", "uncertain"):
-        _fail(f"--queue must be oldest or uncertain, got {opts.queue!r}")
+    from app.allocation import ALLOCATIONS
+
+    if opts.queue not in (None, *ALLOCATIONS):
+        _fail(f"--queue must be one of {', '.join(ALLOCATIONS)}, got {opts.queue!r}")
     try:
         setup_logging(stream=sys.stdout, log_file=log_file_beside(opts.db))
         serve(opts)

@@ -361,9 +361,17 @@ def test_a_requests_wait_runs_only_while_it_waits_for_the_operator(monkeypatch):
 class _FakeRobot:
     """What the desk reads of a robot, to order its queue."""
 
-    def __init__(self, number: int, queued_at: float, certainty: float | None) -> None:
+    def __init__(self, number: int, queued_at: float, certainty: float | None, risk: float | None = None,
+                 violation: bool = False) -> None:
         self.number, self.queued_at, self.asking_since, self.certainty = number, queued_at, queued_at, certainty
+        self.risk, self.violation = risk, violation
         self.status, self.session_id, self.attended = SessionState.RUNNING, f"s{number}", None
+
+    def asking(self):
+        from app.allocation import Asking
+
+        since = self.queued_at if self.queued_at is not None else self.asking_since
+        return None if since is None else Asking(self.number, since, self.certainty, self.risk, self.violation)
 
     def answer_through(self, line) -> None: ...
 
@@ -376,13 +384,17 @@ class _FakeRobot:
 def test_the_queue_orders_by_waiting_time_or_by_the_gates_certainty():
     from app.console.desk import NobodyWaiting, NoSuchRobot
 
-    robots = [_FakeRobot(1, 5.0, 0.9), _FakeRobot(2, 1.0, None), _FakeRobot(3, 3.0, 0.2), _FakeRobot(4, 2.0, 0.5)]
+    robots = [_FakeRobot(1, 5.0, 0.9, 0.1), _FakeRobot(2, 1.0, None), _FakeRobot(3, 3.0, 0.2, 0.5),
+              _FakeRobot(4, 2.0, 0.5, 0.9, violation=True)]
     oldest = OperatorDesk(robots)
     assert oldest.driven is robots[1]  # nobody was driven: the desk goes to the robot waiting longest
     assert [r.number for r in oldest.waiting()] == [4, 3, 1] and robots[1].attended and not robots[3].attended
     uncertain = OperatorDesk(robots, queue_order="uncertain")
     uncertain.take(1)
     assert [r.number for r in uncertain.waiting()] == [3, 4, 2]  # least certain first, no certainty last
+    cur = OperatorDesk(robots, queue_order="cur")  # C.U.R.: the robot that collided, then the most uncertain
+    cur.take(1)
+    assert [r.number for r in cur.waiting()] == [4, 3, 2]
     with pytest.raises(NoSuchRobot):
         uncertain.take(9)
     for r in robots:
@@ -450,8 +462,13 @@ def test_a_format_3_recording_reads_as_robot_1_without_waits_and_migrates(tmp_pa
     rw.start_session("t", "x", "a", "g", fleet="f", robot=2)
     assert [r["robot"] for r in rw.fleet_sessions("t")] == [2] and rw.fleet_sessions("s")[0]["robot"] == 1
     assert rw.episodes("s")[0]["total_wait_s"] == 0.5
+    # format 6's questionnaires: the column and the tables are there, and empty for the old sessions
+    assert rw.session("s")["questionnaires"] == "" and rw.has_table("questionnaire_pages")
+    from app.console.questionnaire_records import QuestionnaireRecords
+
+    assert QuestionnaireRecords(rw).pages() == []
     rw.close()
-    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 5
+    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 6
 
 
 def test_resume_continues_every_unfinished_robot_of_the_fleet(store):

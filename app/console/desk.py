@@ -4,10 +4,12 @@ Each robot plays its own session and asks for help on its own. The operator is o
 robot at a time, the one they **drive**: their actions and hand-backs go to it, the
 page's large view shows it, and a request it makes is served at once. Any other robot
 that asks waits in the **help queue**, standing still (no autonomous steps) until the
-operator takes it, and its robot keeps the time it waits. The queue is ordered by how
-long each robot has been waiting (``oldest``, the default) or by the gate's certainty
-c_t when it asked, the least certain first (``uncertain``; robots whose gate has no
-certainty come after, oldest first).
+operator takes it, and its robot keeps the time it waits. The queue is ordered by an
+allocation of :mod:`app.allocation`: how long each robot has been waiting (``oldest``,
+the default), the gate's certainty c_t when it asked, the least certain first
+(``uncertain``; robots whose gate has no certainty come after, oldest first), or
+Fleet-DAgger's C.U.R. (``cur``: a robot that collided or is stuck first, then the gate's
+uncertainty, then its P(ask)).
 
 The operator moves on by taking a robot: the next one in the queue (the page's Tab, a
 gamepad shoulder button) or one they name (a click on its tile). A robot they leave
@@ -34,6 +36,7 @@ from __future__ import annotations
 import threading
 from collections.abc import Mapping, Sequence
 
+from app.allocation import ALLOCATIONS, Asking
 from app.console.help_request import NOT_ASKING, ActionTicket, NotInHelpMode
 from app.console.listeners import Listener, Listeners
 from app.console.questionnaire_desk import NOT_OPEN, QuestionnaireDesk, QuestionnaireNotOpen
@@ -43,9 +46,11 @@ from app.sim.config import Action
 
 OPERATOR_LEFT = "operator disconnected"
 """The pause reason of a robot that asked while no page of the operator's was connected."""
-QUEUE_ORDERS = ("oldest", "uncertain")
-"""How the help queue is ordered: the robot waiting longest first, or the least certain
-(the gate's c_t when it asked) first."""
+QUEUE_ORDERS = tuple(ALLOCATIONS)
+"""How the help queue is ordered (app.allocation, the same rules the fleet simulation
+plays): the robot waiting longest first, the least certain (the gate's c_t when it asked)
+first, or Fleet-DAgger's C.U.R. (a robot that collided or is stuck first, then the most
+uncertain, then the riskiest)."""
 NO_ROBOT_WAITING = "no robot is waiting for help"
 
 
@@ -247,13 +252,8 @@ class OperatorDesk:
         return sorted(asking, key=self._queue_key)
 
     def _queue_key(self, robot: Robot) -> tuple:
-        queued = robot.queued_at
-        if queued is None:
-            queued = robot.asking_since or 0.0
-        if self.queue_order == "uncertain":
-            c = robot.certainty
-            return (c is None, c if c is not None else 0.0, queued, robot.number)
-        return (queued, robot.number)
+        asking = robot.asking() or Asking(robot.number, 0.0)
+        return ALLOCATIONS[self.queue_order](asking)
 
     def help_queue(self) -> list[Robot]:
         """Every robot asking now: the one the operator is on first (if it asks), then

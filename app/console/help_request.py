@@ -114,6 +114,8 @@ class HelpRequest:
         while the request is closed or the robot is not waiting."""
         self.queued_at_unix: float | None = None
         self.certainty: float | None = None
+        self.risk: float | None = None
+        self.violation = False
         self.stale_inputs = 0
         """Actions refused as stale while the request is open."""
         self._step = 0
@@ -132,14 +134,18 @@ class HelpRequest:
         """Asking, and the wait clock runs."""
         return self.queued_at is not None
 
-    def ask(self, step: int = 0, certainty: float | None = None) -> bool:
+    def ask(self, step: int = 0, certainty: float | None = None, risk: float | None = None,
+            violation: bool = False) -> bool:
         """The gate asks for this step: opens a request unless one is open. Returns
-        whether it opened now (the page then shows the blue border)."""
+        whether it opened now (the page then shows the blue border). ``certainty``,
+        ``risk`` (the gate's P(ask)) and ``violation`` (the robot collided or is stuck)
+        are what an allocation ranks the request by (app.allocation)."""
         if self.since is not None:
             return False
         now = time.monotonic()
         self.since, self._unanswered = now, True
         self._step, self._opened_at, self.certainty = step, time.time(), certainty
+        self.risk, self.violation = risk, violation
         self._wait, self._served_at, self._response, self._helper_steps = 0.0, None, None, 0
         self.stale_inputs = 0
         self._retime(now)

@@ -43,7 +43,8 @@ from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.session_state import QUESTIONNAIRE, SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
-from app.episode import EpisodeRun
+from app.allocation import STUCK_WINDOW, Asking, stuck
+from app.episode import EpisodeRun, gate_reading
 from app.gates import build_gate
 from app.policy_api import Agent, HelpGate
 from app.records import StepRecord
@@ -308,6 +309,13 @@ class Robot:
         gate without one)."""
         return self._help.certainty
 
+    def asking(self) -> Asking | None:
+        """The open request as an allocation sees it (app.allocation), or None."""
+        since = self._help.queued_at if self._help.queued_at is not None else self._help.since
+        if since is None:
+            return None
+        return Asking(self.number, since, self._help.certainty, self._help.risk, self._help.violation)
+
     @property
     def last_request(self) -> HelpRecord | None:
         """The most recent help request that closed."""
@@ -399,10 +407,15 @@ class Robot:
         self.camera.show("ready", self._bearing(self.env.pointgoal()))
 
     @staticmethod
-    def _certainty(run: EpisodeRun) -> float | None:
-        """The gate's certainty c_t of the decision just made, for gates that have one."""
-        c = getattr(run.gate, "last_certainty", None)
-        return float(c) if c is not None and math.isfinite(c) else None
+    def _reading(run: EpisodeRun) -> dict:
+        """What the allocation ranks a request by: the gate's certainty c_t and P(ask) in
+        the decision just made (gates that have them), and whether the robot collided on
+        its last step or is stuck (app.allocation)."""
+        certainty, risk = gate_reading(run.gate)
+        steps = run.record.trajectory
+        violation = bool(steps and steps[-1].collided) or stuck([s.distance_to_goal for s in
+                                                                 steps[-STUCK_WINDOW - 1:]])
+        return {"certainty": certainty, "risk": risk, "violation": violation}
 
     def _close_help(self) -> None:
         """The open help request (if any) ends: the robot drives again, or the episode ends.
@@ -589,7 +602,7 @@ class Robot:
         when the wait ends otherwise (a pause, a stop, a skip, a hand-back), or when
         nobody can answer: the robot then pauses for that reason rather than drive on."""
         with self._cv:
-            entering = self._help.ask(run.record.steps + 1, self._certainty(run))
+            entering = self._help.ask(run.record.steps + 1, **self._reading(run))
         if entering:
             self._publish(True)
         ahead = True
@@ -642,7 +655,7 @@ class Robot:
             asking = run.decide().help_requested
             with self._cv:
                 if asking:
-                    self._help.ask(run.record.steps + 1, self._certainty(run))
+                    self._help.ask(run.record.steps + 1, **self._reading(run))
                 else:
                     self._close_help()
             if asking != help_shown:

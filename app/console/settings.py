@@ -65,8 +65,9 @@ class ConsoleOptions:
                                        "(dealt out round-robin; default 1, or the protocol's robots:)",
                                  min=1, max=MAX_ROBOTS)
     queue: str | None = setting(None, "help queue order with several robots: oldest (the robot waiting longest "
-                                      "first) or uncertain (the lowest gate certainty c_t first); default oldest, "
-                                      "or the protocol's queue:")
+                                      "first), uncertain (the lowest gate certainty c_t first) or cur "
+                                      "(Fleet-DAgger's C.U.R.: collided or stuck first, then the most uncertain, "
+                                      "then the riskiest); default oldest, or the protocol's queue:")
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
     viewer_token: str | None = setting(None, "viewer token: watch and read, never drive (generated beside the "
                                              "driving token)")

@@ -63,9 +63,10 @@ class ProtocolFile(_Strict):
                                         description="the aids every condition gives unless it says otherwise")
     robots: int = Field(1, ge=1, le=MAX_ROBOTS, description="robots the participant looks after at once, each playing "
                                                     "its share of the participant's plan (dealt out round-robin)")
-    queue: Literal["oldest", "uncertain"] = Field("oldest", description="with several robots, which asking robot "
-                                                  "the operator's Tab takes first: the one waiting longest, or the "
-                                                  "one whose gate was least certain (c_t)")
+    queue: Literal["oldest", "uncertain", "cur"] = Field(
+        "oldest", description="with several robots, which asking robot the operator's Tab takes first: the one "
+                              "waiting longest, the one whose gate was least certain (c_t), or Fleet-DAgger's "
+                              "C.U.R. (collided or stuck first, then the most uncertain, then the riskiest)")
     questionnaires: list[QuestionnaireSpec] = Field(
         default_factory=list, description="what participants are asked, after each condition, block or the "
                                           "session (app.studies.questionnaires)")

@@ -70,6 +70,7 @@ class LearnedGate:
             ("" if release_below is None else f":release={release_below:g}")
         self.name = f"learned:{path.name}" + ("" if sample else ":greedy") + knobs + (f":draw={draw}" if draw else "")
         self.last_certainty = float("nan")
+        self.last_p_ask = float("nan")
         self._rng = np.random.default_rng(0)
 
     def reset(self, episode: Episode, seed: int) -> None:
@@ -87,7 +88,8 @@ class LearnedGate:
         with torch.inference_mode():
             probs = self.policy.probs(theta_for(cfg, feats, pg, recent, hidden, steps))[0]
         self.last_certainty = float(certainty(probs))
-        return float(probs[ASK])
+        self.last_p_ask = float(probs[ASK])
+        return self.last_p_ask
 
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
         p = self.p_help(observation, proposal, ctx)
