@@ -34,6 +34,7 @@ import numpy as np
 
 from app import metrics
 from app.agents import build_agent
+from app.allocation import STUCK_WINDOW, Asking, stuck
 from app.console.camera import DisplayCamera
 from app.console.episode_stream import EpisodeStream
 from app.console.frame import FrameSettings
@@ -43,7 +44,6 @@ from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.session_state import QUESTIONNAIRE, SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
-from app.allocation import STUCK_WINDOW, Asking, stuck
 from app.episode import EpisodeRun, gate_reading
 from app.gates import build_gate
 from app.policy_api import Agent, HelpGate
