@@ -75,3 +75,16 @@ def test_a_breach_in_a_scratch_copy_fails(scratch: Path, module: str, line: str,
     result = lint(scratch)
     assert result.returncode != 0, result.stdout
     assert f"{broken}" in result.stdout and "BROKEN" in result.stdout, result.stdout
+
+
+def test_no_class_of_the_console_is_longer_than_300_lines():
+    """The console's classes stay small enough to move (a robot into a worker process, a
+    desk beside others): each holds one role, and none passes 300 lines."""
+    import ast
+
+    long = []
+    for path in sorted((REPO / "app" / "console").glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ClassDef) and node.end_lineno - node.lineno + 1 > 300:
+                long.append(f"{path.name}: {node.name} ({node.end_lineno - node.lineno + 1} lines)")
+    assert not long, long

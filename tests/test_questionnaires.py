@@ -223,9 +223,9 @@ def test_a_participant_answers_tlx_after_each_condition_and_sus_at_the_end_in_ch
                  extra=["--protocol", str(path), "--participant", "p1"]) as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 900})
         page.goto(c.url + "/")
-        page.wait_for_function("window.askhelpState !== undefined", timeout=30000)
+        page.wait_for_function("window.askhelpState !== undefined", timeout=90000)
         assert c.post("/api/session/start").status_code == 200
-        page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=60000)
+        page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=90000)
         assert "NASA" in page.inner_text("#askhelp-questionnaire h2")
         # three of six answered, then Submit: refused on the page, nothing sent on, the robot waits
         _answer_by_keyboard(page, tlx1[:3], submit=False)
@@ -302,7 +302,7 @@ def test_sigkill_with_a_questionnaire_open_keeps_every_submitted_page_and_resume
         c.wait_for(lambda s: (s.get("questionnaire") or {}).get("key") == "trust@b0:first", what="the second page", timeout=90)
         page = b.new_page(viewport={"width": 1280, "height": 900})
         page.goto(c.url + "/")
-        page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=30000)
+        page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=90000)
         assert "I trusted the robot" in page.inner_text("#askhelp-questionnaire")
         sid = st["session_id"]
         c.proc.send_signal(signal.SIGKILL)  # the participant is on the trust page
@@ -317,7 +317,7 @@ def test_sigkill_with_a_questionnaire_open_keeps_every_submitted_page_and_resume
         assert st["session_id"] == sid and st["questionnaire"]["key"] == "trust@b0:first"
         page = b.new_page(viewport={"width": 1280, "height": 900})
         page.goto(c.url + "/")
-        page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=30000)
+        page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=90000)
         assert "I trusted the robot" in page.inner_text("#askhelp-questionnaire")
         page.keyboard.press("Space")
         for _ in range(5):

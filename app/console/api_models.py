@@ -9,8 +9,9 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from fastapi.responses import Response
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
+from app.console.robot_state import TILE_FIELDS, RobotState
 from app.fleet import MAX_ROBOTS
 
 
@@ -49,82 +50,33 @@ class Health(BaseModel):
     robots: int | None = Field(None, description="robots the console serves (each its own session)")
 
 
-class RobotTile(BaseModel):
-    """One robot of the console, as its tile on the operator's page shows it."""
-
-    model_config = ConfigDict(extra="allow")
-    robot: int = Field(description="the robot's number, from 1")
-    session_id: str
-    status: str = Field(description="idle, running, paused, finished or stopped")
-    pause_reason: str | None = None
-    mode: str = Field(description="help or autonomous")
-    help_requested: bool
-    episode_number: int
-    episodes_total: int
-    episode_id: str | None = None
-    distance_to_goal: float | None = Field(None, description="metres, from the robot's GPS+compass sensor")
-    steps: int | None = None
-    frame_seq: int
-    error: str | None = None
-    waiting: bool = Field(description="asking while the operator is on another robot: it stands still in the "
-                                      "help queue")
-    waiting_since: float | None = Field(None, description="when its current wait began, epoch seconds")
-    certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request "
-                                                      "began, for gates that have one")
-    driven: bool = Field(description="the operator is on this robot")
+def _tile_model() -> type[BaseModel]:
+    """``RobotTile``: the fields of :class:`RobotState` marked ``tile``, with the desk's
+    ``driven``; derived, so the tile and the robot's state cannot disagree."""
+    fields: dict[str, Any] = {name: (f.annotation, f) for name, f in RobotState.model_fields.items()
+                              if name in TILE_FIELDS}
+    fields["driven"] = (bool, Field(description="the operator is on this robot"))
+    return create_model("RobotTile", __config__=ConfigDict(extra="allow"),
+                        __doc__="One robot of the console, as its tile on the operator's page shows it.", **fields)
 
 
-class ConsoleState(BaseModel):
-    """The live session as the page sees it (the WebSocket pushes the same object). The
+RobotTile = _tile_model()
+
+
+class ConsoleState(RobotState):
+    """The live session as the page sees it (the WebSocket pushes the same object): the
+    shown robot's state (:class:`app.console.robot_state.RobotState`) and the desk's. The
     episode fields are present only while an episode is being played."""
 
     model_config = ConfigDict(extra="allow")
-    session_id: str
-    status: str = Field(description="idle, running, paused, finished or stopped")
-    pause_reason: str | None = None
-    mode: str = Field(description="help or autonomous")
-    help_requested: bool
-    episode_number: int
-    episodes_total: int
-    participant: str
-    protocol: str
-    condition: str
-    block: int
-    attempt: int
-    agent: str
-    gate: str
     operators: int
-    step_rate_hz: float
-    frame_seq: int
-    last_episode: dict[str, Any] | None = None
-    error: str | None = None
-    takeover: dict[str, Any] | None = Field(None, description="how help is given (mode), whether a takeover is "
-                                                              "open and its steps so far, who ended the last")
-    operator_aids: dict[str, bool] | None = Field(None, description="the operator aids of the episode being "
-                                                                    "played (before the start: of the first)")
-    episode_id: str | None = None
-    position: list[float] | None = Field(None, description="metres, world frame")
-    heading_deg: float | None = None
-    goal: list[float] | None = Field(None, description="metres, world frame")
-    distance_to_goal: float | None = Field(None, description="metres, from the robot's GPS+compass sensor")
-    goal_angle_deg: float | None = Field(None, description="degrees, the goal's direction from the robot's heading, "
-                                                           "counter-clockwise (positive: to the left), from the same "
-                                                           "sensor")
-    steps: int | None = None
-    human_steps: int | None = None
-    interaction_rate: float | None = None
-    robot: int = Field(description="the number (1, 2, ...) of the robot these fields describe: the one the "
-                                   "operator's page shows")
     fleet_status: str = Field(description="idle, running, paused, finished or stopped, over every robot")
-    robots: list[RobotTile] = Field(description="every robot of the console, in order (one for a console of one)")
-    waiting: bool = Field(description="this robot asks while the operator is on another one")
-    waiting_since: float | None = Field(None, description="when its current wait began, epoch seconds")
-    certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request began")
+    robots: list[RobotTile] = Field(description="every robot of the console, in order (one for a console of one)")  # type: ignore[valid-type]
     driven: int | None = Field(None, description="the robot the operator is on (its input goes there); none in a "
                                                  "fleet before a robot asked")
     queue: list[int] = Field(description="the robots waiting for the operator, in queue order")
-    queue_order: str = Field(description="oldest (the robot waiting longest first) or uncertain (the lowest "
-                                         "certainty c_t first)")
+    queue_order: str = Field(description="oldest (the robot waiting longest first), uncertain (the lowest "
+                                         "certainty c_t first) or cur (Fleet-DAgger's C.U.R.)")
     questionnaire: dict[str, Any] | None = Field(None, description="the questionnaire the participant is asked now "
                                                                    "(its key, items and what it follows), or null")
 

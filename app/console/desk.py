@@ -34,12 +34,12 @@ lock held), so no two locks are ever taken in opposite orders.
 from __future__ import annotations
 
 import threading
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from app.allocation import ALLOCATIONS, Asking
 from app.console.help_request import NOT_ASKING, ActionTicket, NotInHelpMode
 from app.console.listeners import Listener, Listeners
-from app.console.questionnaire_desk import NOT_OPEN, QuestionnaireDesk, QuestionnaireNotOpen
+from app.console.questionnaire_desk import DeskQuestionnaires
 from app.console.robot import NO_TAKEOVER, Robot
 from app.console.session_state import SessionNotRunning, SessionState
 from app.sim.config import Action
@@ -62,7 +62,7 @@ class NobodyWaiting(RuntimeError):
     """The operator asked for the next robot in the queue, and the queue is empty."""
 
 
-class OperatorDesk:
+class OperatorDesk(DeskQuestionnaires):
     """One operator's desk over a fleet of robots (the console's has one)."""
 
     def __init__(self, robots: Sequence[Robot], queue_order: str = "oldest") -> None:
@@ -344,22 +344,6 @@ class OperatorDesk:
         """The operator hands the robot they drive back its control; why not, or None."""
         robot = self.helped()
         return NO_TAKEOVER if robot is None else robot.hand_back()
-
-    # -- the participant's questionnaires -------------------------------------------------
-    @property
-    def questions(self) -> QuestionnaireDesk | None:
-        """The fleet's questionnaires (a study session's), or None."""
-        return next((r.questions for r in self.robots if r.questions is not None), None)
-
-    def submit_questionnaire(self, key: str, answers: Mapping[str, object]) -> bool:
-        """Record the participant's answers to the open questionnaire ``key`` (see
-        :meth:`QuestionnaireDesk.submit`); QuestionnaireNotOpen when none is asked."""
-        questions = self.questions
-        if questions is None:
-            raise QuestionnaireNotOpen(NOT_OPEN)
-        written = questions.submit(key, answers)
-        self._changed()
-        return written
 
     def state(self) -> dict:
         """What the page and ``GET /api/state`` show: the shown robot's session, the

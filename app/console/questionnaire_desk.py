@@ -123,3 +123,24 @@ class QuestionnaireDesk:
         for fn in wake:
             fn()
         return written
+
+
+class DeskQuestionnaires:
+    """The operator desk's side of its fleet's questionnaires (a mixin of
+    :class:`app.console.desk.OperatorDesk`: ``robots`` and ``_changed`` are the desk's)."""
+
+    @property
+    def questions(self) -> QuestionnaireDesk | None:
+        """The fleet's questionnaires (a study session's), or None."""
+        return next((r.questions for r in self.robots if r.questions is not None), None)
+
+    def submit_questionnaire(self, key: str, answers: Mapping[str, object]) -> bool:
+        """Record the participant's answers to the open questionnaire ``key`` (see
+        :meth:`QuestionnaireDesk.submit`); QuestionnaireNotOpen when none is asked."""
+        questions = self.questions
+        if questions is None:
+            raise QuestionnaireNotOpen(NOT_OPEN)
+        written = questions.submit(key, answers)
+        self._changed()
+        return written
+

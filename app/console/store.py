@@ -29,7 +29,7 @@ import logging
 import sqlite3
 import threading
 import time
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterator
 from contextlib import contextmanager
 from datetime import UTC, datetime
 from pathlib import Path
@@ -37,8 +37,15 @@ from pathlib import Path
 from app import metrics
 from app.atomic import write_text_atomic
 from app.console.help_request import HelpRecord
-from app.records import CSV_COLUMNS, EpisodeRecord, StepRecord
-from app.studies.aids import AID_COLUMNS, OperatorAids
+from app.console.recording_columns import (  # re-exported: callers name them here
+    _TIME_COLUMNS,
+    CONSOLE_COLUMNS,
+    REQUEST_COLUMNS,
+    STEP_COLUMNS,
+)
+from app.console.store_rows import RecordingRows
+from app.records import EpisodeRecord, StepRecord
+from app.studies.aids import OperatorAids
 
 log = logging.getLogger(__name__)
 
@@ -107,33 +114,14 @@ MIGRATIONS = (
 """(format, table, column, type): the columns each format added; ``help_requests`` is
 made by :data:`SCHEMA` itself (with every column) where it is missing."""
 
-ENDED = ("finished", "skipped", "interrupted")
-"""Attempt statuses that get a CSV row; a ``running`` attempt is still being played."""
 
-CONSOLE_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
-                   "attempt"] + [c for c in CSV_COLUMNS] + [
-    "status", "started_at", "ended_at", "mean_response_s", "max_response_s", "help_responses", "total_wait_s",
-    "mean_wait_s", "max_wait_s", *AID_COLUMNS, "started_at_unix", "ended_at_unix"]
-
-STEP_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
-                "attempt", "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested",
-                "collided", "distance_to_goal", "response_s", "wait_s", "t_unix"]
-
-REQUEST_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
-                   "attempt", "episode_id", "request", "step", "opened_at", "wait_s", "response_s", "takeover_steps",
-                   "takeover_s", "certainty", "stale_inputs", "opened_at_unix"]
-"""One row per help request (``askhelp export --requests``)."""
-
-_TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",
-                 "opened_at": "opened_at_unix", "shown_at": "shown_at_unix", "submitted_at": "submitted_at_unix"}
-"""Timestamp columns (ISO 8601 UTC in the CSV) and the epoch-seconds column each gets."""
 
 
 class RecordingError(RuntimeError):
     """The recording file cannot be used (not askhelp's, or from another schema version)."""
 
 
-class SessionStore:
+class SessionStore(RecordingRows):
     """Thread-safe writer/reader of one recording file.
 
     ``readonly=True`` opens an existing recording for reading only (SQLite's
@@ -409,122 +397,9 @@ class SessionStore:
                          max(responses) if responses else None, session_id, index, attempt))
         return [(int(i), int(a)) for i, a in open_]
 
-    def episode_aids(self, session_id: str, index: int, attempt: int) -> OperatorAids | None:
-        """The operator aids an attempt was played with; None if it was recorded before
-        the aids existed (or is not in the file)."""
-        if not self._has_aids:
-            return None
-        rows = self._read("SELECT operator_aids FROM episodes WHERE session_id = ? AND episode_index = ? AND "
-                          "attempt = ?", (session_id, index, attempt))
-        return OperatorAids.model_validate_json(rows[0][0]) if rows and rows[0][0] else None
-
-    def completed_indices(self, session_id: str) -> set[int]:
-        """Plan positions whose episode was played to its end (finished or skipped)."""
-        return {r[0] for r in self._read("SELECT DISTINCT episode_index FROM episodes WHERE session_id = ? AND "
-                                         "status IN ('finished', 'skipped')", (session_id,))}
-
-    def episodes(self, session_id: str | None = None, participant: str | None = None, protocol: str | None = None,
-                 statuses: Iterable[str] = ENDED, sessions: Sequence[str] | None = None) -> list[dict]:
-        """Per-episode rows (one per ended attempt), oldest first, filtered as asked
-        (``sessions``: any of these, such as a fleet's). The aid columns are empty for
-        attempts recorded before the aids existed."""
-        statuses = tuple(statuses)
-        aids = "e.operator_aids" if self._has_aids else "NULL"
-        of_attempt = ("FROM help_requests h WHERE h.session_id = e.session_id AND h.episode_index = e.episode_index "
-                      "AND h.attempt = e.attempt")
-        waits = (f"(SELECT SUM(h.wait_s) {of_attempt}), (SELECT AVG(h.wait_s) {of_attempt}), "
-                 f"(SELECT MAX(h.wait_s) {of_attempt})") if self._has_fleet else "NULL, NULL, NULL"
-        q = (f"SELECT e.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
-             "e.episode_index, e.attempt, "
-             f"e.episode_id, e.started_at, e.ended_at, e.status, e.row_json, e.mean_response_s, e.max_response_s, "
-             f"{aids}, "
-             "(SELECT COUNT(*) FROM steps t WHERE t.session_id = e.session_id AND t.episode_index = e.episode_index "
-             f" AND t.attempt = e.attempt AND t.response_s IS NOT NULL), {waits} "
-             "FROM episodes e JOIN sessions s ON s.session_id = e.session_id "
-             f"WHERE e.status IN ({', '.join('?' * len(statuses))})")
-        args: list = list(statuses)
-        q += _filters("e.session_id", session_id, participant, protocol, sessions, args)
-        q += " ORDER BY s.started_at, e.episode_index, e.attempt"
-        out = []
-        for (sid, fleet, robot, part, proto, cond, block, idx, attempt, eid, t0, t1, status, row_json, mean_r, max_r,
-             aids_json, n_resp, total_w, mean_w, max_w) in self._read(q, tuple(args)):
-            row = json.loads(row_json) if row_json else {}
-            row.setdefault("episode_id", eid)
-            row.update({"session_id": sid, "fleet": fleet, "robot": robot, "participant": part, "protocol": proto,
-                        "condition": cond, "block": block, "episode_index": idx, "attempt": attempt, "status": status,
-                        "started_at": t0, "ended_at": t1, "mean_response_s": mean_r, "max_response_s": max_r,
-                        "help_responses": n_resp, "total_wait_s": total_w, "mean_wait_s": mean_w,
-                        "max_wait_s": max_w})
-            if aids_json:
-                row.update(OperatorAids.model_validate_json(aids_json).columns())
-            out.append(row)
-        return out
-
-    def steps(self, session_id: str, index: int, attempt: int | None = None) -> list[dict]:
-        """Recorded steps of one attempt (the latest when ``attempt`` is None)."""
-        if attempt is None:
-            attempt = self._read("SELECT MAX(attempt) FROM episodes WHERE session_id = ? AND episode_index = ?",
-                                 (session_id, index))[0][0] or 1
-        with self._lock:
-            cur = self._db.execute("SELECT * FROM steps WHERE session_id = ? AND episode_index = ? AND attempt = ? "
-                                   "ORDER BY step", (session_id, index, attempt))
-            cols = [c[0] for c in cur.description]
-            return [dict(zip(cols, r)) for r in cur.fetchall()]
-
-    def step_rows(self, session_id: str | None = None, participant: str | None = None,
-                  protocol: str | None = None, sessions: Sequence[str] | None = None) -> list[dict]:
-        wait = "t.wait_s" if self._has_fleet else "NULL"
-        q = (f"SELECT t.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
-             "t.episode_index, t.attempt, "
-             "e.episode_id, t.step, t.t, t.x, t.y, t.heading, t.action, t.actor, t.help_requested, t.collided, "
-             f"t.distance_to_goal, t.response_s, {wait} FROM steps t "
-             "JOIN episodes e ON e.session_id = t.session_id AND e.episode_index = t.episode_index "
-             "AND e.attempt = t.attempt JOIN sessions s ON s.session_id = t.session_id WHERE 1 = 1")
-        args: list = []
-        q += _filters("t.session_id", session_id, participant, protocol, sessions, args)
-        q += " ORDER BY s.started_at, t.episode_index, t.attempt, t.step"
-        columns = [c for c in STEP_COLUMNS if c not in _TIME_COLUMNS.values()]
-        return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
-
-    def request_rows(self, session_id: str | None = None, participant: str | None = None,
-                     protocol: str | None = None, sessions: Sequence[str] | None = None) -> list[dict]:
-        """One row per recorded help request (none in recordings from before the fleet)."""
-        if not self._has_fleet:
-            return []
-        q = (f"SELECT h.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
-             "h.episode_index, h.attempt, e.episode_id, h.request, h.step, h.opened_at, h.wait_s, h.response_s, "
-             f"h.takeover_steps, h.takeover_s, h.certainty, {'h.stale_inputs' if self._has_stale_inputs else 'NULL'} "
-             "FROM help_requests h "
-             "JOIN episodes e ON e.session_id = h.session_id AND e.episode_index = h.episode_index "
-             "AND e.attempt = h.attempt JOIN sessions s ON s.session_id = h.session_id WHERE 1 = 1")
-        args: list = []
-        q += _filters("h.session_id", session_id, participant, protocol, sessions, args)
-        q += " ORDER BY s.started_at, h.episode_index, h.attempt, h.request"
-        columns = [c for c in REQUEST_COLUMNS if c not in _TIME_COLUMNS.values()]
-        return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
-
-    @property
-    def _fleet_columns(self) -> str:
-        """The session's fleet and robot: a recording from before fleets is one robot's, robot 1."""
-        return "s.fleet, s.robot" if self._has_fleet else "'', 1"
-
     def close(self) -> None:
         with self._lock:
             self._db.close()
-
-
-def _filters(session_col: str, session_id: str | None, participant: str | None, protocol: str | None,
-             sessions: Sequence[str] | None, args: list) -> str:
-    """The WHERE clauses (ANDed, with their arguments appended to ``args``) of a row query."""
-    q = ""
-    for col, val in ((session_col, session_id), ("s.participant", participant), ("s.protocol", protocol)):
-        if val:
-            q += f" AND {col} = ?"
-            args.append(val)
-    if sessions is not None:
-        q += f" AND {session_col} IN ({', '.join('?' * len(sessions)) or 'NULL'})"
-        args.extend(sessions)
-    return q
 
 
 def iso_utc(t: float | None) -> str | None:
