@@ -16,7 +16,14 @@
   box.hidden = true;
   box.setAttribute("role", "dialog");
   box.setAttribute("aria-modal", "true");
-  document.addEventListener("DOMContentLoaded", () => document.body.appendChild(box));
+  document.addEventListener("DOMContentLoaded", () => {
+    document.body.appendChild(box);
+    if (!box.hidden) focusFirst(); // built before the page was whole: focus it now
+  });
+  function focusFirst() {
+    const first = box.querySelector("input, textarea");
+    if (first) first.focus();
+  }
 
   const add = (parent, tag, text, cls) => {
     const el = document.createElement(tag);
@@ -83,8 +90,7 @@
     submit.type = "submit";
     add(foot, "span", "", "askhelp-q-status");
     form.addEventListener("submit", (ev) => { ev.preventDefault(); send(q, form); });
-    const first = form.querySelector("input, textarea");
-    if (first) first.focus();
+    focusFirst();
   }
 
   function answers(q, form) {
@@ -166,4 +172,7 @@
     }
   }
   document.addEventListener("askhelp:state", (ev) => show(ev.detail));
+  // This script may load after console.js has had its first push (it does not wait for
+  // this one), and a state that does not change is not pushed again: read it now.
+  if (window.askhelpState) show(window.askhelpState);
 })();

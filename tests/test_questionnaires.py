@@ -316,6 +316,12 @@ def test_sigkill_with_a_questionnaire_open_keeps_every_submitted_page_and_resume
         st = c.state()
         assert st["session_id"] == sid and st["questionnaire"]["key"] == "trust@b0:first"
         page = b.new_page(viewport={"width": 1280, "height": 900})
+
+        def late(route) -> None:  # the questionnaire's script arrives after the page's first push
+            time.sleep(2.0)
+            route.continue_()
+
+        page.route("**/static/questionnaire.js", late)
         page.goto(c.url + "/")
         page.wait_for_selector("#askhelp-questionnaire:not([hidden]) legend", timeout=90000)
         assert "I trusted the robot" in page.inner_text("#askhelp-questionnaire")
