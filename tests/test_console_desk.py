@@ -48,6 +48,18 @@ def test_the_desk_helps_the_robot_that_asked_first_and_routes_input_to_it(store)
         assert desk.helped() is first
         assert first.state()["steps"] == 1 and second.state()["steps"] == 0
         assert desk.state()["session_id"] == first.session_id and desk.state()["operators"] == 0
+        # the robot's state is what RobotState declares (no field it does not), idle or playing,
+        # and so is the desk's, as ConsoleState extends it: the API's schema tells the truth
+        from app.console.api_models import ConsoleState
+        from app.console.robot_state import RobotState
+
+        idle = _robot(store, "never")
+        try:
+            for st in (first.state(), second.state(), idle.state()):
+                assert RobotState.model_validate(st).model_dump(exclude_unset=True) == st
+        finally:
+            idle.close()
+        ConsoleState.model_validate(desk.state())
         first.stop()  # an ended robot leaves the queue: the operator goes on to the next
         assert desk.help_queue() == [second] and desk.helped() is second
         with pytest.raises(NotInHelpMode):

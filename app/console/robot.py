@@ -41,7 +41,7 @@ from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpR
 from app.console.listeners import Listener, Listeners
 from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.robot_loop import RobotLoop
-from app.console.robot_state import TILE_FIELDS, RobotState
+from app.console.robot_state import TILE_FIELDS
 from app.console.session_state import SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
@@ -330,8 +330,10 @@ class Robot(RobotLoop):
         return [tuple(run.episode.start)] + [(s.x, s.y) for s in list(run.record.trajectory)]
 
     def state(self) -> dict:
-        """The session as the page and the API report it (without the desk's fields): a
-        :class:`~app.console.robot_state.RobotState`, as JSON-ready data."""
+        """The session as the page and the API report it (without the desk's fields): the
+        fields of :class:`~app.console.robot_state.RobotState`, as JSON-ready data. Built as
+        a plain dict: it is rebuilt for every pushed frame, and validating it there would
+        cost the operator's frame path for nothing a test cannot check once."""
         with self._cv:
             run = self._run
             item = self._stream.current()
@@ -359,7 +361,7 @@ class Robot(RobotLoop):
                            "goal_angle_deg": round(math.degrees(angle), 1),
                            "steps": rec.steps, "human_steps": rec.human_steps,
                            "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
-        return RobotState(**st).model_dump(exclude_unset=True)
+        return st  # RobotState's fields (tests/test_console_desk.py validates it against the declaration)
 
     def tile_state(self) -> dict:
         """The robot's line in the fleet: what its tile on the page shows."""
