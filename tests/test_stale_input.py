@@ -146,7 +146,7 @@ def test_the_operators_own_quick_presses_held_keys_and_gamepad_move_on_every_pre
 
         def hold() -> None:
             page.keyboard.down("ArrowLeft")
-            page.wait_for_timeout(1100)  # the press, then a repeat every 250 ms
+            page.wait_for_timeout(1600)  # the press, then a repeat every 250 ms (a loaded page's timers run late)
             page.keyboard.up("ArrowLeft")
 
         st = _press_and_count(c, hold, 4, "a held key's repeats")

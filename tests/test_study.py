@@ -9,6 +9,7 @@ import io
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -167,13 +168,13 @@ def test_closed_browser_pauses_and_reconnect_continues(tmp_path):
         st = c.wait_for(lambda s: s.get("help_requested"), what="help")
         page.wait_for_function("window.askhelpState.help_requested === true")
         page.keyboard.press("KeyW")
-        st = c.wait_for(lambda s: s.get("steps") == 1, what="the operator's step")
+        c.wait_for(lambda s: s.get("steps", 0) >= 1, what="the operator's step")
+        time.sleep(0.5)  # a press whose key-up came late also sent its first repeat: let it land
+        st = c.state()
         episode, steps = st["episode_id"], st["steps"]
         page.close()
         st = c.wait_for(lambda s: s["status"] == "paused", what="pause after the page closed")
         assert st["pause_reason"] == "operator disconnected"
-        import time
-
         time.sleep(1.5)
         st = c.state()
         assert st["status"] == "paused" and st["steps"] == steps and st["episode_id"] == episode
