@@ -4,6 +4,7 @@ N robots for a shift, Fleet-DAgger's ROHE; hand-worked cases, and the command en
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 
@@ -89,9 +90,12 @@ def test_cur_takes_the_robot_in_trouble_first():
     assert got["cur"] == (1, 0, (0.0, 6.0, 9.0))  # robot 2 collided: taken first
 
 
+@pytest.mark.slow
 def test_fleet_sim_with_operators_writes_the_room_table_the_same_for_a_seed(tmp_path, repo_root):
     outs = [tmp_path / "a", tmp_path / "b"]
-    for out in outs:
+    for k, out in enumerate(outs):
+        if k:  # the episodes played once (their replay is test_fleet_sim's): the room simulated again
+            shutil.copytree(outs[0] / "fleet-runs", out / "fleet-runs")
         res = subprocess.run([sys.executable, "-m", "app.cli", "fleet-sim", "--split", "val", "--episodes", "6",
                               "--gate", "random:0.1", "--robots", "2,4", "--operators", "1,2",
                               "--allocation", "oldest,uncertain,cur", "--shift-h", "0.1", "--resamples", "5",
