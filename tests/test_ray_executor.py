@@ -194,6 +194,7 @@ def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.slow
 def test_the_control_room_on_two_nodes_equals_local(cluster, tmp_path):
     """``fleet-sim --operators``: its episodes played across the cluster's two nodes give the
     same outlines, and so the same room table, as the local pool (a small grid)."""
