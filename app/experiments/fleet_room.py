@@ -180,7 +180,7 @@ def simulate_room(outlines: Sequence[EpisodeOutline], robots: int, operators: in
 
     def begin(op: int, r: int, t: float) -> None:
         """Operator ``op`` takes robot ``r`` at ``t`` (its open request)."""
-        nonlocal handovers, switches, effort_s
+        nonlocal handovers, switches
         rb = fleet[r]
         _, n = rb.segments[rb.segment]
         handovers += 1
