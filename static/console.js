@@ -32,6 +32,11 @@
   let serverSkew = 0; // this page's clock minus the server's, in seconds (from each push's sent_at)
   let onRobot = null; // the robot this page's input goes to, as it was last told (a push, or a Tab's answer)
   const isFleet = () => !!(state.robots && state.robots.length > 1);
+  // Who this page's operator is: ?operator=NAME (none: the console's one operator). Every
+  // page of one name is the same person; the name goes with the socket and the page's calls.
+  const OPERATOR = new URLSearchParams(window.location.search).get("operator") || "";
+  const asOperator = (path) => OPERATOR ? `${path}${path.includes("?") ? "&" : "?"}operator=${encodeURIComponent(OPERATOR)}` : path;
+  let refusedOperator = false;
 
   // -- panel ------------------------------------------------------------------
   const panel = document.createElement("div");
@@ -54,7 +59,10 @@
       <input id="askhelp-rate" type="range">
       <span id="askhelp-rate-value"></span>/s
     </label>
-    <div class="askhelp-row"><a id="askhelp-csv" href="/api/episodes.csv" download>Download episodes CSV</a></div>
+    <div class="askhelp-row">operator <b id="askhelp-operator"></b>
+      <button id="askhelp-rename" title="join as another operator">change</button></div>
+    <div class="askhelp-row"><a id="askhelp-csv" href="/api/episodes.csv" download>Download episodes CSV</a>
+      <a id="askhelp-steps-csv" href="/api/steps.csv" download>steps CSV</a></div>
     <div id="askhelp-summary"></div>`;
   const rateInput = panel.querySelector("#askhelp-rate");
   // min and max before the value: a range input clamps its value to the bounds it has then.
@@ -97,6 +105,10 @@
     if (state.may_drive === false) {
       panel.querySelector("#askhelp-note").textContent = "watching only: open the driving link to drive";
     }
+    const me = panel.querySelector("#askhelp-operator");
+    const others = (state.operator_names || []).filter((n) => n !== state.operator);
+    const who = (state.operator || "") + (others.length ? ` (also here: ${others.join(", ")})` : "");
+    if (me.textContent !== who) me.textContent = who;
     const last = state.last_episode;
     panel.querySelector("#askhelp-summary").textContent = last
       ? `last episode ${last.episode_id}: ${last.success ? "success" : "failure"}, SPL ${(+last.spl).toFixed(2)}, ` +
@@ -166,6 +178,7 @@
     const waited = waitedSeconds(r);
     const status = r.status === "idle" ? "ready" : r.status !== "running" ? r.status
       : r.driven ? (r.help_requested ? "you drive" : "driving · yours")
+      : r.driven_by ? (r.help_requested ? `${r.driven_by} drives` : `driving · ${r.driven_by}'s`)
       : waited !== null ? `asks · waiting ${waited.toFixed(0)} s` : r.help_requested ? "asks" : "driving";
     const distance = typeof r.distance_to_goal === "number" ? ` · ${r.distance_to_goal.toFixed(1)} m to goal` : "";
     const title = `robot ${+r.robot} · ${status}`;
@@ -173,7 +186,7 @@
     const title_el = tile.querySelector(".askhelp-tile-title"), detail_el = tile.querySelector(".askhelp-tile-detail");
     if (title_el.textContent !== title) title_el.textContent = title;
     if (detail_el.textContent !== detail) detail_el.textContent = detail;
-    const flags = { driven: String(!!r.driven), waiting: String(!!r.waiting), mode: r.status === "running" ? r.mode : r.status };
+    const flags = { driven: String(!!r.driven), drivenBy: r.driven_by || "", waiting: String(!!r.waiting), mode: r.status === "running" ? r.mode : r.status };
     for (const [k, v] of Object.entries(flags)) if (tile.dataset[k] !== v) tile.dataset[k] = v;
   }
   function placeImages() {
@@ -434,11 +447,16 @@
   function connect() {
     // The same scheme and host as the page: wss:// behind an HTTPS reverse proxy.
     const proto = window.location.protocol === "https:" ? "wss" : "ws";
-    socket = new WebSocket(`${proto}://${window.location.host}/ws`);
+    socket = new WebSocket(`${proto}://${window.location.host}${asOperator("/ws")}`);
     let opened = false;
     socket.onopen = () => { opened = true; };
     socket.onmessage = (ev) => {
       const msg = JSON.parse(ev.data);
+      if (msg.type === "refused") {  // this operator may not join (the protocol names others): said, not retried
+        refusedOperator = true;
+        panel.querySelector("#askhelp-mode").textContent = msg.detail;
+        return;
+      }
       if (msg.type === "ignored") { note(msg.detail || "input ignored: the robot is driving"); return; }
       if (msg.type === "error") { note(msg.detail); return; }
       if (msg.type === "stale") { stale(msg); return; }
@@ -453,6 +471,7 @@
       document.dispatchEvent(new CustomEvent("askhelp:state", { detail: state })); // questionnaire.js
     };
     socket.onclose = () => {
+      if (refusedOperator) return;
       if (!opened) refused();
       setTimeout(connect, 1000);
     };
@@ -477,7 +496,16 @@
     if (id === "askhelp-start") call("POST", "/api/session/start");
     if (id === "askhelp-pause") call("POST", "/api/session/pause");
     if (id === "askhelp-resume") call("POST", "/api/session/resume");
-    if (id === "askhelp-skip") call("POST", "/api/session/skip");
+    if (id === "askhelp-skip") call("POST", asOperator("/api/session/skip"));
+    if (id === "askhelp-rename") {
+      const name = window.prompt("Join as operator (letters, digits, . _ -):", OPERATOR || state.operator || "");
+      if (name !== null) {
+        const p = new URLSearchParams(window.location.search);
+        p.delete("websocket");
+        if (name) p.set("operator", name); else p.delete("operator");
+        window.location.search = p.toString();
+      }
+    }
     if (id === "askhelp-handback") send(HAND_BACK);
     if (id === "askhelp-mute") toggleMute();
     if (id === "askhelp-keys-button") toggleKeys();

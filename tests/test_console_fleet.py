@@ -377,7 +377,7 @@ class _FakeRobot:
 
     def add_listener(self, fn) -> None: ...
 
-    def attend(self, attended: bool, large: bool | None = None) -> None:
+    def attend(self, attended: bool, large: bool | None = None, operator: str = "") -> None:
         self.attended = attended
 
 
@@ -467,8 +467,12 @@ def test_a_format_3_recording_reads_as_robot_1_without_waits_and_migrates(tmp_pa
     from app.console.questionnaire_records import QuestionnaireRecords
 
     assert QuestionnaireRecords(rw).pages() == []
+    # format 7's operators: old steps and requests name nobody, new ones their operator
+    assert rw.session("s")["operators"] == "" and all(r["operator"] == "" for r in rw.step_rows("s"))
+    rw.record_request("s", 0, 1, 2, HelpRecord(2, 1.3, 0.0, 0.2, 1, 0.4, None, operator="alice"))
+    assert [r["operator"] for r in rw.request_rows("s")] == ["", "alice"]
     rw.close()
-    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 6
+    assert sqlite3.connect(db).execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION == 7
 
 
 def test_resume_continues_every_unfinished_robot_of_the_fleet(store):

@@ -19,6 +19,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
+import msgspec
 import pytest
 import viser
 from websockets.exceptions import ConnectionClosed, InvalidStatus
@@ -29,6 +30,12 @@ from app.console.limits import INPUT_BURST, INPUTS_PER_S, MAX_BODY_BYTES, Pace
 from app.logs import log_file_beside
 from tests.console_harness import EXAMPLE, browser, console, free_port, open_console_page
 
+VISER_CAMERA = msgspec.msgpack.encode({
+    "type": "ViewerCameraMessage", "wxyz": [1.0, 0.0, 0.0, 0.0], "position": [0.0, 0.0, 0.0], "fov": 1.0,
+    "near": 0.01, "far": 100.0, "image_height": 480, "image_width": 640, "look_at": [0.0, 0.0, 1.0],
+    "up_direction": [0.0, -1.0, 0.0]})
+"""viser's page's first message: its camera (viser counts a page connected, and gives it
+its content, from then on)."""
 INJECTION = "</script><script>alert(1)</script>"
 
 
@@ -300,6 +307,8 @@ def test_every_port_the_console_opens_gives_a_foreign_page_nothing(open_console)
             url = url.replace("127.0.0.1", host, 1)
         try:
             with connect(url, open_timeout=10, subprotocols=protocol, **kw) as ws:
+                with contextlib.suppress(ConnectionClosed):
+                    ws.send(VISER_CAMERA)  # what viser's page sends first (it then gets its content)
                 while True:
                     got += len(ws.recv(timeout=5))
         except InvalidStatus as exc:

@@ -94,6 +94,7 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
                 out.append({"name": name, "participants": m.participants,
                             "conditions": [c.name for c in m.conditions], "episodes": len(proto.episodes),
                             "blocks": m.blocks, "robots": m.robots, "queue": m.queue,
+                            "operators": m.operators,
                             "operator_aids": {c.name: proto.aids(c).on() for c in m.conditions}})
             except StudyError as exc:
                 out.append({"name": name, "error": str(exc)})
@@ -114,7 +115,7 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
             fleet = make_session(path, body.participant)
         except (StudyError, SessionNotRunning) as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
-        ctx.desk.replace_fleet(fleet.robots, fleet.queue_order)
+        ctx.desk.replace_fleet(fleet.robots, fleet.queue_order, fleet.operators)
         return ctx.desk.state()
 
     @r.post("/api/coordinator/end", **STATE, dependencies=drive, responses=guarded)

@@ -32,10 +32,12 @@ class EpisodeRecorder:
 
     # -- the session ---------------------------------------------------------------------
     def begin_session(self, scenario: str, plan: Sequence[PlanItem], participant: str = "", protocol: str = "",
-                      fleet: str = "", robot: int = 1, questionnaires: str = "") -> None:
+                      fleet: str = "", robot: int = 1, questionnaires: str = "",
+                      operators: Sequence[str] = ()) -> None:
         first = plan[0]
         self.store.start_session(self.session_id, scenario, first.agent, first.gate, participant, protocol,
-                                 [it.spec() for it in plan], fleet=fleet, robot=robot, questionnaires=questionnaires)
+                                 [it.spec() for it in plan], fleet=fleet, robot=robot, questionnaires=questionnaires,
+                                 operators=operators)
 
     def resume_session(self) -> tuple[list[tuple[int, int]], set[int]]:
         """After a crash: the attempts it cut short, marked interrupted, and the plan
@@ -52,8 +54,10 @@ class EpisodeRecorder:
                                                 item.block, item.aids)
         return self.attempt
 
-    def step(self, step: StepRecord, response_s: float | None = None, wait_s: float | None = None) -> None:
-        self.store.record_step(self.session_id, self.index, self.attempt, step, response_s, wait_s)
+    def step(self, step: StepRecord, response_s: float | None = None, wait_s: float | None = None,
+             operator: str = "") -> None:
+        """A step; ``operator``: who gave the action of a helper's step (empty for the robot's)."""
+        self.store.record_step(self.session_id, self.index, self.attempt, step, response_s, wait_s, operator)
 
     def request(self, rec: HelpRecord) -> None:
         """A help request of this attempt, once it closed (numbered in order)."""

@@ -50,6 +50,8 @@ class ActionTicket:
     number), or once it was dropped unexecuted (skip, pause, stop, or a newer input)."""
 
     action: Action
+    operator: str = ""
+    """Who sent it (the desk's operator name; empty for a client no desk names)."""
     done: threading.Event = field(default_factory=threading.Event)
     status: str = "pending"
     step: int | None = None
@@ -83,6 +85,9 @@ class HelpRecord:
     stale_inputs: int = 0
     """The operator's actions refused while it was open because they acted on a view the
     robot had left on its own (:class:`StaleInput`)."""
+    operator: str = ""
+    """The operator who served it: who sent its last action, else who was on the robot
+    when it closed (empty: nobody named)."""
 
 
 class HelpRequest:
@@ -107,6 +112,9 @@ class HelpRequest:
         self.attended = True
         """Whether the helper is on this robot (kept across requests). A robot no desk has
         taken on is always attended; a desk says which of its robots the operator is on."""
+        self.operator = ""
+        """The operator on this robot (the desk's name for them; kept across requests)."""
+        self._served_by = ""
         self.held = False
         """The robot is paused: its wait clock stops."""
         self.queued_at: float | None = None
@@ -148,11 +156,13 @@ class HelpRequest:
         self.risk, self.violation = risk, violation
         self._wait, self._served_at, self._response, self._helper_steps = 0.0, None, None, 0
         self.stale_inputs = 0
+        self._served_by = ""
         self._retime(now)
         return True
 
-    def attend(self, attended: bool) -> None:
-        """The helper came to this robot (True) or went to another (False)."""
+    def attend(self, attended: bool, operator: str = "") -> None:
+        """The helper (``operator``) came to this robot (True) or went to another (False)."""
+        self.operator = operator if attended else ""
         if attended != self.attended:
             self.attended = attended
             if not attended:
@@ -186,14 +196,14 @@ class HelpRequest:
         self._retime(now)
         rec = HelpRecord(self._step, self._opened_at, self._wait, self._response, self._helper_steps,
                          now - self._served_at if self._served_at is not None else 0.0, self.certainty,
-                         self.stale_inputs)
+                         self.stale_inputs, self._served_by or self.operator)
         self._unanswered, self.certainty = False, None
         return rec
 
-    def offer(self, action: Action) -> ActionTicket:
+    def offer(self, action: Action, operator: str = "") -> ActionTicket:
         """The helper's input; a newer one replaces one not yet taken (settled as dropped)."""
         self.drop()
-        self.ticket = ActionTicket(action)
+        self.ticket = ActionTicket(action, operator or self.operator)
         return self.ticket
 
     def drop(self) -> None:
@@ -211,6 +221,8 @@ class HelpRequest:
             return None, None, None
         self.last_action = ticket.action
         self._helper_steps += self.since is not None
+        if self.since is not None and ticket.operator:
+            self._served_by = ticket.operator
         response = wait = None
         if self._unanswered and self.since is not None:
             now = time.monotonic()

@@ -8,9 +8,9 @@ Each route names its right once (``Access.read`` or ``Access.drive``); the desk
 from __future__ import annotations
 
 import asyncio
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, Depends, HTTPException, Request
+from fastapi import APIRouter, Depends, HTTPException, Query, Request
 from pydantic import BaseModel, ConfigDict, Field
 
 from app.console.access import Access
@@ -26,16 +26,36 @@ from app.console.api_models import (
 )
 from app.console.auth import Right
 from app.console.context import ConsoleContext
-from app.console.desk import NobodyWaiting, NoSuchRobot
+from app.console.desk import NobodyWaiting, NoSuchRobot, RobotTaken
 from app.console.help_request import ActionTicket, NotInHelpMode, StaleInput
 from app.console.limits import MAX_WAIT_S, Paces
 from app.console.session_state import SessionNotRunning
 from app.console.settings import STEP_RATE
-from app.console.store import episodes_csv
+from app.console.store import episodes_csv, steps_csv
 from app.console.ws_messages import Frame, RobotNumber
+from app.operator_names import DEFAULT_OPERATOR, NAME_PATTERN, NAME_RULE
 from app.sim.config import Action
 
 ACTION_WAIT_S = 5.0
+
+
+def _operator_name(name: Annotated[str | None, Query(alias="operator", pattern=NAME_PATTERN, max_length=32,
+                                                   description=f"the operator this is ({NAME_RULE}); default: "
+                                                               "the console's one operator")] = None) -> str:
+    return name or DEFAULT_OPERATOR
+
+
+Operator = Annotated[str, Depends(_operator_name)]
+"""Which operator a request speaks for (``?operator=NAME``; none: the default operator,
+an API client's)."""
+
+
+def allowed(ctx: ConsoleContext, operator: str) -> str:
+    """``operator``, unless the session's protocol lists its operators and not this one (403)."""
+    names = ctx.desk.allowed_operators
+    if operator != DEFAULT_OPERATOR and names and operator not in names:
+        raise HTTPException(status_code=403, detail=f"this session's operators are {', '.join(names)}")
+    return operator
 
 
 class ActionBody(BaseModel):
@@ -92,8 +112,9 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
                 "robots": len(desk.robots)}
 
     @r.get("/api/state", **STATE, **read)
-    def state() -> dict:
-        return ctx.desk.state()
+    def state(operator: Operator) -> dict:
+        """The console as ``operator``'s page shows it (the robot they are on in its large view)."""
+        return ctx.desk.state(allowed(ctx, operator))
 
     @r.post("/api/session/start", **STATE, **drive,
             responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
@@ -116,10 +137,10 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         return ctx.desk.state()
 
     @r.post("/api/session/skip", **STATE, responses=guarded, **drive)
-    def skip() -> dict:
-        """Ends the episode of the robot the page shows (the others go on)."""
-        ctx.desk.skip()
-        return ctx.desk.state()
+    def skip(operator: Operator) -> dict:
+        """Ends the episode of the robot the operator's page shows (the others go on)."""
+        ctx.desk.skip(allowed(ctx, operator))
+        return ctx.desk.state(operator)
 
     @r.post("/api/session/stop", **STATE, responses=guarded, **drive)
     def stop() -> dict:
@@ -135,12 +156,13 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
             responses={**guarded, **inputs, **ERRORS(400, 409, e409="help is not requested (the robot drives), or "
                                                                     "the frame named is older than the robot's "
                                                                     "last move of its own")})
-    async def action(body: ActionBody, request: Request) -> ActionReceipt:
+    async def action(body: ActionBody, request: Request, operator: Operator) -> ActionReceipt:
         """Answers once the step is taken and committed to the recording (or the input was
         dropped: the session paused, skipped or got a newer input first)."""
         await paced(paces, request)
         try:
-            ticket = ctx.desk.submit_action(Action[body.action.upper()], frame=body.frame, robot=body.robot)
+            ticket = ctx.desk.submit_action(Action[body.action.upper()], frame=body.frame, robot=body.robot,
+                                            operator=allowed(ctx, operator))
         except (NotInHelpMode, StaleInput) as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
         await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
@@ -148,26 +170,27 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
 
     @r.post("/api/desk/take", **STATE, **drive,
             responses={**guarded, **inputs, **ERRORS(400, 404, 409, e404="no robot with that number",
-                                                     e409="no robot is waiting for help")})
-    async def take(body: TakeBody, request: Request) -> dict:
+                                                     e409="no robot is waiting for help, or another "
+                                                          "operator drives the one named")})
+    async def take(body: TakeBody, request: Request, operator: Operator) -> dict:
         """The operator moves to a robot: the one named, or the next in the help queue (the
         page's Tab). The robot left, if it still asks, goes to the back of the queue."""
         await paced(paces, request)
         try:
-            await asyncio.to_thread(ctx.desk.take, body.robot)
+            await asyncio.to_thread(ctx.desk.take, body.robot, allowed(ctx, operator))
         except NoSuchRobot as exc:
             raise HTTPException(status_code=404, detail=str(exc)) from None
-        except NobodyWaiting as exc:
+        except (NobodyWaiting, RobotTaken) as exc:
             raise HTTPException(status_code=409, detail=str(exc)) from None
-        return await asyncio.to_thread(ctx.desk.state)
+        return await asyncio.to_thread(ctx.desk.state, operator)
 
     @r.post("/api/hand-back", response_model=HandBackReceipt, **drive,
             responses={**guarded, **inputs,
                        **ERRORS(409, e409="no takeover is open, or it is shorter than its minimum")})
-    async def hand_back(request: Request) -> HandBackReceipt:
+    async def hand_back(request: Request, operator: Operator) -> HandBackReceipt:
         """The operator ends the open takeover (the page's R key): the robot drives the next step."""
         await paced(paces, request)
-        why = await asyncio.to_thread(ctx.desk.hand_back)
+        why = await asyncio.to_thread(ctx.desk.hand_back, allowed(ctx, operator))
         if why is not None:
             raise HTTPException(status_code=409, detail=why)
         return HandBackReceipt(handed_back=True)
@@ -182,5 +205,12 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         """The per-episode CSV of every robot's session, the same file ``askhelp export`` writes."""
         sessions = ctx.desk.session_ids
         return csv_response(episodes_csv(ctx.store.episodes(sessions=sessions)), f"askhelp-{sessions[0]}.csv")
+
+    @r.get("/api/steps.csv", response_class=CSVResponse, **read)
+    def steps_csv_route() -> CSVResponse:
+        """Every recorded step of every robot's session, each helper's step with the
+        operator who gave it (``askhelp export --steps`` writes the same rows)."""
+        sessions = ctx.desk.session_ids
+        return csv_response(steps_csv(ctx.store.step_rows(sessions=sessions)), f"askhelp-{sessions[0]}-steps.csv")
 
     return r

@@ -18,13 +18,17 @@ from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 from app.console.access import WATCH_ONLY, Access
 from app.console.auth import Right
 from app.console.context import ConsoleContext
-from app.console.desk import NobodyWaiting, NoSuchRobot
+from app.console.desk import NobodyWaiting, NoSuchRobot, RobotTaken
 from app.console.help_request import NotInHelpMode, StaleInput
 from app.console.limits import MAX_WS_MESSAGE, Pace
 from app.console.operator_routes import ACTION_WAIT_S, receipt
+from app.console.operator_seats import OperatorNotAllowed
 from app.console.ws_messages import ActionMessage, BadMessage, HandBackMessage, TakeMessage, parse_message
+from app.operator_names import BadOperatorName, check_operator
 
 PUSH_POLL_S = 0.02
+REFUSED_OPERATOR = 4403
+"""The close code of a page whose operator name is malformed or not one the protocol lists."""
 PUSH_AT_LEAST_S = 0.5
 
 
@@ -41,9 +45,16 @@ def socket_router(ctx: ConsoleContext, access: Access) -> APIRouter:
             return
         await socket.accept()
         may_drive = right >= Right.DRIVE
-        pusher = asyncio.create_task(_push(ctx, socket, may_drive))
-        if may_drive:
-            ctx.desk.operator_joined()
+        try:
+            operator = check_operator(socket.query_params.get("operator"))
+            if may_drive:
+                ctx.desk.operator_joined(operator)
+        except (BadOperatorName, OperatorNotAllowed) as exc:
+            # Said on the socket, then closed: the page shows why and does not try again.
+            await socket.send_text(json.dumps({"type": "refused", "detail": str(exc)}))
+            await socket.close(code=REFUSED_OPERATOR)
+            return
+        pusher = asyncio.create_task(_push(ctx, socket, may_drive, operator))
         pace = Pace()
         try:
             while True:
@@ -53,18 +64,18 @@ def socket_router(ctx: ConsoleContext, access: Access) -> APIRouter:
                 delay = pace.delay()
                 if delay > 0:  # faster than a person presses: this sender waits, no one else
                     await asyncio.sleep(delay)
-                await socket.send_text(json.dumps(await _answer(ctx, frame.get("text"), may_drive)))
+                await socket.send_text(json.dumps(await _answer(ctx, frame.get("text"), may_drive, operator)))
         except (WebSocketDisconnect, RuntimeError):
             pass  # the page went away (a RuntimeError is a send on a socket that just closed)
         finally:
             pusher.cancel()
             if may_drive:
-                ctx.desk.operator_left()
+                ctx.desk.operator_left(operator)
 
     return r
 
 
-async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool) -> None:
+async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool, operator: str) -> None:
     """The desk's state whenever it changed (and twice a second regardless). Built in a
     worker thread: a robot busy beginning its next episode holds its lock for a while,
     and the operator's input must not wait behind that."""
@@ -75,7 +86,7 @@ async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool) -> None
             await asyncio.sleep(PUSH_POLL_S)
             continue
         seen, built = ctx.desk.version, time.monotonic()
-        st = await asyncio.to_thread(ctx.desk.state)
+        st = await asyncio.to_thread(ctx.desk.state, operator)
         st["may_drive"] = may_drive
         text = json.dumps(st)
         if text != last:
@@ -86,7 +97,7 @@ async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool) -> None
         await asyncio.sleep(PUSH_POLL_S)
 
 
-async def _answer(ctx: ConsoleContext, raw: str | None, may_drive: bool) -> dict:
+async def _answer(ctx: ConsoleContext, raw: str | None, may_drive: bool, operator: str) -> dict:
     """The reply to one message of the page."""
     if raw is None:
         return {"type": "error", "detail": "send JSON text, not binary"}
@@ -100,16 +111,16 @@ async def _answer(ctx: ConsoleContext, raw: str | None, may_drive: bool) -> dict
         return {"type": "error", "detail": WATCH_ONLY}
     if isinstance(msg, TakeMessage):
         try:
-            taken = ctx.desk.take(msg.robot)
-        except (NoSuchRobot, NobodyWaiting) as exc:
+            taken = ctx.desk.take(msg.robot, operator)
+        except (NoSuchRobot, NobodyWaiting, RobotTaken) as exc:
             return {"type": "ignored", "detail": str(exc)}
         return {"type": "taken", "robot": taken.number}
     if isinstance(msg, HandBackMessage):
-        why = ctx.desk.hand_back()
+        why = ctx.desk.hand_back(operator)
         return {"type": "handed_back"} if why is None else {"type": "ignored", "detail": why}
     assert isinstance(msg, ActionMessage)
     try:
-        ticket = ctx.desk.submit_action(msg.action, frame=msg.frame, robot=msg.robot)
+        ticket = ctx.desk.submit_action(msg.action, frame=msg.frame, robot=msg.robot, operator=operator)
     except NotInHelpMode as exc:
         return {"type": "ignored", "detail": str(exc)}
     except StaleInput as exc:

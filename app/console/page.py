@@ -74,14 +74,16 @@ def console_page() -> str:
     from the request is written into it. The inline script points the viser client at
     the console's own ``/viser`` (``wss://`` when the page came over HTTPS, as behind a
     reverse proxy), writing ``?websocket=`` into the page's address before viser's
-    bundle reads it (no reload). The step-rate bounds and the key map come from the
+    bundle reads it (no reload), with the page's ``?operator=`` so viser shows that
+    operator's robot. The step-rate bounds and the key map come from the
     server too, so the page cannot disagree with the API or with the side panel's key
     table."""
     page = _VISER_INDEX.read_text(encoding="utf-8")
     cfg = json.dumps({"viserPath": VISER_PATH, "stepRate": STEP_RATE.for_page(),
                       "keymap": keymap.for_page()}).replace("<", "\\u003c")
     point = ("(function(){var a=window.ASKHELP,l=window.location,p=new URLSearchParams(l.search);"
-             "a.viserUrl=(l.protocol==='https:'?'wss://':'ws://')+l.host+a.viserPath;"
+             "a.viserUrl=(l.protocol==='https:'?'wss://':'ws://')+l.host+a.viserPath"
+             "+(p.get('operator')?'?operator='+encodeURIComponent(p.get('operator')):'');"
              "if(p.get('websocket')!==a.viserUrl){p.set('websocket',a.viserUrl);"
              "history.replaceState(history.state,'',l.pathname+'?'+p.toString()+l.hash);}})();")
     inject = (f'<link rel="stylesheet" href="/static/console.css">'

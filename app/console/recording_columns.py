@@ -15,11 +15,11 @@ CONSOLE_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "c
 
 STEP_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
                 "attempt", "episode_id", "step", "t", "x", "y", "heading", "action", "actor", "help_requested",
-                "collided", "distance_to_goal", "response_s", "wait_s", "t_unix"]
+                "collided", "distance_to_goal", "response_s", "wait_s", "operator", "t_unix"]
 
 REQUEST_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
                    "attempt", "episode_id", "request", "step", "opened_at", "wait_s", "response_s", "takeover_steps",
-                   "takeover_s", "certainty", "stale_inputs", "opened_at_unix"]
+                   "takeover_s", "certainty", "stale_inputs", "operator", "opened_at_unix"]
 """One row per help request (``askhelp export --requests``)."""
 
 _TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",

@@ -93,8 +93,10 @@ class Robot(RobotLoop):
                  config: SimConfig | None = None, settings: RobotSettings | None = None,
                  session_id: str | None = None, participant: str = "", protocol: str = "",
                  resume: bool = False, number: int = 1, fleet: str = "",
-                 questions: QuestionnaireDesk | None = None) -> None:
+                 questions: QuestionnaireDesk | None = None, operators: Sequence[str] = ()) -> None:
         self._stream = EpisodeStream(plan)
+        self.operators = tuple(operators)
+        """The only operators who may drive it (its protocol's), or empty for anyone."""
         self.number = number
         """The robot's number in its fleet (1, 2, ...; a console of one robot has robot 1)."""
         self.fleet = fleet
@@ -133,7 +135,7 @@ class Robot(RobotLoop):
             self.interrupted, self._stream.done = self.recorder.resume_session()
         else:
             self.recorder.begin_session(scenario, self._stream.plan, participant, protocol, fleet, number,
-                                        questions.schedule.to_json() if questions else "")
+                                        questions.schedule.to_json() if questions else "", self.operators)
         if questions is not None:
             questions.join(number, self.session_id, self._next_segment(), self.help_line_changed)
         self._show_ready()
@@ -152,17 +154,18 @@ class Robot(RobotLoop):
             self._help_line = line
             self._cv.notify_all()
 
-    def attend(self, attended: bool, large: bool | None = None) -> None:
-        """The operator came to this robot (True) or went to another (False): its wait
-        clock stops or runs, and an input sent before the operator moved on is dropped.
-        ``large``: whether the page's large view shows it (default: when attended);
-        a robot only the page's tiles show renders its frames at the tile's size."""
+    def attend(self, attended: bool, large: bool | None = None, operator: str = "") -> None:
+        """An operator (``operator``) came to this robot (True) or none is on it (False):
+        its wait clock stops or runs, and an input sent before the operator moved on is
+        dropped. ``large``: whether a page's large view shows it (default: when attended);
+        a robot only the pages' tiles show renders its frames at the tile's size."""
         large = attended if large is None else large
-        if attended == self._help.attended and large != self.camera.small:
+        operator = operator if attended else ""
+        if attended == self._help.attended and large != self.camera.small and operator == self._help.operator:
             return  # nothing changes (the desk says so after every frame): no need to wait for the lock
         with self._cv:
-            if attended != self._help.attended or large == self.camera.small:
-                self._help.attend(attended)
+            if attended != self._help.attended or large == self.camera.small or operator != self._help.operator:
+                self._help.attend(attended, operator)
                 self.camera.small = not large
                 self._cv.notify_all()
 
@@ -225,12 +228,13 @@ class Robot(RobotLoop):
             self._cv.notify_all()
 
     def submit_action(self, action: Action | str | int, seen_frame: int | None = None,
-                      seen_robot: int | None = None) -> ActionTicket:
+                      seen_robot: int | None = None, operator: str = "") -> ActionTicket:
         """The helper's input. Refused (NotInHelpMode) unless help is being requested
         right now, and (StaleInput, counted on the open request) when it names the frame
         it acted on (``seen_frame``, of robot ``seen_robot``) and the robot has moved on
         its own since, or the frame is another robot's. A newer input replaces one not
-        yet taken (which is settled as dropped)."""
+        yet taken (which is settled as dropped). ``operator``: who sent it (recorded with
+        the step it causes)."""
         act = action if isinstance(action, Action) else Action.parse(action)
         with self._cv:
             if self._life.state is not SessionState.RUNNING or self._run is None or not self._help.open:
@@ -242,7 +246,7 @@ class Robot(RobotLoop):
                 self._help.stale_inputs += 1
                 raise StaleInput(STALE_VIEW.format(seen=seen_frame, moved=self._own_move_frame), self.camera.seq,
                                  self.number)
-            ticket = self._help.offer(act)
+            ticket = self._help.offer(act, operator)
             self._cv.notify_all()
             return ticket
 

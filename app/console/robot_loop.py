@@ -288,7 +288,7 @@ class RobotLoop:
         was taken in), then ask the gate about the next step and redraw the border only if
         the mode changed: the nav forward pass and the gate stay off the operator's
         key-to-frame path."""
-        self.recorder.step(step, response, wait)
+        self.recorder.step(step, response, wait, ticket.operator if ticket is not None else "")
         if ticket is not None:
             ticket.settle("recorded", step.step)  # durable now: the helper's input is acknowledged
         run = self._run

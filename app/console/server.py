@@ -39,7 +39,7 @@ def build_console(opts: ConsoleOptions) -> tuple[OperatorDesk, ConsoleUI, Consol
     store = SessionStore(opts.db)
     try:
         fleet = new_fleet(opts, store)
-        desk = OperatorDesk(fleet.robots, fleet.queue_order)
+        desk = OperatorDesk(fleet.robots, fleet.queue_order, fleet.operators)
     except Exception:
         store.close()
         raise

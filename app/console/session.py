@@ -65,7 +65,12 @@ def resume_robot(store: SessionStore, session_id: str, **kwargs) -> Robot:
             for s in specs]
     return Robot(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
                  protocol=row["protocol"], resume=True, number=int(row.get("robot") or 1), fleet=row.get("fleet") or "",
-                 **kwargs)
+                 operators=recorded_operators(row), **kwargs)
+
+
+def recorded_operators(row: dict) -> tuple[str, ...]:
+    """The operators a recorded session was fixed to (none before format 7)."""
+    return tuple(n for n in (row.get("operators") or "").split(",") if n)
 
 
 @dataclass(frozen=True)
@@ -74,6 +79,8 @@ class Fleet:
 
     robots: list[Robot]
     queue_order: str = "oldest"
+    operators: tuple[str, ...] = ()
+    """The only operators who may drive it (a protocol's); empty: anyone."""
 
 
 def resume_fleet(store: SessionStore, session_id: str, **kwargs) -> list[Robot]:
@@ -119,18 +126,20 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume
         if sid is None:
             raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
-        return Fleet(resume_fleet(store, sid, settings=settings), opts.queue or "oldest")
+        robots = resume_fleet(store, sid, settings=settings)
+        return Fleet(robots, opts.queue or "oldest", robots[0].operators)
     fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
         if not opts.participant:
             raise StudyError("--protocol needs --participant")
         proto = load_protocol(opts.protocol)
         plan, robots, queue = proto.plan(opts.participant), proto.model.robots, proto.model.queue
+        operators = tuple(proto.model.operators)
         schedule = proto.schedule(opts.participant)
         questions = QuestionnaireDesk(schedule, QuestionnaireRecords(store), fleet, opts.participant,
                                       proto.name) if schedule else None
         kwargs = {"scenario": str(proto.scenario_path), "participant": opts.participant, "protocol": proto.name,
-                  "questions": questions}
+                  "questions": questions, "operators": operators}
     else:
         path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
         if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
@@ -138,7 +147,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         else:  # the default gate drives with the nav policy it was fitted to
             agent, gate, takeover = with_default_gate(opts.agent, None)
         plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, agent, gate, opts.takeover or takeover)
-        robots, queue = opts.robots or 1, opts.queue or "oldest"
+        robots, queue, operators = opts.robots or 1, opts.queue or "oldest", ()
         kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
     shares = deal(plan, robots)
     made: list[Robot] = []
@@ -149,4 +158,4 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         for robot in made:
             robot.close()
         raise
-    return Fleet(made, queue)
+    return Fleet(made, queue, operators)

@@ -29,7 +29,7 @@ import logging
 import sqlite3
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from datetime import UTC, datetime
 from pathlib import Path
@@ -49,18 +49,21 @@ from app.studies.aids import OperatorAids
 
 log = logging.getLogger(__name__)
 
-SCHEMA_VERSION = 6
+SCHEMA_VERSION = 7
 """3 added ``episodes.operator_aids``; 4 added the fleet: ``sessions.fleet`` and
 ``sessions.robot`` (which robot of which fleet played the session), ``steps.wait_s``
 and the ``help_requests`` table (each request's wait, response and takeover); 5 added
 ``help_requests.stale_inputs`` (the operator's actions refused because they acted on a
 view the robot had left on its own); 6 added questionnaires: ``sessions.questionnaires`` (a
 study session's schedule, app.studies.questionnaires) and the ``questionnaire_pages`` and
-``questionnaire_answers`` tables (app.console.questionnaire_records). An older file is migrated when a console opens it
+``questionnaire_answers`` tables (app.console.questionnaire_records); 7 added the control
+room's operators: ``steps.operator`` (who gave a helper's step), ``help_requests.operator``
+(who served the request) and ``sessions.operators`` (the operators a protocol fixed,
+comma-separated; empty: anyone). An older file is migrated when a console opens it
 for writing (the columns and the table are added; the rows already recorded are one
 robot's, robot 1, with no waits measured and no stale inputs counted) and read as it is
 by export and replay, so recordings from before stay usable."""
-READABLE_VERSIONS = (2, 3, 4, 5, 6)
+READABLE_VERSIONS = (2, 3, 4, 5, 6, 7)
 TABLES = frozenset({"sessions", "episodes", "steps"})
 
 SCHEMA = """
@@ -69,7 +72,7 @@ CREATE TABLE IF NOT EXISTS sessions (
     scenario TEXT, agent TEXT, gate TEXT, participant TEXT NOT NULL DEFAULT '',
     protocol TEXT NOT NULL DEFAULT '', plan_json TEXT NOT NULL DEFAULT '[]',
     status TEXT NOT NULL DEFAULT 'running', fleet TEXT NOT NULL DEFAULT '', robot INTEGER NOT NULL DEFAULT 1,
-    questionnaires TEXT NOT NULL DEFAULT ''
+    questionnaires TEXT NOT NULL DEFAULT '', operators TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE IF NOT EXISTS episodes (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL,
@@ -81,14 +84,14 @@ CREATE TABLE IF NOT EXISTS episodes (
 CREATE TABLE IF NOT EXISTS steps (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL, step INTEGER NOT NULL,
     t REAL NOT NULL, x REAL, y REAL, heading REAL, action TEXT, actor TEXT, help_requested INTEGER,
-    collided INTEGER, distance_to_goal REAL, response_s REAL, wait_s REAL,
+    collided INTEGER, distance_to_goal REAL, response_s REAL, wait_s REAL, operator TEXT NOT NULL DEFAULT '',
     PRIMARY KEY (session_id, episode_index, attempt, step)
 );
 CREATE TABLE IF NOT EXISTS help_requests (
     session_id TEXT NOT NULL, episode_index INTEGER NOT NULL, attempt INTEGER NOT NULL, request INTEGER NOT NULL,
     step INTEGER NOT NULL, opened_at REAL NOT NULL, wait_s REAL NOT NULL, response_s REAL,
     takeover_steps INTEGER NOT NULL, takeover_s REAL NOT NULL, certainty REAL,
-    stale_inputs INTEGER NOT NULL DEFAULT 0,
+    stale_inputs INTEGER NOT NULL DEFAULT 0, operator TEXT NOT NULL DEFAULT '',
     PRIMARY KEY (session_id, episode_index, attempt, request)
 );
 CREATE TABLE IF NOT EXISTS questionnaire_pages (
@@ -110,6 +113,9 @@ MIGRATIONS = (
     (4, "steps", "wait_s", "REAL"),
     (5, "help_requests", "stale_inputs", "INTEGER NOT NULL DEFAULT 0"),
     (6, "sessions", "questionnaires", "TEXT NOT NULL DEFAULT ''"),
+    (7, "steps", "operator", "TEXT NOT NULL DEFAULT ''"),
+    (7, "help_requests", "operator", "TEXT NOT NULL DEFAULT ''"),
+    (7, "sessions", "operators", "TEXT NOT NULL DEFAULT ''"),
 )
 """(format, table, column, type): the columns each format added; ``help_requests`` is
 made by :data:`SCHEMA` itself (with every column) where it is missing."""
@@ -164,7 +170,8 @@ class SessionStore(RecordingRows):
             if since > version and present and column not in present:  # a missing table: SCHEMA makes it whole
                 self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
         added = ["operator aids per episode"] * (version < 3) + ["robots, fleets and help requests"] * (version < 4) \
-            + ["stale inputs per help request"] * (version < 5) + ["questionnaires"]
+            + ["stale inputs per help request"] * (version < 5) + ["questionnaires"] * (version < 6) \
+            + ["operators of steps and requests"]
         log.info("%s: recording format %d migrated to %d (%s)", self.path, version, SCHEMA_VERSION, "; ".join(added))
 
     @property
@@ -178,6 +185,10 @@ class SessionStore(RecordingRows):
     @property
     def _has_stale_inputs(self) -> bool:
         return self._version >= 5
+
+    @property
+    def _has_operators(self) -> bool:
+        return self._version >= 7
 
     def has_table(self, name: str) -> bool:
         """Whether the file has this table (a read-only recording from an older format may not)."""
@@ -274,14 +285,16 @@ class SessionStore(RecordingRows):
     # -- sessions -------------------------------------------------------------------
     def start_session(self, session_id: str, scenario: str, agent: str, gate: str, participant: str = "",
                       protocol: str = "", plan: list[dict] | None = None, fleet: str = "", robot: int = 1,
-                      questionnaires: str = "") -> None:
+                      questionnaires: str = "", operators: Sequence[str] = ()) -> None:
         """A new session: robot ``robot`` of the fleet ``fleet`` (the sessions that run side
-        by side under one operator share it) plays ``plan``; ``questionnaires``: the
-        participant's questionnaire schedule (JSON, app.studies.questionnaires), if any."""
+        by side share it) plays ``plan``; ``questionnaires``: the participant's
+        questionnaire schedule (JSON, app.studies.questionnaires), if any; ``operators``:
+        the only operators who may drive it (a protocol's), if it names them."""
         self._write("INSERT OR IGNORE INTO sessions (session_id, started_at, scenario, agent, gate, participant, "
-                    "protocol, plan_json, fleet, robot, questionnaires) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    "protocol, plan_json, fleet, robot, questionnaires, operators) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (session_id, time.time(), scenario, agent, gate, participant, protocol, json.dumps(plan or []),
-                     fleet, robot, questionnaires))
+                     fleet, robot, questionnaires, ",".join(operators)))
 
     def fleet_sessions(self, session_id: str) -> list[dict]:
         """The sessions of ``session_id``'s fleet, in robot order (just itself when it has
@@ -344,22 +357,23 @@ class SessionStore(RecordingRows):
         return attempt
 
     def record_step(self, session_id: str, index: int, attempt: int, step: StepRecord, response_s: float | None,
-                    wait_s: float | None = None) -> None:
-        """One step; ``response_s`` and ``wait_s`` on the step that first answered a help request."""
+                    wait_s: float | None = None, operator: str = "") -> None:
+        """One step; ``response_s`` and ``wait_s`` on the step that first answered a help
+        request; ``operator``: who gave a helper's step its action."""
         self._write("INSERT INTO steps (session_id, episode_index, attempt, step, t, x, y, heading, action, actor, "
-                    "help_requested, collided, distance_to_goal, response_s, wait_s) "
-                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    "help_requested, collided, distance_to_goal, response_s, wait_s, operator) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (session_id, index, attempt, step.step, time.time(), step.x, step.y, step.heading, step.action,
                      step.actor, int(step.help_requested), int(step.collided), step.distance_to_goal, response_s,
-                     wait_s))
+                     wait_s, operator))
 
     def record_request(self, session_id: str, index: int, attempt: int, request: int, rec: HelpRecord) -> None:
         """Help request number ``request`` (from 1) of an attempt, once it closed."""
         self._write("INSERT OR REPLACE INTO help_requests (session_id, episode_index, attempt, request, step, "
-                    "opened_at, wait_s, response_s, takeover_steps, takeover_s, certainty, stale_inputs) "
-                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    "opened_at, wait_s, response_s, takeover_steps, takeover_s, certainty, stale_inputs, operator) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (session_id, index, attempt, request, rec.step, rec.opened_at, rec.wait_s, rec.response_s,
-                     rec.helper_steps, rec.takeover_s, rec.certainty, rec.stale_inputs))
+                     rec.helper_steps, rec.takeover_s, rec.certainty, rec.stale_inputs, rec.operator))
 
     def _responses(self, session_id: str, index: int, attempt: int) -> list[float]:
         return [r[0] for r in self._read("SELECT response_s FROM steps WHERE session_id = ? AND episode_index = ? "

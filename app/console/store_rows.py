@@ -79,10 +79,11 @@ class RecordingRows:
     def step_rows(self, session_id: str | None = None, participant: str | None = None,
                   protocol: str | None = None, sessions: Sequence[str] | None = None) -> list[dict]:
         wait = "t.wait_s" if self._has_fleet else "NULL"
+        operator = "t.operator" if self._has_operators else "''"
         q = (f"SELECT t.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
              "t.episode_index, t.attempt, "
              "e.episode_id, t.step, t.t, t.x, t.y, t.heading, t.action, t.actor, t.help_requested, t.collided, "
-             f"t.distance_to_goal, t.response_s, {wait} FROM steps t "
+             f"t.distance_to_goal, t.response_s, {wait}, {operator} FROM steps t "
              "JOIN episodes e ON e.session_id = t.session_id AND e.episode_index = t.episode_index "
              "AND e.attempt = t.attempt JOIN sessions s ON s.session_id = t.session_id WHERE 1 = 1")
         args: list = []
@@ -98,7 +99,8 @@ class RecordingRows:
             return []
         q = (f"SELECT h.session_id, {self._fleet_columns}, s.participant, s.protocol, e.condition, e.block, "
              "h.episode_index, h.attempt, e.episode_id, h.request, h.step, h.opened_at, h.wait_s, h.response_s, "
-             f"h.takeover_steps, h.takeover_s, h.certainty, {'h.stale_inputs' if self._has_stale_inputs else 'NULL'} "
+             f"h.takeover_steps, h.takeover_s, h.certainty, {'h.stale_inputs' if self._has_stale_inputs else 'NULL'}, "
+             f"{'h.operator' if self._has_operators else chr(39) * 2} "
              "FROM help_requests h "
              "JOIN episodes e ON e.session_id = h.session_id AND e.episode_index = h.episode_index "
              "AND e.attempt = h.attempt JOIN sessions s ON s.session_id = h.session_id WHERE 1 = 1")

@@ -1,5 +1,10 @@
 """The viser side of the console: the egocentric frame, the fleet's tiles and the HUD.
 
+Every page (viser client) has its own: an operator's page shows the robot *they* are on
+in its large view and HUD (a control room has several operators on one fleet), and
+every page the fleet's tiles. The operator a page is comes with its connection
+(``?operator=`` on the page, passed on by the console's proxy).
+
 viser shows what the operator needs to see (the frame with its red or blue border,
 the HUD, the key map) as images and text in its side panel, never on its 3D canvas:
 the page's script moves the images where the operator looks (the large view, and in a
@@ -27,6 +32,7 @@ import viser
 from app.console.desk import OperatorDesk
 from app.console.frame import TILE_SIZE
 from app.console.keymap import help_markdown
+from app.operator_names import BadOperatorName, check_operator
 from app.sim.config import SimConfig
 
 
@@ -71,10 +77,74 @@ def _fleet_lines(state: dict) -> list[str]:
 VISER_HOST = "127.0.0.1"
 PROXY_HEADER = "x-askhelp-viser"
 """The header in which the console's proxy shows the viser server its secret."""
+OPERATOR_HEADER = "x-askhelp-operator"
+"""The header in which the proxy names the operator whose page this is."""
+_LARGE, _HUD, _KEYS, _TILES = 1.0, 2.0, 3.0, 10.0
+"""The order of a page's elements: the page's script finds the large view first among
+viser's images, then the tiles."""
+
+
+class _PageView:
+    """One page's elements (on its viser client) and what they show now."""
+
+    def __init__(self, client: viser.ClientHandle, operator: str) -> None:
+        self.client, self.operator = client, operator
+        gui = client.gui
+        blank = np.zeros((SimConfig.display_height, SimConfig.display_width, 3), np.uint8)
+        self.image = gui.add_image(blank, format="jpeg", jpeg_quality=85, label=None, order=_LARGE)
+        self.hud = gui.add_markdown("**Ready.**", order=_HUD)
+        self.keymap = gui.add_markdown(help_markdown(), order=_KEYS)
+        self.shown_frame: tuple[str, int] | None = None
+        self.shown_hud = ""
+        self.hud_key: tuple | None = None
+        self.tiles: list[tuple[str, viser.GuiImageHandle]] = []
+        """The fleet's tile images, one per robot in order (none for a console of one),
+        each with the session it shows."""
+        self.tile_frames: dict[str, int] = {}
+
+    def sync_tiles(self, robots: list) -> None:
+        """One tile image per robot of a fleet; rebuilt when the coordinator starts another."""
+        ids = [r.session_id for r in robots] if len(robots) > 1 else []
+        if ids == [sid for sid, _ in self.tiles]:
+            return
+        for _, handle in self.tiles:
+            handle.remove()
+        self.tile_frames = {}
+        blank = np.zeros((TILE_SIZE[1], TILE_SIZE[0], 3), np.uint8)
+        self.tiles = [(sid, self.client.gui.add_image(blank, format="jpeg", jpeg_quality=80, label=None,
+                                                      order=_TILES + k))
+                      for k, sid in enumerate(ids)]
+        self.keymap.content = help_markdown(fleet=bool(ids))
+
+    def refresh(self, desk: OperatorDesk, robots: list) -> None:
+        self.sync_tiles(robots)
+        for (session_id, handle), r in zip(self.tiles, robots if self.tiles else [], strict=True):
+            seq, tile = r.camera.tile()
+            if tile is not None and self.tile_frames.get(session_id) != seq:
+                handle.image = tile
+                self.tile_frames[session_id] = seq
+        robot = desk.shown(self.operator)
+        seq, frame = robot.frame()
+        # Frames are numbered per robot: another session's frame 1 is a new frame too.
+        if frame is not None and (robot.session_id, seq) != self.shown_frame:
+            self.image.image = frame
+            self.shown_frame = (robot.session_id, seq)
+        # The HUD describes the shown robot and the queue: a robot only a tile shows
+        # moving changes neither, and the desk's state need not be built for it.
+        queue = tuple(r.number for r in desk.waiting())
+        key = (robot.session_id, seq, robot.status, robot.help_requested, queue, desk.operators)
+        if key != self.hud_key:
+            self.hud_key = key
+            hud = _hud(desk.state(self.operator))
+            if hud != self.shown_hud:
+                self.hud.content = hud
+                self.shown_hud = hud
+        # Send now rather than at the end of viser's ~16 ms batching window.
+        self.client.flush()
 
 
 class ConsoleUI:
-    """The viser page's content, on a viser server only the console's proxy can reach.
+    """The pages' content, on a viser server only the console's proxy can reach.
     ``port`` 0: any free port."""
 
     def __init__(self, port: int = 0, secret: str | None = None) -> None:
@@ -83,22 +153,15 @@ class ConsoleUI:
         # to open that address (the console's link is the one to open), so it is not shown.
         with contextlib.redirect_stdout(io.StringIO()):
             self.server = viser.ViserServer(host=VISER_HOST, port=port, label="askhelp console", verbose=False)
+        self._admitted: dict[int, str] = {}
+        """The connections the proxy made, each with the operator it named."""
         self._admit_only_the_proxy()
         self.server.gui.configure_theme(control_width="large", dark_mode=False, show_logo=False)
-        blank = np.zeros((SimConfig.display_height, SimConfig.display_width, 3), np.uint8)
-        self.image = self.server.gui.add_image(blank, format="jpeg", jpeg_quality=85, label=None)
-        self.hud = self.server.gui.add_markdown("**Ready.**")
-        self.keymap = self.server.gui.add_markdown(help_markdown())
         self._desk: OperatorDesk | None = None
         self._lock = threading.Lock()
-        self._shown_frame: tuple[str, int] | None = None
-        self._shown_hud = ""
-        self._hud_key: tuple | None = None
-        self._tiles: list[tuple[str, viser.GuiImageHandle]] = []
-        """A fleet's tile images, one per robot in order (none for a console of one),
-        each with the session it shows. Created after the large view, so the page's
-        script finds them after it among viser's images."""
-        self._tile_frames: dict[str, int] = {}
+        self._views: dict[int, _PageView] = {}
+        self.server.on_client_connect(self._page_opened)
+        self.server.on_client_disconnect(self._page_closed)
 
     @property
     def port(self) -> int:
@@ -106,11 +169,10 @@ class ConsoleUI:
 
     def _admit_only_the_proxy(self) -> None:
         """Close every viser connection that does not show the proxy's secret, before its
-        first message. viser runs its connect callbacks before it starts sending (the
-        backlog of frames and the HUD included), and keeps the connection, with the
-        handshake's headers, where this callback can read them; registered before any
-        content exists, so a connection that slipped in earlier would have been sent
-        nothing anyway."""
+        first message. viser runs its connect callbacks before it starts sending, and
+        keeps the connection, with the handshake's headers, where this callback can read
+        them; a page's own content is made only once viser counts it connected (after its
+        first message), for a connection let in here."""
         infra = self.server._websock_server
         expected = self.secret.encode()
 
@@ -123,9 +185,32 @@ class ConsoleUI:
             given = request.headers.get(PROXY_HEADER, "") if request is not None else ""
             if not secrets.compare_digest(given.encode("utf-8", "replace"), expected):
                 await connection.close(1008, "only the console's own proxy may connect")
+                return
+            try:
+                operator = check_operator(request.headers.get(OPERATOR_HEADER, ""))
+            except BadOperatorName:
+                await connection.close(1008, "not an operator's name")
+                return
+            self._admitted[conn.client_id] = operator
+
+        @infra.on_client_disconnect
+        async def forget(conn: viser.infra.WebsockClientConnection) -> None:
+            self._admitted.pop(conn.client_id, None)
+
+    def _page_opened(self, client: viser.ClientHandle) -> None:
+        operator = self._admitted.get(client.client_id)
+        if operator is None:
+            return  # not a connection of the proxy's (already closed)
+        with self._lock:
+            self._views[client.client_id] = _PageView(client, operator)
+        self.refresh()
+
+    def _page_closed(self, client: viser.ClientHandle) -> None:
+        with self._lock:
+            self._views.pop(client.client_id, None)
 
     def attach(self, desk: OperatorDesk) -> None:
-        """Show the desk's robot from now on, whichever robot that is."""
+        """Show the desk's robots from now on, whichever robots they are."""
         self._desk = desk
         desk.add_listener(self.refresh)
         self.refresh()
@@ -136,43 +221,8 @@ class ConsoleUI:
             return
         with self._lock:
             robots = desk.robots
-            self._sync_tiles(robots)
-            for (session_id, handle), r in zip(self._tiles, robots if self._tiles else [], strict=True):
-                seq, tile = r.camera.tile()
-                if tile is not None and self._tile_frames.get(session_id) != seq:
-                    handle.image = tile
-                    self._tile_frames[session_id] = seq
-            robot = desk.shown()
-            seq, frame = robot.frame()
-            # Frames are numbered per robot: another session's frame 1 is a new frame too.
-            if frame is not None and (robot.session_id, seq) != self._shown_frame:
-                self.image.image = frame
-                self._shown_frame = (robot.session_id, seq)
-            # The HUD describes the shown robot and the queue: a robot only a tile shows
-            # moving changes neither, and the desk's state need not be built for it.
-            queue = tuple(r.number for r in desk.waiting())
-            key = (robot.session_id, seq, robot.status, robot.help_requested, queue, desk.operators)
-            if key != self._hud_key:
-                self._hud_key = key
-                hud = _hud(desk.state())
-                if hud != self._shown_hud:
-                    self.hud.content = hud
-                    self._shown_hud = hud
-            # Send now rather than at the end of viser's ~16 ms batching window.
-            self.server.flush()
-
-    def _sync_tiles(self, robots: list) -> None:
-        """One tile image per robot of a fleet; rebuilt when the coordinator starts another."""
-        ids = [r.session_id for r in robots] if len(robots) > 1 else []
-        if ids == [sid for sid, _ in self._tiles]:
-            return
-        for _, handle in self._tiles:
-            handle.remove()
-        self._tile_frames = {}
-        blank = np.zeros((TILE_SIZE[1], TILE_SIZE[0], 3), np.uint8)
-        self._tiles = [(sid, self.server.gui.add_image(blank, format="jpeg", jpeg_quality=80, label=None))
-                       for sid in ids]
-        self.keymap.content = help_markdown(fleet=bool(ids))
+            for view in list(self._views.values()):
+                view.refresh(desk, robots)
 
     def stop(self) -> None:
         self.server.stop()

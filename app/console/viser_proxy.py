@@ -5,7 +5,8 @@ loaded, so the page works behind an HTTPS reverse proxy), and this route applies
 console's rules before anything is forwarded: the ``Host`` middleware, the page's
 ``Origin``, and the viewer's right (a token or the session cookie where one is
 needed). Only then does it open its own connection to the viser server on
-127.0.0.1, showing the secret that server lets in (:mod:`app.console.ui`), and copy
+127.0.0.1, showing the secret that server lets in (:mod:`app.console.ui`) and the
+operator the page is (its ``?operator=``, so viser shows that operator's robot), and copy
 messages both ways, unchanged, until either side closes.
 """
 
@@ -24,7 +25,8 @@ from websockets.typing import Subprotocol
 from app.console.access import Access
 from app.console.auth import Right
 from app.console.context import ConsoleContext
-from app.console.ui import PROXY_HEADER, VISER_HOST
+from app.console.ui import OPERATOR_HEADER, PROXY_HEADER, VISER_HOST
+from app.operator_names import BadOperatorName, check_operator
 
 log = logging.getLogger(__name__)
 UPSTREAM_OPEN_S = 10.0
@@ -41,10 +43,15 @@ def viser_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         if right is None or right < Right.VIEW:
             await socket.close(code=1008)
             return
+        try:
+            operator = check_operator(socket.query_params.get("operator"))
+        except BadOperatorName:
+            await socket.close(code=1008)
+            return
         offered = [p.strip() for p in socket.headers.get("sec-websocket-protocol", "").split(",") if p.strip()]
         try:
             upstream = await connect(f"ws://{VISER_HOST}:{ctx.viser_port}", subprotocols=[Subprotocol(p) for p in offered],
-                                     additional_headers={PROXY_HEADER: ctx.viser_secret}, compression=None,
+                                     additional_headers={PROXY_HEADER: ctx.viser_secret, OPERATOR_HEADER: operator}, compression=None,
                                      max_size=None, open_timeout=UPSTREAM_OPEN_S, ping_interval=None,
                                      proxy=None)
         except (OSError, InvalidHandshake, TimeoutError) as exc:

@@ -22,6 +22,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from app.fleet import MAX_ROBOTS
+from app.operator_names import BadOperatorName, check_operators
 from app.scenarios.loader import Episode, ScenarioError, _format_location
 from app.studies.aids import OperatorAids
 from app.studies.questionnaires import Questionnaire, QuestionnaireSpec, Schedule
@@ -67,9 +68,20 @@ class ProtocolFile(_Strict):
         "oldest", description="with several robots, which asking robot the operator's Tab takes first: the one "
                               "waiting longest, the one whose gate was least certain (c_t), or Fleet-DAgger's "
                               "C.U.R. (collided or stuck first, then the most uncertain, then the riskiest)")
+    operators: list[str] = Field(
+        default_factory=list, description="the only operators who may drive a session (each joins with "
+                                          "?operator=NAME); empty: anyone with the driving link")
     questionnaires: list[QuestionnaireSpec] = Field(
         default_factory=list, description="what participants are asked, after each condition, block or the "
                                           "session (app.studies.questionnaires)")
+
+    @field_validator("operators")
+    @classmethod
+    def _named(cls, v: list[str]) -> list[str]:
+        try:
+            return list(check_operators(v))
+        except BadOperatorName as exc:
+            raise ValueError(str(exc)) from None
 
     @field_validator("episodes")
     @classmethod
