@@ -290,6 +290,10 @@ def console(given: Given[ConsoleOptions]) -> None:
 
     if opts.queue not in (None, *ALLOCATIONS):
         _fail(f"--queue must be one of {', '.join(ALLOCATIONS)}, got {opts.queue!r}")
+    from app.console.settings import ROBOT_PROCESSES
+
+    if opts.robot_processes not in ROBOT_PROCESSES:
+        _fail(f"--robot-processes must be one of {', '.join(ROBOT_PROCESSES)}, got {opts.robot_processes!r}")
     try:
         setup_logging(stream=sys.stdout, log_file=log_file_beside(opts.db))
         serve(opts)

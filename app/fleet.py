@@ -1,4 +1,4 @@
-"""A fleet: several robots under one operator, and how a session's episodes are dealt among them.
+"""A fleet: several robots under their operators, and how a session's episodes are dealt among them.
 
 The console serves up to :data:`MAX_ROBOTS` robots; each plays its own share of the
 plan, in its own simulator, and is recorded as its own session. The share is dealt out
@@ -14,8 +14,12 @@ from typing import TypeVar
 
 T = TypeVar("T")
 
-MAX_ROBOTS = 16
-"""Robots one console serves at most: each has its own simulator and loop thread."""
+MAX_ROBOTS = 64
+"""Robots one console serves at most. A fleet's robots each run in a process of their own
+(app.console.robot_process), about 100 MB of memory apiece (PSS, measured with four
+robots): 64 fit a 24 GiB machine many times over; what limits a fleet is the CPU its
+robots' renders and policies take, which the control-room benchmark measures
+(``benchmarks/console_latency.py --robots N``)."""
 
 
 def deal(plan: Sequence[T], robots: int) -> list[list[T]]:

@@ -182,7 +182,8 @@
       : waited !== null ? `asks · waiting ${waited.toFixed(0)} s` : r.help_requested ? "asks" : "driving";
     const distance = typeof r.distance_to_goal === "number" ? ` · ${r.distance_to_goal.toFixed(1)} m to goal` : "";
     const title = `robot ${+r.robot} · ${status}`;
-    const detail = `episode ${Math.max(1, +r.episode_number || 0)}/${+r.episodes_total || 0}${distance}`;
+    // A robot whose session broke (its process killed, say) says why on its tile: the others go on.
+    const detail = r.error ? `stopped: ${r.error}` : `episode ${Math.max(1, +r.episode_number || 0)}/${+r.episodes_total || 0}${distance}`;
     const title_el = tile.querySelector(".askhelp-tile-title"), detail_el = tile.querySelector(".askhelp-tile-detail");
     if (title_el.textContent !== title) title_el.textContent = title;
     if (detail_el.textContent !== detail) detail_el.textContent = detail;

@@ -46,6 +46,13 @@ class EpisodeRecorder:
         self.store.reopen_session(self.session_id)
         return interrupted, self.store.completed_indices(self.session_id)
 
+    def interrupt_session(self) -> None:
+        """The robot's process died mid-session: its open attempt is marked interrupted now
+        (with what its recorded steps say) and the session ``interrupted``; ``--resume``
+        continues it like a crashed one, playing that attempt's episode again."""
+        self.store.mark_interrupted(self.session_id)
+        self.store.end_session(self.session_id, "interrupted")
+
     # -- an episode ------------------------------------------------------------------------
     def begin_episode(self, index: int, item: PlanItem) -> int:
         """A new attempt at plan position ``index``; returns its attempt number."""

@@ -22,7 +22,6 @@ without it, so a caller does not wait for them.
 from __future__ import annotations
 
 import logging
-import math
 import threading
 import uuid
 from collections.abc import Sequence
@@ -31,9 +30,7 @@ from typing import Protocol
 
 import numpy as np
 
-from app import metrics
 from app.allocation import Asking
-from app.console.camera import DisplayCamera
 from app.console.episode_recorder import EpisodeRecorder
 from app.console.episode_stream import EpisodeStream
 from app.console.frame import FrameSettings
@@ -41,14 +38,14 @@ from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpR
 from app.console.listeners import Listener, Listeners
 from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.robot_loop import RobotLoop
-from app.console.robot_state import TILE_FIELDS
+from app.console.robot_process import ProcessSim, RobotProcessDied
+from app.console.robot_sim import LocalSim
+from app.console.robot_view import RobotView
 from app.console.session_state import SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
 from app.episode import EpisodeRun
-from app.policy_api import Agent, HelpGate
 from app.sim.config import Action, SimConfig
-from app.sim.env import PointNavEnv
 from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem
 
@@ -83,7 +80,7 @@ class _AnyoneMayAnswer:
         return None
 
 
-class Robot(RobotLoop):
+class Robot(RobotView, RobotLoop):
     """One robot's session: a plan of episodes (each with its agent and gate), played in
     order and recorded as it goes. With ``resume`` it continues the recorded session
     ``session_id``: the attempts a crash cut short are marked interrupted and their
@@ -93,7 +90,8 @@ class Robot(RobotLoop):
                  config: SimConfig | None = None, settings: RobotSettings | None = None,
                  session_id: str | None = None, participant: str = "", protocol: str = "",
                  resume: bool = False, number: int = 1, fleet: str = "",
-                 questions: QuestionnaireDesk | None = None, operators: Sequence[str] = ()) -> None:
+                 questions: QuestionnaireDesk | None = None, operators: Sequence[str] = (),
+                 process: bool = False) -> None:
         self._stream = EpisodeStream(plan)
         self.operators = tuple(operators)
         """The only operators who may drive it (its protocol's), or empty for anyone."""
@@ -106,9 +104,15 @@ class Robot(RobotLoop):
         self.participant, self.protocol, self.scenario = participant, protocol, scenario
         self.store = store
         self.session_id = session_id or uuid.uuid4().hex[:12]
-        self.env = PointNavEnv([self._stream.first.episode], self.config)
-        self.camera = DisplayCamera(self.env, self.settings.frame)
-        self._policies: dict[tuple[str, str], tuple[Agent, HelpGate]] = {}
+        first = self._stream.first.episode
+        self.sim: LocalSim | ProcessSim = (
+            ProcessSim(first, self.config, self.settings.frame, f"robot-{number}-{self.session_id}",
+                       on_death=self._world_died) if process else LocalSim(first, self.config, self.settings.frame))
+        """The robot's world: its simulator, policies and camera (app.console.robot_sim),
+        here or (``process``) in a worker process of its own (app.console.robot_process)."""
+        self.camera = self.sim.camera
+        if process:
+            log.info("session %s: robot %d plays in process %d", self.session_id, number, self.sim.pid)
         self._cv = threading.Condition()
         self._life = SessionLifecycle(self.session_id, store)
         self._help = HelpRequest()
@@ -138,7 +142,11 @@ class Robot(RobotLoop):
                                         questions.schedule.to_json() if questions else "", self.operators)
         if questions is not None:
             questions.join(number, self.session_id, self._next_segment(), self.help_line_changed)
-        self._show_ready()
+        try:
+            self._show_ready()
+        except Exception:
+            self.sim.close()
+            raise
 
     # -- who listens, who answers --------------------------------------------------------
     def add_listener(self, fn: Listener) -> None:
@@ -219,7 +227,23 @@ class Robot(RobotLoop):
 
     def close(self) -> None:
         self.stop()
-        self.env.close()
+        self.sim.close()
+
+    def _world_died(self, why: str) -> None:
+        """The robot's worker process ended under it (killed, out of memory): the session
+        stops with the reason on the page, its open attempt is marked interrupted (resume
+        plays it again), and every other robot goes on."""
+        with self._cv:
+            self._life.end(SessionState.STOPPED, failure=RobotProcessDied(why),
+                           where=f"episode {self._stream.index + 1} (attempt {self._stream.attempt})")
+            # The loop may have met the dead process first (its call failed): either way
+            # the session ended on the process's death, not finished or stopped by anyone.
+            died = (self._life.error or "").startswith(RobotProcessDied.__name__)
+            self._help.drop()
+            self._cv.notify_all()
+        if died:
+            self.recorder.interrupt_session()
+        self._listeners.notify()
 
     def set_step_rate(self, hz: float) -> None:
         hz = STEP_RATE.check(hz)
@@ -325,59 +349,3 @@ class Robot(RobotLoop):
     def current_item(self) -> PlanItem | None:
         """The item being played; before the start, the one that will be played first."""
         return self._stream.current()
-
-    def trajectory(self) -> list[tuple[float, float]]:
-        """The current episode's positions so far (the coordinator's map; never the operator's)."""
-        run = self._run
-        if run is None:
-            return []
-        return [tuple(run.episode.start)] + [(s.x, s.y) for s in list(run.record.trajectory)]
-
-    def state(self) -> dict:
-        """The session as the page and the API report it (without the desk's fields): the
-        fields of :class:`~app.console.robot_state.RobotState`, as JSON-ready data. Built as
-        a plain dict: it is rebuilt for every pushed frame, and validating it there would
-        cost the operator's frame path for nothing a test cannot check once."""
-        with self._cv:
-            run = self._run
-            item = self._stream.current()
-            shown = item or self._stream.first
-            st = {"session_id": self.session_id, "robot": self.number, "status": self._life.state.value,
-                  "pause_reason": self._life.pause_reason,
-                  "mode": "help" if self._help.open else "autonomous", "help_requested": self._help.open,
-                  "episode_number": self._stream.index + 1, "episodes_total": len(self._stream),
-                  "participant": self.participant, "protocol": self.protocol,
-                  "condition": item.condition if item else "", "block": item.block if item else 0,
-                  "attempt": self._stream.attempt, "agent": shown.agent, "gate": shown.gate,
-                  "step_rate_hz": self.settings.step_rate_hz, "frame_seq": self.camera.seq,
-                  "last_episode": self._last_summary, "error": self._life.error,
-                  "takeover": self._takeover_state(run, shown), "operator_aids": self._aids.model_dump(),
-                  "waiting": self._help.waiting, "waiting_since": self._help.queued_at_unix,
-                  "certainty": None if self._help.certainty is None else round(self._help.certainty, 3)}
-            if run is not None:
-                rec = run.record
-                x, y = self.env.sim.position
-                distance, angle = (float(v) for v in run.observation["pointgoal_with_gps_compass"])
-                st.update({"episode_id": run.episode.episode_id, "position": [round(x, 3), round(y, 3)],
-                           "heading_deg": round(math.degrees(self.env.sim.heading), 1),
-                           "goal": list(run.episode.goal),
-                           "distance_to_goal": round(distance, 3),
-                           "goal_angle_deg": round(math.degrees(angle), 1),
-                           "steps": rec.steps, "human_steps": rec.human_steps,
-                           "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
-        return st  # RobotState's fields (tests/test_console_desk.py validates it against the declaration)
-
-    def tile_state(self) -> dict:
-        """The robot's line in the fleet: what its tile on the page shows."""
-        st = self.state()
-        return {k: st[k] for k in TILE_FIELDS if k in st}
-
-    @staticmethod
-    def _takeover_state(run: EpisodeRun | None, item: PlanItem) -> dict:
-        """How help is given in this episode, and the takeover the helper is in."""
-        take = run.open_takeover if run is not None else None
-        last = run.last_released_by if run is not None else None
-        return {"mode": item.takeover, "open": take is not None, "steps": take.steps if take else 0,
-                "last_released_by": {"helper": "operator"}.get(last, last)}
-        # No running time here: the state is pushed whenever it changes, and a clock would
-        # change it every tenth of a second; the page keeps the takeover's time itself.

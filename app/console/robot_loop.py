@@ -14,18 +14,12 @@ import time
 
 import numpy as np
 
-from app.agents import build_agent
 from app.allocation import STUCK_WINDOW, stuck
 from app.console.help_request import ActionTicket
 from app.console.session_state import QUESTIONNAIRE, SessionState
 from app.episode import EpisodeRun, gate_reading
-from app.gates import build_gate
-from app.policy_api import Agent, HelpGate
 from app.records import StepRecord
-from app.scenarios.loader import ScenarioError
 from app.sim.config import Action
-from app.studies.protocol import PlanItem
-from app.takeover import TakeoverConfig
 
 log = logging.getLogger("app.console.robot")
 
@@ -46,13 +40,8 @@ class RobotLoop:
         item = self._stream.current()
         if item is None:
             return
-        try:
-            self.env.reset(seed=item.seed, options={"episode": item.episode})
-        except ScenarioError as exc:  # the loop reports it when it reaches the episode
-            log.warning("session %s: no start view for %s: %s", self.session_id, item.episode.episode_id, exc)
-            return
-        self._aids = item.aids
-        self.camera.show("ready", self._bearing(self.env.pointgoal()))
+        if self.sim.ready(item):  # else the loop reports the scene's error when it reaches the episode
+            self._aids = item.aids
 
     @staticmethod
     def _reading(run: EpisodeRun) -> dict:
@@ -99,12 +88,6 @@ class RobotLoop:
         return self.camera.render_ahead(order + [a for a in _MOVES if a not in order])
 
     # -- episodes ----------------------------------------------------------------------
-    def _policies_for(self, item: PlanItem) -> tuple[Agent, HelpGate]:
-        key = (item.agent, item.gate)
-        if key not in self._policies:
-            self._policies[key] = (build_agent(item.agent, self.config), build_gate(item.gate, self.config))
-        return self._policies[key]
-
     def _next_segment(self) -> int:
         """Where the questionnaire desk places this robot: the segment of its next episode."""
         assert self.questions is not None
@@ -149,7 +132,7 @@ class RobotLoop:
             return False
         upcoming = self._stream.upcoming()
         if upcoming is not None:
-            self._policies_for(upcoming)
+            self.sim.prepare(upcoming)
         with self._cv:
             if self._life.state.ended:
                 return False
@@ -158,11 +141,8 @@ class RobotLoop:
             if item is None:
                 self._life.end(SessionState.FINISHED)
                 return False
-            agent, gate = self._policies_for(item)
-            self._run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
-                                   takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
+            self._run = self.sim.begin(item)
             self._help.hand_back_asked = False
-            self.camera.forget()
             self._aids = item.aids
             self._stream.attempt = self.recorder.begin_episode(self._stream.index, item)
             log.debug("session %s: episode %d/%d (%s, attempt %d), agent %s, gate %s", self.session_id,
@@ -174,13 +154,14 @@ class RobotLoop:
         """Record the episode's end (under the lock: the state shows its summary at once)."""
         run = self._run
         assert run is not None
-        self.recorder.finish_episode(run.record, status)
-        self._last_summary = {**{k: v for k, v in run.record.row().items()
+        record = self.sim.record_of(run)
+        self.recorder.finish_episode(record, status)
+        self._last_summary = {**{k: v for k, v in record.row().items()
                                  if k in ("episode_id", "success", "spl", "steps", "human_steps",
                                           "interaction_rate", "help_requests")}, "status": status}
         log.info("session %s: episode %d/%d %s %s: success %s, %d steps (%d by the operator)", self.session_id,
-                 self._stream.index + 1, len(self._stream), run.episode.episode_id, status, run.record.success,
-                 run.record.steps, run.record.human_steps)
+                 self._stream.index + 1, len(self._stream), run.episode.episode_id, status, record.success,
+                 record.steps, record.human_steps)
 
     # -- the loop ----------------------------------------------------------------------
     def _loop(self) -> None:

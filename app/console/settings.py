@@ -41,6 +41,16 @@ STEP_RATE = StepRateRange()
 
 
 
+ROBOT_PROCESSES = ("auto", "on", "off")
+
+
+def robots_in_processes(mode: str, robots: int) -> bool:
+    """Whether a fleet of ``robots`` runs each robot in its own process under ``mode``."""
+    if mode not in ROBOT_PROCESSES:
+        raise ValueError(f"--robot-processes must be one of {', '.join(ROBOT_PROCESSES)}, got {mode!r}")
+    return mode == "on" or (mode == "auto" and robots > 1)
+
+
 @dataclass
 class ConsoleOptions:
     """Every option of ``askhelp console``."""
@@ -68,6 +78,9 @@ class ConsoleOptions:
                                       "first), uncertain (the lowest gate certainty c_t first) or cur "
                                       "(Fleet-DAgger's C.U.R.: collided or stuck first, then the most uncertain, "
                                       "then the riskiest); default oldest, or the protocol's queue:")
+    robot_processes: str = setting("auto", "where the robots' simulators and policies run: on (a process per "
+                                           "robot), off (in the console's process) or auto (a process per robot "
+                                           "once there are several)")
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
     viewer_token: str | None = setting(None, "viewer token: watch and read, never drive (generated beside the "
                                              "driving token)")

@@ -329,9 +329,10 @@ class SessionStore(RecordingRows):
             return [dict(zip(cols, r)) for r in cur.fetchall()]
 
     def latest_unfinished(self) -> str | None:
-        # A crashed session still says 'running'; prefer it to one that was stopped.
+        # A crashed session still says 'running' (one whose robot process died: 'interrupted');
+        # prefer it to one that was stopped.
         rows = self._read("SELECT session_id FROM sessions WHERE status != 'finished' "
-                          "ORDER BY status = 'running' DESC, started_at DESC LIMIT 1")
+                          "ORDER BY status IN ('running', 'interrupted') DESC, started_at DESC LIMIT 1")
         return rows[0][0] if rows else None
 
     # -- episodes and steps -----------------------------------------------------------

@@ -1,0 +1,126 @@
+"""A fleet's robots in processes of their own (app.console.robot_process).
+
+The same robot plays the same episodes to the same recording whether its world runs in
+the console's process or in a worker; a worker killed with SIGKILL stops only its own
+robot's session, marked interrupted with every step it had recorded, while the other
+robots go on; ``--resume`` plays the cut-short episode again. The live version, with the
+page showing it, is the Chromium test at the end."""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+
+import pytest
+
+from app.console.robot import Robot
+from app.console.session import plain_plan
+from app.console.session_state import SessionState
+from app.console.store import SessionStore
+from app.scenarios.bundled import pooled_episodes
+from tests.console_harness import EXAMPLE
+from tests.waiting import until
+
+
+def _play(store: SessionStore, process: bool) -> list[tuple]:
+    plan = plain_plan(pooled_episodes(EXAMPLE), 2, 0, "expert", "never")
+    robot = Robot(plan, store, scenario=str(EXAMPLE), process=process)
+    robot.set_step_rate(30)
+    try:
+        robot.start()
+        until(lambda: robot.status is SessionState.FINISHED, timeout=120, what="the session to finish")
+        return [(s["episode_index"], s["step"], s["x"], s["y"], s["heading"], s["action"])
+                for s in store.step_rows(robot.session_id)]
+    finally:
+        robot.close()
+
+
+def test_a_robot_in_a_process_records_what_it_records_in_the_console(store):
+    here, there = _play(store, False), _play(store, True)
+    assert len(here) > 20 and here == there
+
+
+def test_sigkill_of_one_robot_process_stops_only_its_session_and_loses_nothing(store):
+    plan = plain_plan(pooled_episodes(EXAMPLE), 4, 0, "expert", "always")
+    robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", process=True)
+              for k in range(2)]
+    victim, other = robots
+    try:
+        for r in robots:
+            r.set_step_rate(30)
+            r.start()
+        for _ in range(3):
+            until(lambda: victim.help_requested, what="the robot to ask")
+            assert victim.submit_action("move_forward").done.wait(10)
+        os.kill(victim.sim.pid, signal.SIGKILL)
+        until(lambda: victim.status.ended, what="the killed robot's session to stop")
+        st = victim.state()
+        assert st["status"] == "stopped" and "killed (SIGKILL)" in st["error"]
+        assert store.session(victim.session_id)["status"] == "interrupted"
+        (attempt,) = store.episodes(victim.session_id)
+        assert attempt["status"] == "interrupted" and attempt["steps"] == 3  # every acknowledged step is there
+        for _ in range(3):  # the other robot goes on
+            until(lambda: other.help_requested, what="the other robot to ask")
+            ticket = other.submit_action("turn_left")
+            assert ticket.done.wait(10) and ticket.status == "recorded"
+        assert other.status is SessionState.RUNNING
+    finally:
+        for r in robots:
+            r.close()
+    from app.console.session import resume_robot
+
+    again = resume_robot(store, victim.session_id, process=True)
+    try:
+        assert again.interrupted == [] and again.current_item().episode.episode_id == plan[0].episode.episode_id
+        again.start()
+        until(lambda: again.help_requested, what="the resumed robot to ask")
+        assert store.episodes(victim.session_id, statuses=("running",))[0]["attempt"] == 2
+    finally:
+        again.close()
+
+
+@pytest.mark.browser
+@pytest.mark.slow
+@pytest.mark.timeout(300)
+def test_the_page_shows_a_killed_robot_and_the_others_play_on(tmp_path):
+    from tests.console_harness import browser, console
+
+    with console(tmp_path, gate="always", episodes=6, step_rate=4, extra=["--robots", "3"]) as c, browser() as b:
+        page = b.new_page(viewport={"width": 1280, "height": 800})
+        page.goto(c.url + "/")
+        page.wait_for_function("document.querySelectorAll('img[data-askhelp-tile]').length === 3", timeout=30000)
+        from app.logs import log_file_beside
+
+        log = log_file_beside(c.db).read_text()
+        pids = {int(k): int(p) for k, p in re.findall(r"robot (\d) plays in process (\d+)", log)}
+        assert sorted(pids) == [1, 2, 3] and len(set(pids.values())) == 3 and os.getpid() not in pids.values()
+        c.post("/api/session/start")
+        st = c.wait_for(lambda s: s["driven"] is not None and len(s["queue"]) == 2, what="every robot asking")
+        driven = st["driven"]
+        victim = next(k for k in (1, 2, 3) if k != driven)
+        # As an operator would: press once the page shows the robot they are on asking.
+        page.wait_for_function(f"window.askhelpState.driven === {driven} && window.askhelpState.help_requested")
+        page.keyboard.press("ArrowUp")
+        c.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == driven)["steps"] == 1, what="a step")
+        os.kill(pids[victim], signal.SIGKILL)
+        c.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == victim)["status"] == "stopped",
+                   what="the killed robot to stop")
+        tile = f'.askhelp-tile[data-robot="{victim}"]'
+        page.wait_for_function(f"document.querySelector('{tile} .askhelp-tile-detail').textContent"
+                               ".includes('killed (SIGKILL)')", timeout=10000)
+        assert page.inner_text(f"{tile} .askhelp-tile-title") == f"robot {victim} · stopped"
+        st = c.state()
+        assert victim not in st["queue"]  # a stopped robot takes no help
+        # the others play on: the operator drives on, and Tab takes the last robot
+        page.wait_for_function(f"window.askhelpState.robots.find((r) => r.robot === {driven}).steps === 1 "
+                               "&& window.askhelpState.help_requested")
+        page.keyboard.press("ArrowUp")
+        c.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == driven)["steps"] == 2, what="a step")
+        page.keyboard.press("Tab")
+        last = next(k for k in (1, 2, 3) if k not in (driven, victim))
+        c.wait_for(lambda s: s["driven"] == last, what="Tab to the robot still playing")
+        page.wait_for_function(f"window.askhelpState.driven === {last} && window.askhelpState.help_requested")
+        page.keyboard.press("ArrowUp")
+        c.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == last)["steps"] == 1, what="its step")
+        assert c.get("/api/health").status_code == 200
