@@ -26,8 +26,12 @@ above; the frames per second each driving robot's tile shows meanwhile; and, in 
 same run, the single-robot paced measurement beside it; with ``--baseline REV`` the
 fleet and the single-robot console of that git revision too (a worktree of it, removed
 afterwards), each interleaved with this version's, so "not worse than before" is
-measured, not remembered. Writes ``benchmarks/results/console_latency_fleet.json``
-(``--out`` another file).
+measured, not remembered. With ``--operators M`` that many named operators' pages
+(``?operator=op1`` ...), each on one of robots 1 to M (which ask at every step), press in
+turn, and each one's latency is reported beside the pooled one. ``--beside CMD`` runs a
+shell command (``training``: the gate's PPO) during the fleet measurement. The fleet's
+p50 and p95 over the single robot's, with bootstrap intervals, close the results.
+Writes ``benchmarks/results/console_latency_fleet.json`` (``--out`` another file).
 """
 
 from __future__ import annotations
@@ -239,12 +243,13 @@ for (const img of document.querySelectorAll('img[data-askhelp-tile]')) {
 """
 
 
-def _fleet_protocol(tmp: Path, robots: int) -> Path:
-    """Robot 1 asks at every step; the others drive themselves: one condition per robot and
-    as many blocks as fit, so that round-robin dealing gives robot k the k-th condition of
-    every block, and the drivers have episodes for minutes."""
+def _fleet_protocol(tmp: Path, robots: int, asking: int = 1) -> Path:
+    """Robots 1 to ``asking`` ask at every step; the others drive themselves: one condition
+    per robot and as many blocks as fit, so that round-robin dealing gives robot k the k-th
+    condition of every block, and the drivers have episodes for minutes."""
     conditions = "".join(f"  - {{name: {name}, gate: {gate}, agent: expert}}\n"
-                         for name, gate in [("asks", "always")] + [(f"drives{k}", "never") for k in range(2, robots + 1)])
+                         for name, gate in [(f"asks{k}", "always") for k in range(1, asking + 1)]
+                         + [(f"drives{k}", "never") for k in range(asking + 1, robots + 1)])
     path = tmp / "fleet.yaml"
     path.write_text(f"format: askhelp-study/1\nname: fleet-latency\nscenario: {EXAMPLE}\n"
                     f"episodes: [small-flat/002]\nconditions:\n{conditions}blocks: 20\norder: fixed\n"
@@ -252,44 +257,102 @@ def _fleet_protocol(tmp: Path, robots: int) -> Path:
     return path
 
 
-def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: int = 0, repo: Path = REPO) -> dict:
-    """Paced key-to-frame latency of the driven robot while the others drive, and each
-    driving robot's tile frames per second over the same time (``repo``: the checkout
-    whose console runs)."""
+@contextlib.contextmanager
+def beside(command: str | None, tmp: Path):
+    """``command`` (a shell command line, such as a training run) running meanwhile, in its
+    own process group, stopped afterwards; its output goes to a file in ``tmp``."""
+    if not command:
+        yield None
+        return
+    import os
+    import signal
+
+    out = open(tmp / "beside.out", "w")
+    proc = subprocess.Popen(command, shell=True, cwd=tmp, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        time.sleep(BESIDE_WARM_S)  # past its start-up, into its steady work
+        if proc.poll() is not None:
+            raise RuntimeError(f"the job beside ended early ({proc.returncode}):\n" + (tmp / "beside.out").read_text())
+        yield proc
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait(30)
+        out.close()
+
+
+BESIDE_WARM_S = 20.0
+TRAINING_BESIDE = "askhelp train gate --total-steps 10000000 --workers 1 --out gate.pt --work-dir gate-run"
+"""The training job ``--beside training`` runs: the gate's PPO (one rollout worker, the learner
+beside it), as a researcher would train while a room of operators works."""
+
+
+def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: int = 0, repo: Path = REPO,
+                       operators: int = 1, beside_command: str | None = None) -> dict:
+    """Paced key-to-frame latency of each operator's driven robot while the other robots
+    drive, and each driving robot's tile frames per second over the same time (``repo``:
+    the checkout whose console runs). With ``operators`` > 1 that many pages, each a named
+    operator on an asking robot of its own, press in turn."""
     import random
 
     rng = random.Random(seed)
-    with console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots)), "--participant", "p1"],
-                 repo=repo) as c, browser() as b:
-        page = b.new_page(viewport={"width": 1280, "height": 800})
-        page.goto(c.url + "/")
-        page.wait_for_function(f"document.querySelectorAll('img[data-askhelp-tile]').length === {robots}",
-                               timeout=30000)
+    names = ["operator"] if operators == 1 else [f"op{k}" for k in range(1, operators + 1)]
+    with beside(beside_command, tmp), \
+            console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots, operators)),
+                                               "--participant", "p1"], repo=repo) as c, browser() as b:
+        pages = {}
+        for name in names:
+            page = b.new_page(viewport={"width": 1280, "height": 800})
+            page.goto(c.url + ("/" if operators == 1 else f"/?operator={name}"))
+            page.wait_for_function(f"document.querySelectorAll('img[data-askhelp-tile]').length === {robots}",
+                                   timeout=30000)
+            pages[name] = page
         c.post("/api/session/start")
-        c.wait_for(lambda s: s.get("driven") == 1 and s.get("help_requested"), what="robot 1 asking")
-        page.wait_for_function("window.askhelpState.driven === 1 && window.askhelpState.help_requested === true")
-        page.evaluate(FLEET_OBSERVER)
-        t0 = page.evaluate("performance.now()")
-        out = _paced_presses(page, rng, trials, gap_ms)
-        t1 = page.evaluate("performance.now()")
-        tiles = page.evaluate("window.__tiles")
+        c.wait_for(lambda s: sum(1 for t in s["robots"] if t.get("driven_by") or t.get("driven")) >= operators
+                   and all(t["help_requested"] for t in s["robots"][:operators]), what="every operator on a robot")
+        for page in pages.values():
+            page.wait_for_function("window.askhelpState.driven !== null && window.askhelpState.help_requested")
+            page.evaluate(FLEET_OBSERVER)
+        first = next(iter(pages.values()))
+        t0 = first.evaluate("performance.now()")
+        out: dict[str, list[float]] = {name: [] for name in names}
+        for k in range(trials + WARM_UP):
+            for name, page in pages.items():
+                if operators > 1:
+                    page.bring_to_front()
+                lat = _press(page, rng.choice(KEYS))
+                if k >= WARM_UP and lat is not None:
+                    out[name].append(lat)
+                if gap_ms:
+                    page.wait_for_timeout(gap_ms)
+        t1 = first.evaluate("performance.now()")
+        tiles = first.evaluate("window.__tiles")
+        driven = {first.evaluate("window.askhelpState.driven")}
         st = c.state()
         assert all(r["status"] == "running" for r in st["robots"]), st["robots"]
+    asking = {str(k) for k in range(1, operators + 1)} | {str(d) for d in driven}
     fps = {k: round(len([t for t in v if t0 <= t <= t1]) / ((t1 - t0) / 1000), 2) for k, v in tiles.items()
-           if k != "1"}
-    return {"latencies": out, "tile_frames_per_s_while_driving": fps, "seconds": round((t1 - t0) / 1000, 1)}
+           if k not in asking}
+    res = {"latencies": [x for v in out.values() for x in v], "tile_frames_per_s_while_driving": fps,
+           "seconds": round((t1 - t0) / 1000, 1)}
+    if operators > 1:
+        res["per_operator_key_to_frame_ms"] = {name: _stats(v) for name, v in out.items()}
+    return res
 
 
-def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baseline: Path | None) -> dict:
+def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baseline: Path | None,
+                       operators: int = 1, beside_command: str | None = None) -> dict:
     """The fleet's paced latency of this version and, with ``baseline``, of an older
     checkout, in interleaved halves (this, older, older, this)."""
     if baseline is None:
-        run = fleet_key_to_frame(robots, trials, tmp, gap_ms)
-        return {"fleet": {"key_to_frame_ms": {**_stats(run.pop("latencies")), "gap_ms": gap_ms}, **run}}
+        run = fleet_key_to_frame(robots, trials, tmp, gap_ms, operators=operators, beside_command=beside_command)
+        lat = run.pop("latencies")
+        return {"fleet": {"key_to_frame_ms": {**_stats(lat), "gap_ms": gap_ms}, **run}, "_fleet_latencies": lat}
     half = max(1, trials // 2)
     runs: dict[str, list[dict]] = {"now": [], "old": []}
     for k, (repo, into) in enumerate([(REPO, "now"), (baseline, "old"), (baseline, "old"), (REPO, "now")]):
-        runs[into].append(fleet_key_to_frame(robots, half, tmp, gap_ms, seed=k // 2, repo=repo))
+        runs[into].append(fleet_key_to_frame(robots, half, tmp, gap_ms, seed=k // 2, repo=repo, operators=operators,
+                                             beside_command=beside_command))
 
     def merged(parts: list[dict]) -> dict:
         lat = [x for p in parts for x in p["latencies"]]
@@ -301,7 +364,8 @@ def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baselin
     now, old = merged(runs["now"]), merged(runs["old"])
     return {"fleet": now, "fleet_baseline": old,
             "fleet_ratio_now_over_baseline": _ratio([x for p in runs["now"] for x in p["latencies"]],
-                                                    [x for p in runs["old"] for x in p["latencies"]])}
+                                                    [x for p in runs["old"] for x in p["latencies"]]),
+            "_fleet_latencies": [x for p in runs["now"] for x in p["latencies"]]}
 
 
 @contextlib.contextmanager
@@ -316,12 +380,13 @@ def checkout(rev: str):
             subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(path)], check=True)
 
 
-def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Path | None) -> dict:
+def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Path | None) -> tuple[dict, list]:
     """The single-robot paced latency of this version and, with ``baseline``, of an older
     checkout, in interleaved halves (this, older, older, this) so that the machine's load
-    falls on both alike."""
+    falls on both alike; and this version's latencies."""
     if baseline is None:
-        return {"single_robot_key_to_frame_ms": {**_stats(key_to_frame(trials, tmp, gap_ms)), "gap_ms": gap_ms}}
+        now = key_to_frame(trials, tmp, gap_ms)
+        return {"single_robot_key_to_frame_ms": {**_stats(now), "gap_ms": gap_ms}}, now
     half = max(1, trials // 2)
     now: list[float] = []
     old: list[float] = []
@@ -330,20 +395,28 @@ def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Pat
     a, b = _stats(now), _stats(old)
     return {"single_robot_key_to_frame_ms": {**a, "gap_ms": gap_ms},
             "single_robot_baseline_key_to_frame_ms": {**b, "gap_ms": gap_ms},
-            "single_robot_ratio_now_over_baseline": _ratio(now, old)}
+            "single_robot_ratio_now_over_baseline": _ratio(now, old)}, now
 
 
 def fleet_main(args) -> None:
+    command = TRAINING_BESIDE if args.beside == "training" else args.beside
     with tempfile.TemporaryDirectory() as d, contextlib.ExitStack() as stack:
         baseline = stack.enter_context(checkout(args.baseline)) if args.baseline else None
-        fleet = fleet_side_by_side(args.robots, args.trials, Path(d), args.gap_ms, baseline)
-        single = single_robot_side_by_side(args.trials, Path(d), args.gap_ms, baseline)
-    extra = (f" --trials {args.trials}" if args.trials != 60 else "") + (
+        fleet = fleet_side_by_side(args.robots, args.trials, Path(d), args.gap_ms, baseline, args.operators, command)
+        single, single_now = single_robot_side_by_side(args.trials, Path(d), args.gap_ms, baseline)
+    fleet_now = fleet.pop("_fleet_latencies")
+    extra = (f" --operators {args.operators}" if args.operators != 1 else "") + (
+        f" --trials {args.trials}" if args.trials != 60 else "") + (
         f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "") + (
+        f" --beside {args.beside}" if args.beside else "") + (
         f" --baseline {args.baseline}" if args.baseline else "") + (
         f" --out {_shown(args.out)}" if args.out else "")
     res = {"command": f"python benchmarks/console_latency.py --robots {args.robots}" + extra,
-           "robots": args.robots, "step_rate_hz": 4.0, **fleet, **single}
+           "robots": args.robots, "operators": args.operators, "step_rate_hz": 4.0,
+           "beside": command, **fleet, **single,
+           # the fleet's latency over one robot's, measured in the same run (unpaired: the two
+           # are separate consoles, so each side's trials are resampled apart)
+           "fleet_over_single_robot": _ratio(fleet_now, single_now)}
     if args.baseline:
         res["baseline"] = {"rev": args.baseline, "commit": subprocess.run(
             ["git", "-C", str(REPO), "rev-parse", args.baseline], capture_output=True, text=True, check=True).stdout.strip()}
@@ -368,12 +441,19 @@ def main() -> None:
     ap.add_argument("--aids-trials", type=int, default=300,
                     help="trials per configuration for aids on against off (a few-percent difference needs many)")
     ap.add_argument("--robots", type=int, default=1, help="N >= 2: measure a fleet of N robots (see above)")
+    ap.add_argument("--operators", type=int, default=1,
+                    help="with --robots: M named operators' pages, each on an asking robot of its own, pressing in turn")
+    ap.add_argument("--beside", default=None, metavar="CMD",
+                    help="with --robots: run this shell command during the fleet measurement ('training': "
+                         f"{TRAINING_BESIDE})")
     ap.add_argument("--baseline", default=None, metavar="REV",
                     help="with --robots: also measure this git revision's fleet and single-robot console, side by "
                          "side")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
-    if args.robots > 1:
+    if args.robots > 1 or args.operators > 1:
+        if args.operators > args.robots:
+            ap.error("--operators: at most one per robot")
         fleet_main(args)
         return
     args.out = args.out or RESULTS

@@ -30,6 +30,8 @@ PUSH_POLL_S = 0.02
 REFUSED_OPERATOR = 4403
 """The close code of a page whose operator name is malformed or not one the protocol lists."""
 PUSH_AT_LEAST_S = 0.5
+TILES_EVERY_S = 0.2
+"""How often at most a change of only other robots' tiles is pushed (their frames go by viser)."""
 
 
 def socket_router(ctx: ConsoleContext, access: Access) -> APIRouter:
@@ -78,9 +80,15 @@ def socket_router(ctx: ConsoleContext, access: Access) -> APIRouter:
 async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool, operator: str) -> None:
     """The desk's state whenever it changed (and twice a second regardless). Built in a
     worker thread: a robot busy beginning its next episode holds its lock for a while,
-    and the operator's input must not wait behind that."""
-    last = None
-    seen, built = -1, 0.0
+    and the operator's input must not wait behind that.
+
+    A change of the operator's own robot (its frame, its mode, who they are on, the queue)
+    goes out at once; one that only moves another robot's tile waits up to
+    :data:`TILES_EVERY_S`: in a fleet the other robots change the state many times a
+    second, and every push is work for the page's thread, which also shows the frame the
+    operator is waiting for."""
+    last, last_key = None, None
+    seen, built, sent = -1, 0.0, 0.0
     while True:
         if ctx.desk.version == seen and time.monotonic() - built < PUSH_AT_LEAST_S:
             await asyncio.sleep(PUSH_POLL_S)
@@ -88,13 +96,25 @@ async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool, operato
         seen, built = ctx.desk.version, time.monotonic()
         st = await asyncio.to_thread(ctx.desk.state, operator)
         st["may_drive"] = may_drive
+        key = tuple(st.get(k) if not isinstance(st.get(k), list | dict) else json.dumps(st.get(k))
+                    for k in _OWN_FIELDS)
+        if key == last_key and time.monotonic() - sent < TILES_EVERY_S:
+            seen = -1  # look again at the next poll: the tiles' change is still to be sent
+            await asyncio.sleep(PUSH_POLL_S)
+            continue
         text = json.dumps(st)
         if text != last:
             # The server's clock rides along, outside the comparison: the page counts a
             # robot's waiting time from ``waiting_since`` with it.
             await socket.send_text(f'{text[:-1]}, "sent_at": {time.time():.3f}}}')
-            last = text
+            last, last_key, sent = text, key, time.monotonic()
         await asyncio.sleep(PUSH_POLL_S)
+
+
+_OWN_FIELDS = ("robot", "session_id", "status", "pause_reason", "mode", "help_requested", "frame_seq", "steps",
+               "episode_number", "takeover", "last_episode", "error", "driven", "queue", "questionnaire",
+               "operators", "operator_names", "step_rate_hz", "fleet_status", "operator_aids")
+"""The state's fields about the operator's own robot and their desk: a change in any is sent at once."""
 
 
 async def _answer(ctx: ConsoleContext, raw: str | None, may_drive: bool, operator: str) -> dict:

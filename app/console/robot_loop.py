@@ -256,7 +256,8 @@ class RobotLoop:
                     finally:
                         self._cv.acquire()
                 else:
-                    self._cv.wait(grace if ahead else 0.1)
+                    # (a robot in the queue renders nothing ahead: it sleeps until it is attended or 0.1 s)
+                    self._cv.wait(grace if ahead and grace > 0 else 0.1)
             if self._help.hand_back_asked and self._help.ticket is None:
                 self._help.hand_back_asked = False
                 if run.hand_back() is None:

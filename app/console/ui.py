@@ -79,6 +79,9 @@ PROXY_HEADER = "x-askhelp-viser"
 """The header in which the console's proxy shows the viser server its secret."""
 OPERATOR_HEADER = "x-askhelp-operator"
 """The header in which the proxy names the operator whose page this is."""
+TILES_EVERY_S = 0.24
+"""How often the fleet's tiles are sent (each with its robot's latest frame): a little
+faster than a robot's default 4 steps/s, so a tile misses none of its frames."""
 _LARGE, _HUD, _KEYS, _TILES = 1.0, 2.0, 3.0, 10.0
 """The order of a page's elements: the page's script finds the large view first among
 viser's images, then the tiles."""
@@ -116,13 +119,19 @@ class _PageView:
                       for k, sid in enumerate(ids)]
         self.keymap.content = help_markdown(fleet=bool(ids))
 
-    def refresh(self, desk: OperatorDesk, robots: list) -> None:
+    def refresh_tiles(self, robots: list) -> None:
+        """Every tile whose robot showed a new frame since the last call."""
         self.sync_tiles(robots)
         for (session_id, handle), r in zip(self.tiles, robots if self.tiles else [], strict=True):
             seq, tile = r.camera.tile()
             if tile is not None and self.tile_frames.get(session_id) != seq:
                 handle.image = tile
                 self.tile_frames[session_id] = seq
+
+    def refresh(self, desk: OperatorDesk, robots: list) -> None:
+        """The large view and the HUD, sent at once (the operator waits for this frame)."""
+        if len(robots) != len(self.tiles) and (len(robots) > 1 or self.tiles):
+            self.sync_tiles(robots)
         robot = desk.shown(self.operator)
         seq, frame = robot.frame()
         # Frames are numbered per robot: another session's frame 1 is a new frame too.
@@ -160,6 +169,7 @@ class ConsoleUI:
         self._desk: OperatorDesk | None = None
         self._lock = threading.Lock()
         self._views: dict[int, _PageView] = {}
+        self._stopped = threading.Event()
         self.server.on_client_connect(self._page_opened)
         self.server.on_client_disconnect(self._page_closed)
 
@@ -214,8 +224,10 @@ class ConsoleUI:
         self._desk = desk
         desk.add_listener(self.refresh)
         self.refresh()
+        threading.Thread(target=self._tick_tiles, name="console-tiles", daemon=True).start()
 
     def refresh(self) -> None:
+        """The pages' large views and HUDs (after any robot's new frame or state)."""
         desk = self._desk
         if desk is None:
             return
@@ -224,5 +236,22 @@ class ConsoleUI:
             for view in list(self._views.values()):
                 view.refresh(desk, robots)
 
+    def _tick_tiles(self) -> None:
+        """The fleet's tiles, every :data:`TILES_EVERY_S`, all at once: each robot's tile
+        still shows every frame at the default 4 steps/s, and the page gets one batch
+        of images a tick instead of one message per robot step, which keeps its
+        thread free for the frame its operator waits for."""
+        while not self._stopped.wait(TILES_EVERY_S):
+            desk = self._desk
+            if desk is None:
+                continue
+            robots = desk.robots
+            if len(robots) < 2:
+                continue
+            with self._lock:
+                for view in list(self._views.values()):
+                    view.refresh_tiles(robots)
+
     def stop(self) -> None:
+        self._stopped.set()
         self.server.stop()
