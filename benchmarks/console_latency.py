@@ -234,12 +234,32 @@ window.__tiles = {};
 const large = document.querySelector('img[data-askhelp-view="large"]');
 new MutationObserver(() => window.__frames.push(performance.now()))
     .observe(large, {attributes: true, attributeFilter: ['src']});
-for (const img of document.querySelectorAll('img[data-askhelp-tile]')) {
-  const k = img.dataset.askhelpTile;
-  window.__tiles[k] = [];
-  new MutationObserver(() => window.__tiles[k].push(performance.now()))
-      .observe(img, {attributes: true, attributeFilter: ['src']});
-}
+// The tiles come in one strip (each robot's tile a 192-pixel column): a tile shows a new
+// frame when its column of a new strip differs from the one before (sampled at 24x18).
+const strip = document.querySelector('img[data-askhelp-strip]');
+const boxes = [...document.querySelectorAll('.askhelp-tile-view[data-askhelp-tile]')];
+const canvas = document.createElement('canvas');
+canvas.width = boxes.length * 24; canvas.height = 18;
+const g = canvas.getContext('2d', {willReadFrequently: true});
+const last = {};
+for (const b of boxes) window.__tiles[b.dataset.askhelpTile] = [];
+new MutationObserver(() => {
+  const at = performance.now(), img = new Image();
+  img.onload = () => {
+    g.drawImage(img, 0, 0, canvas.width, canvas.height);
+    const d = g.getImageData(0, 0, canvas.width, canvas.height).data;
+    boxes.forEach((b, i) => {
+      let h = 0;
+      for (let y = 0; y < 18; y++) for (let x = i * 24; x < i * 24 + 24; x++) {
+        const o = (y * canvas.width + x) * 4;
+        h = (h * 31 + d[o] + d[o + 1] * 7 + d[o + 2] * 13) | 0;
+      }
+      const k = b.dataset.askhelpTile;
+      if (last[k] !== h) { last[k] = h; window.__tiles[k].push(at); }
+    });
+  };
+  img.src = strip.src;
+}).observe(strip, {attributes: true, attributeFilter: ['src']});
 """
 
 
@@ -304,8 +324,8 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
         for name in names:
             page = b.new_page(viewport={"width": 1280, "height": 800})
             page.goto(c.url + ("/" if operators == 1 else f"/?operator={name}"))
-            page.wait_for_function(f"document.querySelectorAll('img[data-askhelp-tile]').length === {robots}",
-                                   timeout=30000)
+            page.wait_for_function(f"document.querySelectorAll('[data-askhelp-tile]').length === {robots} && "
+                                   "document.querySelector('img[data-askhelp-strip]') !== null", timeout=30000)
             pages[name] = page
         c.post("/api/session/start")
         c.wait_for(lambda s: sum(1 for t in s["robots"] if t.get("driven_by") or t.get("driven")) >= operators

@@ -26,7 +26,7 @@ def fleet(b, tmp: Path) -> None:
     with console(tmp, scenario=None, gate=None, step_rate=4, extra=["--robots", "3", "--gate", "always"]) as c:
         page = b.new_page(viewport={"width": 1280, "height": 800})
         page.goto(c.url + "/")
-        page.wait_for_function("document.querySelectorAll('img[data-askhelp-tile]').length === 3", timeout=30000)
+        page.wait_for_function("document.querySelectorAll('[data-askhelp-tile]').length === 3", timeout=30000)
         c.post("/api/session/start")
         c.wait_for(lambda s: len(s.get("queue", [])) == 2, what="two robots waiting")
         for key in ["KeyW", "KeyW", "KeyD", "KeyW"]:

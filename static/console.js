@@ -5,8 +5,8 @@
 // which checks the page's right (its session cookie, where a token is needed) and refuses
 // input unless help is requested, or when it acted on a view the robot has since left on
 // its own (each action names the frame the page was last shown). With
-// several robots it also lays out a tile per robot beside the large view (viser's tile
-// images, placed over this script's tiles) and moves the operator between robots (Tab,
+// several robots it also lays out a tile per robot beside the large view (each its column
+// of viser's strip of tiles) and moves the operator between robots (Tab,
 // a gamepad shoulder button, a click on a tile).
 (function () {
   "use strict";
@@ -130,9 +130,9 @@
   }
 
   // -- a fleet: a tile per robot, beside the large view -------------------------------------
-  // Each tile is this script's box (its caption written with textContent only) with
-  // viser's image of that robot's view placed over it: viser makes the large view's
-  // image first and the tiles' after it, in robot order (app/console/ui.py).
+  // Each tile is this script's box (its caption written with textContent only) showing
+  // that robot's view: its column of viser's strip of every robot's tile, which viser makes
+  // after the large view's image (app/console/ui.py).
   const tiles = document.createElement("div");
   tiles.id = "askhelp-tiles";
   tiles.hidden = true;
@@ -153,6 +153,7 @@
         tile.dataset.robot = String(+r.robot);
         const view = document.createElement("div");
         view.className = "askhelp-tile-view";
+        view.dataset.askhelpTile = String(+r.robot);
         const title = document.createElement("div");
         title.className = "askhelp-tile-title";
         const detail = document.createElement("div");
@@ -164,7 +165,7 @@
     for (const r of robots) captionTile(r);
     // Placing reads the layout: only when the tiles were rebuilt or an image is not placed yet
     // (viser's new images are placed by the observer below, a resize or a scroll by theirs).
-    if (rebuilt || document.querySelector('img[src^="blob:"]:not([data-askhelp-view]):not([data-askhelp-tile])')) {
+    if (rebuilt || document.querySelector('img[src^="blob:"]:not([data-askhelp-view]):not([data-askhelp-strip])')) {
       placeImages();
     }
   }
@@ -191,24 +192,32 @@
     for (const [k, v] of Object.entries(flags)) if (tile.dataset[k] !== v) tile.dataset[k] = v;
   }
   function placeImages() {
-    // viser's images in the order it made them: the large view, then one per robot.
+    // viser's images in the order it made them: the large view, then (a fleet) the strip of
+    // every robot's tile side by side, which each tile's box shows its own column of.
     const imgs = Array.from(document.querySelectorAll('img[src^="blob:"]'));
     if (!imgs.length) return;
     if (imgs[0].dataset.askhelpView !== "large") imgs[0].dataset.askhelpView = "large";
-    const boxes = Array.from(tiles.querySelectorAll(".askhelp-tile"));
-    const area = tiles.getBoundingClientRect();
-    imgs.slice(1).forEach((img, i) => {
-      const box = boxes[i] && boxes[i].querySelector(".askhelp-tile-view");
-      if (!box || tiles.hidden) { img.style.visibility = "hidden"; return; }
-      const r = box.getBoundingClientRect();
-      const robot = boxes[i].dataset.robot;
-      if (img.dataset.askhelpTile !== robot) img.dataset.askhelpTile = robot;
-      const top = `${Math.round(r.top)}px`, left = `${Math.round(r.left)}px`;
-      if (img.style.top !== top) img.style.top = top;
-      if (img.style.left !== left) img.style.left = left;
-      const inside = r.top >= area.top - 1 && r.bottom <= area.bottom + 1;
-      const visibility = inside ? "visible" : "hidden";
-      if (img.style.visibility !== visibility) img.style.visibility = visibility;
+    const strip = imgs[1];
+    if (!strip) return;
+    if (strip.dataset.askhelpStrip !== "1") strip.dataset.askhelpStrip = "1";
+    if (!watched.has(strip)) {
+      watched.add(strip);
+      new MutationObserver(showStrip).observe(strip, { attributes: true, attributeFilter: ["src"] });
+    }
+    showStrip();
+  }
+  // Each tile's box shows its column of the strip: one image decoded per batch of tiles.
+  const watched = new WeakSet();
+  function showStrip() {
+    const strip = document.querySelector('img[data-askhelp-strip]');
+    if (!strip || !strip.src) return;
+    const boxes = Array.from(tiles.querySelectorAll(".askhelp-tile-view"));
+    const n = boxes.length, url = `url("${strip.src}")`;
+    boxes.forEach((box, i) => {
+      if (box.style.backgroundImage !== url) box.style.backgroundImage = url;
+      const size = `${n * 100}% 100%`, at = n > 1 ? `${(i * 100) / (n - 1)}% 0%` : "0% 0%";
+      if (box.style.backgroundSize !== size) box.style.backgroundSize = size;
+      if (box.style.backgroundPosition !== at) box.style.backgroundPosition = at;
     });
   }
   // viser may make or replace an image at any time: place it at once, before it is painted.
@@ -216,8 +225,6 @@
   new MutationObserver((records) => {
     if (isFleet() && records.some((rec) => Array.from(rec.addedNodes).some(hasImage))) placeImages();
   }).observe(document.documentElement, { subtree: true, childList: true });
-  window.addEventListener("resize", placeImages);
-  tiles.addEventListener("scroll", placeImages);
   // A tile (or the view over it) takes that robot.
   document.addEventListener("click", (ev) => {
     const t = ev.target;

@@ -155,7 +155,7 @@ def _tile_border(page, robot: int) -> tuple[int, int, int]:
     import cv2
     import numpy as np
 
-    png = page.locator(f'img[data-askhelp-tile="{robot}"]').screenshot()
+    png = page.locator(f'[data-askhelp-tile="{robot}"]').screenshot()
     img = cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR)[:, :, ::-1].astype(float)
     strip = img[img.shape[0] // 3: 2 * img.shape[0] // 3, 1:4]
     return tuple(int(v) for v in strip.reshape(-1, 3).mean(0))
@@ -173,7 +173,8 @@ def _fleet_page(b, c):
     page = b.new_page(viewport={"width": 1280, "height": 800})
     page.goto(c.url + "/")
     page.wait_for_function("window.askhelpState !== undefined && document.querySelectorAll("
-                           "'img[data-askhelp-tile]').length === window.askhelpState.robots.length", timeout=30000)
+                           "'[data-askhelp-tile]').length === window.askhelpState.robots.length && "
+                           "document.querySelector('[data-askhelp-tile]').style.backgroundImage !== ''", timeout=30000)
     return page
 
 
@@ -297,11 +298,11 @@ def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_n
         page = b.new_page(viewport={"width": 1280, "height": 800})
         page.add_init_script(FAKE_GAMEPAD)
         page.goto(c.url + "/")
-        page.wait_for_function("document.querySelectorAll('img[data-askhelp-tile]').length === 2", timeout=30000)
+        page.wait_for_function("document.querySelectorAll('[data-askhelp-tile]').length === 2", timeout=30000)
         c.post("/api/session/start")
         st = c.wait_for(lambda s: len(s["queue"]) == 1 and s["driven"] is not None, what="one robot waiting")
         other = st["queue"][0]
-        page.click(f'img[data-askhelp-tile="{other}"]')
+        page.click(f'[data-askhelp-tile="{other}"]')
         st = c.wait_for(lambda s: s["driven"] == other, what="a click to take the other robot")
         back = st["queue"][0]
         page.evaluate("window.__pad.buttons[5] = {pressed: true, value: 1}")  # the right shoulder: the next
@@ -315,7 +316,7 @@ def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_n
         assert foreign.status_code == 403 and c.state()["driven"] == other  # another site's page takes nothing
     with console(tmp_path, gate="always", episodes=1) as c, browser() as b:
         page = open_console_page(b, c)
-        assert page.locator("img[data-askhelp-tile]").count() == 0
+        assert page.locator("[data-askhelp-tile]").count() == 0
         assert page.locator('img[src^="blob:"]').count() == 1 and page.is_hidden("#askhelp-tiles")
         c.post("/api/session/start")
         c.wait_for(lambda s: s.get("help_requested"), what="help request")

@@ -29,7 +29,7 @@ CLICK_AT = """([robot, at]) => setTimeout(() => {
 def _page(b, c, name: str):
     page = b.new_page(viewport={"width": 1280, "height": 800})
     page.goto(f"{c.url}/?operator={name}")
-    page.wait_for_function("document.querySelectorAll('img[data-askhelp-tile]').length === 4", timeout=30000)
+    page.wait_for_function("document.querySelectorAll('[data-askhelp-tile]').length === 4", timeout=30000)
     page.wait_for_function(f"window.askhelpState && window.askhelpState.operator === '{name}'", timeout=30000)
     return page
 

@@ -89,7 +89,7 @@ def test_the_page_shows_a_killed_robot_and_the_others_play_on(tmp_path):
     with console(tmp_path, gate="always", episodes=6, step_rate=4, extra=["--robots", "3"]) as c, browser() as b:
         page = b.new_page(viewport={"width": 1280, "height": 800})
         page.goto(c.url + "/")
-        page.wait_for_function("document.querySelectorAll('img[data-askhelp-tile]').length === 3", timeout=30000)
+        page.wait_for_function("document.querySelectorAll('[data-askhelp-tile]').length === 3", timeout=30000)
         from app.logs import log_file_beside
 
         log = log_file_beside(c.db).read_text()

@@ -80,11 +80,11 @@ PROXY_HEADER = "x-askhelp-viser"
 OPERATOR_HEADER = "x-askhelp-operator"
 """The header in which the proxy names the operator whose page this is."""
 TILES_EVERY_S = 0.24
-"""How often the fleet's tiles are sent (each with its robot's latest frame): a little
-faster than a robot's default 4 steps/s, so a tile misses none of its frames."""
+"""How often the fleet's strip of tiles is sent (each tile its robot's latest frame): a
+little faster than a robot's default 4 steps/s, so a tile misses none of its frames."""
 _LARGE, _HUD, _KEYS, _TILES = 1.0, 2.0, 3.0, 10.0
 """The order of a page's elements: the page's script finds the large view first among
-viser's images, then the tiles."""
+viser's images, then the strip of tiles."""
 
 
 class _PageView:
@@ -100,37 +100,48 @@ class _PageView:
         self.shown_frame: tuple[str, int] | None = None
         self.shown_hud = ""
         self.hud_key: tuple | None = None
-        self.tiles: list[tuple[str, viser.GuiImageHandle]] = []
-        """The fleet's tile images, one per robot in order (none for a console of one),
-        each with the session it shows."""
+        self.strip: viser.GuiImageHandle | None = None
+        """The fleet's tiles side by side in one image (none for a console of one): the
+        page crops each robot's tile out of it (its k-th 192-pixel column), so the page
+        decodes one image per batch instead of one per robot step."""
+        self.strip_sessions: list[str] = []
         self.tile_frames: dict[str, int] = {}
+        self._pixels: np.ndarray | None = None
 
     def sync_tiles(self, robots: list) -> None:
-        """One tile image per robot of a fleet; rebuilt when the coordinator starts another."""
+        """One strip of tiles for a fleet; rebuilt when the coordinator starts another."""
         ids = [r.session_id for r in robots] if len(robots) > 1 else []
-        if ids == [sid for sid, _ in self.tiles]:
+        if ids == self.strip_sessions:
             return
-        for _, handle in self.tiles:
-            handle.remove()
-        self.tile_frames = {}
-        blank = np.zeros((TILE_SIZE[1], TILE_SIZE[0], 3), np.uint8)
-        self.tiles = [(sid, self.client.gui.add_image(blank, format="jpeg", jpeg_quality=80, label=None,
-                                                      order=_TILES + k))
-                      for k, sid in enumerate(ids)]
+        if self.strip is not None:
+            self.strip.remove()
+            self.strip = None
+        self.strip_sessions, self.tile_frames = ids, {}
+        self._pixels = np.zeros((TILE_SIZE[1], TILE_SIZE[0] * len(ids), 3), np.uint8) if ids else None
+        if ids:
+            self.strip = self.client.gui.add_image(self._pixels, format="jpeg", jpeg_quality=80, label=None,
+                                                   order=_TILES)
         self.keymap.content = help_markdown(fleet=bool(ids))
 
     def refresh_tiles(self, robots: list) -> None:
-        """Every tile whose robot showed a new frame since the last call."""
+        """The strip, if any robot showed a new frame since the last call."""
         self.sync_tiles(robots)
-        for (session_id, handle), r in zip(self.tiles, robots if self.tiles else [], strict=True):
+        if self.strip is None or self._pixels is None:
+            return
+        changed = False
+        w = TILE_SIZE[0]
+        for k, (session_id, r) in enumerate(zip(self.strip_sessions, robots, strict=True)):
             seq, tile = r.camera.tile()
             if tile is not None and self.tile_frames.get(session_id) != seq:
-                handle.image = tile
+                self._pixels[:, k * w:(k + 1) * w] = tile
                 self.tile_frames[session_id] = seq
+                changed = True
+        if changed:
+            self.strip.image = self._pixels
 
     def refresh(self, desk: OperatorDesk, robots: list) -> None:
         """The large view and the HUD, sent at once (the operator waits for this frame)."""
-        if len(robots) != len(self.tiles) and (len(robots) > 1 or self.tiles):
+        if len(robots) != len(self.strip_sessions) and (len(robots) > 1 or self.strip_sessions):
             self.sync_tiles(robots)
         robot = desk.shown(self.operator)
         seq, frame = robot.frame()
