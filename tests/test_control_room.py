@@ -125,6 +125,9 @@ def test_a_protocol_fixes_the_operators_and_names_are_checked(store):
         with pytest.raises(OperatorNotAllowed, match="alice, bob"):
             desk.operator_joined("mallory")
         assert desk.operator_names() == ["alice"] and desk.operators == 1
+        for k in range(50):  # reading the state under any name makes no seat: the desk does not grow
+            assert desk.state(f"reader{k}")["driven"] is None
+        assert [s.name for s in desk._seats] == ["operator", "alice"]
     finally:
         desk.close()
     assert check_operator(None) == check_operator("") == "operator"

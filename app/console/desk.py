@@ -193,8 +193,8 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         """A page of ``operator`` closed; with their last one, the robot they were on goes
         back to the head of the queue."""
         with self._lock:
-            seat = self._seats.seat(check_operator(operator), check=False)
-            seat.pages = max(0, seat.pages - 1)
+            if (seat := self._seats.find(check_operator(operator))) is not None:
+                seat.pages = max(0, seat.pages - 1)
         self._settle()
         for robot in self.robots:
             robot.help_line_changed()
@@ -206,9 +206,11 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
             return OPERATOR_LEFT if self._page_seen and self._seats.pages == 0 else None
 
     # -- help ---------------------------------------------------------------------------
-    def _seat(self, operator: str) -> Seat:
+    def _seat(self, operator: str, make: bool = False) -> Seat:
+        """``operator``'s seat, made only where they act (``make``): a read never grows the desk."""
         with self._lock:
-            return self._seats.seat(check_operator(operator), check=False)
+            name = check_operator(operator)
+            return self._seats.seat(name, check=False) if make else self._seats.find(name) or Seat(name, -1)
 
     def driven_by(self, operator: str = DEFAULT_OPERATOR) -> Robot | None:
         """The robot ``operator`` is on (None in a fleet before anyone asked)."""
@@ -263,7 +265,7 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         Raises NoSuchRobot, NobodyWaiting, or RobotTaken for a robot another operator
         who is there is on."""
         with self._moving:
-            seat = self._seat(operator)
+            seat = self._seat(operator, make=True)
             if number is None:
                 queue = self.waiting()
                 if not queue:
@@ -360,7 +362,7 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         name = check_operator(operator)
         shown = self.shown(name)
         with self._lock:
-            driven = self._seats.seat(name, check=False).robot
+            driven = (self._seats.find(name) or Seat(name, -1)).robot
             drivers = {id(s.robot): s.name for s in self._seats.active() if s.robot is not None}
             names = [s.name for s in self._seats.present()]
             pages = self._seats.pages

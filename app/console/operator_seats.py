@@ -55,6 +55,10 @@ class Seats:
             seat = self._seats[name] = Seat(name, len(self._seats))
         return seat
 
+    def find(self, name: str) -> Seat | None:
+        """The seat of operator ``name``, if they have come."""
+        return self._seats.get(name)
+
     def __iter__(self):
         return iter(self._seats.values())
 
