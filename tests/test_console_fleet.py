@@ -233,6 +233,9 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
 
         page.keyboard.press("Tab")  # the next in the queue
         st = c.wait_for(lambda s: s["driven"] == b_, what="Tab to take the second waiting robot")
+        # robot a asks again once its next episode has begun (in its own process, that may come
+        # just after the Tab): either way it waits behind the robot that has waited since the start
+        st = c.wait_for(lambda s: s["driven"] == b_ and len(s["queue"]) == 2, what="robot a back in the queue")
         assert st["queue"] == [first, a]
         # As an operator would: press once the page shows the robot they are on asking.
         page.wait_for_function(f"window.askhelpState.driven === {b_} && window.askhelpState.help_requested")
