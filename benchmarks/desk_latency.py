@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import json
 import random
-import statistics
 import sys
 import tempfile
 import time
@@ -29,6 +28,7 @@ from app.console.robot import Robot  # noqa: E402
 from app.console.session import plain_plan  # noqa: E402
 from app.console.store import SessionStore  # noqa: E402
 from app.scenarios.bundled import pooled_episodes  # noqa: E402
+from benchmarks.console_latency import _stats  # noqa: E402  (one reading of p50, p95 and max)
 from tests.console_harness import EXAMPLE  # noqa: E402
 from tests.waiting import until  # noqa: E402
 
@@ -70,12 +70,6 @@ def measure(robots: int, process: bool, all_ask: bool, trials: int, seed: int = 
         finally:
             desk.close()
             store.close()
-
-
-def _stats(lat: list[float]) -> dict:
-    s = sorted(lat)
-    return {"p50": round(statistics.median(s), 1), "p95": round(s[max(0, int(0.95 * len(s)) - 1)], 1),
-            "max": round(s[-1], 1), "trials": len(s)}
 
 
 def main() -> None:

@@ -88,18 +88,20 @@ async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool, operato
     second, and every push is work for the page's thread, which also shows the frame the
     operator is waiting for."""
     last, last_key = None, None
-    seen, built, sent = -1, 0.0, 0.0
+    seen, built, sent, pending = -1, 0.0, 0.0, False
     while True:
-        if ctx.desk.version == seen and time.monotonic() - built < PUSH_AT_LEAST_S:
+        now = time.monotonic()
+        due = pending and now - sent >= TILES_EVERY_S  # a held-back change of the tiles is due now
+        if ctx.desk.version == seen and not due and now - built < PUSH_AT_LEAST_S:
             await asyncio.sleep(PUSH_POLL_S)
             continue
-        seen, built = ctx.desk.version, time.monotonic()
+        seen, built = ctx.desk.version, now
         st = await asyncio.to_thread(ctx.desk.state, operator)
         st["may_drive"] = may_drive
         key = tuple(st.get(k) if not isinstance(st.get(k), list | dict) else json.dumps(st.get(k))
                     for k in _OWN_FIELDS)
-        if key == last_key and time.monotonic() - sent < TILES_EVERY_S:
-            seen = -1  # look again at the next poll: the tiles' change is still to be sent
+        pending = key == last_key and time.monotonic() - sent < TILES_EVERY_S
+        if pending:  # only other robots' tiles changed, and the last push was just now
             await asyncio.sleep(PUSH_POLL_S)
             continue
         text = json.dumps(st)
