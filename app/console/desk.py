@@ -360,16 +360,17 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         the operators' pages, the help queue, a line on every robot of the fleet (its
         tile, with who drives it) and the questionnaire the participant is asked now (or None)."""
         name = check_operator(operator)
+        questions = self.questions  # read before the robot: a robot pauses before its questionnaire opens
+        asked = questions.page() if questions is not None else None
         shown = self.shown(name)
         with self._lock:
             driven = (self._seats.find(name) or Seat(name, -1)).robot
             drivers = {id(s.robot): s.name for s in self._seats.active() if s.robot is not None}
             names = [s.name for s in self._seats.present()]
             pages = self._seats.pages
-        questions = self.questions
         return {**shown.state(), "operators": pages, "operator": name, "operator_names": names,
                 "fleet_status": self.status.value,
-                "questionnaire": questions.page() if questions is not None else None,
+                "questionnaire": asked,
                 "driven": driven.number if driven is not None else None,
                 "queue": [r.number for r in self.waiting()], "queue_order": self.queue_order,
                 "robots": [{**r.tile_state(), "driven": r is driven, "driven_by": drivers.get(id(r))}

@@ -102,6 +102,11 @@ class RobotLoop:
         if self.questions is None:
             return True
         segment = self._next_segment()
+        with self._cv:  # paused before the questionnaire can open, so no page sees it open on a running robot
+            paused = not self._life.state.ended and bool(self.questions.pending_before(segment)) \
+                and self._life.pause(QUESTIONNAIRE)
+        if paused:
+            self._listeners.notify()
         self.questions.reached(self.number, segment)
         resumed = False
         while True:
