@@ -156,10 +156,6 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         self.version += 1
         self._listeners.notify()
 
-    def skip(self, operator: str = DEFAULT_OPERATOR) -> None:
-        """End the episode of the robot the operator's page shows (the others go on)."""
-        self.shown(operator).skip()
-
     # -- the operators' pages ------------------------------------------------------------
     def add_listener(self, fn: Listener) -> None:
         """Called after any robot's new frame or state change (mostly from its loop thread)."""

@@ -1,11 +1,12 @@
 """A fleet's robots as one: reading them, and the page's buttons that act on all of them
-(start, pause, resume, stop, the step rate). A mixin of
+(start, pause, resume, stop, skip, the step rate). A mixin of
 :class:`app.console.desk.OperatorDesk`, whose lock (``_lock``), robots (``_robots``) and
 change counter (``_changed``) it uses."""
 
 from __future__ import annotations
 
 from app.console.robot import Robot
+from app.operator_names import DEFAULT_OPERATOR
 from app.console.session_state import SessionNotRunning, SessionState
 
 
@@ -71,6 +72,10 @@ class FleetControls:
     def stop(self) -> None:
         for robot in self.robots:
             robot.stop()
+
+    def skip(self, operator: str = DEFAULT_OPERATOR) -> None:
+        """End the episode of the robot the operator's page shows (the others go on)."""
+        self.shown(operator).skip()
 
     def set_step_rate(self, hz: float) -> None:
         for robot in self.robots:
