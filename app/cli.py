@@ -294,9 +294,12 @@ def console(given: Given[ConsoleOptions]) -> None:
 
     if opts.robot_processes not in ROBOT_PROCESSES:
         _fail(f"--robot-processes must be one of {', '.join(ROBOT_PROCESSES)}, got {opts.robot_processes!r}")
+    if opts.ray is not None and opts.robot_processes == "off":
+        _fail("--ray puts every robot in a Ray actor: it takes no --robot-processes off")
     try:
         setup_logging(stream=sys.stdout, log_file=log_file_beside(opts.db))
-        serve(opts)
+        with _executor(opts.ray):
+            serve(opts)
     except (ScenarioError, ValueError, OSError, SessionNotRunning, RecordingError) as exc:
         _fail(str(exc))
 

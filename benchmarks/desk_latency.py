@@ -45,8 +45,8 @@ def measure(robots: int, process: bool, all_ask: bool, trials: int, seed: int = 
         episode = [e for e in pooled_episodes(EXAMPLE) if e.episode_id == "small-flat/002"]
         asks = plain_plan(episode, 1, 0, "expert", "always") * 40
         others = plain_plan(episode, 1, 0, "expert", "always" if all_ask else "never") * 40
-        fleet = [Robot(asks, store, scenario=str(EXAMPLE), number=1, process=process)] + [
-            Robot(others, store, scenario=str(EXAMPLE), number=k, process=process) for k in range(2, robots + 1)]
+        fleet = [Robot(asks, store, scenario=str(EXAMPLE), number=1, place="process" if process else "here")] + [
+            Robot(others, store, scenario=str(EXAMPLE), number=k, place="process" if process else "here") for k in range(2, robots + 1)]
         desk = OperatorDesk(fleet)
         try:
             for r in fleet:

@@ -259,3 +259,125 @@ def test_ctrl_c_cancels_the_run(cluster, tmp_path):
     while _chunk_workers() and time.monotonic() < deadline:
         time.sleep(0.1)
     assert _chunk_workers() == []
+
+
+# -- the console's robots as Ray actors (askhelp console --ray) ---------------------------------
+
+def _robot_steps(store, robot) -> list[tuple]:
+    return [(s["episode_index"], s["step"], s["x"], s["y"], s["heading"], s["action"])
+            for s in store.step_rows(robot.session_id)]
+
+
+@pytest.mark.slow
+def test_console_robots_in_ray_actors_record_what_they_record_here(cluster, tmp_path):
+    """Two robots whose worlds are actors (dealt out over the two nodes) record the very
+    steps the same robots record with their worlds in the console's process."""
+    from app.console.robot import Robot
+    from app.console.session import plain_plan
+    from app.console.session_state import SessionState
+    from app.console.store import SessionStore
+    from app.scenarios.bundled import pooled_episodes
+    from tests.console_harness import EXAMPLE
+    from tests.waiting import until
+
+    _, executor = cluster
+    plan = plain_plan(pooled_episodes(EXAMPLE), 4, 0, "expert", "never")
+
+    def play(place: str) -> tuple[list[list[tuple]], list[str]]:
+        store = SessionStore(tmp_path / f"{place}.db")
+        with executors.using(executor):
+            robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", place=place)
+                      for k in range(2)]
+        try:
+            for r in robots:
+                r.set_step_rate(30)
+                r.start()
+            until(lambda: all(r.status is SessionState.FINISHED for r in robots), timeout=180,
+                  what="both sessions to finish")
+            return [_robot_steps(store, r) for r in robots], [getattr(r.sim, "where", "") for r in robots]
+        finally:
+            for r in robots:
+                r.close()
+
+    here, _ = play("here")
+    there, where = play("ray")
+    assert all(len(steps) > 10 for steps in here) and there == here
+    nodes = {w.split(" on node ")[1] for w in where}
+    assert all(w.startswith("Ray actor (pid ") for w in where) and len(nodes) == 2, where  # SPREAD: one per node
+
+
+@pytest.mark.slow
+def test_a_killed_robot_actor_stops_only_its_session_and_resume_plays_it_again(cluster, tmp_path):
+    import re
+
+    from app.console.robot import Robot
+    from app.console.session import plain_plan, resume_robot
+    from app.console.session_state import SessionState
+    from app.console.store import SessionStore
+    from app.scenarios.bundled import pooled_episodes
+    from tests.console_harness import EXAMPLE
+    from tests.waiting import until
+
+    _, executor = cluster
+    store = SessionStore(tmp_path / "kill.db")
+    plan = plain_plan(pooled_episodes(EXAMPLE), 4, 0, "expert", "always")
+    with executors.using(executor):
+        robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", place="ray")
+                  for k in range(2)]
+    victim, other = robots
+    try:
+        for r in robots:
+            r.set_step_rate(30)
+            r.start()
+        for _ in range(3):
+            until(lambda: victim.help_requested, what="the robot to ask")
+            assert victim.submit_action("move_forward").done.wait(10)
+        os.kill(int(re.search(r"pid (\d+)", victim.sim.where).group(1)), signal.SIGKILL)
+        until(lambda: victim.status.ended, timeout=30, what="the killed robot's session to stop")
+        st = victim.state()
+        assert st["status"] == "stopped" and "RobotProcessDied" in st["error"] and "Ray actor died" in st["error"]
+        assert store.session(victim.session_id)["status"] == "interrupted"
+        (attempt,) = store.episodes(victim.session_id)
+        assert attempt["status"] == "interrupted" and attempt["steps"] == 3  # every acknowledged step is there
+        for _ in range(3):  # the other robot goes on
+            until(lambda: other.help_requested, what="the other robot to ask")
+            ticket = other.submit_action("turn_left")
+            assert ticket.done.wait(10) and ticket.status == "recorded"
+        assert other.status is SessionState.RUNNING
+    finally:
+        for r in robots:
+            r.close()
+    with executors.using(executor):
+        again = resume_robot(store, victim.session_id, place="ray")
+    try:
+        assert again.interrupted == [] and again.current_item().episode.episode_id == plan[0].episode.episode_id
+        again.start()
+        until(lambda: again.help_requested, what="the resumed robot to ask")
+        assert store.episodes(victim.session_id, statuses=("running",))[0]["attempt"] == 2
+    finally:
+        again.close()
+
+
+@pytest.mark.slow
+def test_askhelp_console_ray_plays_its_robots_on_the_cluster(cluster, tmp_path):
+    """``askhelp console --ray ADDRESS``, the real server: each robot's world is an actor
+    of the cluster (the log names it), the operator drives through the API as ever, and
+    nothing the console opened leaves loopback."""
+    import re
+
+    from app.logs import log_file_beside
+    from tests.console_harness import console
+
+    c, _ = cluster
+    with console(tmp_path, gate="always", episodes=4, step_rate=30, extra=["--robots", "2", "--ray", c.address]) as con:
+        log = log_file_beside(con.db).read_text()
+        assert sorted(re.findall(r"robot (\d) plays in Ray actor \(pid \d+ on node", log)) == ["1", "2"], log
+        assert con.post("/api/session/start").status_code == 200
+        st = con.wait_for(lambda s: s["driven"] is not None and s["help_requested"], timeout=60, what="a request")
+        assert con.post("/api/action", json={"action": "move_forward"}).status_code == 200
+        driven = st["driven"]
+        con.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == driven)["steps"] == 1, what="its step")
+        assert con.state()["frame_seq"] > st["frame_seq"]  # the frames come back from the actor
+        ss = subprocess.run(["ss", "-tnH"], capture_output=True, text=True, check=False).stdout
+        peers = {line.split()[4].rsplit(":", 1)[0] for line in ss.splitlines() if len(line.split()) >= 5}
+        assert peers <= {"127.0.0.1", "[::1]", "[::ffff:127.0.0.1]"}, peers

@@ -25,7 +25,7 @@ from tests.waiting import until
 
 def _play(store: SessionStore, process: bool) -> list[tuple]:
     plan = plain_plan(pooled_episodes(EXAMPLE), 2, 0, "expert", "never")
-    robot = Robot(plan, store, scenario=str(EXAMPLE), process=process)
+    robot = Robot(plan, store, scenario=str(EXAMPLE), place="process" if process else "here")
     robot.set_step_rate(30)
     try:
         robot.start()
@@ -43,7 +43,7 @@ def test_a_robot_in_a_process_records_what_it_records_in_the_console(store):
 
 def test_sigkill_of_one_robot_process_stops_only_its_session_and_loses_nothing(store):
     plan = plain_plan(pooled_episodes(EXAMPLE), 4, 0, "expert", "always")
-    robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", process=True)
+    robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", place="process")
               for k in range(2)]
     victim, other = robots
     try:
@@ -70,7 +70,7 @@ def test_sigkill_of_one_robot_process_stops_only_its_session_and_loses_nothing(s
             r.close()
     from app.console.session import resume_robot
 
-    again = resume_robot(store, victim.session_id, process=True)
+    again = resume_robot(store, victim.session_id, place="process")
     try:
         assert again.interrupted == [] and again.current_item().episode.episode_id == plan[0].episode.episode_id
         again.start()
@@ -124,3 +124,23 @@ def test_the_page_shows_a_killed_robot_and_the_others_play_on(tmp_path):
         page.keyboard.press("ArrowUp")
         c.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == last)["steps"] == 1, what="its step")
         assert c.get("/api/health").status_code == 200
+
+
+def test_where_a_fleet_s_robots_run():
+    from app.console.settings import robot_place
+
+    assert [robot_place("auto", n) for n in (1, 2)] == ["here", "process"]
+    assert (robot_place("on", 1), robot_place("off", 8)) == ("process", "here")
+    assert robot_place("auto", 1, ray=True) == robot_place("on", 5, ray=True) == "ray"
+    with pytest.raises(ValueError, match="must be one of auto, on, off"):
+        robot_place("sometimes", 2)
+
+
+def test_ray_robots_cannot_also_stay_in_the_console_s_process(tmp_path):
+    import subprocess
+    import sys
+
+    res = subprocess.run([sys.executable, "-m", "app.cli", "console", "--ray", "local", "--robot-processes", "off",
+                          "--db", str(tmp_path / "c.db")], capture_output=True, text=True, timeout=120, check=False)
+    assert res.returncode != 0 and "Traceback" not in res.stderr
+    assert "--ray puts every robot in a Ray actor: it takes no --robot-processes off" in res.stderr

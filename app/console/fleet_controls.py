@@ -6,8 +6,8 @@ change counter (``_changed``) it uses."""
 from __future__ import annotations
 
 from app.console.robot import Robot
-from app.operator_names import DEFAULT_OPERATOR
 from app.console.session_state import SessionNotRunning, SessionState
+from app.operator_names import DEFAULT_OPERATOR
 
 
 class FleetControls:

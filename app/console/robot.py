@@ -38,9 +38,9 @@ from app.console.help_request import NOT_ASKING, ActionTicket, HelpRecord, HelpR
 from app.console.listeners import Listener, Listeners
 from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.robot_loop import RobotLoop
-from app.console.robot_process import ProcessSim, RobotProcessDied
-from app.console.robot_sim import LocalSim
+from app.console.robot_process import RobotProcessDied
 from app.console.robot_view import RobotView
+from app.console.robot_world import open_world
 from app.console.session_state import SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
@@ -91,7 +91,7 @@ class Robot(RobotView, RobotLoop):
                  session_id: str | None = None, participant: str = "", protocol: str = "",
                  resume: bool = False, number: int = 1, fleet: str = "",
                  questions: QuestionnaireDesk | None = None, operators: Sequence[str] = (),
-                 process: bool = False) -> None:
+                 place: str = "here") -> None:
         self._stream = EpisodeStream(plan)
         self.operators = tuple(operators)
         """The only operators who may drive it (its protocol's), or empty for anyone."""
@@ -105,14 +105,14 @@ class Robot(RobotView, RobotLoop):
         self.store = store
         self.session_id = session_id or uuid.uuid4().hex[:12]
         first = self._stream.first.episode
-        self.sim: LocalSim | ProcessSim = (
-            ProcessSim(first, self.config, self.settings.frame, f"robot-{number}-{self.session_id}",
-                       on_death=self._world_died) if process else LocalSim(first, self.config, self.settings.frame))
+        self.sim = open_world(place, first, self.config, self.settings.frame, f"robot-{number}-{self.session_id}",
+                              self._stream.plan, on_death=self._world_died)
         """The robot's world: its simulator, policies and camera (app.console.robot_sim),
-        here or (``process``) in a worker process of its own (app.console.robot_process)."""
+        ``place``: ``here``, in a worker process of its own (``process``,
+        app.console.robot_process) or in a Ray actor (``ray``, app.console.robot_actor)."""
         self.camera = self.sim.camera
-        if process:
-            log.info("session %s: robot %d plays in process %d", self.session_id, number, self.sim.pid)
+        if not self.sim.in_process:
+            log.info("session %s: robot %d plays in %s", self.session_id, number, self.sim.where)
         self._cv = threading.Condition()
         self._life = SessionLifecycle(self.session_id, store)
         self._help = HelpRequest()

@@ -28,6 +28,7 @@ import traceback
 from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 from multiprocessing.shared_memory import SharedMemory
+from typing import Protocol
 
 import numpy as np
 
@@ -106,31 +107,42 @@ def _serve(conn: Connection, shm_name: str, lock, first: Episode, config: SimCon
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the console's Ctrl-C is the console's to handle
     shm = SharedMemory(name=shm_name)
     try:
-        _Worker(conn, _FrameBuffer(shm, lock, frame), LocalSim(first, config, frame)).serve()
+        _serve_pipe(conn, WorldCalls(_FrameBuffer(shm, lock, frame), LocalSim(first, config, frame)))
     finally:
         shm.close()
 
 
-class _Worker:
+def _serve_pipe(conn: Connection, worker: WorldCalls) -> None:
     """The world's side of the pipe: one call at a time, in the order sent."""
+    while True:
+        try:
+            cmd, args = conn.recv()
+        except (EOFError, OSError):
+            return
+        if cmd == "close":
+            worker.world.close()
+            return
+        try:
+            conn.send(("ok", worker.handle(cmd, args)))
+        except Exception as exc:  # the console raises it in the robot's loop, which reports it
+            conn.send(("error", f"{type(exc).__name__}: {exc}", traceback.format_exc()))
 
-    def __init__(self, conn: Connection, frames: _FrameBuffer, world: LocalSim) -> None:
-        self.conn, self.frames, self.world = conn, frames, world
+
+class FrameSink(Protocol):
+    def write(self, seq: int, frame: np.ndarray, tile: np.ndarray | None) -> None: ...
+
+
+class WorldCalls:
+    """The world's side of a remote robot: the calls :class:`RemoteWorld` forwards, on a
+    :class:`LocalSim`, each frame it draws written to ``frames`` (shared memory for a
+    local process; kept for the next answer in a Ray actor, app.console.robot_actor)."""
+
+    def __init__(self, frames: FrameSink, world: LocalSim) -> None:
+        self.frames, self.world = frames, world
         self.run = None
 
-    def serve(self) -> None:
-        while True:
-            try:
-                cmd, args = self.conn.recv()
-            except (EOFError, OSError):
-                return
-            if cmd == "close":
-                self.world.close()
-                return
-            try:
-                self.conn.send(("ok", getattr(self, f"do_{cmd}")(*args)))
-            except Exception as exc:  # the console raises it in the robot's loop, which reports it
-                self.conn.send(("error", f"{type(exc).__name__}: {exc}", traceback.format_exc()))
+    def handle(self, cmd: str, args: Sequence) -> object:
+        return getattr(self, f"do_{cmd}")(*args)
 
     def _publish(self) -> bool:
         cam = self.world.camera
@@ -205,20 +217,51 @@ def _context() -> mp.context.BaseContext:
     return _CONTEXT
 
 
-class ProcessSim:
-    """A robot's world in a worker process, with :class:`LocalSim`'s calls. ``on_death``
-    is called (from a watcher thread) if the worker ends while the robot still has it."""
+class RemoteWorld:
+    """:class:`LocalSim`'s calls for a robot whose world runs elsewhere: each is forwarded
+    by :meth:`call` (a subclass's: over a pipe, or to a Ray actor) and what the loop reads
+    between calls (the pose, the frames) is kept here."""
 
     in_process = False
+
+    def __init__(self, first: Episode, config: SimConfig, frames: FrameSource) -> None:
+        self.config = config
+        self.camera = RemoteCamera(self, frames)
+        self._pose = (float(first.start[0]), float(first.start[1]), math.radians(first.start_heading_deg))
+
+    def call(self, cmd: str, *args):
+        """Send one call and wait for its answer; RobotProcessDied if the world is gone."""
+        raise NotImplementedError
+
+    def prepare(self, item: PlanItem) -> None:
+        self.call("prepare", item)
+
+    def ready(self, item: PlanItem) -> bool:
+        ok, self._pose = self.call("ready", item)
+        return ok
+
+    def begin(self, item: PlanItem) -> RemoteRun:
+        return RemoteRun(self, item, self.call("begin", item))
+
+    def record_of(self, run: RemoteRun) -> EpisodeRecord:
+        return run.final if run.final is not None else self.call("record")
+
+    def pose(self) -> tuple[float, float, float]:
+        return self._pose
+
+
+class ProcessSim(RemoteWorld):
+    """A robot's world in a worker process, with :class:`LocalSim`'s calls. ``on_death``
+    is called (from a watcher thread) if the worker ends while the robot still has it."""
 
     def __init__(self, first: Episode, config: SimConfig, frame: FrameSettings, name: str,
                  on_death: Callable[[str], None] | None = None) -> None:
         ctx = _context()
-        self.config = config
         self._shm = SharedMemory(create=True, size=_FrameBuffer.size(frame))
         lock = ctx.Lock()
         self._frames = _FrameBuffer(self._shm, lock, frame)
         self._frames.header[:] = 0
+        super().__init__(first, config, self._frames)
         self._conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_serve, args=(child, self._shm.name, lock, first, config, frame),
                                    name=f"askhelp-{name}", daemon=True)
@@ -227,13 +270,15 @@ class ProcessSim:
         self._calls = threading.Lock()
         self._closing = False
         self.on_death = on_death
-        self.camera = RemoteCamera(self, self._frames)
-        self._pose = (float(first.start[0]), float(first.start[1]), math.radians(first.start_heading_deg))
         threading.Thread(target=self._watch, name=f"watch-{name}", daemon=True).start()
 
     @property
     def pid(self) -> int | None:
         return self.process.pid
+
+    @property
+    def where(self) -> str:
+        return f"process {self.pid}"
 
     def died_why(self) -> str:
         code = self.process.exitcode
@@ -251,7 +296,6 @@ class ProcessSim:
             self.on_death(self.died_why())
 
     def call(self, cmd: str, *args):
-        """Send one call and wait for its answer; RobotProcessDied if the worker is gone."""
         with self._calls:
             try:
                 self._conn.send((cmd, args))
@@ -263,23 +307,6 @@ class ProcessSim:
             log.error("%s: the robot's process failed in %s:\n%s", self.process.name, cmd, answer[2])
             raise RuntimeError(answer[1])
         return answer[1]
-
-    # -- LocalSim's calls --------------------------------------------------------------
-    def prepare(self, item: PlanItem) -> None:
-        self.call("prepare", item)
-
-    def ready(self, item: PlanItem) -> bool:
-        ok, self._pose = self.call("ready", item)
-        return ok
-
-    def begin(self, item: PlanItem) -> RemoteRun:
-        return RemoteRun(self, item, self.call("begin", item))
-
-    def record_of(self, run: RemoteRun) -> EpisodeRecord:
-        return run.final if run.final is not None else self.call("record")
-
-    def pose(self) -> tuple[float, float, float]:
-        return self._pose
 
     def close(self) -> None:
         self._closing = True
@@ -301,11 +328,23 @@ class ProcessSim:
             pass
 
 
+class FrameSource(Protocol):
+    """Where the console reads a remote robot's frames: ``header`` holds the frame's number
+    (slot 0) and the tile's (slot 3); each read copies out one frame with its number."""
+
+    header: np.ndarray
+
+    def read_frame(self) -> tuple[int, np.ndarray | None]: ...
+
+    def read_tile(self) -> tuple[int, np.ndarray | None]: ...
+
+
 class RemoteCamera:
     """:class:`~app.console.camera.DisplayCamera`'s calls for a robot in a worker: the
-    drawing and rendering happen there; the frames are read from shared memory."""
+    drawing and rendering happen there; the frames are read from shared memory (or, from
+    a Ray actor, from what came back with the last call)."""
 
-    def __init__(self, sim: ProcessSim, frames: _FrameBuffer) -> None:
+    def __init__(self, sim: RemoteWorld, frames: FrameSource) -> None:
         self._sim, self._frames = sim, frames
         self.small = False
         self._shown_small = False
@@ -369,7 +408,7 @@ class RemoteRun:
     call is forwarded, and what the loop and the page read (the record's counts, the
     goal's bearing, the open takeover, the gate's reading) comes back with its answer."""
 
-    def __init__(self, sim: ProcessSim, item: PlanItem, view: dict) -> None:
+    def __init__(self, sim: RemoteWorld, item: PlanItem, view: dict) -> None:
         self._sim = sim
         self.episode = item.episode
         self.takeover_config = TakeoverConfig.parse(item.takeover)

@@ -18,7 +18,7 @@ from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.questionnaire_records import QuestionnaireRecords
 from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
-from app.console.settings import ConsoleOptions, robots_in_processes
+from app.console.settings import ConsoleOptions, robot_place
 from app.console.store import SessionStore
 from app.defaults import nav_for_gate, with_default_gate
 from app.fleet import deal
@@ -128,7 +128,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
             raise SessionNotRunning(f"{store.path}: no unfinished session to resume")
         rows = [r for r in store.fleet_sessions(sid) if r["status"] != "finished"] if store.session(sid) else []
         robots = resume_fleet(store, sid, settings=settings,
-                              process=robots_in_processes(opts.robot_processes, max(1, len(rows))))
+                              place=robot_place(opts.robot_processes, max(1, len(rows)), opts.ray is not None))
         return Fleet(robots, opts.queue or "oldest", robots[0].operators)
     fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
@@ -152,11 +152,11 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         robots, queue, operators = opts.robots or 1, opts.queue or "oldest", ()
         kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
     shares = deal(plan, robots)
-    process = robots_in_processes(opts.robot_processes, len(shares))
+    place = robot_place(opts.robot_processes, len(shares), opts.ray is not None)
     made: list[Robot] = []
     try:
         for k, share in enumerate(shares):
-            made.append(Robot(share, store, settings=settings, number=k + 1, fleet=fleet, process=process, **kwargs))
+            made.append(Robot(share, store, settings=settings, number=k + 1, fleet=fleet, place=place, **kwargs))
     except Exception:
         for robot in made:
             robot.close()

@@ -44,11 +44,15 @@ STEP_RATE = StepRateRange()
 ROBOT_PROCESSES = ("auto", "on", "off")
 
 
-def robots_in_processes(mode: str, robots: int) -> bool:
-    """Whether a fleet of ``robots`` runs each robot in its own process under ``mode``."""
+def robot_place(mode: str, robots: int, ray: bool = False) -> str:
+    """Where each robot of a fleet of ``robots`` runs under ``--robot-processes mode``
+    (app.console.robot_world.PLACES): a process of its own, or with ``--ray`` (``ray``)
+    a Ray actor; ``here``, the console's process, for ``off`` and a lone robot on ``auto``."""
     if mode not in ROBOT_PROCESSES:
         raise ValueError(f"--robot-processes must be one of {', '.join(ROBOT_PROCESSES)}, got {mode!r}")
-    return mode == "on" or (mode == "auto" and robots > 1)
+    if ray:
+        return "ray"
+    return "process" if mode == "on" or (mode == "auto" and robots > 1) else "here"
 
 
 @dataclass
@@ -81,6 +85,9 @@ class ConsoleOptions:
     robot_processes: str = setting("auto", "where the robots' simulators and policies run: on (a process per "
                                            "robot), off (in the console's process) or auto (a process per robot "
                                            "once there are several)")
+    ray: str | None = setting(None, "every robot's simulator and policies in a Ray actor on this cluster instead of "
+                                    "a local process: auto (the cluster this machine is part of), local (start one "
+                                    "here) or the head's host:port; needs Ray (the ray extra)")
     token: str | None = setting(None, "driving token (generated when bound off loopback)")
     viewer_token: str | None = setting(None, "viewer token: watch and read, never drive (generated beside the "
                                              "driving token)")

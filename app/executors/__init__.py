@@ -17,12 +17,12 @@ import contextlib
 import os
 from collections.abc import Iterator
 
-from app.executors.executor import Executor, ExecutorError, Node, Placements, WorkerGroup
+from app.executors.executor import Executor, ExecutorError, Hosted, HostGone, Node, Placements, WorkerGroup
 from app.executors.local import LocalExecutor
 from app.net import is_loopback
 
-__all__ = ["Executor", "ExecutorError", "LocalExecutor", "Node", "Placements", "WorkerGroup", "connect_ray",
-           "current", "using"]
+__all__ = ["Executor", "ExecutorError", "HostGone", "Hosted", "LocalExecutor", "Node", "Placements", "WorkerGroup",
+           "connect_ray", "current", "using"]
 
 RAY_EXTRA = "pip install 'askhelp[ray]'"
 

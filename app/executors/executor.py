@@ -57,6 +57,32 @@ class WorkerGroup(Protocol):
     def close(self) -> None: ...
 
 
+class HostGone(RuntimeError):
+    """A hosted object's process (a Ray actor) ended under it; the message says how."""
+
+
+class Hosted(Protocol):
+    """One long-lived object in a process of the executor's (a Ray actor): a robot's world
+    that keeps its simulator, its policies and its recurrent state between calls, where a
+    :class:`WorkerGroup`'s workers answer one batch of calls each."""
+
+    where: str
+    """Where it runs, for the log (its process id and node)."""
+
+    def call(self, method: str, *args: Any) -> Any:
+        """``obj.method(*args)`` there, waiting for the answer; the object's own exception
+        comes back as it was raised, and HostGone if its process has ended."""
+        ...
+
+    def wait_gone(self) -> str | None:
+        """Block until the object is closed (None) or its process ends under it (why)."""
+        ...
+
+    def close(self) -> None:
+        """Call the object's ``close()`` there, then end its process."""
+        ...
+
+
 class Executor(Protocol):
     remote: bool
     """Whether the work may run where this machine's files are not: then whatever the
@@ -71,6 +97,13 @@ class Executor(Protocol):
 
     def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
                       files: Mapping[str, bytes] | None = None) -> WorkerGroup: ...
+
+    def host(self, factory: Callable[..., Any], *args: Any, name: str = "",
+             files: Mapping[str, bytes] | None = None) -> Hosted:
+        """``factory(*args)`` built and kept in a process of the executor's, one call at
+        a time (an executor that cannot, the local one, raises ExecutorError: the
+        console's local robots have their own processes, app.console.robot_process)."""
+        ...
 
     def describe(self) -> dict | None:
         """What a run records of the engine it ran on (None: this machine, nothing to say)."""

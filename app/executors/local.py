@@ -15,7 +15,7 @@ from collections.abc import Callable, Iterator, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
-from app.executors.executor import Node, R, S, T
+from app.executors.executor import ExecutorError, Node, R, S, T
 
 
 def _pool(workers: int) -> ProcessPoolExecutor:
@@ -41,6 +41,11 @@ class LocalExecutor:
     def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
                       files: Mapping[str, bytes] | None = None) -> LocalWorkers:
         return LocalWorkers(factory, count, args)
+
+    def host(self, factory: Callable[..., Any], *args: Any, name: str = "",
+             files: Mapping[str, bytes] | None = None) -> Any:
+        raise ExecutorError("local processes host no objects: a robot in a local process of its own is "
+                            "app.console.robot_process's (--robot-processes on)")
 
     def describe(self) -> dict | None:
         return None

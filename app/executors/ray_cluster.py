@@ -9,6 +9,9 @@ Ray:
   its jobs the retry returns the very records the first attempt would have;
 - persistent workers are actors with ``max_restarts`` / ``max_task_retries``: a dead
   one is rebuilt from its constructor arguments and the call repeated;
+- a hosted object (a console's robot) is an actor that is *not* restarted: it holds
+  state no constructor can rebuild (an episode half played), so its end is reported
+  (:meth:`RayHosted.wait_gone`) and its owner decides what follows;
 - shared data (a run's spec, the gate's weights each PPO iteration, the files the
   policies are built from) goes into the object store once (``ray.put``) and is
   fetched by each node, so no worker reads the driver's disk;
@@ -22,20 +25,27 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
+import os
 import socket
+import threading
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
 import ray
-from ray.exceptions import RayTaskError
+from ray.exceptions import RayActorError, RayTaskError
 
 from app.executors import files
-from app.executors.executor import ExecutorError, Node, R, S, T
+from app.executors.executor import ExecutorError, HostGone, Node, R, S, T
 
 TASK_RETRIES = 3
 """Attempts after the first for a chunk whose worker died (system failures only: an
 exception the work itself raises is the same on every attempt, so it is not retried)."""
 ACTOR_RESTARTS = 3
+HOSTED_CPUS = 0.05
+"""What a hosted object (a console's robot) asks of a node's CPUs: a robot stepping a
+few times a second uses a fraction of a core, and one CPU per actor would hold a two-core
+node to two robots (this holds twenty per core); asking for some, not none, is what lets
+SPREAD deal the robots out over the nodes."""
 CHUNKS_PER_CPU = 2
 """A map is cut into at least this many chunks per CPU of the cluster, so no CPU idles
 while the last long chunk finishes, and a retried chunk costs little."""
@@ -63,6 +73,89 @@ class HostedWorker:
 
     def call(self, method: str, shared: Any, arg: Any) -> Any:
         return getattr(self.worker, method)(shared, arg)
+
+
+@ray.remote(num_cpus=HOSTED_CPUS, max_restarts=0, max_concurrency=2)
+class HostedObject:
+    """An actor holding one long-lived object (a console's robot: its simulator, policies
+    and camera), asking for :data:`HOSTED_CPUS` of a CPU. Two threads:
+    one for the calls (the owner sends one at a time), one for :meth:`until_closed`,
+    which its owner keeps waiting on to learn at once if the actor dies."""
+
+    def __init__(self, factory: Callable[..., Any], args: tuple, sent: Mapping[str, bytes]) -> None:
+        files.receive(sent)
+        self._closed = threading.Event()
+        self.obj = factory(*args)
+
+    def call(self, method: str, args: tuple) -> Any:
+        return getattr(self.obj, method)(*args)
+
+    def where(self) -> str:
+        here = _here()
+        return f"pid {os.getpid()} on node {here.node_id[:12]} ({here.ip})"
+
+    def until_closed(self) -> None:
+        self._closed.wait()
+
+    def close(self) -> None:
+        try:
+            getattr(self.obj, "close", lambda: None)()
+        finally:
+            self._closed.set()
+
+
+class RayHosted:
+    """The owner's handle on a :class:`HostedObject` (app.executors.executor.Hosted)."""
+
+    CLOSE_S = 5.0
+
+    def __init__(self, factory: Callable[..., Any], args: tuple, name: str, sent: Mapping[str, bytes]) -> None:
+        self.name = name
+        self._actor = HostedObject.options(scheduling_strategy="SPREAD").remote(factory, args, ray.put(dict(sent)))
+        self._until = self._actor.until_closed.remote()
+        try:
+            self.where = ray.get(self._actor.where.remote())
+        except RayActorError as exc:  # its constructor failed
+            raise HostGone(_why_gone(exc)) from None
+        except RayTaskError as exc:
+            raise _cause(exc) from exc
+
+    def call(self, method: str, *args: Any) -> Any:
+        try:
+            return ray.get(self._actor.call.remote(method, args))
+        except RayActorError as exc:
+            raise HostGone(_why_gone(exc)) from None
+        except RayTaskError as exc:
+            raise _cause(exc) from exc
+
+    def wait_gone(self) -> str | None:
+        try:
+            ray.get(self._until)
+            return None
+        except RayActorError as exc:
+            return _why_gone(exc)
+        except Exception as exc:  # the runtime itself went away (ray.shutdown)
+            return f"{type(exc).__name__}: {exc}"
+
+    def close(self) -> None:
+        try:
+            ray.get(self._actor.close.remote(), timeout=self.CLOSE_S)
+        except Exception:  # already dead, or stuck: it is killed below either way
+            pass
+        with contextlib.suppress(Exception):
+            ray.kill(self._actor)
+
+
+def _why_gone(exc: RayActorError) -> str:
+    """Ray's account of an actor's death, shortened to what a page can show."""
+    text = str(exc).strip().splitlines()
+    detail = next((line.strip() for line in text if "SIGKILL" in line or "killed" in line or "exit" in line.lower()),
+                  text[0] if text else "")
+    return f"the robot's Ray actor died ({detail[:200]})" if detail else "the robot's Ray actor died"
+
+
+def _cause(exc: RayTaskError) -> BaseException:
+    return exc.cause if isinstance(exc.cause, Exception) else exc
 
 
 def _get(ref: ray.ObjectRef) -> Any:
@@ -145,6 +238,10 @@ class RayExecutor:
             raise ExecutorError(f"{count} workers take one CPU each, and the Ray cluster at {self.address} has "
                                 f"{cpus}: add nodes or ask for fewer workers")
         return RayWorkers(factory, count, args, files or {})
+
+    def host(self, factory: Callable[..., Any], *args: Any, name: str = "",
+             files: Mapping[str, bytes] | None = None) -> RayHosted:
+        return RayHosted(factory, args, name, files or {})
 
     def describe(self) -> dict:
         return {"backend": "ray", "address": self.address, "gcs_address": ray.get_runtime_context().gcs_address}
