@@ -234,14 +234,16 @@ window.__tiles = {};
 const large = document.querySelector('img[data-askhelp-view="large"]');
 new MutationObserver(() => window.__frames.push(performance.now()))
     .observe(large, {attributes: true, attributeFilter: ['src']});
-// The tiles come in one strip (each robot's tile a 192-pixel column): a tile shows a new
-// frame when its column of a new strip differs from the one before (sampled at 24x18).
-const strip = document.querySelector('img[data-askhelp-strip]');
+// The tiles come in one strip (each robot's tile a 192-pixel column), which the tiles' boxes
+// show: a tile shows a new frame when the boxes take a new strip and its column differs from
+// the one before (sampled at 24x18). The boxes', not viser's hidden image: what is shown.
 const boxes = [...document.querySelectorAll('.askhelp-tile-view[data-askhelp-tile]')];
+const strip = {get src() { return (boxes[0].style.backgroundImage.match(/url\("(.*)"\)/) || [])[1] || ''; }};
 const canvas = document.createElement('canvas');
 canvas.width = boxes.length * 24; canvas.height = 18;
 const g = canvas.getContext('2d', {willReadFrequently: true});
 const last = {};
+let seen = '';
 for (const b of boxes) window.__tiles[b.dataset.askhelpTile] = [];
 new MutationObserver(() => {
   const at = performance.now(), img = new Image();
@@ -258,8 +260,10 @@ new MutationObserver(() => {
       if (last[k] !== h) { last[k] = h; window.__tiles[k].push(at); }
     });
   };
+  if (!strip.src || strip.src === seen) return;
+  seen = strip.src;
   img.src = strip.src;
-}).observe(strip, {attributes: true, attributeFilter: ['src']});
+}).observe(boxes[0], {attributes: true, attributeFilter: ['style']});
 """
 
 

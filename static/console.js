@@ -197,6 +197,10 @@
     const imgs = Array.from(document.querySelectorAll('img[src^="blob:"]'));
     if (!imgs.length) return;
     if (imgs[0].dataset.askhelpView !== "large") imgs[0].dataset.askhelpView = "large";
+    if (!watched.has(imgs[0])) {
+      watched.add(imgs[0]);
+      new MutationObserver(releaseTiles).observe(imgs[0], { attributes: true, attributeFilter: ["src"] });
+    }
     const strip = imgs[1];
     if (!strip) return;
     if (strip.dataset.askhelpStrip !== "1") strip.dataset.askhelpStrip = "1";
@@ -207,8 +211,24 @@
     showStrip();
   }
   // Each tile's box shows its column of the strip: one image decoded per batch of tiles.
+  // The operator's frame goes first: from an input until the large view's next frame (at
+  // most TILE_HOLD_MS), a new strip waits, so its decoding and painting never delay the frame
+  // the operator is waiting for; it is shown the moment that frame is.
   const watched = new WeakSet();
+  const TILE_HOLD_MS = 200;
+  let holdTilesUntil = 0, heldStrip = 0;
+  function holdTiles() { holdTilesUntil = performance.now() + TILE_HOLD_MS; }
+  function releaseTiles() {
+    if (!holdTilesUntil) return;
+    holdTilesUntil = 0;
+    if (heldStrip) { clearTimeout(heldStrip); heldStrip = 0; setTimeout(showStrip, 0); }
+  }
   function showStrip() {
+    const wait = holdTilesUntil - performance.now();
+    if (wait > 0) {
+      if (!heldStrip) heldStrip = setTimeout(() => { heldStrip = 0; holdTilesUntil = 0; showStrip(); }, wait);
+      return;
+    }
     const strip = document.querySelector('img[data-askhelp-strip]');
     if (!strip || !strip.src) return;
     const boxes = Array.from(tiles.querySelectorAll(".askhelp-tile-view"));
@@ -540,6 +560,7 @@
     const frame = shown ? shown.frame_seq : state.frame_seq;
     const msg = { type: "action", action };
     if (typeof frame === "number" && typeof onRobot === "number") { msg.frame = frame; msg.robot = onRobot; }
+    if (isFleet()) holdTiles();
     socket.send(JSON.stringify(msg));
     if (state.help_requested) answered();
   }

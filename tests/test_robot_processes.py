@@ -144,3 +144,35 @@ def test_ray_robots_cannot_also_stay_in_the_console_s_process(tmp_path):
                           "--db", str(tmp_path / "c.db")], capture_output=True, text=True, timeout=120, check=False)
     assert res.returncode != 0 and "Traceback" not in res.stderr
     assert "--ray puts every robot in a Ray actor: it takes no --robot-processes off" in res.stderr
+
+
+def test_a_robot_the_operator_is_not_on_yields_the_cpu_and_takes_it_back_when_taken(store):
+    """Of two robots asking and one driving itself, the operator's robot's worker runs at
+    normal priority and the others at SCHED_IDLE (where this machine allows coming back
+    from it); the one taken next comes back to normal before it shows its frame."""
+    from app.console.desk import OperatorDesk
+    from app.console.robot_priority import may_come_back
+
+    episodes = pooled_episodes(EXAMPLE)
+    plans = [plain_plan(episodes, 2, 0, "expert", "always"), plain_plan(episodes, 2, 1, "expert", "always"),
+             plain_plan(episodes, 20, 2, "expert", "never")]
+    robots = [Robot(plan, store, scenario=str(EXAMPLE), number=k + 1, fleet="f", place="process")
+              for k, plan in enumerate(plans)]
+    desk = OperatorDesk(robots)
+    background = os.SCHED_IDLE if may_come_back() else os.SCHED_OTHER
+    try:
+        desk.operator_joined()
+        for r in robots:
+            r.start()
+        until(lambda: desk.driven is not None and len(desk.waiting()) == 1, what="one robot driven, one waiting")
+        first = desk.driven
+        waiting, driving = desk.waiting()[0], robots[2]
+        policy = lambda r: os.sched_getscheduler(r.sim.pid)  # noqa: E731 (the worker's main thread)
+        until(lambda: [policy(r) for r in (first, waiting, driving)] == [os.SCHED_OTHER, background, background],
+              what="the robots the operator is not on idle")
+        desk.take(waiting.number)
+        until(lambda: policy(waiting) == os.SCHED_OTHER and waiting.frame()[1].shape[1] > 200,
+              what="the robot taken back at normal priority, its large frame shown")
+        assert policy(driving) == background
+    finally:
+        desk.close()

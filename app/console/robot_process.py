@@ -33,6 +33,7 @@ from typing import Protocol
 import numpy as np
 
 from app.console.frame import TILE_SIZE, FrameMode, FrameSettings
+from app.console.robot_priority import Background
 from app.console.robot_sim import LocalSim
 from app.records import EpisodeRecord, StepRecord
 from app.scenarios.loader import Episode
@@ -107,7 +108,8 @@ def _serve(conn: Connection, shm_name: str, lock, first: Episode, config: SimCon
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the console's Ctrl-C is the console's to handle
     shm = SharedMemory(name=shm_name)
     try:
-        _serve_pipe(conn, WorldCalls(_FrameBuffer(shm, lock, frame), LocalSim(first, config, frame)))
+        _serve_pipe(conn, WorldCalls(_FrameBuffer(shm, lock, frame), LocalSim(first, config, frame),
+                                     background=Background().set))
     finally:
         shm.close()
 
@@ -137,9 +139,12 @@ class WorldCalls:
     :class:`LocalSim`, each frame it draws written to ``frames`` (shared memory for a
     local process; kept for the next answer in a Ray actor, app.console.robot_actor)."""
 
-    def __init__(self, frames: FrameSink, world: LocalSim) -> None:
+    def __init__(self, frames: FrameSink, world: LocalSim, background: Callable[[bool], None] | None = None) -> None:
         self.frames, self.world = frames, world
         self.run = None
+        self._background = background or (lambda small: None)
+        """Told whether the robot is in the background (its frames tile-sized) before each
+        render: a local worker yields the CPU then (app.console.robot_priority)."""
 
     def handle(self, cmd: str, args: Sequence) -> object:
         return getattr(self, f"do_{cmd}")(*args)
@@ -188,11 +193,13 @@ class WorldCalls:
         return self.run.record
 
     def do_show(self, mode: FrameMode, bearing: tuple[float, float] | None, small: bool) -> bool:
+        self._background(small)
         self.world.camera.small = small
         self.world.camera.show(mode, bearing)
         return self._publish()
 
     def do_render_ahead(self, moves: Sequence[Action], small: bool) -> bool:
+        self._background(small)
         self.world.camera.small = small
         return self.world.camera.render_ahead(moves)
 

@@ -9,11 +9,13 @@ after a crash. The robot (:mod:`app.console.robot`) plays it; the operator desk
 from __future__ import annotations
 
 import json
+import logging
 import uuid
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from app.console import robot_priority
 from app.console.questionnaire_desk import QuestionnaireDesk
 from app.console.questionnaire_records import QuestionnaireRecords
 from app.console.robot import Robot, RobotSettings
@@ -29,6 +31,8 @@ from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem, StudyError, load_protocol
 from app.studies.questionnaires import Schedule
 from app.takeover import TakeoverConfig
+
+log = logging.getLogger("app.console")
 
 DEFAULT_SCENARIO = "transfer/stata-fixed.yaml"  # the paper puts its human on the Stata Center episodes
 
@@ -153,6 +157,8 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
     shares = deal(plan, robots)
     place = robot_place(opts.robot_processes, len(shares), opts.ray is not None)
+    if place == "process" and len(shares) > 1:
+        log.info(robot_priority.explain())
     made: list[Robot] = []
     try:
         for k, share in enumerate(shares):
