@@ -19,6 +19,7 @@ from typing import Optional
 
 import typer
 
+from app.batch_priority import BATCH_NICE, NICE_ENV, give_way
 from app.cli_options import Given, options_from
 from app.console.settings import ConsoleOptions
 from app.logs import LEVELS, log_file_beside, setup_logging
@@ -27,7 +28,7 @@ from app.sim.config import SimConfig
 from policies.gate.ppo_config import GatePPOConfig
 from policies.nav.imitation_config import ImitationConfig
 
-log = logging.getLogger(__name__)
+log = logging.getLogger("app.cli")  # the same under `python -m app.cli`, where __name__ is __main__
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="askhelp: point-goal navigation that learns when to ask a human for help.")
@@ -79,11 +80,19 @@ def _executor(ray: str | None) -> Iterator[None]:
 
 @app.callback()
 def _options(
+    ctx: typer.Context,
     log_level: LogLevel = typer.Option("info", "--log-level", case_sensitive=False,
                                        help="how much to log (stderr; the console: stdout and <db>.log)"),
+    nice: int = typer.Option(BATCH_NICE, "--nice", envvar=NICE_ENV, min=0, max=19,
+                             help="how much batch commands (run, train, improve, the tables, fleet-sim, calibrate, "
+                                  "evaluate) lower their CPU priority, so a console on the same machine stays "
+                                  "quick; 0 keeps it"),
 ) -> None:
     """askhelp: point-goal navigation that learns when to ask a human for help."""
     setup_logging(log_level.value)
+    now = give_way(ctx.invoked_subcommand, nice)
+    if now is not None:
+        log.debug("%s runs at nice %d (--nice / %s)", ctx.invoked_subcommand, now, NICE_ENV)
 
 
 @app.command()

@@ -5,6 +5,7 @@ given on the command line."""
 from __future__ import annotations
 
 import dataclasses
+import os
 
 import typer
 from typer.testing import CliRunner
@@ -15,6 +16,7 @@ from app.console.settings import STEP_RATE, ConsoleOptions
 from app.setting_field import HELP, setting
 from policies.gate.ppo_config import GatePPOConfig
 from policies.nav.imitation_config import ImitationConfig
+from tests.conftest import EXAMPLE
 
 
 def help_text(*command: str) -> str:
@@ -85,3 +87,23 @@ def test_a_command_receives_only_the_fields_given():
     refused = runner.invoke(toy, ["--hz", "-1"])
     assert refused.exit_code == 2  # the field's limit
     assert runner.invoke(toy, ["--hidden", "3"]).exit_code == 2  # no help text: no option
+
+
+def test_batch_commands_lower_their_cpu_priority_and_the_console_s_helpers_do_not(tmp_path):
+    """A batch command gives way to a console on the same machine (app.batch_priority):
+    ``--nice N`` lowers its priority by N, as the OS reports it back; a check does not."""
+    import subprocess
+    import sys
+
+    def debug_log(*args: str) -> str:
+        res = subprocess.run([sys.executable, "-m", "app.cli", "--log-level", "debug", *args], capture_output=True,
+                             text=True, timeout=300, check=True, cwd=tmp_path)
+        return res.stderr
+
+    base = os.nice(0)
+    ran = debug_log("--nice", "7", "run", "--split", "train", "--episodes", "1", "--out", str(tmp_path / "r"))
+    assert f"run runs at nice {min(19, base + 7)} (--nice / ASKHELP_NICE)" in ran
+    checked = debug_log("--nice", "7", "scenarios", "validate", str(EXAMPLE))
+    assert "runs at nice" not in checked
+    assert "runs at nice" not in debug_log("--nice", "0", "run", "--split", "train", "--episodes", "1",
+                                           "--out", str(tmp_path / "r0"))
