@@ -103,8 +103,8 @@ class _ReceivedFrames:
         with self._lock:
             return int(self.header[0]), self._frame
 
-    def read_tile(self) -> tuple[int, np.ndarray | None]:
-        with self._lock:
+    def read_tile(self, wait: bool = True) -> tuple[int, np.ndarray | None] | None:
+        with self._lock:  # held by the console's own threads only, never by an idle worker
             return int(self.header[3]), self._tile
 
 

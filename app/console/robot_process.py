@@ -92,10 +92,18 @@ class _FrameBuffer:
             seq, h, w = (int(v) for v in self.header[:3])
             return (seq, self.frame[:h, :w].copy()) if seq else (0, None)
 
-    def read_tile(self) -> tuple[int, np.ndarray | None]:
-        with self.lock:
+    def read_tile(self, wait: bool = True) -> tuple[int, np.ndarray | None] | None:
+        """The tile and its number; with ``wait`` False, None at once if the worker is
+        writing it now. A robot in the background runs at idle priority, and may be
+        holding the lock without the CPU to finish: the console's tiles, and the large
+        view queued behind them, must not wait for it (a priority inversion)."""
+        if not self.lock.acquire(wait):
+            return None
+        try:
             seq = int(self.header[3])
             return (seq, self.tile.copy()) if seq else (0, None)
+        finally:
+            self.lock.release()
 
 
 # -- the worker ---------------------------------------------------------------------------
@@ -343,7 +351,7 @@ class FrameSource(Protocol):
 
     def read_frame(self) -> tuple[int, np.ndarray | None]: ...
 
-    def read_tile(self) -> tuple[int, np.ndarray | None]: ...
+    def read_tile(self, wait: bool = True) -> tuple[int, np.ndarray | None] | None: ...
 
 
 class RemoteCamera:
@@ -368,8 +376,9 @@ class RemoteCamera:
         return self._frame
 
     def tile(self) -> tuple[int, np.ndarray | None]:
+        """The newest tile, or the last one read while the worker is writing the next."""
         if int(self._frames.header[3]) != self._tile[0]:
-            self._tile = self._frames.read_tile()
+            self._tile = self._frames.read_tile(wait=False) or self._tile
         return self._tile
 
     def show(self, mode: FrameMode, bearing: tuple[float, float] | None) -> None:
