@@ -74,11 +74,13 @@ class Console:
 def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host: str = "127.0.0.1",
             step_rate: float = 4.0, episodes: int = 3, token: str | None = None, scenario: Path | None = EXAMPLE,
             db: Path | None = None, extra: list[str] | None = None, repo: Path = REPO,
-            viewer_token: str | None = None, before: list[str] | None = None) -> Iterator[Console]:
+            viewer_token: str | None = None, before: list[str] | None = None,
+            start_timeout: float = 60.0) -> Iterator[Console]:
     """A console process. ``scenario=None`` (with ``extra`` such as ``--resume ID`` or
     ``--protocol FILE --participant P``) leaves the session to those options. ``repo``: the
     checkout whose code runs it (a benchmark's older version to compare with); ``before``:
-    the command's global options (``--log-level debug``)."""
+    the command's global options (``--log-level debug``); ``start_timeout``: how long it may
+    take to answer (a fleet of Ray actors, each importing torch in a new process, takes longer)."""
     port, vport = free_port(), free_port()
     db = db or tmp_path / f"console-{port}.db"
     cmd = [sys.executable, "-m", "app.cli", *(before or []), "console", "--host", host, "--port", str(port), "--viser-port", str(vport),
@@ -96,7 +98,7 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=repo, env=env)
     c = Console(proc, port, vport, db, token, viewer_token)
     try:
-        wait_until_up(proc, c.http, out)
+        wait_until_up(proc, c.http, out, timeout=start_timeout)
         yield c
     finally:
         stop_process(proc)

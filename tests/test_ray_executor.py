@@ -369,7 +369,8 @@ def test_askhelp_console_ray_plays_its_robots_on_the_cluster(cluster, tmp_path):
     from tests.console_harness import console
 
     c, _ = cluster
-    with console(tmp_path, gate="always", episodes=4, step_rate=30, extra=["--robots", "2", "--ray", c.address]) as con:
+    with console(tmp_path, gate="always", episodes=4, step_rate=30, extra=["--robots", "2", "--ray", c.address],
+                 start_timeout=240) as con:
         log = log_file_beside(con.db).read_text()
         assert sorted(re.findall(r"robot (\d) plays in Ray actor \(pid \d+ on node", log)) == ["1", "2"], log
         assert con.post("/api/session/start").status_code == 200
@@ -377,7 +378,8 @@ def test_askhelp_console_ray_plays_its_robots_on_the_cluster(cluster, tmp_path):
         assert con.post("/api/action", json={"action": "move_forward"}).status_code == 200
         driven = st["driven"]
         con.wait_for(lambda s: next(t for t in s["robots"] if t["robot"] == driven)["steps"] == 1, what="its step")
-        assert con.state()["frame_seq"] > st["frame_seq"]  # the frames come back from the actor
+        # the step's frame comes back from the actor (it is shown just after the step is recorded)
+        con.wait_for(lambda s: s["frame_seq"] > st["frame_seq"], what="the step's frame")
         ss = subprocess.run(["ss", "-tnH"], capture_output=True, text=True, check=False).stdout
         peers = {line.split()[4].rsplit(":", 1)[0] for line in ss.splitlines() if len(line.split()) >= 5}
         assert peers <= {"127.0.0.1", "[::1]", "[::ffff:127.0.0.1]"}, peers

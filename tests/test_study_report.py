@@ -110,7 +110,7 @@ def test_a_scripted_study_through_the_server_gives_the_known_answer(tmp_path):
         res = _cli("export", "--db", db, "--study", "knownanswer", "--out", tmp_path / "episodes.csv")
         assert res.returncode == 0, res.stderr
 
-        page = c.http.get("/api/studies/knownanswer/report")
+        page = c.http.get("/api/studies/knownanswer/report", timeout=180)  # built on demand: seconds, more on a busy machine
         assert page.status_code == 200 and page.headers["content-type"].startswith("text/html")
         assert page.text == (out / "report.html").read_text()  # the same bytes from the page and the CLI
         missing = c.http.get("/api/studies/nosuch/report")
