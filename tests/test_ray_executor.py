@@ -312,11 +312,10 @@ def test_a_killed_robot_actor_stops_only_its_session_and_resume_plays_it_again(c
 
     from app.console.robot import Robot
     from app.console.session import plain_plan, resume_robot
-    from app.console.session_state import SessionState
     from app.console.store import SessionStore
     from app.scenarios.bundled import pooled_episodes
     from tests.console_harness import EXAMPLE
-    from tests.waiting import until
+    from tests.killed_robot import kill_one_and_check
 
     _, executor = cluster
     store = SessionStore(tmp_path / "kill.db")
@@ -324,39 +323,14 @@ def test_a_killed_robot_actor_stops_only_its_session_and_resume_plays_it_again(c
     with executors.using(executor):
         robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", place="ray")
                   for k in range(2)]
-    victim, other = robots
-    try:
-        for r in robots:
-            r.set_step_rate(30)
-            r.start()
-        for _ in range(3):
-            until(lambda: victim.help_requested, what="the robot to ask")
-            assert victim.submit_action("move_forward").done.wait(10)
-        os.kill(int(re.search(r"pid (\d+)", victim.sim.where).group(1)), signal.SIGKILL)
-        until(lambda: victim.status.ended, timeout=30, what="the killed robot's session to stop")
-        st = victim.state()
-        assert st["status"] == "stopped" and "RobotProcessDied" in st["error"] and "Ray actor died" in st["error"]
-        assert store.session(victim.session_id)["status"] == "interrupted"
-        (attempt,) = store.episodes(victim.session_id)
-        assert attempt["status"] == "interrupted" and attempt["steps"] == 3  # every acknowledged step is there
-        for _ in range(3):  # the other robot goes on
-            until(lambda: other.help_requested, what="the other robot to ask")
-            ticket = other.submit_action("turn_left")
-            assert ticket.done.wait(10) and ticket.status == "recorded"
-        assert other.status is SessionState.RUNNING
-    finally:
-        for r in robots:
-            r.close()
-    with executors.using(executor):
-        again = resume_robot(store, victim.session_id, place="ray")
-    try:
-        assert again.interrupted == [] and again.current_item().episode.episode_id == plan[0].episode.episode_id
-        again.start()
-        until(lambda: again.help_requested, what="the resumed robot to ask")
-        assert store.episodes(victim.session_id, statuses=("running",))[0]["attempt"] == 2
-    finally:
-        again.close()
 
+    def resume(session_id: str) -> Robot:
+        with executors.using(executor):
+            return resume_robot(store, session_id, place="ray")
+
+    kill_one_and_check(store, robots, lambda r: os.kill(int(re.search(r"pid (\d+)", r.sim.where).group(1)),
+                                                        signal.SIGKILL),
+                       "Ray actor died", resume, plan[0].episode.episode_id)
 
 @pytest.mark.slow
 def test_askhelp_console_ray_plays_its_robots_on_the_cluster(cluster, tmp_path):

@@ -42,42 +42,14 @@ def test_a_robot_in_a_process_records_what_it_records_in_the_console(store):
 
 
 def test_sigkill_of_one_robot_process_stops_only_its_session_and_loses_nothing(store):
+    from app.console.session import resume_robot
+    from tests.killed_robot import kill_one_and_check
+
     plan = plain_plan(pooled_episodes(EXAMPLE), 4, 0, "expert", "always")
     robots = [Robot(plan[k::2], store, scenario=str(EXAMPLE), number=k + 1, fleet="f", place="process")
               for k in range(2)]
-    victim, other = robots
-    try:
-        for r in robots:
-            r.set_step_rate(30)
-            r.start()
-        for _ in range(3):
-            until(lambda: victim.help_requested, what="the robot to ask")
-            assert victim.submit_action("move_forward").done.wait(10)
-        os.kill(victim.sim.pid, signal.SIGKILL)
-        until(lambda: victim.status.ended, what="the killed robot's session to stop")
-        st = victim.state()
-        assert st["status"] == "stopped" and "killed (SIGKILL)" in st["error"]
-        assert store.session(victim.session_id)["status"] == "interrupted"
-        (attempt,) = store.episodes(victim.session_id)
-        assert attempt["status"] == "interrupted" and attempt["steps"] == 3  # every acknowledged step is there
-        for _ in range(3):  # the other robot goes on
-            until(lambda: other.help_requested, what="the other robot to ask")
-            ticket = other.submit_action("turn_left")
-            assert ticket.done.wait(10) and ticket.status == "recorded"
-        assert other.status is SessionState.RUNNING
-    finally:
-        for r in robots:
-            r.close()
-    from app.console.session import resume_robot
-
-    again = resume_robot(store, victim.session_id, place="process")
-    try:
-        assert again.interrupted == [] and again.current_item().episode.episode_id == plan[0].episode.episode_id
-        again.start()
-        until(lambda: again.help_requested, what="the resumed robot to ask")
-        assert store.episodes(victim.session_id, statuses=("running",))[0]["attempt"] == 2
-    finally:
-        again.close()
+    kill_one_and_check(store, robots, lambda r: os.kill(r.sim.pid, signal.SIGKILL), "killed (SIGKILL)",
+                       lambda sid: resume_robot(store, sid, place="process"), plan[0].episode.episode_id)
 
 
 @pytest.mark.browser

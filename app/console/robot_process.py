@@ -25,6 +25,7 @@ import multiprocessing as mp
 import signal
 import threading
 import traceback
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 from multiprocessing.shared_memory import SharedMemory
@@ -232,7 +233,7 @@ def _context() -> mp.context.BaseContext:
     return _CONTEXT
 
 
-class RemoteWorld:
+class RemoteWorld(ABC):
     """:class:`LocalSim`'s calls for a robot whose world runs elsewhere: each is forwarded
     by :meth:`call` (a subclass's: over a pipe, or to a Ray actor) and what the loop reads
     between calls (the pose, the frames) is kept here."""
@@ -244,9 +245,9 @@ class RemoteWorld:
         self.camera = RemoteCamera(self, frames)
         self._pose = (float(first.start[0]), float(first.start[1]), math.radians(first.start_heading_deg))
 
+    @abstractmethod
     def call(self, cmd: str, *args):
         """Send one call and wait for its answer; RobotProcessDied if the world is gone."""
-        raise NotImplementedError
 
     def prepare(self, item: PlanItem) -> None:
         self.call("prepare", item)
