@@ -92,7 +92,9 @@ def _options(
     setup_logging(log_level.value)
     now = give_way(ctx.invoked_subcommand, nice)
     if now is not None:
-        log.debug("%s runs at nice %d (--nice / %s)", ctx.invoked_subcommand, now, NICE_ENV)
+        process, group = now
+        log.debug("%s runs at nice %d%s (--nice / %s)", ctx.invoked_subcommand, process,
+                  "" if group is None else f" in a session of its own at autogroup nice {group}", NICE_ENV)
 
 
 @app.command()

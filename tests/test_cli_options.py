@@ -102,7 +102,11 @@ def test_batch_commands_lower_their_cpu_priority_and_the_console_s_helpers_do_no
 
     base = os.nice(0)
     ran = debug_log("--nice", "7", "run", "--split", "train", "--episodes", "1", "--out", str(tmp_path / "r"))
-    assert f"run runs at nice {min(19, base + 7)} (--nice / ASKHELP_NICE)" in ran
+    from app.batch_priority import autogroups_on
+
+    # where the kernel shares the CPU between sessions first, the run moved into its own and lowered it
+    group = " in a session of its own at autogroup nice 7" if autogroups_on() else ""
+    assert f"run runs at nice {min(19, base + 7)}{group} (--nice / ASKHELP_NICE)" in ran
     checked = debug_log("--nice", "7", "scenarios", "validate", str(EXAMPLE))
     assert "runs at nice" not in checked
     assert "runs at nice" not in debug_log("--nice", "0", "run", "--split", "train", "--episodes", "1",
