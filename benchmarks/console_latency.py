@@ -39,6 +39,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import os
+import shlex
 import statistics
 import subprocess
 import sys
@@ -305,6 +307,27 @@ def beside(command: str | None, tmp: Path):
         out.close()
 
 
+def tree_cpu_s(root: int) -> float:
+    """CPU seconds (user + system) used so far by ``root`` and every live process below it,
+    whatever session they moved to: what the job beside has taken from the machine."""
+    parent: dict[int, int] = {}
+    used: dict[int, float] = {}
+    tick = os.sysconf("SC_CLK_TCK")
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rpartition(")")[2].split()
+        except OSError:
+            continue
+        pid = int(stat.parent.name)
+        parent[pid], used[pid] = int(fields[1]), (int(fields[11]) + int(fields[12])) / tick
+    below, total = [root], 0.0
+    while below:
+        pid = below.pop()
+        total += used.get(pid, 0.0)
+        below += [child for child, ppid in parent.items() if ppid == pid]
+    return total
+
+
 BESIDE_WARM_S = 20.0
 TRAINING_BESIDE = "askhelp train gate --total-steps 10000000 --workers 1 --out gate.pt --work-dir gate-run"
 """The training job ``--beside training`` runs: the gate's PPO (one rollout worker, the learner
@@ -321,7 +344,7 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
 
     rng = random.Random(seed)
     names = ["operator"] if operators == 1 else [f"op{k}" for k in range(1, operators + 1)]
-    with beside(beside_command, tmp), \
+    with beside(beside_command, tmp) as job, \
             console(tmp, scenario=None, extra=["--protocol", str(_fleet_protocol(tmp, robots, operators)),
                                                "--participant", "p1"], repo=repo) as c, browser() as b:
         pages = {}
@@ -339,6 +362,7 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
             page.evaluate(FLEET_OBSERVER)
         first = next(iter(pages.values()))
         t0 = first.evaluate("performance.now()")
+        job_cpu0 = tree_cpu_s(job.pid) if job else 0.0
         out: dict[str, list[float]] = {name: [] for name in names}
         for k in range(trials + WARM_UP):
             for name, page in pages.items():
@@ -350,6 +374,7 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
                 if gap_ms:
                     page.wait_for_timeout(gap_ms)
         t1 = first.evaluate("performance.now()")
+        job_cores = (tree_cpu_s(job.pid) - job_cpu0) / ((t1 - t0) / 1000) if job else None
         tiles = first.evaluate("window.__tiles")
         driven = {first.evaluate("window.askhelpState.driven")}
         st = c.state()
@@ -359,6 +384,8 @@ def fleet_key_to_frame(robots: int, trials: int, tmp: Path, gap_ms: int, seed: i
            if k not in asking}
     res = {"latencies": [x for v in out.values() for x in v], "tile_frames_per_s_while_driving": fps,
            "seconds": round((t1 - t0) / 1000, 1)}
+    if job_cores is not None:  # evidence the job beside kept working: the cores it used meanwhile
+        res["beside_cores_used"] = round(job_cores, 2)
     if operators > 1:
         res["per_operator_key_to_frame_ms"] = {name: _stats(v) for name, v in out.items()}
     return res
@@ -382,8 +409,11 @@ def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baselin
         lat = [x for p in parts for x in p["latencies"]]
         fps = {k: round(statistics.mean(p["tile_frames_per_s_while_driving"][k] for p in parts), 2)
                for k in parts[0]["tile_frames_per_s_while_driving"]}
-        return {"key_to_frame_ms": {**_stats(lat), "gap_ms": gap_ms}, "tile_frames_per_s_while_driving": fps,
-                "seconds": round(sum(p["seconds"] for p in parts), 1)}
+        res = {"key_to_frame_ms": {**_stats(lat), "gap_ms": gap_ms}, "tile_frames_per_s_while_driving": fps,
+               "seconds": round(sum(p["seconds"] for p in parts), 1)}
+        if "beside_cores_used" in parts[0]:
+            res["beside_cores_used"] = round(statistics.mean(p["beside_cores_used"] for p in parts), 2)
+        return res
 
     now, old = merged(runs["now"]), merged(runs["old"])
     return {"fleet": now, "fleet_baseline": old,
@@ -432,7 +462,7 @@ def fleet_main(args) -> None:
     extra = (f" --operators {args.operators}" if args.operators != 1 else "") + (
         f" --trials {args.trials}" if args.trials != 60 else "") + (
         f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else "") + (
-        f" --beside {args.beside}" if args.beside else "") + (
+        f" --beside {shlex.quote(args.beside)}" if args.beside else "") + (
         f" --baseline {args.baseline}" if args.baseline else "") + (
         f" --out {_shown(args.out)}" if args.out else "")
     res = {"command": f"python benchmarks/console_latency.py --robots {args.robots}" + extra,
