@@ -53,7 +53,11 @@ def may_come_back() -> bool:
 
 
 BACKGROUND_GROUP_NICE = 19
-"""A background worker's session group's nice value (autogroups only); taken, it is 0."""
+"""A background worker's session group's nice value (autogroups only); taken, it is 0.
+The lowest priority there is: the operator's frame comes first. Its cost: a training run
+beside (at a batch command's nice 10) takes the tiles from about 3.7 to 2.3 frames/s. At 10
+the tiles kept 3.5 but the driven robot's p95 rose from 111 to 156 ms beside training and
+from 0.92x to 1.48x one robot's without it (docs/performance.md)."""
 
 
 class Background:
