@@ -123,8 +123,7 @@ def test_a_robot_the_operator_is_not_on_yields_the_cpu_and_takes_it_back_when_ta
     normal priority and the others at SCHED_IDLE (where this machine allows coming back
     from it); the one taken next comes back to normal before it shows its frame."""
     from app.console.desk import OperatorDesk
-    from app.batch_priority import autogroups_on
-    from app.console.robot_priority import BACKGROUND_GROUP_NICE, may_come_back
+    from app.console.robot_priority import may_come_back
 
     episodes = pooled_episodes(EXAMPLE)
     plans = [plain_plan(episodes, 2, 0, "expert", "always"), plain_plan(episodes, 2, 1, "expert", "always"),
@@ -133,9 +132,6 @@ def test_a_robot_the_operator_is_not_on_yields_the_cpu_and_takes_it_back_when_ta
               for k, plan in enumerate(plans)]
     desk = OperatorDesk(robots)
     background = os.SCHED_IDLE if may_come_back() else os.SCHED_OTHER
-    # where sessions are grouped, each worker leads a session of its own whose group idles with it
-    grouped = may_come_back() and autogroups_on()
-    behind = BACKGROUND_GROUP_NICE if grouped else None
     try:
         desk.operator_joined()
         for r in robots:
@@ -144,21 +140,11 @@ def test_a_robot_the_operator_is_not_on_yields_the_cpu_and_takes_it_back_when_ta
         first = desk.driven
         waiting, driving = desk.waiting()[0], robots[2]
         policy = lambda r: os.sched_getscheduler(r.sim.pid)  # noqa: E731 (the worker's main thread)
-
-        def group(r: Robot) -> int | None:
-            if not grouped:
-                return None
-            assert os.getsid(r.sim.pid) == r.sim.pid  # its own session, so its own group
-            with open(f"/proc/{r.sim.pid}/autogroup") as f:
-                return int(f.read().split()[-1])
-
-        until(lambda: [(policy(r), group(r)) for r in (first, waiting, driving)]
-              == [(os.SCHED_OTHER, 0 if grouped else None), (background, behind), (background, behind)],
+        until(lambda: [policy(r) for r in (first, waiting, driving)] == [os.SCHED_OTHER, background, background],
               what="the robots the operator is not on idle")
         desk.take(waiting.number)
         until(lambda: policy(waiting) == os.SCHED_OTHER and waiting.frame()[1].shape[1] > 200,
               what="the robot taken back at normal priority, its large frame shown")
-        assert group(waiting) == (0 if grouped else None)
-        assert (policy(driving), group(driving)) == (background, behind)
+        assert policy(driving) == background
     finally:
         desk.close()

@@ -11,14 +11,6 @@ otherwise idle machine), but it never delays a task of normal priority, the driv
 robot's worker, the console and the browser among them. It goes back to normal the
 moment it shows the large view.
 
-Where the kernel groups sessions (``sched_autogroup``, see app.batch_priority) a
-scheduling class counts only inside a group: the idle workers kept the console's group
-busy, and the browser on the same machine, a group of its own, then shared the CPU with
-that whole group at equal weight. So a worker also starts a session of its own, and its
-group goes to nice 19 while it is in the background and back to 0 when it is taken:
-eight moving robots cost the driven robot's key-to-frame p95 about 26 ms on two cores
-without it (docs/performance.md).
-
 Going back needs the right to lower a thread's nice value (``CAP_SYS_NICE``, or an
 ``RLIMIT_NICE`` of 20); without it a worker that went idle could never come back, so
 then nothing changes and the console says so once in its log.
@@ -29,8 +21,6 @@ from __future__ import annotations
 import logging
 import os
 import resource
-
-from app.batch_priority import OWN_AUTOGROUP, autogroups_on
 
 log = logging.getLogger("app.console.robot")
 
@@ -52,33 +42,18 @@ def may_come_back() -> bool:
     return soft == resource.RLIM_INFINITY or soft >= 20  # nice 0 is allowed at an RLIMIT_NICE of 20 - 0
 
 
-BACKGROUND_GROUP_NICE = 19
-"""A background worker's session group's nice value (autogroups only); taken, it is 0.
-The lowest priority there is: the operator's frame comes first. Its cost: a training run
-beside (at a batch command's nice 10) takes the tiles from about 3.7 to 2.3 frames/s. At 10
-the tiles kept 3.5 but the driven robot's p95 rose from 111 to 156 ms beside training and
-from 0.92x to 1.48x one robot's without it (docs/performance.md)."""
-
-
 class Background:
-    """The calling thread's scheduling class: idle while its robot is in the background.
-    With ``own_group`` (a worker process of its own, not a thread of the console) the
-    process also starts a session, so that its autogroup can go idle with it."""
+    """The calling thread's scheduling class: idle while its robot is in the background."""
 
-    def __init__(self, own_group: bool = False) -> None:
+    def __init__(self) -> None:
         self.enabled = may_come_back()
         self._idle = False
-        self._group = self.enabled and own_group and autogroups_on() and _new_session()
 
     def set(self, background: bool) -> None:
         if not self.enabled or background == self._idle:
             return
         try:
-            if self._group and not background:  # the group first: the frame it is taken for renders next
-                OWN_AUTOGROUP.write_text("0")
             os.sched_setscheduler(0, os.SCHED_IDLE if background else os.SCHED_OTHER, os.sched_param(0))
-            if self._group and background:
-                OWN_AUTOGROUP.write_text(str(BACKGROUND_GROUP_NICE))
             self._idle = background
         except OSError as exc:  # leave it as it is from now on
             self.enabled = False
@@ -86,18 +61,9 @@ class Background:
                         "idle" if self._idle else "at normal priority")
 
 
-def _new_session() -> bool:
-    try:
-        os.setsid()
-    except OSError:  # already a session or group leader: its group is not its own
-        return False
-    return True
-
-
 def explain() -> str:
     """The console's one log line on it."""
     if may_come_back():
-        return "robots the operator is not on run at idle CPU priority (SCHED_IDLE" + (
-            ", each in a session whose group goes to nice 19)" if autogroups_on() else ")")
+        return "robots the operator is not on run at idle CPU priority (SCHED_IDLE)"
     return ("robots the operator is not on run at normal CPU priority: lowering and restoring it needs "
             "CAP_SYS_NICE (docker run --cap-add SYS_NICE) or an RLIMIT_NICE of 20 (ulimit -e 20)")

@@ -118,7 +118,7 @@ def _serve(conn: Connection, shm_name: str, lock, first: Episode, config: SimCon
     shm = SharedMemory(name=shm_name)
     try:
         _serve_pipe(conn, WorldCalls(_FrameBuffer(shm, lock, frame), LocalSim(first, config, frame),
-                                     background=Background(own_group=True).set))
+                                     background=Background().set))
     finally:
         shm.close()
 
