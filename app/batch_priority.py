@@ -14,7 +14,7 @@ scheduler first shares the CPU equally between *sessions* (a terminal, an ssh lo
 service) and applies nice values only inside each. A training run at nice 19 in one
 terminal then still takes half of a two-core machine from a console started in another.
 So where autogroups are on, a batch command runs in a session of its own (a forked child
-calls ``setsid``; the parent stays in the terminal, passes on Ctrl-C and the other stop
+calls ``setsid``; the parent stays in the terminal, passes on Ctrl-C, Ctrl-Z and the other stop
 signals, and exits with the child's status) and lowers that session's group by the same
 amount. The terminal's own session is left as it was: lowering it would also lower
 whatever is started from that terminal later, a console included, and an unprivileged
@@ -100,7 +100,12 @@ def _continue_in_own_session() -> None:
         return
     for sig in _FORWARDED:
         signal.signal(sig, lambda received, _frame: _signal_group(pid, received))
-    _, status = os.waitpid(pid, 0)
+    signal.signal(signal.SIGTSTP, lambda _sig, _frame: _suspend(pid))  # Ctrl-Z: the job stops, as one
+    signal.signal(signal.SIGCONT, lambda _sig, _frame: _signal_group(pid, signal.SIGCONT))  # fg / bg
+    while True:
+        waited, status = os.waitpid(pid, 0)
+        if waited == pid and not os.WIFSTOPPED(status):
+            break
     code = os.waitstatus_to_exitcode(status)
     os._exit(code if code >= 0 else 128 - code)  # killed by signal N: the shell's 128 + N
 
@@ -110,6 +115,12 @@ def _signal_group(pid: int, sig: int) -> None:
         os.killpg(pid, sig)  # the child leads its session's one process group
     except ProcessLookupError:
         pass
+
+
+def _suspend(pid: int) -> None:
+    """Ctrl-Z: stop the child's session, then this process as the shell expects."""
+    _signal_group(pid, signal.SIGSTOP)
+    os.kill(os.getpid(), signal.SIGSTOP)
 
 
 def _die_with(parent: int) -> None:

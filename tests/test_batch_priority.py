@@ -1,5 +1,5 @@
 """A batch command that moved into a session of its own (app.batch_priority) still stops
-as a terminal's job does: Ctrl-C reaches it and every worker process it started, and if
+as a terminal's job does: Ctrl-Z and Ctrl-C reach it and every worker process it started, and if
 the command's own process is killed outright nothing of the session runs on."""
 
 from __future__ import annotations
@@ -46,10 +46,33 @@ def _ends(leader: int, within_s: float = 30.0) -> list[str]:
     return left
 
 
+def _states(leader: int) -> set[str]:
+    """The session's processes' states (R, S, T for stopped, ...)."""
+    states = set()
+    for pid in _session(leader):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                states.add(f.read().rpartition(")")[2].split()[0])
+        except OSError:
+            pass
+    return states
+
+
+def _until(cond, what: str, within_s: float = 20.0) -> None:
+    deadline = time.monotonic() + within_s
+    while not cond():
+        assert time.monotonic() < deadline, what
+        time.sleep(0.1)
+
+
 @pytest.mark.slow
-def test_ctrl_c_stops_the_whole_session_and_the_exit_status_comes_back(tmp_path):
+def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_back(tmp_path):
     proc, leader = _start(tmp_path)
     assert leader != proc.pid
+    proc.send_signal(signal.SIGTSTP)  # Ctrl-Z: the job and every worker stop
+    _until(lambda: _states(leader) == {"T"}, "the session stopped")
+    proc.send_signal(signal.SIGCONT)  # fg
+    _until(lambda: "T" not in _states(leader), "the session going again")
     proc.send_signal(signal.SIGINT)  # what a terminal sends its foreground job
     assert proc.wait(60) == 130
     assert _ends(leader) == []
