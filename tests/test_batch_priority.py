@@ -4,9 +4,11 @@ the command's own process is killed outright nothing of the session runs on."""
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
@@ -17,6 +19,13 @@ pytestmark = pytest.mark.skipif(not autogroups_on(), reason="the kernel does not
                                                             "(kernel.sched_autogroup_enabled is 0)")
 
 
+def _until(cond, what: str, within_s: float = 20.0) -> None:
+    deadline = time.monotonic() + within_s
+    while not cond():
+        assert time.monotonic() < deadline, what
+        time.sleep(0.1)
+
+
 def _start(tmp_path) -> tuple[subprocess.Popen, int]:
     """A long two-worker run at --nice 5; (the command's process, its session's leader)."""
     proc = subprocess.Popen([sys.executable, "-m", "app.cli", "--log-level", "debug", "--nice", "5", "run",
@@ -25,14 +34,29 @@ def _start(tmp_path) -> tuple[subprocess.Popen, int]:
     for line in proc.stderr:
         if "runs at nice" in line:
             break
+    threading.Thread(target=proc.stderr.read, daemon=True).start()  # never let a full pipe block the run
     leader = int(subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()[0])
-    deadline = time.monotonic() + 60
-    while len(_session(leader)) < 3 and time.monotonic() < deadline:  # the leader and its two workers
-        time.sleep(0.2)
-    assert len(_session(leader)) >= 3, _session(leader)
+    # both workers at work, past their start-up: a pool interrupted while it is still
+    # starting its processes can take long to stop, whoever sends the signal
+    _until(lambda: len(_busy(leader)) >= 2, "the run's two workers at work", within_s=180)
     with open(f"/proc/{leader}/autogroup") as f:
         assert f.read().split()[-1] == "5"
     return proc, leader
+
+
+def _busy(leader: int, cpu_s: float = 3.0) -> list[str]:
+    """The session's processes other than its leader that have used ``cpu_s`` or more."""
+    tick = os.sysconf("SC_CLK_TCK")
+    busy = []
+    for pid in _session(leader):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rpartition(")")[2].split()
+        except OSError:
+            continue
+        if int(pid) != leader and (int(fields[11]) + int(fields[12])) / tick >= cpu_s:
+            busy.append(pid)
+    return busy
 
 
 def _session(leader: int) -> list[str]:
@@ -58,13 +82,6 @@ def _states(leader: int) -> set[str]:
     return states
 
 
-def _until(cond, what: str, within_s: float = 20.0) -> None:
-    deadline = time.monotonic() + within_s
-    while not cond():
-        assert time.monotonic() < deadline, what
-        time.sleep(0.1)
-
-
 @pytest.mark.slow
 def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_back(tmp_path):
     proc, leader = _start(tmp_path)
@@ -74,7 +91,7 @@ def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_bac
     proc.send_signal(signal.SIGCONT)  # fg
     _until(lambda: "T" not in _states(leader), "the session going again")
     proc.send_signal(signal.SIGINT)  # what a terminal sends its foreground job
-    assert proc.wait(60) == 130
+    assert proc.wait(120) == 130
     assert _ends(leader) == []
 
 
