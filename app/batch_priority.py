@@ -59,16 +59,18 @@ def autogroup_nice() -> int | None:
         return None
 
 
-def give_way(command: str | None, nice: int) -> tuple[int, int | None] | None:
+def give_way(command: str | None, nice: int, program: bool = True) -> tuple[int, int | None] | None:
     """Lower this process's priority by ``nice`` if ``command`` is batch work: its nice
     value then and its session group's (None where there are no autogroups), or None
     where nothing changed. Where autogroups are on and this process shares its session,
     it first moves into a session of its own (see the module's docstring); the process
-    that called this returns only in that child."""
+    that called this returns only in that child. Only ``program``, the ``askhelp``
+    command itself, may do that: a notebook or a script that calls the command-line
+    app in its own process must not be forked and ended under its feet."""
     if command not in BATCH_COMMANDS or nice <= 0 or not hasattr(os, "nice"):
         return None
     group = None
-    if autogroups_on():
+    if program and autogroups_on():
         if os.getsid(0) != os.getpid():
             _continue_in_own_session()
         group = _lower_group(nice)

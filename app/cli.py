@@ -90,7 +90,7 @@ def _options(
 ) -> None:
     """askhelp: point-goal navigation that learns when to ask a human for help."""
     setup_logging(log_level.value)
-    now = give_way(ctx.invoked_subcommand, nice)
+    now = give_way(ctx.invoked_subcommand, nice, program=_as_program)
     if now is not None:
         process, group = now
         log.debug("%s runs at nice %d%s (--nice / %s)", ctx.invoked_subcommand, process,
@@ -973,7 +973,13 @@ def table3(
     typer.echo((out / f"table3-{split}.md").read_text())
 
 
+_as_program = False
+"""Whether this process is the ``askhelp`` command (main), not a caller of ``app``."""
+
+
 def main() -> None:
+    global _as_program
+    _as_program = True
     app()
 
 

@@ -101,3 +101,23 @@ def test_killing_the_command_outright_stops_its_session_too(tmp_path):
     proc.kill()
     proc.wait(10)
     assert _ends(leader) == []
+
+
+CALLER = """
+import os, sys
+from app.cli import app
+before = open("/proc/self/autogroup").read()
+app(["--nice", "3", "run", "--split", "train", "--episodes", "1", "--out", sys.argv[1]], standalone_mode=False)
+print(os.getpid(), os.nice(0), before == open("/proc/self/autogroup").read())
+"""
+
+
+def test_a_script_that_calls_the_app_is_not_forked_nor_its_session_lowered(tmp_path):
+    """Only the askhelp command moves into a session of its own: a notebook or a script
+    calling the app in its own process keeps its process and its session's group."""
+    proc = subprocess.Popen([sys.executable, "-c", CALLER, str(tmp_path / "r")], cwd=tmp_path,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    out, _ = proc.communicate(timeout=300)
+    pid, nice, same_group = out.strip().splitlines()[-1].split()  # after the run's own summary
+    assert (int(pid), same_group) == (proc.pid, "True")
+    assert int(nice) >= 3  # its own priority is lowered, as before
