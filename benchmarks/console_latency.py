@@ -189,9 +189,22 @@ def _paired(on: list[float], off: list[float], seed: int = 0, resamples: int = 2
 
 
 def _stats(lat: list[float]) -> dict:
+    """p50, p95 (the order statistic), the slowest and the count; p50 and p95 each with a
+    95 % interval: a percentile bootstrap over the trials (scipy, 10,000 resamples, seed 0)."""
+    import numpy as np
+    from scipy.stats import bootstrap
+
     s = sorted(lat)
-    return {"p50": round(statistics.median(s), 1), "p95": round(s[max(0, int(0.95 * len(s)) - 1)], 1),
-            "max": round(s[-1], 1), "trials": len(s)}
+    out = {"p50": round(statistics.median(s), 1), "p95": round(s[max(0, int(0.95 * len(s)) - 1)], 1),
+           "max": round(s[-1], 1), "trials": len(s)}
+    if len(s) >= 2:
+        for name, q in (("p50", 50), ("p95", 95)):
+            res = bootstrap((np.asarray(s),), lambda a, axis=-1, q=q: np.percentile(a, q, axis=axis,
+                                                                                  method="inverted_cdf"),
+                            n_resamples=10_000, method="percentile", vectorized=True, random_state=0)
+            out[f"{name}_ci95"] = [round(float(res.confidence_interval.low), 1),
+                                   round(float(res.confidence_interval.high), 1)]
+    return out
 
 
 def _ratio(now: list[float], old: list[float]) -> dict:
