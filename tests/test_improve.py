@@ -398,3 +398,49 @@ def test_the_committed_improve_table_is_rewritten_from_its_json_with_nothing_run
     assert list(table[0]) == CSV_FIELDS and len(table) == len(rows) == len(old["rows"])
     for r in rows:
         assert r["val_gate_success_lo"] <= r["val_gate_success"] <= r["val_gate_success_hi"]
+
+
+def test_the_improve_table_reads_its_intervals_again_from_the_episodes_kept_with_the_results(tmp_path):
+    """A run continued on another machine has only its results folder: the table's every
+    interval and paired difference comes back from the episodes bundled there, and a round
+    that recorded its intervals while round 0's episodes were away gets its paired
+    differences filled in once they are here."""
+    import numpy as np
+
+    from app.experiments.improve import INTERVAL_FIELDS, bundle_episodes, table_rows
+
+    rng = np.random.default_rng(4)
+    n, work, rounds = 30, tmp_path / "work", {}
+    for r in (0, 1):
+        s = rng.random(n) < 0.4 + 0.3 * r
+        spl = s * rng.random(n)
+        rate, hand, human = rng.random(n) * 0.3, rng.integers(0, 8, n), rng.integers(0, 40, n)
+        _write_episodes(work / f"round-{r}" / "eval" / "val-gate", s, spl, rate, hand, human)
+        _write_episodes(work / f"round-{r}" / "eval" / "val-autonomous", s, spl, np.zeros(n), np.zeros(n, int),
+                        np.zeros(n, int))
+        rounds[str(r)] = {"nav": "policies/checkpoints/nav.pt", "gate": "policies/checkpoints/gate-ho-lh1.pt",
+                          "val_gate": _stage(s, spl, rate, hand, human), "val_autonomous": _stage(s, spl),
+                          "train_autonomous": {"success": 0.8, "spl": 0.6, "n_episodes": 50}}
+    there = table_rows(rounds, 1, work)
+    assert there[1]["val_gate_operator_s_vs_round0_lo"] is not None
+
+    bundle = tmp_path / "results" / "rounds"
+    bundle_episodes(rounds, work, bundle)
+    assert sorted(p.relative_to(bundle).as_posix() for p in bundle.rglob("*.csv")) == [
+        f"round-{r}/eval/{name}/episodes.csv" for r in (0, 1) for name in ("val-autonomous", "val-gate")]
+    elsewhere = table_rows(rounds, 1, tmp_path / "not-here", bundle)
+    assert [{k: r.get(k) for k in INTERVAL_FIELDS} for r in elsewhere] == \
+        [{k: r.get(k) for k in INTERVAL_FIELDS} for r in there]
+
+    # round 1 recorded while round 0's episodes were away: its paired columns were empty
+    partial = {k: v for k, v in there[1].items() if k in INTERVAL_FIELDS and "vs_round0" not in k}
+    rounds["1"]["intervals"] = partial
+    assert "val_gate_success_vs_round0_lo" not in table_rows(rounds, 1, tmp_path / "not-here")[1]
+    filled = table_rows(rounds, 1, tmp_path / "not-here", bundle)[1]
+    assert filled["val_gate_success_vs_round0_lo"] == there[1]["val_gate_success_vs_round0_lo"]
+
+    # a bundled file that is not the recorded run is not read, and a recorded interval stays
+    rounds["0"]["val_gate"]["success"] += 0.1
+    again = table_rows(rounds, 1, tmp_path / "not-here", bundle)
+    assert "val_gate_success_vs_round0_lo" not in again[1] and again[0]["val_gate_spl_lo"] is None
+    assert again[1]["val_gate_spl_lo"] == there[1]["val_gate_spl_lo"]

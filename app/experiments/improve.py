@@ -359,13 +359,14 @@ class Improve:
 
     # -- results -----------------------------------------------------------------------
     def rows(self) -> list[dict]:
-        return table_rows(self.state["rounds"], self.cfg.rounds, self.work)
+        return table_rows(self.state["rounds"], self.cfg.rounds, self.work, Path(self.cfg.out) / BUNDLE)
 
     def _write_results(self, rows: list[dict]) -> None:
         out = Path(self.cfg.out)
         _write_table(out, rows)
         for row in rows:  # each figure's interval, kept with the round it was computed for
             self.state["rounds"][str(row["round"])]["intervals"] = {k: row[k] for k in INTERVAL_FIELDS if k in row}
+        bundle_episodes(self.state["rounds"], self.work, out / BUNDLE)
         for row in rows[1:]:  # before the record that names them, so a kill leaves no dangling round
             rd = self.state["rounds"][str(row["round"])]
             rd["files"] = _fingerprints(self.work / f"round-{row['round']}")
@@ -378,12 +379,15 @@ class Improve:
             _plot(out / "improve.png", rows)
 
 
-def table_rows(rounds: dict, n_rounds: int, work: Path) -> list[dict]:
+def table_rows(rounds: dict, n_rounds: int, work: Path, bundle: Path | None = None) -> list[dict]:
     """The table: one row per finished round (``rounds``: the state's, or an improve.json's),
     with the 95 % intervals of its figures (:func:`_intervals`, from the round's per-episode
-    files below ``work`` where they are kept) and its paired differences to round 0; a round
-    whose intervals the results writer recorded (``intervals``) keeps those, so a run
-    continued elsewhere (``--restore-from``, without the episodes) shows the same table."""
+    files below ``work``, or their copies in the results' ``bundle``, :func:`bundle_episodes`)
+    and its paired differences to round 0. An interval the episodes here cannot give keeps
+    the one the results writer recorded (``intervals``), so a run continued elsewhere
+    (``--restore-from``, without the episodes) shows the same table; one they can give is
+    computed again (the bootstrap is seeded, so a recorded one comes out the same), which
+    fills in the paired differences a round recorded while round 0's episodes were away."""
     rows, used = [], 0
     for r in range(n_rounds + 1):
         rd = rounds.get(str(r))
@@ -405,30 +409,62 @@ def table_rows(rounds: dict, n_rounds: int, work: Path) -> list[dict]:
             "operating_point": _point_label(rd.get("operating_point", "")),
             "round_wall_s": round(sum(rd.get("wall_s", {}).values()), 1),
         })
-        recorded = rd.get("intervals")  # as first computed from the episodes (kept across a restore)
-        if recorded is None:
-            recorded = _intervals(rd, work / f"round-{r}" / "eval")
-            if r:
-                recorded.update(_vs_round0(work / f"round-{r}" / "eval", work / "round-0" / "eval", rd, rounds["0"],
-                                           rows[-1], rows[0]))
-        rows[-1].update(recorded)
+        here = _eval_dirs(work, bundle, r)
+        episodes = _intervals(rd, here, counts=False)
+        if r:
+            episodes.update(_vs_round0(here, _eval_dirs(work, bundle, 0), rd, rounds["0"], rows[-1], rows[0]))
+        recorded = rd.get("intervals") or {}  # as first computed from the episodes (kept across a restore)
+        rows[-1].update({**_intervals(rd, [], counts=True), **{k: v for k, v in recorded.items() if v is not None},
+                         **{k: v for k, v in episodes.items() if v is not None}})
     return rows
 
 
-def _intervals(rd: dict, eval_dir: Path) -> dict:
+EVAL_KEPT = ("val-autonomous", "val-gate", "train-autonomous")
+"""The evaluation runs whose per-episode files the results keep (``OUT/rounds/round-K/eval/``):
+a few tens of kB a round, and what every interval and paired difference of the table is
+bootstrapped from, on any machine the results reach."""
+
+
+def _eval_dirs(work: Path, bundle: Path | None, r: int) -> list[Path]:
+    """Where round ``r``'s evaluation runs may be, in the order they are read: the work
+    folder's, then the copies kept with the results."""
+    return [work / f"round-{r}" / "eval"] + ([bundle / f"round-{r}" / "eval"] if bundle is not None else [])
+
+
+def bundle_episodes(rounds: dict, work: Path, bundle: Path) -> None:
+    """Copy each finished round's evaluation episodes (:data:`EVAL_KEPT`) from the work
+    folder into the results' ``bundle``, each only when it is the run its round recorded,
+    so that the table's intervals can be computed again where the work folder is not."""
+    for key, rd in rounds.items():
+        for name in EVAL_KEPT:
+            stage = name.replace("-", "_")
+            source = work / f"round-{key}" / "eval" / name
+            if _recorded_episodes([source], rd.get(stage, {})) is None:
+                continue
+            dest = bundle / f"round-{key}" / "eval" / name / "episodes.csv"
+            if dest.exists() and dest.read_bytes() == (source / "episodes.csv").read_bytes():
+                continue
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            tmp = dest.with_name(".episodes.csv.tmp")
+            shutil.copyfile(source / "episodes.csv", tmp)
+            tmp.replace(dest)
+
+
+def _intervals(rd: dict, eval_dirs: list[Path], counts: bool = True) -> dict:
     """Each figure's 95 % interval over episodes (``app.intervals``: 10,000 resamples, seed 0),
-    from the run's ``episodes.csv`` below ``eval_dir`` where the work folder keeps it. Without
-    it (a results folder alone: the work folder is not committed), a success rate still has
+    from the run's ``episodes.csv`` in the first of ``eval_dirs`` that holds it. Without
+    it (results from before the episodes were kept with them), a success rate still has
     its interval, from its count: the bootstrap of a 0/1 figure depends only on how many of
-    the n episodes succeeded, so k ones and n − k zeros resample as the episodes would; the
-    other figures' intervals need the episodes and are left empty."""
+    the n episodes succeeded, so k ones and n − k zeros resample as the episodes would
+    (unless ``counts`` is false); the other figures' intervals need the episodes and are
+    left empty."""
     out = {}
     for key, (stage, folder, column) in INTERVAL_SOURCES.items():
         figs, iv = rd.get(stage, {}), None
-        eps = _recorded_episodes(eval_dir / folder, figs)
+        eps = _recorded_episodes([d / folder for d in eval_dirs], figs)
         if eps is not None:
             iv = run_interval(eps, column)
-        elif column == "success" and figs.get("n_episodes"):
+        elif counts and column == "success" and figs.get("n_episodes"):
             n = int(figs["n_episodes"])
             k = round(figs["success"] * n)
             iv = mean_interval([1.0] * k + [0.0] * (n - k))
@@ -436,15 +472,15 @@ def _intervals(rd: dict, eval_dir: Path) -> dict:
     return out
 
 
-def _vs_round0(eval_dir: Path, round0_dir: Path, rd: dict, rd0: dict, row: dict, first: dict) -> dict:
+def _vs_round0(eval_dirs: list[Path], round0_dirs: list[Path], rd: dict, rd0: dict, row: dict, first: dict) -> dict:
     """A round's val figures minus round 0's, paired over the same val episodes (both are
     measured on the same episodes and seeds), with the 95 % interval of the difference;
     empty where either round's per-episode files are not kept."""
     out = {}
     for key in ("val_autonomous_success", "val_gate_success", "val_gate_operator_s"):
         stage, folder, column = INTERVAL_SOURCES[key]
-        mine = _recorded_episodes(eval_dir / folder, rd[stage])
-        theirs = _recorded_episodes(round0_dir / folder, rd0[stage])
+        mine = _recorded_episodes([d / folder for d in eval_dirs], rd[stage])
+        theirs = _recorded_episodes([d / folder for d in round0_dirs], rd0[stage])
         if mine is not None and theirs is not None:
             iv = paired_difference(mine, theirs, column)
             out.update({f"{key}_vs_round0": row[key] - first[key], f"{key}_vs_round0_lo": iv.lo,
@@ -452,25 +488,31 @@ def _vs_round0(eval_dir: Path, round0_dir: Path, rd: dict, rd0: dict, row: dict,
     return out
 
 
-def _recorded_episodes(folder: Path, figs: dict) -> Episodes | None:
-    """The per-episode file of a stage's run, if it is the run the stage recorded (as many
-    episodes, the same success rate): a work folder reused by another run, or a run killed
-    and made again, is not read for this one's intervals."""
-    if not (folder / "episodes.csv").exists() or not figs:
-        return None
-    eps = Episodes.read(folder)
-    same = len(eps) == figs.get("n_episodes") and abs(float(eps["success"].mean()) - figs.get("success", -1)) < 1e-9
-    return eps if same else None
+def _recorded_episodes(folders: list[Path], figs: dict) -> Episodes | None:
+    """The per-episode file of a stage's run, from the first of ``folders`` where it is the
+    run the stage recorded (as many episodes, the same success rate): a work folder reused
+    by another run, or a run killed and made again, is not read for this one's intervals."""
+    for folder in folders:
+        if not (folder / "episodes.csv").exists() or not figs:
+            continue
+        eps = Episodes.read(folder)
+        same = len(eps) == figs.get("n_episodes") and abs(float(eps["success"].mean()) - figs.get("success", -1)) < 1e-9
+        if same:
+            return eps
+    return None
 
 
 def rewrite_results(out: Path) -> list[dict]:
     """Rewrite ``out/improve.{csv,json,png}`` from ``out/improve.json``'s recorded rounds,
     running nothing: the table as :meth:`Improve.rows` builds it now (with the intervals
     the recorded figures allow, and those of the per-episode files where the run's work
-    folder is here). The recorded command, settings and rounds stay as they are."""
+    folder or the results' copies of them are here; the work folder's are copied into the
+    results first). The recorded command, settings and rounds stay as they are."""
     doc = json.loads((out / "improve.json").read_text())
     rounds = doc["rounds"]
-    rows = table_rows(rounds, max(int(k) for k in rounds), Path(doc["settings"]["work_dir"]))
+    work = Path(doc["settings"]["work_dir"])
+    bundle_episodes(rounds, work, out / BUNDLE)
+    rows = table_rows(rounds, max(int(k) for k in rounds), work, out / BUNDLE)
     _write_table(out, rows)
     write_text_atomic(out / "improve.json", json.dumps(_portable({**doc, "rows": rows}), indent=2) + "\n")
     if rows:
