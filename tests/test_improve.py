@@ -124,6 +124,21 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
     assert InterventionSet.open([work / "round-1" / "interventions"]).totals() == helped
     assert (work / "round-1" / "nav.pt").read_bytes() == nav_bytes
     assert Improve(cfg).run() == again  # nothing is redone: the same rows, the same stage times
+    # Results from before they kept the evaluations' episodes: the restore runs those again,
+    # checked against the record, and the table's intervals come back the same.
+    assert sorted(p.relative_to(out / "rounds").as_posix() for p in (out / "rounds").rglob("episodes.csv")) == [
+        f"round-{r}/eval/{name}/episodes.csv" for r in (0, 1)
+        for name in ("train-autonomous", "val-autonomous", "val-gate")]
+    older = tmp_path / "older"
+    shutil.copytree(out, older)
+    shutil.rmtree(older / "rounds" / "round-0" / "eval")
+    shutil.rmtree(older / "rounds" / "round-1" / "eval" / "val-gate")
+    shutil.rmtree(work)
+    loop = Improve(cfg)
+    record = restore(loop, older)
+    assert record["evaluations_replayed"] == ["round-0/val-autonomous", "round-0/val-gate", "round-1/val-gate"]
+    assert json.loads(state_path.read_text())["rounds"] == before["rounds"]  # figures and stage times as recorded
+    assert loop.rows() == again
     with pytest.raises(RestoreError, match="no improve.json"):
         restore(Improve(_cfg(tmp_path / "elsewhere")), tmp_path / "nowhere")
 

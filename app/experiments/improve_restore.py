@@ -22,7 +22,8 @@ from dataclasses import asdict
 from pathlib import Path
 
 from app.executors.files import fingerprint
-from app.experiments.improve import BUNDLE, ROUND_FILES, Improve, ImproveConfig, _gate_spec, _portable
+from app.experiments.improve import (BUNDLE, ROUND_FILES, Improve, ImproveConfig, _gate_spec, _portable,
+                                     _recorded_episodes)
 from policies.resources import CHECKPOINTS, shown_path
 
 log = logging.getLogger(__name__)
@@ -109,7 +110,43 @@ def restore(loop: Improve, source: Path) -> dict:
     loop._save()
     log.info("restored rounds %s from %s; their deployments replayed in %.0f s", record["rounds"], source,
              record["replay_s"])
+    record["evaluations_replayed"] = _replay_evaluations(loop, source)
     return record
+
+
+REPLAYED_EVALUATIONS = ("val-autonomous", "val-gate")
+"""The evaluation runs a restore makes again when the results do not keep their episodes
+(results written before they did): what the table's intervals over val and its paired
+differences to round 0 are bootstrapped from."""
+
+
+def _replay_evaluations(loop: Improve, source: Path) -> list[str]:
+    """Run again, into the work folder, each restored round's val evaluation whose
+    per-episode file the results do not keep, and check it against the recorded figures
+    (an evaluation, like a deployment, is a pure function of the pair and the seeds). The
+    recorded figures and stage times stay; returns what was run, as ``round-K/NAME``.
+    A kill halfway leaves the restore done and those intervals as the results had them."""
+    done = []
+    for key, rd in loop.state["rounds"].items():
+        for name in REPLAYED_EVALUATIONS:
+            stage = name.replace("-", "_")
+            kept = [source / BUNDLE / f"round-{key}" / "eval" / name, loop.work / f"round-{key}" / "eval" / name]
+            if _recorded_episodes(kept, rd.get(stage, {})) is not None:
+                continue
+            recorded, wall = rd.pop(stage), dict(rd.get("wall_s", {}))
+            try:
+                loop._evaluate(int(key))
+            finally:
+                again = rd.get(stage)
+                rd[stage], rd["wall_s"] = recorded, wall
+                loop._save()
+            if again != recorded:
+                raise RestoreError(f"round {key}'s {name} did not replay as recorded (recorded {recorded}, again "
+                                   f"{again}); the weights or the code differ from the run's")
+            done.append(f"round-{key}/{name}")
+    if done:
+        log.info("ran again the evaluations the results kept no episodes of: %s", ", ".join(done))
+    return done
 
 
 def _check_bundle(bundle: Path, rd: dict) -> str:
