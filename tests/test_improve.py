@@ -355,15 +355,14 @@ def _stage(success, spl, rate=None, hand=None, human=None) -> dict:
     return figs
 
 
-def test_the_improve_table_has_intervals_from_the_kept_episodes_or_from_the_success_counts(tmp_path):
+def _two_rounds(work: Path, seed: int, n: int, base: float, train: dict) -> dict:
+    """Rounds 0 and 1 as a run's state records them, each with its val runs' per-episode
+    files below ``work`` (success rising by 0.3 from ``base``)."""
     import numpy as np
 
-    from app.experiments.improve import table_rows
-
-    rng = np.random.default_rng(9)
-    n, work, rounds = 40, tmp_path / "work", {}
+    rng, rounds = np.random.default_rng(seed), {}
     for r in (0, 1):
-        s = rng.random(n) < 0.5 + 0.3 * r
+        s = rng.random(n) < base + 0.3 * r
         spl = s * rng.random(n)
         rate, hand, human = rng.random(n) * 0.3, rng.integers(0, 8, n), rng.integers(0, 40, n)
         _write_episodes(work / f"round-{r}" / "eval" / "val-gate", s, spl, rate, hand, human)
@@ -371,7 +370,17 @@ def test_the_improve_table_has_intervals_from_the_kept_episodes_or_from_the_succ
                         np.zeros(n, int))
         rounds[str(r)] = {"nav": "policies/checkpoints/nav.pt", "gate": "policies/checkpoints/gate-ho-lh1.pt",
                           "val_gate": _stage(s, spl, rate, hand, human), "val_autonomous": _stage(s, spl),
-                          "train_autonomous": {"success": 0.84, "spl": 0.7, "n_episodes": 100}}
+                          "train_autonomous": dict(train)}
+    return rounds
+
+
+def test_the_improve_table_has_intervals_from_the_kept_episodes_or_from_the_success_counts(tmp_path):
+    import numpy as np
+
+    from app.experiments.improve import table_rows
+
+    n, work = 40, tmp_path / "work"
+    rounds = _two_rounds(work, 9, n, 0.5, {"success": 0.84, "spl": 0.7, "n_episodes": 100})
     rows = table_rows(rounds, 1, work)
     idx = np.random.default_rng(0).integers(0, n, size=(10_000, n))  # the resamples, by hand
 
@@ -420,22 +429,10 @@ def test_the_improve_table_reads_its_intervals_again_from_the_episodes_kept_with
     interval and paired difference comes back from the episodes bundled there, and a round
     that recorded its intervals while round 0's episodes were away gets its paired
     differences filled in once they are here."""
-    import numpy as np
-
     from app.experiments.improve import INTERVAL_FIELDS, bundle_episodes, table_rows
 
-    rng = np.random.default_rng(4)
-    n, work, rounds = 30, tmp_path / "work", {}
-    for r in (0, 1):
-        s = rng.random(n) < 0.4 + 0.3 * r
-        spl = s * rng.random(n)
-        rate, hand, human = rng.random(n) * 0.3, rng.integers(0, 8, n), rng.integers(0, 40, n)
-        _write_episodes(work / f"round-{r}" / "eval" / "val-gate", s, spl, rate, hand, human)
-        _write_episodes(work / f"round-{r}" / "eval" / "val-autonomous", s, spl, np.zeros(n), np.zeros(n, int),
-                        np.zeros(n, int))
-        rounds[str(r)] = {"nav": "policies/checkpoints/nav.pt", "gate": "policies/checkpoints/gate-ho-lh1.pt",
-                          "val_gate": _stage(s, spl, rate, hand, human), "val_autonomous": _stage(s, spl),
-                          "train_autonomous": {"success": 0.8, "spl": 0.6, "n_episodes": 50}}
+    work = tmp_path / "work"
+    rounds = _two_rounds(work, 4, 30, 0.4, {"success": 0.8, "spl": 0.6, "n_episodes": 50})
     there = table_rows(rounds, 1, work)
     assert there[1]["val_gate_operator_s_vs_round0_lo"] is not None
 
@@ -459,3 +456,17 @@ def test_the_improve_table_reads_its_intervals_again_from_the_episodes_kept_with
     again = table_rows(rounds, 1, tmp_path / "not-here", bundle)
     assert "val_gate_success_vs_round0_lo" not in again[1] and again[0]["val_gate_spl_lo"] is None
     assert again[1]["val_gate_spl_lo"] == there[1]["val_gate_spl_lo"]
+
+
+def test_the_kept_episodes_name_checkpoints_as_the_results_do_not_by_this_machines_folders(tmp_path):
+    from app.experiments.improve import _portable_csv
+    from policies.resources import CHECKPOINTS
+
+    path = tmp_path / "episodes.csv"
+    path.write_text("episode_id,success,agent,gate\r\n"
+                    f"val-000/000,True,nav:{CHECKPOINTS / 'nav.pt'},learned:{CHECKPOINTS / 'gate-ho-lh1.pt'}:greedy:ask=0.9\r\n"
+                    "val-001/000,False,nav:runs/x/nav.pt,never\r\n")
+    assert _portable_csv(path) == ("episode_id,success,agent,gate\n"
+                                   "val-000/000,True,nav:policies/checkpoints/nav.pt,"
+                                   "learned:policies/checkpoints/gate-ho-lh1.pt:greedy:ask=0.9\n"
+                                   "val-001/000,False,nav:runs/x/nav.pt,never\n")

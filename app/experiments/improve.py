@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import io
 import json
 import logging
 import shutil
@@ -442,12 +443,26 @@ def bundle_episodes(rounds: dict, work: Path, bundle: Path) -> None:
             if _recorded_episodes([source], rd.get(stage, {})) is None:
                 continue
             dest = bundle / f"round-{key}" / "eval" / name / "episodes.csv"
-            if dest.exists() and dest.read_bytes() == (source / "episodes.csv").read_bytes():
+            text = _portable_csv(source / "episodes.csv")
+            if dest.exists() and dest.read_text() == text:
                 continue
             dest.parent.mkdir(parents=True, exist_ok=True)
-            tmp = dest.with_name(".episodes.csv.tmp")
-            shutil.copyfile(source / "episodes.csv", tmp)
-            tmp.replace(dest)
+            write_text_atomic(dest, text)
+
+
+def _portable_csv(path: Path) -> str:
+    """A per-episode file as the results keep it: the checkpoints its ``agent`` and
+    ``gate`` specs name (``nav:/…/nav.pt``, ``learned:/…/gate.pt:greedy:ask=0.9``) written
+    as :func:`_portable` writes paths, not as this machine's folders."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(rows[0])
+    for row in rows[1:]:
+        writer.writerow([":".join(_portable(part) for part in cell.split(":")) if ":/" in cell else cell
+                         for cell in row])
+    return out.getvalue()
 
 
 def _intervals(rd: dict, eval_dirs: list[Path], counts: bool = True) -> dict:
