@@ -16,6 +16,7 @@ import numpy as np
 
 from app.allocation import STUCK_WINDOW, stuck
 from app.console.help_request import ActionTicket
+from app.console.robot_process import RobotProcessDied
 from app.console.session_state import QUESTIONNAIRE, SessionState
 from app.episode import EpisodeRun, gate_reading
 from app.records import StepRecord
@@ -174,6 +175,9 @@ class RobotLoop:
             self._play()
         except Exception as exc:  # keep the server alive; show the operator what broke
             with self._cv:
+                if isinstance(exc, RobotProcessDied) and not self._life.state.ended:
+                    # In the recording before anyone can read the session as stopped.
+                    self.recorder.interrupt_session()
                 self._life.end(SessionState.STOPPED, failure=exc,
                                where=f"episode {self._stream.index + 1} (attempt {self._stream.attempt})")
             self._listeners.notify()
