@@ -27,9 +27,11 @@ def _until(cond, what: str, within_s: float = 20.0) -> None:
 
 
 def _start(tmp_path) -> tuple[subprocess.Popen, int]:
-    """A long two-worker run at --nice 5; (the command's process, its session's leader)."""
+    """A long two-worker run at --nice 5; (the command's process, its session's leader).
+    Long enough (minutes even on a fast machine; 400 episodes took 25 s) that it cannot end
+    on its own before the signals do."""
     proc = subprocess.Popen([sys.executable, "-m", "app.cli", "--log-level", "debug", "--nice", "5", "run",
-                             "--split", "train", "--episodes", "400", "--workers", "2", "--out", str(tmp_path / "r")],
+                             "--split", "train", "--episodes", "5000", "--workers", "2", "--out", str(tmp_path / "r")],
                             cwd=tmp_path, stderr=subprocess.PIPE, text=True)
     for line in proc.stderr:
         if "runs at nice" in line:
