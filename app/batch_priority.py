@@ -98,6 +98,9 @@ def _continue_in_own_session() -> None:
     pid = os.fork()
     if pid == 0:
         os.setsid()
+        # The parent passes Ctrl-C on even when it was started with SIGINT ignored (a
+        # shell's background job), so what it passes on must stop the command here too.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         _die_with(parent)
         return
     for sig in _FORWARDED:

@@ -26,13 +26,19 @@ def _until(cond, what: str, within_s: float = 20.0) -> None:
         time.sleep(0.1)
 
 
-def _start(tmp_path) -> tuple[subprocess.Popen, int]:
+def _ignore_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _start(tmp_path, sigint_ignored: bool = False) -> tuple[subprocess.Popen, int]:
     """A long two-worker run at --nice 5; (the command's process, its session's leader).
     Long enough (minutes even on a fast machine; 400 episodes took 25 s) that it cannot end
-    on its own before the signals do."""
+    on its own before the signals do, and, with ``sigint_ignored``, started as a shell
+    starts a background job (SIGINT ignored, which every process it starts inherits)."""
     proc = subprocess.Popen([sys.executable, "-m", "app.cli", "--log-level", "debug", "--nice", "5", "run",
                              "--split", "train", "--episodes", "5000", "--workers", "2", "--out", str(tmp_path / "r")],
-                            cwd=tmp_path, stderr=subprocess.PIPE, text=True)
+                            cwd=tmp_path, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_ignore_sigint if sigint_ignored else None)
     for line in proc.stderr:
         if "runs at nice" in line:
             break
@@ -85,8 +91,11 @@ def _states(leader: int) -> set[str]:
 
 
 @pytest.mark.slow
-def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_back(tmp_path):
-    proc, leader = _start(tmp_path)
+@pytest.mark.parametrize("sigint_ignored", [False, True], ids=["foreground", "started-ignoring-sigint"])
+def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_back(tmp_path, sigint_ignored):
+    """Ctrl-C stops the run within seconds (its queued episodes dropped, not played out),
+    also when it was started ignoring SIGINT: the command passes it on, so it acts on it."""
+    proc, leader = _start(tmp_path, sigint_ignored)
     assert leader != proc.pid
     proc.send_signal(signal.SIGTSTP)  # Ctrl-Z: the job and every worker stop
     _until(lambda: _states(leader) == {"T"}, "the session stopped")

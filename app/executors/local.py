@@ -35,8 +35,13 @@ class LocalExecutor:
             for item in items:
                 yield fn(shared, item)
             return
-        with _pool(self.workers) as pool:
+        pool = _pool(self.workers)
+        try:
             yield from pool.map(functools.partial(fn, shared), items, chunksize=chunk_size)
+        finally:
+            # Ctrl-C, an error or a reader that stops early: the work not yet begun is dropped,
+            # not played to the end first (``with`` would wait for every queued item).
+            pool.shutdown(cancel_futures=True)
 
     def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
                       files: Mapping[str, bytes] | None = None) -> LocalWorkers:
@@ -86,6 +91,6 @@ class LocalWorkers:
 
     def close(self) -> None:
         if self._pool is not None:
-            self._pool.shutdown()
+            self._pool.shutdown(cancel_futures=True)
         elif self._inline is not None and hasattr(self._inline, "close"):
             self._inline.close()
