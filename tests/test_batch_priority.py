@@ -10,6 +10,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Iterator
 
 import pytest
 
@@ -30,7 +31,23 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _start(tmp_path, sigint_ignored: bool = False) -> tuple[subprocess.Popen, int]:
+@pytest.fixture
+def started() -> Iterator[list]:
+    """The runs a test started, as (process, session leader or None): whatever of them is
+    still alive at its end is killed, so a failed check leaves no run busy on the machine."""
+    runs: list = []
+    yield runs
+    for proc, leader in runs:
+        for pid in _session(leader) if leader else []:
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        proc.kill()
+        proc.wait()
+
+
+def _start(tmp_path, started: list, sigint_ignored: bool = False) -> tuple[subprocess.Popen, int]:
     """A long two-worker run at --nice 5; (the command's process, its session's leader).
     Long enough (minutes even on a fast machine; 400 episodes took 25 s) that it cannot end
     on its own before the signals do, and, with ``sigint_ignored``, started as a shell
@@ -39,11 +56,13 @@ def _start(tmp_path, sigint_ignored: bool = False) -> tuple[subprocess.Popen, in
                              "--split", "train", "--episodes", "5000", "--workers", "2", "--out", str(tmp_path / "r")],
                             cwd=tmp_path, stderr=subprocess.PIPE, text=True,
                             preexec_fn=_ignore_sigint if sigint_ignored else None)
+    started.append((proc, None))
     for line in proc.stderr:
         if "runs at nice" in line:
             break
     threading.Thread(target=proc.stderr.read, daemon=True).start()  # never let a full pipe block the run
     leader = int(subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()[0])
+    started[-1] = (proc, leader)
     # both workers at work, past their start-up: a pool interrupted while it is still
     # starting its processes can take long to stop, whoever sends the signal
     _until(lambda: len(_busy(leader)) >= 2, "the run's two workers at work", within_s=180)
@@ -92,10 +111,11 @@ def _states(leader: int) -> set[str]:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("sigint_ignored", [False, True], ids=["foreground", "started-ignoring-sigint"])
-def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_back(tmp_path, sigint_ignored):
+def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_back(tmp_path, started,
+                                                                                   sigint_ignored):
     """Ctrl-C stops the run within seconds (its queued episodes dropped, not played out),
     also when it was started ignoring SIGINT: the command passes it on, so it acts on it."""
-    proc, leader = _start(tmp_path, sigint_ignored)
+    proc, leader = _start(tmp_path, started, sigint_ignored)
     assert leader != proc.pid
     proc.send_signal(signal.SIGTSTP)  # Ctrl-Z: the job and every worker stop
     _until(lambda: _states(leader) == {"T"}, "the session stopped")
@@ -107,8 +127,8 @@ def test_ctrl_z_and_ctrl_c_reach_the_whole_session_and_the_exit_status_comes_bac
 
 
 @pytest.mark.slow
-def test_killing_the_command_outright_stops_its_session_too(tmp_path):
-    proc, leader = _start(tmp_path)
+def test_killing_the_command_outright_stops_its_session_too(tmp_path, started):
+    proc, leader = _start(tmp_path, started)
     proc.kill()
     proc.wait(10)
     assert _ends(leader) == []
