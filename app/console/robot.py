@@ -234,13 +234,7 @@ class Robot(RobotView, RobotLoop):
         stops with the reason on the page, its open attempt is marked interrupted (resume
         plays it again), and every other robot goes on."""
         with self._cv:
-            # The recording says interrupted before the session reads as stopped, so no
-            # one who sees it stopped finds its attempt still running in the file. The
-            # loop may have met the dead process first (its call failed) and written it.
-            if not self._life.state.ended:
-                self.recorder.interrupt_session()
-            self._life.end(SessionState.STOPPED, failure=RobotProcessDied(why),
-                           where=f"episode {self._stream.index + 1} (attempt {self._stream.attempt})")
+            self._end_on_failure(RobotProcessDied(why))
             self._help.drop()
             self._cv.notify_all()
         self._listeners.notify()

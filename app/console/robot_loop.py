@@ -175,15 +175,21 @@ class RobotLoop:
             self._play()
         except Exception as exc:  # keep the server alive; show the operator what broke
             with self._cv:
-                if isinstance(exc, RobotProcessDied) and not self._life.state.ended:
-                    # In the recording before anyone can read the session as stopped.
-                    self.recorder.interrupt_session()
-                self._life.end(SessionState.STOPPED, failure=exc,
-                               where=f"episode {self._stream.index + 1} (attempt {self._stream.attempt})")
+                self._end_on_failure(exc)
             self._listeners.notify()
             return
         with self._cv:
             self._close_help()  # a request the session's stop cut short
+
+    def _end_on_failure(self, failure: BaseException) -> None:
+        """Stop the session on ``failure`` (under the lock). When the robot's process died,
+        the recording says interrupted first, so no one who sees the session stopped finds
+        its attempt still running in the file; the loop or the death watcher, whichever
+        meets the death first, writes it, and the second finds the session ended."""
+        if isinstance(failure, RobotProcessDied) and not self._life.state.ended:
+            self.recorder.interrupt_session()
+        self._life.end(SessionState.STOPPED, failure=failure,
+                       where=f"episode {self._stream.index + 1} (attempt {self._stream.attempt})")
 
     def _play(self) -> None:
         if not self._advance():
