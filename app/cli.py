@@ -22,6 +22,7 @@ import typer
 from app.batch_priority import BATCH_NICE, NICE_ENV, give_way
 from app.cli_options import Given, options_from
 from app.console.settings import ConsoleOptions
+from app.executors.executor import DEFAULT_BATCH
 from app.logs import LEVELS, log_file_beside, setup_logging
 from app.scenarios.loader import ScenarioError
 from app.sim.config import SimConfig
@@ -120,6 +121,9 @@ def run(
         None, help="folder to write every helped step into, with its frame (askhelp interventions show DIR)"),
     helper: str = typer.Option("expert", help="expert, or expert:wrong=P (presses a wrong driving key with "
                                               "probability P)"),
+    batch_size: int = typer.Option(DEFAULT_BATCH, "--batch-size", min=1,
+                                   help="episodes each worker steps in lockstep (the policies forward once per "
+                                        "step for all of them); the results are the same for any value"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from app.progress import episode_progress, progress_bar
@@ -147,7 +151,7 @@ def run(
         spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"), helper=helper)
         with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
             _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar),
-                                  interventions=record_interventions)
+                                  interventions=record_interventions, batch=batch_size)
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
     shown = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in summary.items() if k != "config"}

@@ -3,7 +3,7 @@
 Each step: the agent proposes, the gate decides whether to ask for help, then
 either the agent's action or the helper's is executed. :class:`EpisodeRun` exposes
 that loop one decision at a time, so the headless runner (helper = expert, called
-inline), the console (helper = a person, whose action arrives later over HTTP) and
+inline, many episodes in lockstep: :mod:`app.lockstep`), the console (helper = a person, whose action arrives later over HTTP) and
 the gate's PPO rollouts drive the very same code.
 
 With sustained takeovers (:mod:`app.takeover`) a request opens a takeover in which the
@@ -18,8 +18,7 @@ import math
 from dataclasses import dataclass
 
 from app import metrics
-from app.interventions import START_ACTION, StepLog
-from app.policy_api import Agent, Helper, HelpGate, Observation, Proposal, StepContext
+from app.policy_api import Agent, HelpGate, Observation, Proposal, StepContext
 from app.recent_progress import RecentProgress
 from app.records import EpisodeRecord, StepRecord
 from app.scenarios.loader import Episode
@@ -69,6 +68,7 @@ class EpisodeRun:
             start_x=episode.start[0], start_y=episode.start[1], goal_x=episode.goal[0], goal_y=episode.goal[1],
         )
         self._pending: Decision | None = None
+        self._proposal: Proposal | None = None
         self._previous_asked = False
         self.recent = RecentProgress()
         self.recent.start(self.observation["pointgoal_with_gps_compass"])
@@ -82,6 +82,16 @@ class EpisodeRun:
         return StepContext(self.episode, self.env.config, self.record.steps, self.env.sim.position,
                            self.env.sim.heading, recent=self.recent, takeover_steps=take.steps if take else 0)
 
+    def propose(self) -> Proposal:
+        """The agent's proposal for the current step (idempotent until :meth:`execute`).
+        A batched player reads every slot's proposal first, so the gates of all slots can
+        be prepared in one forward pass before any of them decides."""
+        if self.done:
+            raise RuntimeError("episode is over")
+        if self._proposal is None:
+            self._proposal = self.agent.propose(self.observation, self.context())
+        return self._proposal
+
     def decide(self) -> Decision:
         """The agent's proposal and the gate's verdict for the current step (idempotent
         until :meth:`execute`, so a console can show it while waiting for a person)."""
@@ -89,7 +99,7 @@ class EpisodeRun:
             raise RuntimeError("episode is over")
         if self._pending is None:
             ctx = self.context()
-            proposal = self.agent.propose(self.observation, ctx)
+            proposal = self.propose()
             if not self.takeover_config.sustained:
                 asked = bool(self.gate.ask(self.observation, proposal, ctx))
             elif self.open_takeover is not None:
@@ -156,7 +166,7 @@ class EpisodeRun:
             if action is not None:
                 raise ValueError("help was not requested: the agent acts this step")
             taken, actor = decision.proposal.action, "agent"
-        self._pending = None
+        self._pending = self._proposal = None
         if self.open_takeover is not None and actor == "human":
             self.open_takeover.record(int(taken), int(decision.proposal.action))
         obs, reward, terminated, truncated, info = self.env.step(int(taken))
@@ -203,33 +213,3 @@ class EpisodeRun:
         rec.interaction_rate = metrics.interaction_rate(rec.human_steps, rec.steps)
         rec.mean_takeover_length = metrics.mean_takeover_length(rec.human_steps, rec.help_requests)
         rec.operator_seconds = metrics.operator_seconds(rec.help_requests, rec.human_steps)
-
-
-def run_episode(env: PointNavEnv, episode: Episode, seed: int, agent: Agent, gate: HelpGate,
-                helper: Helper, keep_trajectory: bool = False,
-                takeover: TakeoverConfig | None = None, record_help: bool = False) -> EpisodeRecord:
-    """Play one episode to the end with an inline helper.
-
-    Given the same episode, seed and policies the result is the same: every source of
-    randomness is seeded from ``seed`` at reset. ``record_help``: the record carries the
-    episode's helped steps with their frames (``record.helped``; see app.interventions).
-    """
-    helper.reset(episode, seed)
-    run = EpisodeRun(env, episode, seed, agent, gate, helper_name=helper.name, takeover=takeover)
-    log = StepLog() if record_help else None
-    prev = START_ACTION
-    while not run.done:
-        decision = run.decide()
-        action = helper.act(run.observation, run.context()) if decision.help_requested else None
-        if log is not None:
-            log.add(run.observation, prev, int(decision.proposal.action), decision.help_requested,
-                    None if action is None else int(action))
-        step = run.execute(action)
-        if log is not None:
-            prev = int(Action[step.action.upper()])
-    if log is not None:
-        run.record.helped = log.episode(source="run", origin="", episode_id=episode.episode_id, seed=seed,
-                                        success=run.record.success)
-    if not keep_trajectory:
-        run.record.trajectory = []
-    return run.record

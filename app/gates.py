@@ -9,7 +9,7 @@ never imports them. Any gate's spec may end in ``+stop-check`` (:class:`StopChec
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -126,6 +126,12 @@ class StopCheck:
     def reset(self, episode: Episode, seed: int) -> None:
         self.inner.reset(episode, seed)
 
+    @staticmethod
+    def prepare_many(gates: Sequence[StopCheck], observations: Sequence[Observation],
+                     proposals: Sequence[Proposal], contexts: Sequence[StepContext]) -> None:
+        """The wrapped gates prepare their batch (:func:`prepare_gates`)."""
+        prepare_gates([g.inner for g in gates], observations, proposals, contexts)
+
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
         asked = bool(self.inner.ask(observation, proposal, ctx))
         return asked or stops_short(observation, proposal, ctx.config)
@@ -134,6 +140,23 @@ class StopCheck:
         release = getattr(self.inner, "release", None)
         released = bool(release(observation, proposal, ctx)) if release is not None else False
         return released and not stops_short(observation, proposal, ctx.config)
+
+
+def prepare_gates(gates: Sequence[HelpGate], observations: Sequence[Observation],
+                  proposals: Sequence[Proposal], contexts: Sequence[StepContext]) -> None:
+    """Let gates that read a network forward it once for many episodes' current steps.
+
+    A gate class may declare a static ``prepare_many(gates, observations, proposals,
+    contexts)``; the gates of each class are handed to it together, and each then reads
+    its own row when it next decides. A gate without one decides alone, as always: this
+    is only ever a speed-up, and a gate's decision must be the same either way."""
+    groups: dict[type, list[int]] = {}
+    for k, g in enumerate(gates):
+        if getattr(type(g), "prepare_many", None) is not None:
+            groups.setdefault(type(g), []).append(k)
+    for kind, members in groups.items():
+        kind.prepare_many([gates[k] for k in members], [observations[k] for k in members],  # type: ignore[attr-defined]
+                          [proposals[k] for k in members], [contexts[k] for k in members])
 
 
 def _stuck_gate(arg: str | None, config: SimConfig) -> HelpGate:

@@ -2,9 +2,10 @@
 
 Episodes are chosen by shuffling the pooled episodes of the split with the run's
 seed; each then gets its own seed derived from (run seed, position in the run).
-:func:`run_one` is a pure function of (episode, seed, agent spec, gate spec,
-config), so a pool of processes, or of machines, can map it over the list: the
-executor (:mod:`app.executors`) does, and hands the records back in plan order.
+Each record is a pure function of (episode, seed, agent spec, gate spec, config), so
+the plan can be cut into chunks that a pool of processes, or of machines, plays: the
+executor (:mod:`app.executors`) does, each chunk played many episodes in lockstep
+(:func:`play_chunk`, :mod:`app.lockstep`), and hands the records back in plan order.
 """
 
 from __future__ import annotations
@@ -19,11 +20,12 @@ from pathlib import Path
 from app import executors, metrics
 from app.agents import build_agent
 from app.atomic import atomic_write, write_text_atomic
-from app.episode import run_episode
+from app.executors.executor import DEFAULT_BATCH
 from app.executors.files import recording
 from app.gates import build_gate
 from app.helpers import build_helper
 from app.interventions import InterventionWriter
+from app.lockstep import Slot, play
 from app.records import CSV_COLUMNS, EpisodeRecord
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
@@ -52,31 +54,39 @@ EXECUTION_FILE = "execution.json"
 """Where a run on a cluster records its backend, the cluster's address and the episodes
 each node ran; a local run writes none."""
 
-# One environment and one set of policies per process, reused across episodes.
+# One set of slots (an environment and policies each) per process, reused across chunks.
 _WORKER: dict = {}
 
 
-def _worker_parts(spec: RunSpec):
+def _worker_slots(spec: RunSpec, count: int, episode: Episode) -> list[Slot]:
     if _WORKER.get("spec") != spec:
-        if "env" in _WORKER:
-            _WORKER["env"].close()
-        cfg = spec.config
-        _WORKER.update(spec=spec, agent=build_agent(spec.agent, cfg), gate=build_gate(spec.gate, cfg),
-                       helper=build_helper(spec.helper, cfg), env=None)
-    return _WORKER
+        for slot in _WORKER.get("slots", []):
+            slot.env.close()
+        _WORKER.clear()
+        _WORKER.update(spec=spec, slots=[])
+    slots: list[Slot] = _WORKER["slots"]
+    cfg = spec.config
+    while len(slots) < count:
+        slots.append(Slot(PointNavEnv([episode], cfg), build_agent(spec.agent, cfg), build_gate(spec.gate, cfg),
+                          build_helper(spec.helper, cfg)))
+    return slots[:count]
+
+
+def play_chunk(job: tuple[RunSpec, int], planned: Sequence[tuple[Episode, int]]) -> Iterator[EpisodeRecord]:
+    """Play a chunk of the plan in this process, ``batch`` episodes in lockstep
+    (:mod:`app.lockstep`); each record is a pure function of (episode, seed, spec), so
+    a chunk may run anywhere, in any company."""
+    spec, batch = job
+    if not planned:
+        return iter(())
+    slots = _worker_slots(spec, max(1, min(batch, len(planned))), planned[0][0])
+    return play(slots, planned, takeover=spec.takeover, keep_trajectory=spec.keep_trajectory,
+                record_help=spec.record_help)
 
 
 def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
     """Run one episode in this process; pure in (episode, seed, spec)."""
-    parts = _worker_parts(spec)
-    if parts["env"] is None:
-        parts["env"] = PointNavEnv([episode], spec.config)
-    return run_episode(parts["env"], episode, seed, parts["agent"], parts["gate"], parts["helper"],
-                       keep_trajectory=spec.keep_trajectory, takeover=spec.takeover, record_help=spec.record_help)
-
-
-def _run_planned(spec: RunSpec, planned: tuple[Episode, int]) -> EpisodeRecord:
-    return run_one(planned[0], planned[1], spec)
+    return next(play_chunk((spec, 1), [(episode, seed)]))
 
 
 def policy_files(spec: RunSpec) -> dict[str, bytes]:
@@ -91,16 +101,20 @@ def policy_files(spec: RunSpec) -> dict[str, bytes]:
 def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: int = 1, *,
                  executor: executors.Executor | None = None,
                  placed: Callable[[executors.Node, int], None] | None = None,
-                 seed: int | None = None) -> Iterator[EpisodeRecord]:
+                 seed: int | None = None, batch: int = DEFAULT_BATCH) -> Iterator[EpisodeRecord]:
     """Records in plan order, computed in this process, a pool of ``workers``, or on the
-    executor a command installed (a Ray cluster); ``placed`` hears where each chunk ran.
+    executor a command installed (a Ray cluster), each worker playing ``batch`` episodes
+    in lockstep; ``placed`` hears where each chunk ran. The records are the same for any
+    ``workers``, ``batch`` and executor (:mod:`app.lockstep`).
     Every evaluation goes through here, so a plan that plays any episode of the sealed
     test split is entered in the test ledger (app.sealed) before it starts; ``seed``, the
     run's, is only written there."""
     _ledger_test_look(plan, spec, seed)
     executor = executor or executors.current(workers)
     files = policy_files(spec) if executor.remote else None
-    yield from executor.map(_run_planned, spec, plan, chunk_size=4, files=files, placed=placed)
+    if batch < 1:
+        raise ValueError(f"batch must be at least 1 episode, got {batch}")
+    yield from executor.map_batches(play_chunk, (spec, batch), plan, files=files, placed=placed)
 
 
 def _ledger_test_look(plan: Sequence[tuple[Episode, int]], spec: RunSpec, seed: int | None) -> None:
@@ -156,7 +170,7 @@ def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
 
 def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out: Path | None, workers: int = 1,
              progress: Callable[[EpisodeRecord], None] | None = None,
-             interventions: Path | None = None) -> tuple[list[EpisodeRecord], dict]:
+             interventions: Path | None = None, batch: int | None = None) -> tuple[list[EpisodeRecord], dict]:
     """``interventions``: a folder the run's helped steps are written to, with their
     frames (app.interventions), as the records arrive; written here, on the driver."""
     plan = select_episodes(episodes, n, seed)
@@ -168,7 +182,8 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
     writer = InterventionWriter(interventions, agent=spec.agent, gate=spec.gate, seed=seed,
                                 takeover=spec.takeover.spec()) if interventions is not None else None
     origin = str(out) if out is not None else str(interventions)
-    for index, rec in enumerate(iter_records(plan, spec, executor=executor, placed=placements.add, seed=seed)):
+    for index, rec in enumerate(iter_records(plan, spec, executor=executor, placed=placements.add, seed=seed,
+                                             batch=batch or DEFAULT_BATCH)):
         if writer is not None:
             helped, rec.helped = rec.helped, None
             if helped is not None:

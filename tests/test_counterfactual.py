@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from app.agents import build_agent
-from app.episode import run_episode
 from app.helpers import ExpertHelper
+from app.lockstep import run_episode
 from app.scenarios.loader import load_scenario
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv

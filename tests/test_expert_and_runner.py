@@ -9,9 +9,10 @@ import pytest
 
 from app import metrics
 from app.agents import build_agent
-from app.episode import EpisodeRun, run_episode
+from app.episode import EpisodeRun
 from app.gates import build_gate
 from app.helpers import ExpertHelper
+from app.lockstep import run_episode
 from app.records import CSV_COLUMNS
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes, split_path

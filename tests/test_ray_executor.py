@@ -36,8 +36,8 @@ os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"  # before anything imports
 executors.ray_environment("local")  # and no usage statistics
 LOOPBACK = {"node_ip_address": "127.0.0.1"}
 
-CHUNK_TASK = "ray::run_chunk"
-"""The title Ray gives a worker process while it runs a map's chunk."""
+CHUNK_TASKS = (b"ray::run_chunk", b"ray::run_batch")
+"""The titles Ray gives a worker process while it runs a map's or a batched map's chunk."""
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +79,7 @@ def _chunk_workers() -> list[int]:
         except OSError:
             continue
         parent[int(entry)] = int(stat.rsplit(")", 1)[1].split()[1])
-        if cmdline.startswith(CHUNK_TASK.encode()):
+        if cmdline.startswith(CHUNK_TASKS):
             titled.append(int(entry))
 
     def ours(pid: int) -> bool:

@@ -14,9 +14,10 @@ import pytest
 
 from app import metrics
 from app.agents import ExpertAgent, build_agent
-from app.episode import EpisodeRun, run_episode
+from app.episode import EpisodeRun
 from app.gates import DecidedGate, RandomGate, StuckGate, build_gate
 from app.helpers import ExpertHelper
+from app.lockstep import run_episode
 from app.policy_api import Proposal
 from app.recent_progress import RecentProgress
 from app.runner import RunSpec, run_many

@@ -10,6 +10,7 @@ downstream can depend on which node was quicker.
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
@@ -18,6 +19,27 @@ from typing import Any, Protocol, TypeVar
 S = TypeVar("S")
 T = TypeVar("T")
 R = TypeVar("R")
+
+
+DEFAULT_BATCH = 16
+"""Episodes a headless worker steps in lockstep unless told otherwise (app.lockstep).
+Measured on a 2-core machine (docs/performance.md): the nav policy's cost per step falls
+about threefold from batch 1 to 16 and little after, while each slot holds a simulator
+(about 30 MB) and a larger batch lengthens the tail of a chunk."""
+
+CHUNKS_PER_WORKER = 2
+"""A batched map is cut into this many chunks per worker: enough that a worker left with
+a short chunk picks up another, few enough that each chunk fills a batch."""
+
+
+def batch_chunk_size(n: int, workers: int) -> int:
+    """Items per chunk of a batched map of ``n`` items over ``workers``."""
+    return max(1, math.ceil(n / (CHUNKS_PER_WORKER * max(1, workers))))
+
+
+def list_chunk(fn: Callable[[S, Sequence[T]], Iterator[R]], shared: S, chunk: Sequence[T]) -> list[R]:
+    """``fn``'s results for one chunk, as a list (what travels back from a worker)."""
+    return list(fn(shared, chunk))
 
 
 class ExecutorError(RuntimeError):
@@ -93,6 +115,16 @@ class Executor(Protocol):
             placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
         """``fn(shared, item)`` for every item, yielded in item order. Items travel in
         chunks of about ``chunk_size``; ``placed`` hears which node ran each chunk."""
+        ...
+
+    def map_batches(self, fn: Callable[[S, Sequence[T]], Iterator[R]], shared: S, items: Sequence[T], *,
+                    files: Mapping[str, bytes] | None = None,
+                    placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
+        """``fn(shared, chunk)`` over chunks of the items the executor cuts, ``fn``
+        yielding one result per item of its chunk in order; all yielded in item order.
+        For work that is cheaper many at a time (episodes in lockstep): each chunk is one
+        worker's batch, so chunks are as large as keeps every worker busy to the end.
+        ``fn`` must give each item the result it would give it in any other chunk."""
         ...
 
     def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,

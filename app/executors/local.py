@@ -15,7 +15,7 @@ from collections.abc import Callable, Iterator, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
-from app.executors.executor import ExecutorError, Node, R, S, T
+from app.executors.executor import ExecutorError, Node, R, S, T, batch_chunk_size, list_chunk
 
 
 def _pool(workers: int) -> ProcessPoolExecutor:
@@ -41,6 +41,22 @@ class LocalExecutor:
         finally:
             # Ctrl-C, an error or a reader that stops early: the work not yet begun is dropped,
             # not played to the end first (``with`` would wait for every queued item).
+            pool.shutdown(cancel_futures=True)
+
+    def map_batches(self, fn: Callable[[S, Sequence[T]], Iterator[R]], shared: S, items: Sequence[T], *,
+                    files: Mapping[str, bytes] | None = None,
+                    placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
+        items = list(items)
+        if self.workers <= 1 or len(items) <= 1:
+            yield from fn(shared, items)  # one chunk, streamed: records arrive as they finish
+            return
+        size = batch_chunk_size(len(items), self.workers)
+        chunks = [items[i:i + size] for i in range(0, len(items), size)]
+        pool = _pool(min(self.workers, len(chunks)))
+        try:
+            for results in pool.map(functools.partial(list_chunk, fn, shared), chunks):
+                yield from results
+        finally:
             pool.shutdown(cancel_futures=True)
 
     def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,

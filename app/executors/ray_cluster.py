@@ -35,7 +35,7 @@ import ray
 from ray.exceptions import RayActorError, RayTaskError
 
 from app.executors import files
-from app.executors.executor import ExecutorError, HostGone, Node, R, S, T
+from app.executors.executor import ExecutorError, HostGone, Node, R, S, T, list_chunk
 
 TASK_RETRIES = 3
 """Attempts after the first for a chunk whose worker died (system failures only: an
@@ -61,6 +61,14 @@ def run_chunk(fn: Callable[[Any, Any], Any], shared: Any, chunk: Sequence[Any],
     """One chunk of a map, on whichever node Ray chose; the node comes back with it."""
     files.receive(sent)
     return [fn(shared, item) for item in chunk], _here()
+
+
+@ray.remote(max_retries=TASK_RETRIES)
+def run_batch(fn: Callable[[Any, Sequence[Any]], Any], shared: Any, chunk: Sequence[Any],
+              sent: Mapping[str, bytes]) -> tuple[list[Any], Node]:
+    """One chunk of a batched map (one worker's batch), on whichever node Ray chose."""
+    files.receive(sent)
+    return list_chunk(fn, shared, chunk), _here()
 
 
 @ray.remote(num_cpus=1, max_restarts=ACTOR_RESTARTS, max_task_retries=ACTOR_RESTARTS)
@@ -223,6 +231,23 @@ class RayExecutor:
         size = self._chunk(len(items), chunk_size)
         shared_ref, sent_ref = ray.put(shared), ray.put(dict(files or {}))
         refs = [run_chunk.options(scheduling_strategy="SPREAD").remote(fn, shared_ref, items[i:i + size], sent_ref)
+                for i in range(0, len(items), size)]
+        with _cancelled_on_exit(refs):
+            for ref in refs:  # in job order, whichever finished first
+                results, node = _get(ref)
+                if placed is not None:
+                    placed(node, len(results))
+                yield from results
+
+    def map_batches(self, fn: Callable[[S, Sequence[T]], Iterator[R]], shared: S, items: Sequence[T], *,
+                    files: Mapping[str, bytes] | None = None,
+                    placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
+        items = list(items)
+        if not items:
+            return
+        size = self.chunk_size or math.ceil(len(items) / (CHUNKS_PER_CPU * max(1, self.cpus())))
+        shared_ref, sent_ref = ray.put(shared), ray.put(dict(files or {}))
+        refs = [run_batch.options(scheduling_strategy="SPREAD").remote(fn, shared_ref, items[i:i + size], sent_ref)
                 for i in range(0, len(items), size)]
         with _cancelled_on_exit(refs):
             for ref in refs:  # in job order, whichever finished first

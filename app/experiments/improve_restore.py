@@ -22,8 +22,15 @@ from dataclasses import asdict
 from pathlib import Path
 
 from app.executors.files import fingerprint
-from app.experiments.improve import (BUNDLE, ROUND_FILES, Improve, ImproveConfig, _gate_spec, _portable,
-                                     _recorded_episodes)
+from app.experiments.improve import (
+    BUNDLE,
+    ROUND_FILES,
+    Improve,
+    ImproveConfig,
+    _gate_spec,
+    _portable,
+    _recorded_episodes,
+)
 from policies.resources import CHECKPOINTS, shown_path
 
 log = logging.getLogger(__name__)

@@ -26,7 +26,7 @@ class ScenarioError(ValueError):
 class Episode:
     """One point-goal episode, self-contained: it carries its scene.
 
-    Self-containment is what makes ``run_episode(episode, seed, ...)`` a pure
+    Self-containment is what makes ``app.lockstep.run_episode(episode, seed, ...)`` a pure
     function that can be shipped to another process or machine.
     """
 

@@ -17,6 +17,7 @@ a retrained model is never thresholded by another model's calibration.
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +30,7 @@ from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
 from policies.gate.conformal import budget_threshold, crc_threshold
 from policies.gate.network import theta_for
-from policies.gate.risk_model import ALONE, HELPED, load_risk
+from policies.gate.risk_model import ALONE, HELPED, RiskNet, load_risk
 from policies.resources import CHECKPOINTS, shipped_or_given
 
 COUNTERFACTUAL_GATE = "gate-cf.pt"
@@ -37,6 +38,18 @@ COUNTERFACTUAL_GATE = "gate-cf.pt"
 RELEASE_RISK = 0.25
 """Hand back once the predicted risk of failing alone is below this: fixed before any
 run (a robot three times likelier to make it than not drives on), not tuned."""
+
+
+_NETS: dict[str, RiskNet] = {}
+
+
+def _shared_risk(path: Path) -> RiskNet:
+    """The model in ``path``, loaded once per content, so the gates of many slots share
+    it and forward as one batch."""
+    key = files.fingerprint(path) or str(path)
+    if key not in _NETS:
+        _NETS[key] = load_risk(path)
+    return _NETS[key]
 
 
 def calibration_path(checkpoint: Path) -> Path:
@@ -53,29 +66,50 @@ class CounterfactualGate:
 
     def __init__(self, path: Path, ask_above: float, release_below: float = RELEASE_RISK,
                  name: str | None = None) -> None:
-        self.net = load_risk(path)
+        self.net = _shared_risk(path)
         self.path = path
         self.ask_above, self.release_below = float(ask_above), float(release_below)
         self.cost_s = help_cost_s(self.net.cfg.help_steps)
         self.name = name or (f"counterfactual:{path.name}:ask={ask_above:g}" +
                              ("" if release_below == RELEASE_RISK else f":release={release_below:g}"))
         self.last_value = self.last_risk = float("nan")
+        self._ready: tuple[Proposal, tuple[float, float]] | None = None
 
     def reset(self, episode: Episode, seed: int) -> None:
-        pass
+        self._ready = None
 
-    def predict(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> tuple[float, float]:
-        """(P(success alone), P(success with help now)) at this step."""
+    def _theta(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> torch.Tensor:
         if proposal.features is None or "hidden" not in proposal.extras:
             raise ValueError("the counterfactual gate reads the nav policy's features: use it with --agent nav")
         if ctx.recent is None:
             raise ValueError("the counterfactual gate reads the step loop's recent progress")
         cfg = self.net.cfg.inputs
         t = lambda a: torch.from_numpy(np.asarray(a, dtype=np.float32))[None]  # noqa: E731
-        theta = theta_for(cfg, t(proposal.features), t(observation["pointgoal_with_gps_compass"]),
-                          t(ctx.recent.features()), t(proposal.extras["hidden"]))
+        return theta_for(cfg, t(proposal.features), t(observation["pointgoal_with_gps_compass"]),
+                         t(ctx.recent.features()), t(proposal.extras["hidden"]))
+
+    @staticmethod
+    def prepare_many(gates: Sequence[CounterfactualGate], observations: Sequence[Observation],
+                     proposals: Sequence[Proposal], contexts: Sequence[StepContext]) -> None:
+        """One forward pass for every gate's current step (batch-invariant, so each gate
+        predicts what it would alone); each gate's next :meth:`predict` reads its row."""
+        groups: dict[int, list[int]] = {}
+        for k, g in enumerate(gates):
+            groups.setdefault(id(g.net), []).append(k)
+        for members in groups.values():
+            theta = torch.cat([gates[k]._theta(observations[k], proposals[k], contexts[k]) for k in members])
+            with torch.inference_mode():
+                p = gates[members[0]].net.probs(theta)
+            for row, k in enumerate(members):
+                gates[k]._ready = (proposals[k], (float(p[row, ALONE]), float(p[row, HELPED])))
+
+    def predict(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> tuple[float, float]:
+        """(P(success alone), P(success with help now)) at this step."""
+        ready, self._ready = self._ready, None
+        if ready is not None and ready[0] is proposal:
+            return ready[1]
         with torch.inference_mode():
-            p = self.net.probs(theta)[0]
+            p = self.net.probs(self._theta(observation, proposal, ctx))[0]
         return float(p[ALONE]), float(p[HELPED])
 
     def score(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> float:

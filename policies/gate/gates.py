@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import io
 import json
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -59,7 +60,7 @@ class LearnedGate:
 
     def __init__(self, path: Path, sample: bool = True, draw: int = 0, ask_above: float = 0.5,
                  release_below: float | None = None) -> None:
-        self.policy = load_gate(path)
+        self.policy = _shared_gate(path)
         self.path = path
         self.sample = sample
         self.draw = draw
@@ -72,12 +73,13 @@ class LearnedGate:
         self.last_certainty = float("nan")
         self.last_p_ask = float("nan")
         self._rng = np.random.default_rng(0)
+        self._ready: tuple[Proposal, int, torch.Tensor] | None = None
 
     def reset(self, episode: Episode, seed: int) -> None:
         self._rng = np.random.default_rng(draw_seed(seed, LEARNED_GATE_SALT, self.draw))
+        self._ready = None
 
-    def p_help(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> float:
-        """P(the helper drives this step | theta_t), with the memory inputs the net reads."""
+    def _theta(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> torch.Tensor:
         cfg = self.policy.cfg
         feats = torch.from_numpy(np.asarray(_need_features(proposal, "learned"), dtype=np.float32))[None]
         pg = torch.from_numpy(np.asarray(observation["pointgoal_with_gps_compass"], dtype=np.float32))[None]
@@ -85,8 +87,32 @@ class LearnedGate:
         hidden = proposal.extras.get("hidden")
         hidden = torch.from_numpy(np.asarray(hidden, dtype=np.float32))[None] if hidden is not None else None
         steps = torch.tensor([ctx.takeover_steps])
-        with torch.inference_mode():
-            probs = self.policy.probs(theta_for(cfg, feats, pg, recent, hidden, steps))[0]
+        return theta_for(cfg, feats, pg, recent, hidden, steps)
+
+    @staticmethod
+    def prepare_many(gates: Sequence[LearnedGate], observations: Sequence[Observation],
+                     proposals: Sequence[Proposal], contexts: Sequence[StepContext]) -> None:
+        """One forward pass for every gate's current step; each gate's next :meth:`p_help`
+        of that proposal reads its row. The pass is batch-invariant
+        (:mod:`policies.inference`), so a gate decides as it would alone."""
+        groups: dict[int, list[int]] = {}
+        for k, g in enumerate(gates):
+            groups.setdefault(id(g.policy), []).append(k)
+        for members in groups.values():
+            theta = torch.cat([gates[k]._theta(observations[k], proposals[k], contexts[k]) for k in members])
+            with torch.inference_mode():
+                probs = gates[members[0]].policy.probs(theta)
+            for row, k in enumerate(members):
+                gates[k]._ready = (proposals[k], contexts[k].takeover_steps, probs[row])
+
+    def p_help(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> float:
+        """P(the helper drives this step | theta_t), with the memory inputs the net reads."""
+        ready, self._ready = self._ready, None
+        if ready is not None and ready[0] is proposal and ready[1] == ctx.takeover_steps:
+            probs = ready[2]
+        else:
+            with torch.inference_mode():
+                probs = self.policy.probs(self._theta(observation, proposal, ctx))[0]
         self.last_certainty = float(certainty(probs))
         self.last_p_ask = float(probs[ASK])
         return self.last_p_ask
@@ -150,6 +176,18 @@ class NoveltyGate:
 
     def ask(self, observation: Observation, proposal: Proposal, ctx: StepContext) -> bool:
         return self.score(_need_features(proposal, "novelty")) > self.threshold
+
+
+_GATES: dict[str, object] = {}
+
+
+def _shared_gate(path: Path):
+    """The gate network in ``path``, loaded once per content: the gates of many slots
+    share it (and so forward as one batch); a file rewritten in place is loaded anew."""
+    key = files.fingerprint(path) or str(path)
+    if key not in _GATES:
+        _GATES[key] = load_gate(path)
+    return _GATES[key]
 
 
 def _number(arg: str | None, gate: str) -> float:

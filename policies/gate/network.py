@@ -19,6 +19,7 @@ import torch
 from torch import nn
 
 from app.recent_progress import RECENT_FEATURES
+from policies.inference import MIN_ROWS, pad_rows
 from policies.nav.network import GOAL_FEATURES, goal_features
 
 PROCEED, ASK = 0, 1
@@ -100,6 +101,11 @@ class GatePolicy(nn.Module):
         return self.actor(theta), self.critic(theta).squeeze(-1)
 
     def probs(self, theta: torch.Tensor) -> torch.Tensor:
+        """(P(a_r), P(a_h)) per row, batch-invariant (:mod:`policies.inference`): what
+        acting reads, one robot or many."""
+        b = theta.shape[0]
+        if b < MIN_ROWS:
+            return torch.softmax(self.actor(pad_rows(theta)), dim=-1)[:b]
         return torch.softmax(self.actor(theta), dim=-1)
 
     def config_dict(self) -> dict:

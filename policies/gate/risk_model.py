@@ -23,6 +23,7 @@ from torch import nn
 
 from policies.checkpoint_io import read_tagged, write_tagged
 from policies.gate.network import GateNetConfig, theta_for
+from policies.inference import MIN_ROWS, pad_rows
 
 FORMAT = "askhelp-risk/1"
 ALONE, HELPED = 0, 1
@@ -57,8 +58,13 @@ class RiskNet(nn.Module):
         return self.body((theta - self.mean) / self.scale)
 
     def probs(self, theta: torch.Tensor) -> torch.Tensor:
-        """(B, 2): P(success alone), P(success helped now)."""
-        return torch.sigmoid(self(theta))
+        """(B, 2): P(success alone), P(success helped now); batch-invariant
+        (:mod:`policies.inference`)."""
+        b = theta.shape[0]
+        logits = self(pad_rows(theta))[:b] if b < MIN_ROWS else self(theta)
+        # Row by row: the vectorised sigmoid treats a batch's last elements apart from the
+        # rest, so over the whole batch a row's result would depend on where it sits.
+        return torch.stack([torch.sigmoid(row) for row in logits]) if b else torch.sigmoid(logits)
 
     def config_dict(self) -> dict:
         d = asdict(self.cfg)

@@ -16,6 +16,8 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from policies.inference import MIN_ROWS, pad_rows
+
 NUM_ACTIONS = 4
 
 
@@ -132,12 +134,25 @@ class NavPolicy(nn.Module):
         """One step for a batch of environments: the call used when acting.
 
         ``prev_action`` is 4 at an episode's first step; ``hidden`` must be zeroed there.
+        Batch-invariant (:mod:`policies.inference`): a batch under MIN_ROWS is padded, so
+        each row's result is the one it gets in any batch.
         """
+        b = rgb.shape[0]
+        if b < MIN_ROWS:
+            out = self._step(pad_rows(rgb), pad_rows(pointgoal), pad_rows(prev_action), pad_rows(hidden, dim=1))
+            return PolicyOutput(out.logits[:b], out.value[:b], out.hidden[:, :b], out.visual[:b])
+        return self._step(rgb, pointgoal, prev_action, hidden)
+
+    def _step(self, rgb: torch.Tensor, pointgoal: torch.Tensor, prev_action: torch.Tensor,
+              hidden: torch.Tensor) -> PolicyOutput:
         visual = self.encoder(rgb)
         x = self._inputs(visual, pointgoal, prev_action).unsqueeze(0)
         out, hidden = self.gru(x, hidden)
         h = out.squeeze(0)
-        return PolicyOutput(self.actor(h), self.critic(h).squeeze(-1), hidden, visual)
+        # The critic as a reduction along each row: a matrix product with one output column
+        # sums in an order that depends on the batch (policies.inference).
+        value = (h * self.critic.weight[0]).sum(-1) + self.critic.bias[0]
+        return PolicyOutput(self.actor(h), value, hidden, visual)
 
     def sequence(self, rgb: torch.Tensor, pointgoal: torch.Tensor, prev_action: torch.Tensor,
                  lengths: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
