@@ -27,17 +27,21 @@ class ExpertHelper:
     def __init__(self, config: SimConfig) -> None:
         self.config = config
         self._expert: ShortestPathExpert | None = None
+        self._episode: Episode | None = None
         self._episode_id: str | None = None
 
     def reset(self, episode: Episode, seed: int) -> None:
         if self._episode_id == episode.episode_id and self._expert is not None:
             return  # same goal, same scene: reuse the cost field
-        grid = navgrid_for(episode.scene, episode.scene_key, self.config.agent_radius_m, self.config.grid_resolution_m)
-        self._expert = ShortestPathExpert(grid, episode.goal, self.config)
-        self._episode_id = episode.episode_id
+        self._episode, self._episode_id, self._expert = episode, episode.episode_id, None
 
     def act(self, observation: Observation, ctx: StepContext) -> Action:
-        assert self._expert is not None, "reset() first"
+        if self._expert is None:  # planned at the first request: many episodes never ask
+            ep = self._episode
+            if ep is None:
+                raise RuntimeError("reset() first")
+            grid = navgrid_for(ep.scene, ep.scene_key, self.config.agent_radius_m, self.config.grid_resolution_m)
+            self._expert = ShortestPathExpert(grid, ep.goal, self.config)
         return self._expert.act(ctx.position, ctx.heading)
 
 
