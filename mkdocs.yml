@@ -55,6 +55,7 @@ nav:
       - Takeovers and Table II: table2.md
       - The fleet simulation: fleet.md
       - The counterfactual gate and Table III: counterfactual.md
+      - A success target kept online: adaptive.md
       - "Learning from the help it gets: the experiment log": experiment-log.md
       - Performance: performance.md
   - Architecture: architecture.md

@@ -124,6 +124,9 @@ def run(
     batch_size: int = typer.Option(DEFAULT_BATCH, "--batch-size", min=1,
                                    help="episodes each worker steps in lockstep (the policies forward once per "
                                         "step for all of them); the results are the same for any value"),
+    streams: int = typer.Option(1, min=1, help="with an adaptive gate: the episodes are cut into this many "
+                                               "streams of consecutive episodes, each played in order as one "
+                                               "robot would, its threshold starting afresh"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from app.progress import episode_progress, progress_bar
@@ -144,11 +147,16 @@ def run(
             from app.defaults import with_default_gate
 
             agent, gate, takeover = with_default_gate(agent, takeover)
+        elif gate.startswith("adaptive") and agent is None:
+            from app.defaults import CONSOLE_TAKEOVER, nav_for_gate
+
+            agent, takeover = nav_for_gate(gate), takeover or CONSOLE_TAKEOVER  # the pair and help of its score
         agent = agent or "expert"
         from app.helpers import build_helper
 
         build_agent(agent, config), build_gate(gate, config), build_helper(helper, config)  # fail fast, before any work
-        spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"), helper=helper)
+        spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"), helper=helper,
+                       streams=streams)
         with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
             _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar),
                                   interventions=record_interventions, batch=batch_size)

@@ -59,6 +59,7 @@ class EpisodeRun:
         self.observation, self.info = env.reset(seed=seed, options={"episode": episode})
         agent.reset(episode, seed)
         gate.reset(episode, seed)
+        threshold = getattr(gate, "threshold_in_force", None)  # a gate that sets its threshold online
         st = env.state
         assert st is not None
         self.record = EpisodeRecord(
@@ -66,6 +67,7 @@ class EpisodeRun:
             agent=agent.name, gate=gate.name, helper=helper_name, takeover=self.takeover_config.spec(),
             geodesic_distance=st.geodesic_start,
             start_x=episode.start[0], start_y=episode.start[1], goal_x=episode.goal[0], goal_y=episode.goal[1],
+            threshold=None if threshold is None else float(threshold),
         )
         self._pending: Decision | None = None
         self._proposal: Proposal | None = None
@@ -205,6 +207,9 @@ class EpisodeRun:
             self._close_takeover("end")
         self._update_rates()
         self.done = True
+        ended = getattr(self.gate, "episode_ended", None)
+        if ended is not None:  # a gate that learns from outcomes (an adaptive threshold) hears this one
+            ended(rec.success)
 
     def _update_rates(self) -> None:
         """The per-episode rates, kept current after every step so that an episode ended

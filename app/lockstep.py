@@ -66,40 +66,52 @@ def prepare_agents(agents: Sequence[Agent], observations: Sequence[Observation])
 
 
 def play(slots: Sequence[Slot], plan: Sequence[tuple[Episode, int]], *, takeover: TakeoverConfig | None = None,
-         keep_trajectory: bool = False, record_help: bool = False) -> Iterator[EpisodeRecord]:
+         keep_trajectory: bool = False, record_help: bool = False,
+         streams: Sequence[Sequence[int]] | None = None) -> Iterator[EpisodeRecord]:
     """Play ``plan`` (episode, seed) on ``slots``, yielding the records in plan order.
 
+    ``streams``: positions in the plan, each list played in its order by one slot, from
+    its start (a gate that learns from outcomes, an adaptive threshold, is told the
+    stream began: ``begin_stream``); without them any free slot takes the next episode.
     ``keep_trajectory``: each record keeps its per-step trajectory. ``record_help``: each
     carries its helped steps with their frames (``record.helped``; see app.interventions)."""
     if not slots:
         raise ValueError("lockstep play needs at least one slot")
-    queue = deque(enumerate(plan))
+    queue = deque(deque(s) for s in streams) if streams is not None else deque(deque([i]) for i in range(len(plan)))
+    current: dict[int, deque[int]] = {}
     finished: dict[int, EpisodeRecord] = {}
     next_out = 0
 
-    def start(slot: Slot) -> None:
+    def start(k: int, slot: Slot) -> None:
         slot.run = None
-        if not queue:
-            return
-        slot.index, (episode, seed) = queue.popleft()
+        mine = current.get(k)
+        if not mine:
+            if not queue:
+                return
+            mine = current[k] = queue.popleft()
+            begin = getattr(slot.gate, "begin_stream", None)
+            if streams is not None and begin is not None:
+                begin()
+        slot.index = mine.popleft()
+        episode, seed = plan[slot.index]
         slot.helper.reset(episode, seed)
         slot.run = EpisodeRun(slot.env, episode, seed, slot.agent, slot.gate, helper_name=slot.helper.name,
                               takeover=takeover)
         slot.log = StepLog() if record_help else None
         slot.prev = START_ACTION
 
-    for slot in slots:
-        start(slot)
+    for k, slot in enumerate(slots):
+        start(k, slot)
     while True:
-        live = [s for s in slots if s.run is not None]
+        live = [(k, s) for k, s in enumerate(slots) if s.run is not None]
         if not live:
             break
-        runs = [s.run for s in live]
-        prepare_agents([s.agent for s in live], [r.observation for r in runs])  # type: ignore[union-attr]
+        runs = [s.run for _, s in live]
+        prepare_agents([s.agent for _, s in live], [r.observation for r in runs])  # type: ignore[union-attr]
         proposals = [r.propose() for r in runs]  # type: ignore[union-attr]
-        prepare_gates([s.gate for s in live], [r.observation for r in runs],  # type: ignore[union-attr]
+        prepare_gates([s.gate for _, s in live], [r.observation for r in runs],  # type: ignore[union-attr]
                       proposals, [r.context() for r in runs])  # type: ignore[union-attr]
-        for slot in live:
+        for k, slot in live:
             run = slot.run
             assert run is not None
             decision = run.decide()
@@ -112,7 +124,7 @@ def play(slots: Sequence[Slot], plan: Sequence[tuple[Episode, int]], *, takeover
                 slot.prev = int(Action[step.action.upper()])
             if run.done:
                 finished[slot.index] = _record(run, slot.log, keep_trajectory)
-                start(slot)
+                start(k, slot)
         while next_out in finished:
             yield finished.pop(next_out)
             next_out += 1

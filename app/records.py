@@ -6,6 +6,7 @@ the CSV writers and the tables read them without importing the step loop.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from typing import ClassVar
 
@@ -70,6 +71,9 @@ class EpisodeRecord:
     """Takeovers still open when the episode ended."""
     operator_seconds: float = 0.0
     """Modelled operator time: handovers x T_switch + helper actions x T_action (app.metrics)."""
+    threshold: float | None = None
+    """The ask threshold in force for the episode where an online rule sets it (an adaptive
+    gate: app.online_threshold); None for a gate whose threshold is fixed."""
     trajectory: list[StepRecord] = field(default_factory=list, repr=False)
     helped: object | None = field(default=None, repr=False, compare=False)
     """The episode's helped steps with their frames (``app.interventions.HelpedEpisode``),
@@ -83,7 +87,8 @@ class EpisodeRecord:
         "released_by_helper", "released_by_end", "operator_seconds",
     )
     """The per-episode CSV's columns, in order: every field but the trajectory. The
-    runner's ``episodes.csv``, the console's export and the tables all write these."""
+    runner's ``episodes.csv``, the console's export and the tables all write these (and
+    :data:`THRESHOLD_COLUMN` after them where a run's gate sets its threshold online)."""
 
     def row(self) -> dict:
         """The CSV row: every field but the per-step trajectory."""
@@ -98,3 +103,11 @@ class EpisodeRecord:
 
 
 CSV_COLUMNS: list[str] = list(EpisodeRecord.CSV_COLUMNS)
+THRESHOLD_COLUMN = "threshold"
+"""The last column of a run whose gate moves its threshold online: the one in force."""
+
+
+def csv_columns(records: Sequence[EpisodeRecord]) -> list[str]:
+    """The columns for these records: :data:`CSV_COLUMNS`, and the threshold in force
+    where any record has one (a fixed gate's files stay as they always were)."""
+    return CSV_COLUMNS + [THRESHOLD_COLUMN] if any(r.threshold is not None for r in records) else CSV_COLUMNS

@@ -26,7 +26,7 @@ from app.gates import build_gate
 from app.helpers import build_helper
 from app.interventions import InterventionWriter
 from app.lockstep import Slot, play
-from app.records import CSV_COLUMNS, EpisodeRecord
+from app.records import EpisodeRecord, csv_columns
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
 from app.sealed import SEALED_SPLIT, record_test_look
@@ -48,6 +48,10 @@ class RunSpec:
     """Return each episode's helped steps with their frames, for ``--record-interventions``."""
     helper: str = "expert"
     """Who helps headless: the shortest-path expert, or one slipping (``expert:wrong=P``)."""
+    streams: int = 1
+    """For a gate that learns from outcomes (``adaptive:``): the plan is cut into this many
+    streams of consecutive episodes, each played in order from the gate's start, as one
+    robot would play them; ignored for any other gate."""
 
 
 EXECUTION_FILE = "execution.json"
@@ -84,6 +88,36 @@ def play_chunk(job: tuple[RunSpec, int], planned: Sequence[tuple[Episode, int]])
                 record_help=spec.record_help)
 
 
+def play_streams(job: tuple[RunSpec, int], streams: Sequence[Sequence[tuple[Episode, int]]]) -> Iterator[EpisodeRecord]:
+    """Play whole streams (each a list of planned episodes, played in order by one slot,
+    the gate starting afresh at each), at most ``batch`` at a time; records in order."""
+    spec, batch = job
+    plan = [item for stream in streams for item in stream]
+    if not plan:
+        return iter(())
+    bounds, at = [], 0
+    for stream in streams:
+        bounds.append(list(range(at, at + len(stream))))
+        at += len(stream)
+    slots = _worker_slots(spec, max(1, min(batch, len(streams))), plan[0][0])
+    return play(slots, plan, takeover=spec.takeover, keep_trajectory=spec.keep_trajectory,
+                record_help=spec.record_help, streams=bounds)
+
+
+def learns_online(spec: RunSpec) -> bool:
+    """Whether the run's gate learns from outcomes (it must then play in streams)."""
+    return callable(getattr(build_gate(spec.gate, spec.config), "episode_ended", None))
+
+
+def cut_streams(plan: Sequence[tuple[Episode, int]], streams: int) -> list[list[tuple[Episode, int]]]:
+    """``streams`` runs of consecutive plan entries, as equal in length as they can be."""
+    if streams < 1:
+        raise ValueError(f"streams must be at least 1, got {streams}")
+    n, k = len(plan), min(streams, max(1, len(plan)))
+    cuts = [round(i * n / k) for i in range(k + 1)]
+    return [list(plan[cuts[i]:cuts[i + 1]]) for i in range(k)]
+
+
 def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
     """Run one episode in this process; pure in (episode, seed, spec)."""
     return next(play_chunk((spec, 1), [(episode, seed)]))
@@ -114,7 +148,33 @@ def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: in
     files = policy_files(spec) if executor.remote else None
     if batch < 1:
         raise ValueError(f"batch must be at least 1 episode, got {batch}")
+    if learns_online(spec):
+        streams = cut_streams(plan, spec.streams)
+        for records in executor.map_batches(_stream_records, (spec, batch), streams, files=files,
+                                            placed=_per_episode(placed, streams)):
+            yield from records
+        return
     yield from executor.map_batches(play_chunk, (spec, batch), plan, files=files, placed=placed)
+
+
+def _stream_records(job: tuple[RunSpec, int], streams: Sequence[Sequence[tuple[Episode, int]]]) \
+        -> Iterator[list[EpisodeRecord]]:
+    """A batched map's function over streams: one list of records per stream."""
+    records = play_streams(job, streams)
+    for stream in streams:
+        yield [next(records) for _ in stream]
+
+
+def _per_episode(placed: Callable[[executors.Node, int], None] | None,
+                 streams: Sequence[Sequence]) -> Callable[[executors.Node, int], None] | None:
+    """A placement callback counting a chunk of streams as its episodes."""
+    if placed is None:
+        return None
+    sizes = iter(len(s) for s in streams)
+
+    def count(node: executors.Node, n_streams: int) -> None:
+        placed(node, sum(next(sizes) for _ in range(n_streams)))
+    return count
 
 
 def _ledger_test_look(plan: Sequence[tuple[Episode, int]], spec: RunSpec, seed: int | None) -> None:
@@ -158,7 +218,7 @@ def summarize(records: Sequence[EpisodeRecord], **extra) -> dict:
 def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
     """Written atomically: a cached run (``table1``) is trusted by its files' presence."""
     with atomic_write(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+        w = csv.DictWriter(f, fieldnames=csv_columns(records), extrasaction="ignore")
         w.writeheader()
         for r in records:
             row = r.row()
