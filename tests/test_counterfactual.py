@@ -311,3 +311,19 @@ def test_table3_cached_only_runs_nothing_not_even_the_robustness_runs(tmp_path):
                          cached_only=True)
     assert again["robustness"] == [] and again["missing_runs"] == ["default-slip"]
     assert not (tmp_path / "table3-runs" / "val" / "default-slip").exists()
+
+
+def test_labels_played_in_lockstep_are_each_episodes_labels_alone(example_scenario):
+    """Three episodes labelled together (one nav forward per step for all) give, array for
+    array, what each gives alone."""
+    from policies.gate.counterfactual_labels import label_many
+
+    cfg = LabelConfig(help_steps=2, stride=25, nav="nav.pt")
+    plan = [(example_scenario.episodes[k], 5 + k) for k in range(3)]
+    together = list(label_many(plan, cfg, CFG, batch=3))
+    assert len(together) == 3
+    for (episode, seed), labels in zip(plan, together):
+        alone = label_episode(episode, seed, cfg, CFG)
+        assert sorted(alone) == sorted(labels)
+        for key in alone:
+            assert np.array_equal(alone[key], labels[key]), key

@@ -20,7 +20,8 @@ free second sample: from it the robot drives alone, so its alone-outcome is the 
 future's (its helped outcome is unknown and masked), which shows the model states just
 after help, where it decides to hand back.
 
-Collection maps one job per episode over the executor (local processes or Ray); each
+Collection cuts the episodes into chunks over the executor (local processes or Ray), each
+chunk's episodes played in lockstep so the nav policy forwards one batch per step; each
 episode's labels land in their own shard file, so a killed collection resumes where it
 stopped and gives the same dataset.
 """
@@ -31,7 +32,7 @@ import io
 import json
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Generator, Iterator, Sequence
 from copy import deepcopy
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -40,6 +41,7 @@ import numpy as np
 
 from app import executors, metrics
 from app.atomic import save_atomic, write_text_atomic
+from app.executors.executor import DEFAULT_BATCH
 from app.helpers import ExpertHelper
 from app.policy_api import StepContext
 from app.recent_progress import RecentProgress
@@ -90,10 +92,12 @@ def _inputs(obs: dict, proposal, recent: RecentProgress) -> dict[str, np.ndarray
 
 
 def play(env: PointNavEnv, episode: Episode, agent, helper: ExpertHelper | None, moment: Moment,
-         help_steps: int = 0, handback: dict | None = None) -> tuple[bool, int, int]:
+         help_steps: int = 0, handback: dict | None = None) -> Generator[tuple, None, tuple[bool, int, int]]:
     """Play from ``moment`` to the episode's end: the helper for ``help_steps`` steps, then
     the agent. Returns (success, helper actions taken, steps played). ``handback``, when
-    given, receives the gate's inputs at the step the robot takes over again."""
+    given, receives the gate's inputs at the step the robot takes over again. A generator
+    that yields ``(agent, observation)`` before each proposal, so a driver can forward many
+    episodes' agents as one batch first (:func:`label_many`)."""
     env.restore(moment.env)
     agent.restore_memory(moment.memory)
     recent = deepcopy(moment.recent)
@@ -101,6 +105,7 @@ def play(env: PointNavEnv, episode: Episode, agent, helper: ExpertHelper | None,
     done = env.state.done
     while not done:
         ctx = _context(env, episode, recent, step, takeover_steps=helped if helped < help_steps else 0)
+        yield agent, obs
         proposal = agent.propose(obs, ctx)
         by_helper = helped < help_steps
         if by_helper:
@@ -127,9 +132,54 @@ def sample_steps(length: int, stride: int, seed: int) -> list[int]:
 
 def label_episode(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig = SimConfig()) -> dict[str, np.ndarray]:
     """Every label of one episode (see the module docstring), as arrays of one row per sample."""
-    from policies.nav.agent import build_nav_agent
+    return next(label_many([(episode, seed)], cfg, sim, batch=1))
 
-    agent = build_nav_agent(cfg.nav, sim)
+
+def label_many(planned: Sequence[tuple[Episode, int]], cfg: LabelConfig, sim: SimConfig = SimConfig(),
+               batch: int = DEFAULT_BATCH) -> Iterator[dict[str, np.ndarray]]:
+    """Every planned episode's labels, in order, ``batch`` episodes played in lockstep: at
+    each step the nav policy forwards once for all of them (its pass is batch-invariant,
+    ``policies.inference``, so every label is the one the episode gets alone)."""
+    from policies.nav.agent import NavAgent, build_nav_agent
+
+    queue = list(enumerate(planned))[::-1]
+    live: list[tuple[int, Generator]] = []
+    done: dict[int, dict[str, np.ndarray]] = {}
+    waiting: dict[int, tuple] = {}
+    next_out = 0
+
+    def begin() -> None:
+        while queue and len(live) < max(1, batch):
+            i, (episode, seed) = queue.pop()
+            gen = _labels(episode, seed, cfg, sim, build_nav_agent(cfg.nav, sim))
+            live.append((i, gen))
+            advance(i, gen)
+
+    def advance(i: int, gen: Generator) -> None:
+        try:
+            waiting[i] = next(gen)
+        except StopIteration as stop:
+            done[i] = stop.value
+            waiting.pop(i, None)
+
+    begin()
+    while live:
+        asks = [waiting[i] for i, _ in live if i in waiting]
+        if asks:
+            NavAgent.propose_many([a for a, _ in asks], [o for _, o in asks])
+        for i, gen in list(live):
+            if i in waiting:
+                advance(i, gen)
+        live[:] = [(i, g) for i, g in live if i not in done]
+        begin()
+        while next_out in done:
+            yield done.pop(next_out)
+            next_out += 1
+
+
+def _labels(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig,
+            agent) -> Generator[tuple, None, dict[str, np.ndarray]]:
+    """One episode's labels, yielding ``(agent, observation)`` before each proposal."""
     helper = ExpertHelper(sim)
     env = PointNavEnv([episode], sim)
     try:
@@ -146,6 +196,7 @@ def label_episode(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig 
             memory = agent.memory()
             snap = env.snapshot()
             before = deepcopy(recent)
+            yield agent, obs
             proposal = agent.propose(obs, ctx)
             proposals.append((Moment(snap, memory, before, obs, step), _inputs(obs, proposal, recent),
                               proposal.action))
@@ -162,7 +213,8 @@ def label_episode(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig 
         rows: list[dict] = []
         for moment, inputs, _ in (proposals[t] for t in sorted(chosen)):
             handback: dict = {}
-            helped_ok, helped_n, played = play(env, episode, agent, helper, moment, cfg.help_steps, handback)
+            helped_ok, helped_n, played = yield from play(env, episode, agent, helper, moment, cfg.help_steps,
+                                                          handback)
             rows.append({**inputs, "alone": int(alone), "helped": int(helped_ok), "help_actions": helped_n,
                          "step": moment.step, "remaining_alone": length - moment.step, "remaining_helped": played,
                          "handback": 0})
@@ -180,8 +232,10 @@ def label_episode(episode: Episode, seed: int, cfg: LabelConfig, sim: SimConfig 
     return out
 
 
-def _label_job(shared: tuple[LabelConfig, SimConfig], planned: tuple[Episode, int]) -> dict[str, np.ndarray]:
-    return label_episode(planned[0], planned[1], shared[0], shared[1])
+def _label_chunk(shared: tuple[LabelConfig, SimConfig, int],
+                 planned: Sequence[tuple[Episode, int]]) -> Iterator[dict[str, np.ndarray]]:
+    cfg, sim, batch = shared
+    return label_many(planned, cfg, sim, batch)
 
 
 def shard_name(index: int, episode: Episode, seed: int) -> str:
@@ -189,7 +243,7 @@ def shard_name(index: int, episode: Episode, seed: int) -> str:
 
 
 def collect(planned: Sequence[tuple[Episode, int]], cfg: LabelConfig, work: Path, workers: int = 2,
-            sim: SimConfig = SimConfig(), progress=None) -> dict:
+            sim: SimConfig = SimConfig(), progress=None, batch: int = DEFAULT_BATCH) -> dict:
     """Label every planned (episode, seed) into ``work/shards/``, skipping shards already
     there (a resumed collection), and return the collection's record (its cost among it)."""
     shards = work / "shards"
@@ -205,7 +259,7 @@ def collect(planned: Sequence[tuple[Episode, int]], cfg: LabelConfig, work: Path
     todo = [(i, ep, s) for i, (ep, s) in enumerate(planned) if not (shards / shard_name(i, ep, s)).exists()]
     t0 = time.monotonic()
     executor = executors.current(workers)
-    results = executor.map(_label_job, (cfg, sim), [(ep, s) for _, ep, s in todo], chunk_size=1)
+    results = executor.map_batches(_label_chunk, (cfg, sim, batch), [(ep, s) for _, ep, s in todo])
     for (i, ep, s), arrays in zip(todo, results):
         save_atomic(shards / shard_name(i, ep, s), lambda f, a=arrays: np.savez_compressed(f, **a))
         if progress is not None:
