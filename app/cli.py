@@ -723,6 +723,13 @@ def table1(
     typer.echo("\n" + result["monotonic_md"])
 
 
+_T_SWITCH = typer.Option(None, "--t-switch", help="seconds a handover costs the operator (default: the KLM "
+                                                   "estimate, 3.1): operator time is recomputed from each episode's "
+                                                   "recorded handovers and actions, nothing replayed; the table is "
+                                                   "written as ...-tswitchS")
+_T_ACTION = typer.Option(None, "--t-action", help="seconds each helper action costs (default 0.53); as --t-switch")
+
+
 @app.command()
 def table2(
     split: str = typer.Option("val", help="the bundled split reported on (test: sealed, for final reports only; "
@@ -734,17 +741,21 @@ def table2(
     families: str = typer.Option("paper,handover,ablations,stuck,entropy,novelty,random",
                                  help="which gate families to run, comma-separated"),
     ray: str | None = _ray_option(),
+    t_switch: Optional[float] = _T_SWITCH,
+    t_action: Optional[float] = _T_ACTION,
 ) -> None:
     """Table II: every gate swept over its knob, compared at matched operator time."""
     from app.experiments.table2 import build_table2
+    from app.metrics import model_suffix, operator_model
 
     try:
+        model = operator_model(t_switch, t_action)
         with _executor(ray):
             result = build_table2(split, episodes, seed, workers, out,
-                                  families=tuple(f.strip() for f in families.split(",") if f.strip()))
+                                  families=tuple(f.strip() for f in families.split(",") if f.strip()), model=model)
     except ValueError as exc:
         _fail(str(exc))
-    suffix = "" if split == "val" else f"-{split}"
+    suffix = ("" if split == "val" else f"-{split}") + model_suffix(model)
     typer.echo((out / f"table2{suffix}.md").read_text())
     typer.echo(json.dumps(result["families"], indent=2))
 
@@ -970,19 +981,23 @@ def table3(
                                                  "the missing ones"),
     draw_zero_first: bool = typer.Option(False, help="make every point's first draw before any second draw"),
     ray: str | None = _ray_option(),
+    t_switch: Optional[float] = _T_SWITCH,
+    t_action: Optional[float] = _T_ACTION,
 ) -> None:
     """Table III: the counterfactual gate against every other gate and random takeovers with
     the same nav policy, operator time to reach 0.90 with paired intervals, and calibrated:T."""
     from app.experiments.table3 import build_table3
+    from app.metrics import model_suffix, operator_model
 
     try:
+        model = operator_model(t_switch, t_action)
         with _executor(ray):
             build_table3(split, episodes, seed, workers, out,
                          families=tuple(f.strip() for f in families.split(",") if f.strip()), robustness=robustness,
-                         cached_only=cached_only, draw_zero_first=draw_zero_first)
+                         cached_only=cached_only, draw_zero_first=draw_zero_first, model=model)
     except (ScenarioError, ValueError) as exc:
         _fail(str(exc))
-    typer.echo((out / f"table3-{split}.md").read_text())
+    typer.echo((out / f"table3-{split}{model_suffix(model)}.md").read_text())
 
 
 _as_program = False

@@ -90,6 +90,23 @@ class OperatorModel:
 OPERATOR = OperatorModel()
 
 
+def operator_model(t_switch_s: float | None = None, t_action_s: float | None = None) -> OperatorModel:
+    """The operator model with either figure replaced (a table re-read at another
+    handover cost: ``--t-switch`` / ``--t-action``); both None: :data:`OPERATOR`."""
+    for name, v in (("T_switch", t_switch_s), ("T_action", t_action_s)):
+        if v is not None and not (math.isfinite(v) and v >= 0):
+            raise ValueError(f"{name} must be a number of seconds >= 0, got {v}")
+    return OperatorModel(OPERATOR.t_switch_s if t_switch_s is None else float(t_switch_s),
+                         OPERATOR.t_action_s if t_action_s is None else float(t_action_s))
+
+
+def model_suffix(model: OperatorModel) -> str:
+    """What a table file's name gains when it is read with another operator model, so the
+    shipped model's table is never overwritten: ``-tswitch10`` / ``-taction0.4``."""
+    return (("" if model.t_switch_s == OPERATOR.t_switch_s else f"-tswitch{model.t_switch_s:g}")
+            + ("" if model.t_action_s == OPERATOR.t_action_s else f"-taction{model.t_action_s:g}"))
+
+
 def mean_takeover_length(human_actions: int, handovers: int) -> float:
     """Helper actions per handover: how long each summons of the helper lasts (0 when
     the helper was never summoned)."""

@@ -171,3 +171,23 @@ def test_the_reading_rule_and_how_figures_are_written():
     assert Interval(-0.0002, -0.05, 0.041).text(sign=True) == "0.000 [-0.05, +0.05]"
     assert Interval(None, None, None).text() == "—"
     assert Interval(0.9, 0.86, 0.94).fields("success") == {"success": 0.9, "success_lo": 0.86, "success_hi": 0.94}
+
+
+def test_another_handover_cost_recomputes_operator_time_from_the_recorded_counts(tmp_path):
+    """``--t-switch`` / ``--t-action``: operator seconds from each row's handovers and helper
+    actions under the given model, the file name saying which model (nothing replayed)."""
+    from app.intervals import Episodes
+    from app.metrics import OPERATOR, model_suffix, operator_model
+
+    path = tmp_path / "episodes.csv"
+    path.write_text("episode_id,seed,success,spl,interaction_rate,help_requests,human_steps,operator_seconds\n"
+                    "a,1,True,0.9,0.2,2,10,11.5\nb,2,False,0.0,0.0,0,0,0.0\n")
+    model = operator_model(10.0, None)
+    assert model.t_switch_s == 10.0 and model.t_action_s == OPERATOR.t_action_s
+    assert Episodes.read(path, model)["operator_seconds"].tolist() == [2 * 10.0 + 10 * OPERATOR.t_action_s, 0.0]
+    assert Episodes.read(path)["operator_seconds"].tolist() == [2 * 3.1 + 10 * 0.53, 0.0]
+    assert model_suffix(OPERATOR) == "" and model_suffix(model) == "-tswitch10"
+    assert model_suffix(operator_model(None, 0.4)) == "-taction0.4"
+    for bad in (-1.0, math.nan, math.inf):
+        with pytest.raises(ValueError):
+            operator_model(bad, None)

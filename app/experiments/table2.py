@@ -208,8 +208,13 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
                  out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = SCARCE_SUCCESS,
                  families: tuple[str, ...] = FAMILIES, lengths: tuple[int, ...] = LENGTHS,
                  select_openings: tuple[float, ...] = SELECT_OPENINGS,
-                 openings: tuple[float, ...] = OPENINGS) -> dict:
-    """Choose random opening's takeover length on train (:func:`select_length`), run (or
+                 openings: tuple[float, ...] = OPENINGS, model: metrics.OperatorModel = metrics.OPERATOR) -> dict:
+    """``model``: the operator model the table's operator time is read with (from each
+    episode's recorded handovers and actions, nothing replayed; the takeover length stays
+    the one chosen on train with the shipped model, so no run changes); another than the
+    shipped one writes ``table2[-SPLIT]-tswitchS...``.
+
+    Choose random opening's takeover length on train (:func:`select_length`), run (or
     read from the cache) every point of :func:`sweep`, then write
     ``OUT/table2[-SPLIT].{md,csv,json}`` and ``OUT/operator-pareto[-SPLIT].png``. The
     summary interpolates each family on its :func:`frontier`."""
@@ -218,8 +223,8 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
         raise ValueError(f"unknown Table II families {', '.join(unknown)} (known: {', '.join(FAMILIES)})")
     length = select_length(workers, out, target, lengths=lengths, openings=select_openings)["chosen_length"]
     pool = split_episodes(split)
-    suffix = "" if split == "val" else f"-{split}"
     runs_out = out if split == "val" else out / split
+    suffix = ("" if split == "val" else f"-{split}") + metrics.model_suffix(model)
     points = [p for p in sweep(length, openings) if family_key(p.family) in families]
     rows: list[dict] = []
     episodes_of: dict[str, list[Episodes]] = {}
@@ -230,8 +235,8 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
                 gate = p.gate + (f":draw={k}" if k else "")
                 name = p.name + (f"-draw{k}" if k else "")
                 run_cached(name, gate, pool, episodes, seed, workers, runs_out, bar, takeover=p.takeover)
-                figs.append(operator_figures(runs_out / "runs" / name))
-                episodes_of.setdefault(p.name, []).append(Episodes.read(runs_out / "runs" / name))
+                figs.append(operator_figures(runs_out / "runs" / name, model))
+                episodes_of.setdefault(p.name, []).append(Episodes.read(runs_out / "runs" / name, model))
             rows.append({"family": p.family, "name": p.name, "gate": p.gate, "takeover": p.takeover,
                          "knob": p.knob, "draws": p.draws, **_with_intervals(_mean_of(figs), episodes_of[p.name])})
     names = list(dict.fromkeys(r["family"] for r in rows))
@@ -246,7 +251,7 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
         summary[f].update(_summary_intervals(f, summary, random_family, read))
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": target,
               "random_takeover_length": length,
-              "scarce_budget_operator_minutes": scarce, "operator_model": vars(metrics.OPERATOR),
+              "scarce_budget_operator_minutes": scarce, "operator_model": vars(model),
               "scarce_random_success": scarce_random_success, "scarce_budget_interval": _bounds(read.get("scarce")),
               "intervals": INTERVALS_NOTE, "rows": rows, "families": summary}
     write_text_atomic(out / f"table2{suffix}.json", json.dumps(result, indent=2) + "\n")

@@ -116,8 +116,12 @@ def points(families: tuple[str, ...]) -> list[Point]:
 def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), families: tuple[str, ...] = TABLE3_FAMILIES,
                  checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE, robustness: bool = True,
-                 cached_only: bool = False, draw_zero_first: bool = False) -> dict:
+                 cached_only: bool = False, draw_zero_first: bool = False,
+                 model: metrics.OperatorModel = metrics.OPERATOR) -> dict:
     """Run (or read from ``OUT/table3-runs/SPLIT/``) every point, read the table, write it.
+    ``model``: the operator model the operator time is computed with, from each episode's
+    recorded handovers and actions (nothing is replayed); another than the shipped one
+    writes ``table3-SPLIT-tswitchS...``.
     ``cached_only``: run nothing; a point with none of its draws run yet is left out and a
     point with some is read on those, and the table names every run it is missing.
     ``draw_zero_first``: make every point's first draw before any second one."""
@@ -144,8 +148,8 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
                 if run is None:
                     missing.append(name)
                     continue
-                figs.append(operator_figures(run.folder))
-                episodes_of.setdefault(p.name, []).append(Episodes.read(run.folder / "episodes.csv"))
+                figs.append(operator_figures(run.folder, model))
+                episodes_of.setdefault(p.name, []).append(Episodes.read(run.folder / "episodes.csv", model))
             if figs:
                 rows.append({"family": p.family, "name": p.name, "agent": p.agent, "gate": p.gate,
                              "takeover": p.takeover, "knob": p.knob, "draws": len(figs),
@@ -154,19 +158,20 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
     controls = {p.family: p.control for p in pts}
     summary = _readings(rows, episodes_of, controls)
     robust = _robustness(pts, rows, episodes_of, runs_dir, pool, split, episodes, seed, workers, cached_only,
-                         missing) if robustness else []
+                         missing, model) if robustness else []
     calibrated = _calibrated(rows, episodes_of, checkpoint) if "counterfactual" in families else []
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": TARGET,
-              "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(metrics.OPERATOR),
+              "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(model),
               "rows": rows, "families": summary, "calibrated": calibrated,
               "robustness": robust, "slipping_helper": SLIPPING_HELPER, "missing_runs": missing,
               "intervals": "95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); "
                            "readings re-read off each family's frontier on every resample with the same resampled "
                            "episodes for every run, so differences and ratios are paired; a time not reached on a "
                            "resample counts as more than the sweep buys (Infinity)"}
-    write_text_atomic(out / f"table3-{split}.json", json.dumps(result, indent=2) + "\n")
-    write_text_atomic(out / f"table3-{split}.md", markdown(result))
-    _csv(out / f"table3-{split}.csv", rows)
+    stem = f"table3-{split}{metrics.model_suffix(model)}"
+    write_text_atomic(out / f"{stem}.json", json.dumps(result, indent=2) + "\n")
+    write_text_atomic(out / f"{stem}.md", markdown(result))
+    _csv(out / f"{stem}.csv", rows)
     return result
 
 
@@ -202,7 +207,7 @@ def _readings(rows: list[dict], episodes_of: dict[str, list[Episodes]], controls
 
 def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[Episodes]], runs_dir: Path,
                 pool, split: str, episodes: int, seed: int, workers: int, cached_only: bool = False,
-                missing: list[str] | None = None) -> list[dict]:
+                missing: list[str] | None = None, model: metrics.OperatorModel = metrics.OPERATOR) -> list[dict]:
     """Each family at its operating point for 0.90 (by the fixed rule: its cheapest run
     whose success is at least 0.90; none, no entry) run again with a helper who presses a
     wrong key 20 % of the time: the success kept, paired with the clean run.
@@ -225,7 +230,7 @@ def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[
             if run is None:
                 lacking.append(name)
                 continue
-            slipped.append(Episodes.read(run.folder / "episodes.csv"))
+            slipped.append(Episodes.read(run.folder / "episodes.csv", model))
         if lacking:
             if missing is not None:
                 missing.extend(lacking)
