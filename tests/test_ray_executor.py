@@ -152,6 +152,27 @@ def test_run_on_two_nodes_writes_the_local_files(cluster, tmp_path):
     assert {n["ip"] for n in execution["nodes"]} == {"127.0.0.1"}
 
 
+def test_adaptive_streams_on_two_nodes_equal_local(cluster, tmp_path):
+    """An adaptive gate's streams (each played in order from its start) spread over the
+    cluster's two nodes: the same records, thresholds included, as one local process, and
+    execution.json counts the episodes each node ran."""
+    from app.defaults import CONSOLE_TAKEOVER
+    from app.takeover import TakeoverConfig
+
+    _, executor = cluster
+    spec = RunSpec("nav:nav-deploy.pt", "adaptive:0.9:step=0.2", replace(SimConfig(), max_episode_steps=40),
+                   TakeoverConfig.parse(CONSOLE_TAKEOVER), streams=3)
+    pool = split_episodes("val")
+    local, _ = run_many(pool, 6, 2, spec, tmp_path / "local")
+    with executors.using(executor):
+        remote, _ = run_many(pool, 6, 2, spec, tmp_path / "cluster")
+    assert [r.row() for r in remote] == [r.row() for r in local]
+    assert (tmp_path / "cluster" / "episodes.csv").read_bytes() == (tmp_path / "local" / "episodes.csv").read_bytes()
+    assert [r.threshold for r in local][::2] == [pytest.approx(0.98)] * 3  # each stream from its start
+    execution = json.loads((tmp_path / "cluster" / EXECUTION_FILE).read_text())
+    assert sum(n["episodes"] for n in execution["nodes"]) == 6
+
+
 @pytest.mark.slow
 def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
     """A worker process killed while it runs a chunk: Ray runs the chunk again, and the

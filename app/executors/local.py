@@ -22,6 +22,19 @@ def _pool(workers: int) -> ProcessPoolExecutor:
     return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
 
 
+def _stop_now(pool: ProcessPoolExecutor) -> None:
+    """End a batched map now (Ctrl-C, an error, a reader that stops early): its chunks are
+    a worker's whole share of the run, so waiting for the running ones to finish could take
+    minutes; the queued ones are dropped and the workers ended, as the work is a pure
+    function of its items and nothing of it is kept."""
+    workers = list((getattr(pool, "_processes", None) or {}).values())  # the pool's own processes
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in workers:
+        proc.terminate()
+    for proc in workers:
+        proc.join(10)
+
+
 class LocalExecutor:
     remote = False
 
@@ -53,11 +66,16 @@ class LocalExecutor:
         size = batch_chunk_size(len(items), self.workers)
         chunks = [items[i:i + size] for i in range(0, len(items), size)]
         pool = _pool(min(self.workers, len(chunks)))
+        finished = False
         try:
             for results in pool.map(functools.partial(list_chunk, fn, shared), chunks):
                 yield from results
+            finished = True
         finally:
-            pool.shutdown(cancel_futures=True)
+            if finished:
+                pool.shutdown(cancel_futures=True)
+            else:
+                _stop_now(pool)
 
     def start_workers(self, factory: Callable[..., Any], count: int, *args: Any,
                       files: Mapping[str, bytes] | None = None) -> LocalWorkers:
