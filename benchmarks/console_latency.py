@@ -52,6 +52,7 @@ from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from app.studies.aids import OperatorAids  # noqa: E402
+from benchmarks.worktree import checkout  # noqa: E402
 from tests.console_harness import EXAMPLE, REPO, browser, console, open_console_page  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "console_latency.json"
@@ -433,18 +434,6 @@ def fleet_side_by_side(robots: int, trials: int, tmp: Path, gap_ms: int, baselin
             "fleet_ratio_now_over_baseline": _ratio([x for p in runs["now"] for x in p["latencies"]],
                                                     [x for p in runs["old"] for x in p["latencies"]]),
             "_fleet_latencies": [x for p in runs["now"] for x in p["latencies"]]}
-
-
-@contextlib.contextmanager
-def checkout(rev: str):
-    """A detached worktree of ``rev`` (the version to compare with), removed afterwards."""
-    with tempfile.TemporaryDirectory() as d:
-        path = Path(d) / "baseline"
-        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "--quiet", str(path), rev], check=True)
-        try:
-            yield path
-        finally:
-            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(path)], check=True)
 
 
 def single_robot_side_by_side(trials: int, tmp: Path, gap_ms: int, baseline: Path | None) -> tuple[dict, list]:

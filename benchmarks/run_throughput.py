@@ -20,7 +20,6 @@ camera frames rendered alone, W processes, nothing else done (steps / render sec
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import json
 import math
@@ -36,6 +35,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from benchmarks.worktree import checkout  # noqa: E402
+
 CONFIGS: dict[str, list[str]] = {
     "default": ["--gate", "default"],
     "handover-aware": ["--agent", "nav", "--gate", "learned:gate-ho-lh1.pt:greedy:ask=0.3",
@@ -44,18 +45,6 @@ CONFIGS: dict[str, list[str]] = {
 }
 """The runs timed: ``--gate default`` (its nav policy and takeovers), Table III's
 handover-aware gate at one of its points, and the nav policy alone."""
-
-
-@contextlib.contextmanager
-def checkout(rev: str):
-    """A detached worktree of ``rev``, removed afterwards."""
-    with tempfile.TemporaryDirectory() as d:
-        path = Path(d) / "baseline"
-        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "--quiet", str(path), rev], check=True)
-        try:
-            yield path
-        finally:
-            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(path)], check=True)
 
 
 def timed_run(repo: Path, args: list[str], out: Path, episodes: int, workers: int, split: str) -> dict:

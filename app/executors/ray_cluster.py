@@ -226,28 +226,23 @@ class RayExecutor:
             files: Mapping[str, bytes] | None = None,
             placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
         items = list(items)
-        if not items:
-            return
-        size = self._chunk(len(items), chunk_size)
-        shared_ref, sent_ref = ray.put(shared), ray.put(dict(files or {}))
-        refs = [run_chunk.options(scheduling_strategy="SPREAD").remote(fn, shared_ref, items[i:i + size], sent_ref)
-                for i in range(0, len(items), size)]
-        with _cancelled_on_exit(refs):
-            for ref in refs:  # in job order, whichever finished first
-                results, node = _get(ref)
-                if placed is not None:
-                    placed(node, len(results))
-                yield from results
+        if items:
+            yield from self._chunked(run_chunk, fn, shared, items, self._chunk(len(items), chunk_size), files, placed)
 
     def map_batches(self, fn: Callable[[S, Sequence[T]], Iterator[R]], shared: S, items: Sequence[T], *,
                     files: Mapping[str, bytes] | None = None,
                     placed: Callable[[Node, int], None] | None = None) -> Iterator[R]:
         items = list(items)
-        if not items:
-            return
-        size = self.chunk_size or math.ceil(len(items) / (CHUNKS_PER_CPU * max(1, self.cpus())))
+        if items:
+            size = self.chunk_size or math.ceil(len(items) / (CHUNKS_PER_CPU * max(1, self.cpus())))
+            yield from self._chunked(run_batch, fn, shared, items, size, files, placed)
+
+    @staticmethod
+    def _chunked(task: Any, fn: Callable, shared: Any, items: list, size: int, files: Mapping[str, bytes] | None,
+                 placed: Callable[[Node, int], None] | None) -> Iterator[Any]:
+        """``task`` over chunks of ``size`` items, spread over the nodes; results in item order."""
         shared_ref, sent_ref = ray.put(shared), ray.put(dict(files or {}))
-        refs = [run_batch.options(scheduling_strategy="SPREAD").remote(fn, shared_ref, items[i:i + size], sent_ref)
+        refs = [task.options(scheduling_strategy="SPREAD").remote(fn, shared_ref, items[i:i + size], sent_ref)
                 for i in range(0, len(items), size)]
         with _cancelled_on_exit(refs):
             for ref in refs:  # in job order, whichever finished first
