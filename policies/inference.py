@@ -17,6 +17,8 @@ The padding costs a batch-1 caller about a millisecond a step.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import torch
 
 MIN_ROWS = 4
@@ -31,3 +33,12 @@ def pad_rows(t: torch.Tensor, dim: int = 0, rows: int = MIN_ROWS) -> torch.Tenso
     shape = list(t.shape)
     shape[dim] = short
     return torch.cat([t, t.new_zeros(shape)], dim=dim)
+
+
+def by_network(owners: Sequence[object], attr: str) -> list[list[int]]:
+    """The positions of ``owners`` grouped by the network object each holds in ``attr``:
+    the owners (agents or gates of many slots) that can forward as one batch."""
+    groups: dict[int, list[int]] = {}
+    for k, owner in enumerate(owners):
+        groups.setdefault(id(getattr(owner, attr)), []).append(k)
+    return list(groups.values())

@@ -31,6 +31,7 @@ from app.sim.config import SimConfig
 from policies.gate.conformal import budget_threshold, crc_threshold
 from policies.gate.network import theta_for
 from policies.gate.risk_model import ALONE, HELPED, RiskNet, load_risk
+from policies.inference import by_network
 from policies.resources import CHECKPOINTS, shipped_or_given
 
 COUNTERFACTUAL_GATE = "gate-cf.pt"
@@ -93,10 +94,7 @@ class CounterfactualGate:
                      proposals: Sequence[Proposal], contexts: Sequence[StepContext]) -> None:
         """One forward pass for every gate's current step (batch-invariant, so each gate
         predicts what it would alone); each gate's next :meth:`predict` reads its row."""
-        groups: dict[int, list[int]] = {}
-        for k, g in enumerate(gates):
-            groups.setdefault(id(g.net), []).append(k)
-        for members in groups.values():
+        for members in by_network(gates, "net"):
             theta = torch.cat([gates[k]._theta(observations[k], proposals[k], contexts[k]) for k in members])
             with torch.inference_mode():
                 p = gates[members[0]].net.probs(theta)

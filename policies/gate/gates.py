@@ -32,6 +32,7 @@ from app.seeds import LEARNED_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
 from policies.gate.checkpoint import default_gate_path, load_gate
 from policies.gate.network import ASK, certainty, theta_for
+from policies.inference import by_network
 from policies.resources import CHECKPOINTS, shipped_or_given
 
 NOVELTY_STATS = CHECKPOINTS / "novelty-stats.npz"
@@ -95,10 +96,7 @@ class LearnedGate:
         """One forward pass for every gate's current step; each gate's next :meth:`p_help`
         of that proposal reads its row. The pass is batch-invariant
         (:mod:`policies.inference`), so a gate decides as it would alone."""
-        groups: dict[int, list[int]] = {}
-        for k, g in enumerate(gates):
-            groups.setdefault(id(g.policy), []).append(k)
-        for members in groups.values():
+        for members in by_network(gates, "policy"):
             theta = torch.cat([gates[k]._theta(observations[k], proposals[k], contexts[k]) for k in members])
             with torch.inference_mode():
                 probs = gates[members[0]].policy.probs(theta)

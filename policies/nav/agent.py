@@ -18,6 +18,7 @@ from app.policy_api import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.seeds import NAV_AGENT_SALT, draw_seed
 from app.sim.config import Action, SimConfig
+from policies.inference import by_network
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
 from policies.nav.network import NavPolicy, PolicyOutput
 from policies.nav.rollouts import START_ACTION
@@ -55,10 +56,7 @@ class NavAgent:
     def propose_many(agents: Sequence[NavAgent], observations: Sequence[Observation]) -> None:
         """One forward pass for every agent's current observation; each agent's next
         :meth:`propose` of that observation reads its row. Agents are grouped by policy."""
-        groups: dict[int, list[int]] = {}
-        for k, a in enumerate(agents):
-            groups.setdefault(id(a.policy), []).append(k)
-        for members in groups.values():
+        for members in by_network(agents, "policy"):
             group = [agents[k] for k in members]
             obs = [observations[k] for k in members]
             rgb = torch.from_numpy(np.stack([o["rgb"] for o in obs]))
