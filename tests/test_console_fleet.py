@@ -96,7 +96,9 @@ def test_protocol_robots_field_is_validated_and_deals_each_participants_plan(tmp
 
 
 def test_the_desk_starts_pauses_and_stops_the_whole_fleet(store):
-    opts = ConsoleOptions(scenario=EXAMPLE, agent="expert", gate="never", episodes=4, robots=2, step_rate_hz=30)
+    # A slow step rate keeps both robots mid-episode when the pause comes, however late the
+    # second one starts on a loaded machine (at 30 Hz the first could finish its share first).
+    opts = ConsoleOptions(scenario=EXAMPLE, agent="expert", gate="never", episodes=4, robots=2, step_rate_hz=2)
     desk = OperatorDesk(new_fleet(opts, store).robots)
     try:
         first, second = desk.robots

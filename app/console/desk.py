@@ -333,10 +333,14 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         robot's: after the desk moved the operator, a key meant for one robot must not
         move another they have not looked at."""
         act = action if isinstance(action, Action) else Action.parse(action)
-        helped = self.helped(operator)
-        if helped is None:
-            raise NotInHelpMode(self._why_not_helping(operator))
-        return helped.submit_action(act, seen_frame=frame, seen_robot=robot, operator=check_operator(operator))
+        # Under the attendance lock: an input sent just after a Tab reaches the robot only
+        # once the robot knows the operator is on it, so its response time is counted from
+        # then and not from when it asked.
+        with self._moving:
+            helped = self.helped(operator)
+            if helped is None:
+                raise NotInHelpMode(self._why_not_helping(operator))
+            return helped.submit_action(act, seen_frame=frame, seen_robot=robot, operator=check_operator(operator))
 
     def _why_not_helping(self, operator: str) -> str:
         queue = self.waiting()
