@@ -1000,6 +1000,40 @@ def table3(
     typer.echo((out / f"table3-{split}{model_suffix(model)}.md").read_text())
 
 
+@app.command()
+def table4(
+    split: str = typer.Option("transfer", help="transfer or test (sealed: entered in results/test-ledger.csv)"),
+    episodes: int = typer.Option(200, min=1),
+    seed: int = typer.Option(0),
+    orders: int = typer.Option(5, min=1, help="orders each adaptive gate plays the episodes in (its draws)"),
+    workers: int = typer.Option(2, min=1),
+    out: Path = typer.Option(Path("results"), help="table4-SPLIT.md/.csv/.json/.png, table4-runs/SPLIT/ (and "
+                                                   "Table III's runs in table3-runs/SPLIT/, reused)"),
+    scores: str = typer.Option("handover,counterfactual,default", help="adaptive scores, comma-separated"),
+    targets: str = typer.Option("0.85,0.9,0.95", help="success targets, comma-separated"),
+    cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
+                                                 "the missing ones"),
+    ray: str | None = _ray_option(),
+    t_switch: Optional[float] = _T_SWITCH,
+    t_action: Optional[float] = _T_ACTION,
+) -> None:
+    """Table IV: adaptive gates against their success targets, paired with random takeovers
+    and the best fixed threshold in hindsight at the same success, and split conformal."""
+    from app.experiments.table4 import build_table4
+    from app.metrics import model_suffix, operator_model
+
+    try:
+        model = operator_model(t_switch, t_action)
+        wanted = tuple(float(t) for t in targets.split(",") if t.strip())
+        with _executor(ray):
+            build_table4(split, episodes, seed, orders, workers, out,
+                         score_names=tuple(x.strip() for x in scores.split(",") if x.strip()), targets=wanted,
+                         cached_only=cached_only, model=model)
+    except (ScenarioError, ValueError) as exc:
+        _fail(str(exc))
+    typer.echo((out / f"table4-{split}{model_suffix(model)}.md").read_text())
+
+
 _as_program = False
 """Whether this process is the ``askhelp`` command (main), not a caller of ``app``."""
 

@@ -74,6 +74,9 @@ class EpisodeRecord:
     threshold: float | None = None
     """The ask threshold in force for the episode where an online rule sets it (an adaptive
     gate: app.online_threshold); None for a gate whose threshold is fixed."""
+    stream: int | None = None
+    """Which stream (from 0) the episode was played in, where a gate learns online: the
+    robot, or the order of the episodes (Table IV's draws); None otherwise."""
     trajectory: list[StepRecord] = field(default_factory=list, repr=False)
     helped: object | None = field(default=None, repr=False, compare=False)
     """The episode's helped steps with their frames (``app.interventions.HelpedEpisode``),
@@ -107,7 +110,13 @@ THRESHOLD_COLUMN = "threshold"
 """The last column of a run whose gate moves its threshold online: the one in force."""
 
 
+STREAM_COLUMN = "stream"
+"""After the threshold, in a headless run of such a gate: the stream the episode was played in."""
+
+
 def csv_columns(records: Sequence[EpisodeRecord]) -> list[str]:
     """The columns for these records: :data:`CSV_COLUMNS`, and the threshold in force
-    where any record has one (a fixed gate's files stay as they always were)."""
-    return CSV_COLUMNS + [THRESHOLD_COLUMN] if any(r.threshold is not None for r in records) else CSV_COLUMNS
+    where any record has one, then the stream where any has one (a fixed gate's files
+    stay as they always were)."""
+    cols = CSV_COLUMNS + [THRESHOLD_COLUMN] if any(r.threshold is not None for r in records) else CSV_COLUMNS
+    return cols + [STREAM_COLUMN] if any(r.stream is not None for r in records) else cols

@@ -17,6 +17,8 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
+import numpy as np
+
 from app import executors, metrics
 from app.agents import build_agent
 from app.atomic import atomic_write, write_text_atomic
@@ -118,6 +120,25 @@ def cut_streams(plan: Sequence[tuple[Episode, int]], streams: int) -> list[list[
     return [list(plan[cuts[i]:cuts[i + 1]]) for i in range(k)]
 
 
+def ordered_plan(plan: Sequence[tuple[Episode, int]], orders: int, seed: int) -> list[tuple[Episode, int]]:
+    """The plan played ``orders`` times, each time in another seeded order: the draws of
+    a gate that learns online (Table IV), whose outcome depends on the order it meets
+    the episodes in. Each episode keeps its own seed in every order, so the orders (and
+    a fixed gate's run of the same plan) are paired episode by episode. Cut into
+    ``orders`` streams (:func:`cut_streams`), each order is one stream."""
+    if orders < 1:
+        raise ValueError(f"orders must be at least 1, got {orders}")
+    out: list[tuple[Episode, int]] = []
+    for k in range(orders):
+        perm = np.random.default_rng([seed, ORDER_STREAM, k]).permutation(len(plan))
+        out += [plan[i] for i in perm]
+    return out
+
+
+ORDER_STREAM = 4
+"""Mixed into each order's seed so the orders are not the plan's own shuffle again."""
+
+
 def run_one(episode: Episode, seed: int, spec: RunSpec) -> EpisodeRecord:
     """Run one episode in this process; pure in (episode, seed, spec)."""
     return next(play_chunk((spec, 1), [(episode, seed)]))
@@ -150,8 +171,10 @@ def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: in
         raise ValueError(f"batch must be at least 1 episode, got {batch}")
     if learns_online(spec):
         streams = cut_streams(plan, spec.streams)
-        for records in executor.map_batches(_stream_records, (spec, batch), streams, files=files,
-                                            placed=_per_episode(placed, streams)):
+        for k, records in enumerate(executor.map_batches(_stream_records, (spec, batch), streams, files=files,
+                                                         placed=_per_episode(placed, streams))):
+            for rec in records:
+                rec.stream = k
             yield from records
         return
     yield from executor.map_batches(play_chunk, (spec, batch), plan, files=files, placed=placed)
@@ -230,10 +253,18 @@ def write_csv(records: Sequence[EpisodeRecord], path: Path) -> None:
 
 def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out: Path | None, workers: int = 1,
              progress: Callable[[EpisodeRecord], None] | None = None,
-             interventions: Path | None = None, batch: int | None = None) -> tuple[list[EpisodeRecord], dict]:
+             interventions: Path | None = None, batch: int | None = None,
+             orders: int | None = None) -> tuple[list[EpisodeRecord], dict]:
     """``interventions``: a folder the run's helped steps are written to, with their
-    frames (app.interventions), as the records arrive; written here, on the driver."""
+    frames (app.interventions), as the records arrive; written here, on the driver.
+    ``orders`` (a gate that learns online): the ``n`` episodes are played that many
+    times, each in another order and as one stream (:func:`ordered_plan`)."""
     plan = select_episodes(episodes, n, seed)
+    if orders is not None:
+        if not learns_online(spec):
+            raise ValueError(f"--orders plays a gate that learns online; {spec.gate} does not")
+        plan = ordered_plan(plan, orders, seed)
+        spec = replace(spec, streams=orders)
     executor = executors.current(workers)
     placements = executors.Placements()
     records: list[EpisodeRecord] = []

@@ -333,9 +333,7 @@ class OperatorDesk(FleetControls, DeskQuestionnaires):
         robot's: after the desk moved the operator, a key meant for one robot must not
         move another they have not looked at."""
         act = action if isinstance(action, Action) else Action.parse(action)
-        # Under the attendance lock: an input sent just after a Tab reaches the robot only
-        # once the robot knows the operator is on it, so its response time is counted from
-        # then and not from when it asked.
+        # After any attendance change in flight: a response is timed from when the robot knew.
         with self._moving:
             helped = self.helped(operator)
             if helped is None:

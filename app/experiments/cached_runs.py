@@ -38,28 +38,30 @@ class CachedRun:
 
 
 def run_key(agent: str, gate: str, takeover: str, pool_name: str, episodes: int, seed: int,
-            config: SimConfig = SimConfig(), helper: str = "expert") -> dict:
+            config: SimConfig = SimConfig(), helper: str = "expert", orders: int | None = None) -> dict:
     spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover), helper=helper)
     digests = {Path(name).name: hashlib.sha1(data).hexdigest() for name, data in sorted(policy_files(spec).items())}
     key = {"agent": agent, "gate": gate, "takeover": takeover, "pool": pool_name, "episodes": episodes,
            "seed": seed, "files_sha1": digests}
+    if orders is not None:
+        key["orders"] = orders
     return key if helper == "expert" else {**key, "helper": helper}
 
 
 def cached_run(folder: Path, agent: str, gate: str, takeover: str, pool: list[Episode], pool_name: str,
                episodes: int, seed: int, workers: int = 2, config: SimConfig = SimConfig(),
-               helper: str = "expert", cached_only: bool = False) -> CachedRun | None:
+               helper: str = "expert", cached_only: bool = False, orders: int | None = None) -> CachedRun | None:
     """The run in ``folder`` if its key matches, else the run, made and kept there
-    (``cached_only``: else None, and nothing is run)."""
-    key = run_key(agent, gate, takeover, pool_name, episodes, seed, config, helper)
+    (``cached_only``: else None, and nothing is run). ``orders``: a gate that learns
+    online, its episodes played in that many orders (``app.runner.ordered_plan``)."""
+    key = run_key(agent, gate, takeover, pool_name, episodes, seed, config, helper, orders)
     spec_file = folder / "spec.json"
     if not (spec_file.exists() and json.loads(spec_file.read_text()) == key and (folder / "summary.json").exists()):
         if cached_only:
             return None
-        with progress_bar(total=episodes, desc=folder.name, leave=False) as bar:
+        with progress_bar(total=episodes * (orders or 1), desc=folder.name, leave=False) as bar:
             run_many(pool, episodes, seed, RunSpec(agent, gate, config, TakeoverConfig.parse(takeover), helper=helper),
-                     folder,
-                     workers=workers, progress=episode_progress(bar))
+                     folder, workers=workers, progress=episode_progress(bar), orders=orders)
         write_text_atomic(spec_file, json.dumps(key, indent=1))  # last: it marks the run complete
     summary = json.loads((folder / "summary.json").read_text())
     with open(folder / "episodes.csv", newline="") as f:
