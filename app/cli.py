@@ -127,6 +127,9 @@ def run(
     streams: int = typer.Option(1, min=1, help="with an adaptive gate: the episodes are cut into this many "
                                                "streams of consecutive episodes, each played in order as one "
                                                "robot would, its threshold starting afresh"),
+    orders: Optional[int] = typer.Option(None, min=1, help="with an adaptive gate: play the episodes this many "
+                                                           "times, each in another seeded order and as one stream "
+                                                           "(Table IV's draws; instead of --streams)"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
     from app.progress import episode_progress, progress_bar
@@ -136,6 +139,8 @@ def run(
 
     if (split is None) == (scenario is None):
         _fail("give exactly one of --split NAME or --scenario PATH")
+    if orders is not None and streams != 1:
+        _fail("give at most one of --orders (every episode in each of K orders) and --streams (the episodes cut in K)")
     try:
         path = split_path(split) if split else scenario
         pool = pooled_episodes(path)
@@ -157,9 +162,9 @@ def run(
         build_agent(agent, config), build_gate(gate, config), build_helper(helper, config)  # fail fast, before any work
         spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"), helper=helper,
                        streams=streams)
-        with _executor(ray), progress_bar(total=episodes, desc=f"{agent} / {gate}") as bar:
+        with _executor(ray), progress_bar(total=episodes * (orders or 1), desc=f"{agent} / {gate}") as bar:
             _, summary = run_many(pool, episodes, seed, spec, out, workers=workers, progress=episode_progress(bar),
-                                  interventions=record_interventions, batch=batch_size)
+                                  interventions=record_interventions, batch=batch_size, orders=orders)
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         _fail(str(exc))
     shown = {k: (round(v, 4) if isinstance(v, float) else v) for k, v in summary.items() if k != "config"}

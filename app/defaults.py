@@ -92,3 +92,4 @@ def _operating_point(gate: Path) -> str:
     "" for its sampled decisions), as chosen on deploy and written on its card when it
     was shipped; a card without one runs the gate as trained."""
     return str(_shipped(gate).get("operating_point", ""))
+

@@ -68,6 +68,7 @@ class EpisodeRun:
             geodesic_distance=st.geodesic_start,
             start_x=episode.start[0], start_y=episode.start[1], goal_x=episode.goal[0], goal_y=episode.goal[1],
             threshold=None if threshold is None else float(threshold),
+            target=None if threshold is None else float(getattr(gate, "target", math.nan)),
         )
         self._pending: Decision | None = None
         self._proposal: Proposal | None = None

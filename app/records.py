@@ -74,6 +74,9 @@ class EpisodeRecord:
     threshold: float | None = None
     """The ask threshold in force for the episode where an online rule sets it (an adaptive
     gate: app.online_threshold); None for a gate whose threshold is fixed."""
+    target: float | None = None
+    """The success target that threshold was moving to keep (an adaptive gate's; a console
+    coordinator may change it between episodes); None with a fixed threshold."""
     stream: int | None = None
     """Which stream (from 0) the episode was played in, where a gate learns online: the
     robot, or the order of the episodes (Table IV's draws); None otherwise."""
@@ -110,6 +113,8 @@ THRESHOLD_COLUMN = "threshold"
 """The last column of a run whose gate moves its threshold online: the one in force."""
 
 
+TARGET_COLUMN = "target"
+"""Beside the threshold: the success target it keeps."""
 STREAM_COLUMN = "stream"
 """After the threshold, in a headless run of such a gate: the stream the episode was played in."""
 
@@ -118,5 +123,6 @@ def csv_columns(records: Sequence[EpisodeRecord]) -> list[str]:
     """The columns for these records: :data:`CSV_COLUMNS`, and the threshold in force
     where any record has one, then the stream where any has one (a fixed gate's files
     stay as they always were)."""
-    cols = CSV_COLUMNS + [THRESHOLD_COLUMN] if any(r.threshold is not None for r in records) else CSV_COLUMNS
+    online = any(r.threshold is not None for r in records)
+    cols = CSV_COLUMNS + [THRESHOLD_COLUMN, TARGET_COLUMN] if online else CSV_COLUMNS
     return cols + [STREAM_COLUMN] if any(r.stream is not None for r in records) else cols

@@ -63,7 +63,8 @@
       <button id="askhelp-rename" title="join as another operator">change</button></div>
     <div class="askhelp-row"><a id="askhelp-csv" href="/api/episodes.csv" download>Download episodes CSV</a>
       <a id="askhelp-steps-csv" href="/api/steps.csv" download>steps CSV</a></div>
-    <div id="askhelp-summary"></div>`;
+    <div id="askhelp-summary"></div>
+    <div id="askhelp-target" hidden></div>`;
   const rateInput = panel.querySelector("#askhelp-rate");
   // min and max before the value: a range input clamps its value to the bounds it has then.
   Object.assign(rateInput, { min: RATE.min, max: RATE.max, step: RATE.step, value: RATE.default });
@@ -113,6 +114,7 @@
     panel.querySelector("#askhelp-summary").textContent = last
       ? `last episode ${last.episode_id}: ${last.success ? "success" : "failure"}, SPL ${(+last.spl).toFixed(2)}, ` +
         `${last.steps} steps (${last.human_steps} yours)` : "";
+    renderTarget();
     const rate = panel.querySelector("#askhelp-rate");
     if (state.step_rate_hz && document.activeElement !== rate) {
       rate.value = state.step_rate_hz;
@@ -127,6 +129,25 @@
     takeRow.hidden = !fleet;
     renderTiles();
     noticeRequest();
+  }
+
+  // An adaptive gate's success target (app/console/success_target.py): the target, the
+  // success so far with its interval, and whether the robot asks more or less than it began.
+  function renderTarget() {
+    const el = panel.querySelector("#askhelp-target");
+    const c = state.calibration;
+    const fmt = (x) => (typeof x === "number" ? x.toFixed(2) : "—");
+    let text = "";
+    if (c && typeof c.target === "number") {
+      const so = c.episodes ? `success ${fmt(c.success)} [${fmt(c.success_lo)}, ${fmt(c.success_hi)}] over ` +
+        `${+c.episodes} episode${c.episodes === 1 ? "" : "s"}` : "no episode finished yet";
+      const next = typeof c.next_target === "number" && Math.abs(c.next_target - c.target) > 1e-9
+        ? ` (${fmt(c.next_target)} from the next episode)` : "";
+      text = `target ${fmt(c.target)}${next} · ${so} · asking ${c.asking}`;
+    }
+    if (el.hidden !== !text) el.hidden = !text;
+    if (el.textContent !== text) el.textContent = text;
+    el.dataset.target = c && typeof c.target === "number" ? String(c.target) : "";
   }
 
   // -- a fleet: a tile per robot, beside the large view -------------------------------------

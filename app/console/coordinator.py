@@ -48,6 +48,12 @@ class StartBody(BaseModel):
     participant: str = Field(min_length=1, max_length=64, pattern=_ID)
 
 
+class TargetBody(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    target: float = Field(gt=0, lt=1, description="the success rate the robots' adaptive gates keep from their "
+                                                  "next episodes on")
+
+
 def _png(img) -> PNGResponse:
     ok, buf = cv2.imencode(".png", img[:, :, ::-1])
     return PNGResponse(buf.tobytes())
@@ -116,6 +122,17 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
         except (StudyError, SessionNotRunning) as exc:
             raise HTTPException(status_code=422, detail=str(exc)) from None
         ctx.desk.replace_fleet(fleet.robots, fleet.queue_order, fleet.operators)
+        return ctx.desk.state()
+
+    @r.post("/api/coordinator/target", **STATE, dependencies=drive,
+            responses={**guarded, **ERRORS(400, 409, 413, e409="the session's gates keep fixed thresholds")})
+    def set_target(body: TargetBody) -> dict:
+        """A new success target for every robot, from its next episode on; each robot's
+        threshold goes on from where it stands."""
+        try:
+            ctx.desk.set_target(body.target)
+        except ValueError as exc:
+            raise HTTPException(status_code=409, detail=str(exc)) from None
         return ctx.desk.state()
 
     @r.post("/api/coordinator/end", **STATE, dependencies=drive, responses=guarded)

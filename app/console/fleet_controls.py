@@ -77,6 +77,12 @@ class FleetControls:
         """End the episode of the robot the operator's page shows (the others go on)."""
         self.shown(operator).skip()
 
+    def set_target(self, target: float) -> None:
+        """Every robot keeps success ``target`` from its next episode on (each its own stream)."""
+        for robot in self.robots:
+            robot.set_target(target)
+        self._changed()
+
     def set_step_rate(self, hz: float) -> None:
         for robot in self.robots:
             robot.set_step_rate(hz)

@@ -115,7 +115,7 @@ async def _push(ctx: ConsoleContext, socket: WebSocket, may_drive: bool, operato
 
 _OWN_FIELDS = ("robot", "session_id", "status", "pause_reason", "mode", "help_requested", "frame_seq", "steps",
                "episode_number", "takeover", "last_episode", "error", "driven", "queue", "questionnaire",
-               "operators", "operator_names", "step_rate_hz", "fleet_status", "operator_aids")
+               "operators", "operator_names", "step_rate_hz", "fleet_status", "operator_aids", "calibration")
 """The state's fields about the operator's own robot and their desk: a change in any is sent at once."""
 
 

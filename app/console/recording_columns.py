@@ -9,7 +9,7 @@ ENDED = ("finished", "skipped", "interrupted")
 """Attempt statuses that get a CSV row; a ``running`` attempt is still being played."""
 
 CONSOLE_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "condition", "block", "episode_index",
-                   "attempt"] + [c for c in CSV_COLUMNS] + [
+                   "attempt"] + [c for c in CSV_COLUMNS] + ["threshold", "target"] + [
     "status", "started_at", "ended_at", "mean_response_s", "max_response_s", "help_responses", "total_wait_s",
     "mean_wait_s", "max_wait_s", *AID_COLUMNS, "started_at_unix", "ended_at_unix"]
 

@@ -44,10 +44,12 @@ from app.console.robot_world import open_world
 from app.console.session_state import SessionLifecycle, SessionState
 from app.console.settings import STEP_RATE
 from app.console.store import SessionStore
+from app.console.success_target import SuccessTarget
 from app.episode import EpisodeRun
 from app.sim.config import Action, SimConfig
 from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem
+from app.success_targets import keeps_target
 
 log = logging.getLogger(__name__)
 
@@ -135,8 +137,11 @@ class Robot(RobotView, RobotLoop):
         self.questions = questions
         """The participant's questionnaires (a study session's; shared by its fleet), or None."""
         self.interrupted: list[tuple[int, int]] = []
+        self.calibration = SuccessTarget()
+        """The success target its adaptive gate keeps, and how it stands (app.console.success_target)."""
         if resume:
             self.interrupted, self._stream.done = self.recorder.resume_session()
+            self.calibration.resume(store.episodes(session_id=self.session_id, statuses=("finished",)))
         else:
             self.recorder.begin_session(scenario, self._stream.plan, participant, protocol, fleet, number,
                                         questions.schedule.to_json() if questions else "", self.operators)
@@ -237,6 +242,17 @@ class Robot(RobotView, RobotLoop):
             self._end_on_failure(RobotProcessDied(why))
             self._help.drop()
             self._cv.notify_all()
+        self._listeners.notify()
+
+    def set_target(self, target: float) -> None:
+        """Keep success ``target`` from the next episode on (its adaptive gate's threshold
+        goes on from where it stands). Refused (ValueError) when no episode of the plan is
+        played with a gate that keeps a target."""
+        if not any(keeps_target(item.gate) for item in self._stream.plan):
+            raise ValueError("this session's gates keep fixed thresholds: a success target needs an adaptive gate "
+                             "(askhelp console --target, or a protocol condition's target:)")
+        with self._cv:
+            self.calibration.set(target)
         self._listeners.notify()
 
     def set_step_rate(self, hz: float) -> None:

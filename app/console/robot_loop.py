@@ -147,7 +147,8 @@ class RobotLoop:
             if item is None:
                 self._life.end(SessionState.FINISHED)
                 return False
-            self._run = self.sim.begin(item)
+            self._run = self.sim.begin(self.calibration.steer(item))
+            self.calibration.begun(self._run.record)
             self._help.hand_back_asked = False
             self._aids = item.aids
             self._stream.attempt = self.recorder.begin_episode(self._stream.index, item)
@@ -162,6 +163,7 @@ class RobotLoop:
         assert run is not None
         record = self.sim.record_of(run)
         self.recorder.finish_episode(record, status)
+        self.calibration.finished(record, status)
         self._last_summary = {**{k: v for k, v in record.row().items()
                                  if k in ("episode_id", "success", "spl", "steps", "human_steps",
                                           "interaction_rate", "help_requests")}, "status": status}

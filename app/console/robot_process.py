@@ -170,6 +170,7 @@ class WorldCalls:
         take = run.open_takeover
         certainty, risk = (getattr(run.gate, n, None) for n in ("last_certainty", "last_p_ask"))
         return {"steps": run.record.steps, "human_steps": run.record.human_steps, "success": run.record.success,
+                "threshold": run.record.threshold, "target": run.record.target,
                 "done": run.done, "pose": self.world.pose(),
                 "pointgoal": [float(v) for v in run.observation["pointgoal_with_gps_compass"]],
                 "takeover": None if take is None else (take.steps, take.may_release(run.takeover_config)),
@@ -403,6 +404,8 @@ class _Record:
         self.steps = self.human_steps = 0
         self.success = False
         self.trajectory: list[StepRecord] = []
+        self.threshold: float | None = None
+        self.target: float | None = None
 
 
 class _Takeover:
@@ -438,6 +441,7 @@ class RemoteRun:
     def _apply(self, v: dict) -> None:
         rec = self.record
         rec.steps, rec.human_steps, rec.success = v["steps"], v["human_steps"], v["success"]
+        rec.threshold, rec.target = v["threshold"], v["target"]
         self.done = v["done"]
         self.observation = {"pointgoal_with_gps_compass": np.asarray(v["pointgoal"], np.float32)}
         self.open_takeover = _Takeover(*v["takeover"]) if v["takeover"] is not None else None

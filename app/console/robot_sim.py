@@ -28,6 +28,16 @@ from app.takeover import TakeoverConfig
 log = logging.getLogger("app.console.robot")
 
 
+def steer(gate: HelpGate, item: PlanItem) -> None:
+    """Tell a gate that calibrates itself online (an adaptive gate) what the robot's loop
+    knows and it does not: a target set while the session runs, and, after a resume, the
+    last recorded threshold and outcome to go on from. Other gates ignore both."""
+    if item.target is not None and callable(getattr(gate, "retarget", None)):
+        gate.retarget(item.target)  # type: ignore[attr-defined]
+    if item.resume_from is not None and callable(getattr(gate, "resume_after", None)):
+        gate.resume_after(*item.resume_from)  # type: ignore[attr-defined]
+
+
 class LocalSim:
     """The robot's world in this process (a console of one robot, or ``--robot-processes off``)."""
 
@@ -62,6 +72,7 @@ class LocalSim:
     def begin(self, item: PlanItem) -> EpisodeRun:
         """A new episode of ``item``, its start view not yet shown."""
         agent, gate = self.prepare(item)
+        steer(gate, item)
         self.camera.forget()
         return EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
                           takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)

@@ -51,6 +51,10 @@ class RobotState(BaseModel):
                                         json_schema_extra=TILE)
     certainty: float | None = Field(None, description="the gate's certainty c_t (0-1) when the open request "
                                                       "began, for gates that have one", json_schema_extra=TILE)
+    calibration: dict[str, Any] | None = Field(
+        None, description="with an adaptive gate: the success target in force (and one set for the next episode), "
+                          "the success of the finished episodes with its 95 % Wilson interval, the threshold in force "
+                          "against the first, and whether the gate asks more or less than at the start")
     episode_id: str | None = Field(None, json_schema_extra=TILE)
     position: list[float] | None = Field(None, description="metres, world frame")
     heading_deg: float | None = None

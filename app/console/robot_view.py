@@ -42,7 +42,8 @@ class RobotView:
                   "last_episode": self._last_summary, "error": self._life.error,
                   "takeover": self._takeover_state(run, shown), "operator_aids": self._aids.model_dump(),
                   "waiting": self._help.waiting, "waiting_since": self._help.queued_at_unix,
-                  "certainty": None if self._help.certainty is None else round(self._help.certainty, 3)}
+                  "certainty": None if self._help.certainty is None else round(self._help.certainty, 3),
+                  "calibration": self.calibration.state()}
             if run is not None:
                 rec = run.record
                 x, y, heading = self.sim.pose()

@@ -22,7 +22,7 @@ from app.console.robot import Robot, RobotSettings
 from app.console.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions, robot_place
 from app.console.store import SessionStore
-from app.defaults import nav_for_gate, with_default_gate
+from app.defaults import CONSOLE_TAKEOVER, nav_for_gate, with_default_gate
 from app.fleet import deal
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode
@@ -30,6 +30,7 @@ from app.scenarios.sampling import select_episodes
 from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem, StudyError, load_protocol
 from app.studies.questionnaires import Schedule
+from app.success_targets import keeps_target, with_target
 from app.takeover import TakeoverConfig
 
 log = logging.getLogger("app.console")
@@ -133,6 +134,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
         rows = [r for r in store.fleet_sessions(sid) if r["status"] != "finished"] if store.session(sid) else []
         robots = resume_fleet(store, sid, settings=settings,
                               place=robot_place(opts.robot_processes, max(1, len(rows)), opts.ray is not None))
+        _retarget(robots, opts.target)
         return Fleet(robots, opts.queue or "oldest", robots[0].operators)
     fleet = uuid.uuid4().hex[:12]
     if opts.protocol:
@@ -149,9 +151,15 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
     else:
         path = opts.scenario or (split_path(opts.split) if opts.split else scenarios_root() / DEFAULT_SCENARIO)
         if opts.gate and opts.gate != "default":  # another gate: per-step help unless told otherwise
-            agent, gate, takeover = opts.agent or nav_for_gate(opts.gate), opts.gate, "per-step"
+            # (an adaptive gate moves a gate read with the console's takeovers: it keeps them)
+            adaptive = keeps_target(opts.gate)
+            agent, gate = opts.agent or nav_for_gate(opts.gate), opts.gate
+            takeover = CONSOLE_TAKEOVER if adaptive else "per-step"
         else:  # the default gate drives with the nav policy it was fitted to
             agent, gate, takeover = with_default_gate(opts.agent, None)
+            gate = "default" if opts.target is not None else gate
+        if opts.target is not None:  # the default (or adaptive) gate keeping the target online
+            gate = with_target(gate, opts.target)
         plan = plain_plan(pooled_episodes(path), opts.episodes, opts.seed, agent, gate, opts.takeover or takeover)
         robots, queue, operators = opts.robots or 1, opts.queue or "oldest", ()
         kwargs = {"scenario": str(Path(path).resolve()), "participant": opts.participant or ""}
@@ -163,8 +171,17 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
     try:
         for k, share in enumerate(shares):
             made.append(Robot(share, store, settings=settings, number=k + 1, fleet=fleet, place=place, **kwargs))
+        if opts.protocol:
+            _retarget(made, opts.target)
     except Exception:
         for robot in made:
             robot.close()
         raise
     return Fleet(made, queue, operators)
+
+
+def _retarget(robots: Sequence[Robot], target: float | None) -> None:
+    """``--target`` over a protocol's or a resumed session's own: every robot from its next episode on."""
+    if target is not None:
+        for robot in robots:
+            robot.set_target(target)

@@ -63,6 +63,10 @@ class ConsoleOptions:
     split: str | None = setting(None, "a bundled split instead of --scenario")
     agent: str | None = setting(None, "default: the nav policy the gate was fitted to (expert if none is shipped)")
     gate: str | None = setting(None, "default: the shipped default pair's gate (see the docs, \"The operator console\")")
+    target: float | None = setting(None, "a success target: the gate (the default, or an adaptive one) calibrates "
+                                         "its ask threshold online to keep it, each robot from its own episodes "
+                                         "(adaptive:TARGET; with --protocol or --resume, from the next episode on)",
+                                   min=0.01, max=0.99)
     takeover: str | None = setting(None, "per-step, or sustained[:min=N]: how long help lasts once asked "
                                          "(default: the default gate's)")
     host: str = setting("127.0.0.1", "bind address of the console (off loopback, reading needs the viewer or the "

@@ -212,15 +212,15 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
 
 
 def _readings(played: list[Episodes], grid: dict[str, list[Episodes]], control: dict[str, list[Episodes]],
-              target: float) -> dict:
+              target: float, last: int = LAST) -> dict:
     """One adaptive gate's figures, with its comparisons (the module's reading rules)."""
     pooled = Episodes.pooled(played)
     keys = pooled.keys
     success = run_interval(played, "success")
     minutes = run_interval(played, "operator_seconds", 100 / 60)
     per_order = [float(e["success"].mean()) for e in played]
-    late, late_lo, late_hi = _late_success(played, keys)
-    late_orders = [float(e["success"][-LAST:].mean()) for e in played]
+    late, late_lo, late_hi = _late_success(played, keys, last)
+    late_orders = [float(e["success"][-last:].mean()) for e in played]
 
     def frontier_time(figs, names: list[str], at: float) -> float | None:
         return time_to_reach([(100 * figs[n]["operator_seconds"] / 60, figs[n]["success"]) for n in names], at)
@@ -256,15 +256,15 @@ def _readings(played: list[Episodes], grid: dict[str, list[Episodes]], control: 
     return row
 
 
-def _late_success(played: list[Episodes], keys: tuple) -> tuple[float, float | None, float | None]:
-    """Success over the last :data:`LAST` episodes of each order, pooled, with its interval
+def _late_success(played: list[Episodes], keys: tuple, last: int = LAST) -> tuple[float, float | None, float | None]:
+    """Success over the last ``last`` episodes of each order, pooled, with its interval
     from resampling episodes (each episode's orders together, as elsewhere)."""
     where = {k: i for i, k in enumerate(keys)}
     hits = np.zeros(len(keys))
     counts = np.zeros(len(keys))
     for e in played:
-        tail = e.keys[-LAST:]
-        for k, s in zip(tail, e["success"][-LAST:], strict=True):
+        tail = e.keys[-last:]
+        for k, s in zip(tail, e["success"][-last:], strict=True):
             hits[where[k]] += s
             counts[where[k]] += 1
     point = float(hits.sum() / counts.sum())
@@ -305,6 +305,14 @@ def _iv(row: dict, key: str, digits: int = 3, sign: bool = False) -> str:
     return Interval(row.get(key), row.get(f"{key}_lo"), row.get(f"{key}_hi")).text(digits, digits, sign)
 
 
+def _versus(row: dict, side: str) -> str:
+    if f"{side}_ratio" not in row:
+        return "—"
+    if row.get(f"{side}_time") is None:
+        return "never reaches this success"
+    return _iv(row, f"{side}_ratio", 2)
+
+
 def markdown(res: dict) -> str:
     split = res["split"]
     lines = [f"# Table IV ({split}): adaptive gates against their targets", "",
@@ -323,7 +331,7 @@ def markdown(res: dict) -> str:
         lines.append(
             f"| {r['target']:g} | {r['label']} | {_iv(r, 'success')}{mark_all} | "
             f"{r['success_orders_lo']:.3f}–{r['success_orders_hi']:.3f} | {_iv(r, 'success_last')}{mark_last} | "
-            f"{_iv(r, 'operator_minutes_per_100', 1)} | {_iv(r, 'random_ratio', 2)} | {_iv(r, 'fixed_ratio', 2)} |")
+            f"{_iv(r, 'operator_minutes_per_100', 1)} | {_versus(r, 'random')} | {_versus(r, 'fixed')} |")
     lines += ["", "✗: below target − 0.02 (all episodes) or target − 0.03 (last 100).", ""]
     if res["calibrated"]:
         lines += ["Split conformal beside it (`calibrated:TARGET`: the counterfactual gate at the threshold "

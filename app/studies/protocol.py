@@ -26,6 +26,7 @@ from app.operator_names import BadOperatorName, check_operators
 from app.scenarios.loader import Episode, ScenarioError, _format_location
 from app.studies.aids import OperatorAids
 from app.studies.questionnaires import Questionnaire, QuestionnaireSpec, Schedule
+from app.success_targets import with_target
 from app.yaml_files import parse_yaml, read_text
 
 FORMAT_ID = "askhelp-study/1"
@@ -47,6 +48,18 @@ class Condition(_Strict):
                           description="per-step, or sustained[:min=N]: how long help lasts once asked")
     operator_aids: OperatorAids | None = Field(None, description="aids for this condition; the aids it does not "
                                                                  "name are the protocol's")
+    target: float | None = Field(None, gt=0, lt=1, description="a success target: the condition's gate (default or "
+                                                               "adaptive:...) calibrates its ask threshold online to "
+                                                               "keep it (adaptive:TARGET)")
+
+    @model_validator(mode="after")
+    def _target_needs_a_threshold(self) -> Condition:
+        self.played_gate()  # a gate that keeps no threshold refuses a target here, at load time
+        return self
+
+    def played_gate(self) -> str:
+        """The gate its episodes are played with: with a target, the adaptive one keeping it."""
+        return with_target(self.gate, self.target) if self.target is not None else self.gate
 
 
 class ProtocolFile(_Strict):
@@ -132,6 +145,13 @@ class PlanItem:
     """How help is given: per-step decisions, or sustained takeovers (app.takeover)."""
     aids: OperatorAids = field(default_factory=OperatorAids)
     """What the console does to help the operator in this episode."""
+    target: float | None = None
+    """A success target set while the session runs (a coordinator's), for an adaptive gate
+    to keep from this episode on; None: the gate's own. Not part of the plan's spec: the
+    episode's recorded row keeps it, and a resume reads it there."""
+    resume_from: tuple[float, bool] | None = None
+    """The last recorded episode's threshold and outcome, for an adaptive gate to go on
+    from (the first episode after a resume); None otherwise."""
 
     def spec(self) -> dict:
         """What the recording keeps to rebuild the item on resume."""
@@ -185,7 +205,7 @@ class Protocol:
         for block in range(self.model.blocks):
             for cond in self.condition_order(participant):
                 aids = self.aids(cond)
-                out += [PlanItem(ep, seed, cond.agent, cond.gate, cond.name, block, cond.takeover, aids)
+                out += [PlanItem(ep, seed, cond.agent, cond.played_gate(), cond.name, block, cond.takeover, aids)
                         for ep, seed in self.episodes]
         return out
 

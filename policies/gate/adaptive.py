@@ -97,6 +97,22 @@ class AdaptiveGate:
         """The finished episode's outcome: the threshold moves for the next one."""
         self.control.update(success)
 
+    def retarget(self, target: float) -> None:
+        """Keep another success target from the next episode on (a coordinator's change):
+        the threshold goes on from where it is. With targets that change, the bound holds
+        with the targets' mean failure rate in place of ``alpha`` (each step's update uses
+        the target in force), so the long run keeps the average of what was asked."""
+        if target != self.target:
+            probe = OnlineThreshold(target, self.control.tau, self.step, self._knob.lo, self._knob.hi)
+            self.target = self.control.target = probe.target
+
+    def resume_after(self, threshold: float, success: bool) -> None:
+        """Continue a stream that was cut off (a console that crashed and resumed): the
+        last recorded episode's threshold and outcome give exactly the threshold the
+        stream would have gone on with, so a resume never starts the threshold afresh."""
+        self.control.tau = min(max(float(threshold), self._knob.lo), self._knob.hi)
+        self.control.update(success)
+
     @staticmethod
     def prepare_many(gates: Sequence[AdaptiveGate], observations: Sequence[Observation],
                      proposals: Sequence[Proposal], contexts: Sequence[StepContext]) -> None:

@@ -1,0 +1,63 @@
+"""Table IV's reading rules on episodes whose figures are known by construction."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.experiments.table4 import _readings, _running_success, scores
+from app.intervals import Episodes
+
+
+def _episodes(keys, success, seconds) -> Episodes:
+    success, seconds = np.asarray(success, float), np.asarray(seconds, float)
+    zeros = np.zeros(len(keys))
+    return Episodes(tuple(keys), {"success": success, "operator_seconds": seconds, "spl": zeros,
+                                  "interaction_rate": zeros, "help_requests": zeros, "human_steps": zeros})
+
+
+KEYS = [(f"e{i}", i) for i in range(10)]
+
+
+def test_success_is_pooled_over_orders_the_tail_is_each_orders_own_and_comparisons_read_at_its_success():
+    # Two orders of the same ten episodes; order 1 meets them reversed.
+    s0 = [0, 0, 1, 1, 1, 1, 1, 1, 1, 1]  # fails early, in its own order
+    first = _episodes(KEYS, s0, [60.0] * 10)
+    second = _episodes(KEYS[::-1], s0, [60.0] * 10)  # the same outcomes by position, other episodes
+    grid = {"fixed-a": [_episodes(KEYS, [1] * 7 + [0] * 3, [30.0] * 10)],  # 0.7 at 0.5 min / episode
+            "fixed-b": [_episodes(KEYS, [1] * 9 + [0], [90.0] * 10)]}  # 0.9 at 1.5 min / episode
+    row = _readings([first, second], grid, grid, target=0.8, last=5)
+    assert row["success"] == pytest.approx(0.8) and row["success_orders_lo"] == row["success_orders_hi"] == 0.8
+    assert row["success_last"] == pytest.approx(1.0)  # the last five of each order all succeed
+    assert row["operator_minutes_per_100"] == pytest.approx(100.0)
+    # At success 0.8 the fixed frontier, linear between 50 and 150 min / 100, costs 100.
+    assert row["fixed_time"] == pytest.approx(100.0) and row["fixed_ratio"] == pytest.approx(1.0)
+    assert row["fixed_ratio_lo"] <= 1.0 <= row["fixed_ratio_hi"]
+    assert row["meets_all"] and row["meets_last"]
+    below = _readings([first, second], grid, grid, target=0.85, last=5)
+    assert not below["meets_all"] and below["meets_last"]  # 0.80 < 0.85 - 0.02; 1.0 >= 0.85 - 0.03
+
+
+def test_a_comparison_that_never_reaches_the_success_counts_as_more_than_its_sweep_buys():
+    adaptive = [_episodes(KEYS, [1] * 10, [60.0] * 10)]
+    weak = {"r": [_episodes(KEYS, [1] * 5 + [0] * 5, [10.0] * 10)]}
+    row = _readings(adaptive, weak, weak, target=0.9, last=5)
+    assert row["random_time"] is None and row["random_ratio"] == 0.0  # unreached: read as infinitely dear
+    assert row["random_ratio_hi"] == 0.0 and row["random_diff"] == float("-inf")
+
+
+def test_running_success_is_the_mean_over_orders_of_each_orders_running_mean():
+    a = _episodes(KEYS, [1, 0] * 5, [0.0] * 10)
+    b = _episodes(KEYS, [0, 1] * 5, [0.0] * 10)
+    curve = _running_success([a, b])
+    assert curve[0] == pytest.approx(0.5) and curve[1] == pytest.approx(0.5) and len(curve) == 10
+
+
+def test_each_score_pairs_with_random_takeovers_driving_its_own_nav_policy():
+    by_key = {s.key: s for s in scores()}
+    assert all(f.agent == "nav" for f in by_key["handover"].control)
+    assert all(f.agent == by_key["counterfactual"].agent for f in by_key["counterfactual"].control)
+    assert all(f.agent == s.agent for s in by_key.values() for f in s.fixed)
+    assert {f.gate.split("ask=")[1].split("+")[0] for f in by_key["default"].fixed} >= {"0.98", "0.5"}
+    with pytest.raises(ValueError, match="unknown Table IV scores"):
+        scores(("magic",))
