@@ -1,6 +1,6 @@
 """Which asking robot an operator takes next: the allocation policies of a control room.
 
-One implementation serves the live operator desk (:mod:`app.console.desk`) and the fleet
+One implementation serves the live operator desk (:mod:`app.console.desk.desk`) and the fleet
 simulation (:mod:`app.experiments.fleet_room`), so what the simulation reports is what
 the console does. An allocation orders the robots that ask now; a free operator takes
 the first.

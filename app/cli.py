@@ -187,8 +187,8 @@ def interventions_export(
 ) -> None:
     """The operators' help in a recording, as interventions: each ended episode is replayed
     exactly (frames and the agent's proposals re-created) and its helped steps written."""
-    from app.console.interventions_export import export_interventions
-    from app.console.store import RecordingError
+    from app.console.recording.interventions_export import export_interventions
+    from app.console.recording.store import RecordingError
 
     if not db.is_file():
         _fail(f"no recording at {db}")
@@ -302,9 +302,9 @@ def improve(
 def console(given: Given[ConsoleOptions]) -> None:
     """The operator console: watch the robot, drive it when it asks for help. It logs to
     stdout and to a file beside the recording (runs/console.db: runs/console.log)."""
-    from app.console.server import serve
-    from app.console.session_state import SessionNotRunning
-    from app.console.store import RecordingError
+    from app.console.recording.store import RecordingError
+    from app.console.robot.session_state import SessionNotRunning
+    from app.console.web.server import serve
 
     opts = given.over(ConsoleOptions())
     if opts.scenario is not None and opts.split is not None:
@@ -350,8 +350,8 @@ def export(
     CSV of a console recording; the per-episode one is the same file the page downloads.
     The recording is opened read-only, so a live console can keep writing and a copied or
     archived file is left as it is."""
-    from app.console.questionnaire_records import export_questionnaires
-    from app.console.store import RecordingError, export_csv
+    from app.console.questionnaires.records import export_questionnaires
+    from app.console.recording.store import RecordingError, export_csv
 
     if steps + requests + questionnaires > 1:
         _fail("give at most one of --steps, --requests and --questionnaires")
@@ -375,8 +375,8 @@ def operator_model(
 ) -> None:
     """Fit the operator-time model (T_switch per handover, T_action per helper action) to
     a real operator's recording, and print it beside the defaults."""
-    from app.console.operator_model import fit_operator_model
-    from app.console.store import RecordingError
+    from app.console.recording.operator_model import fit_operator_model
+    from app.console.recording.store import RecordingError
 
     try:
         fit = fit_operator_model(db, session, participant, study)
@@ -396,8 +396,8 @@ def replay(
 ) -> None:
     """Play a recorded episode back: re-simulate its actions, check the trajectory matches
     the recording exactly, and (with --out) re-render its frames and its map."""
-    from app.console.replay import ReplayError, load_replay, write_replay
-    from app.console.store import RecordingError, SessionStore
+    from app.console.recording.replay import ReplayError, load_replay, write_replay
+    from app.console.recording.store import RecordingError, SessionStore
 
     try:
         store = SessionStore(db, readonly=True)
@@ -541,8 +541,8 @@ def study_report(
     order effects, response times and questionnaire scores (NASA-TLX, SUS), in
     DIR/report.html and DIR/summary.csv. A study in
     progress gets a report on what is recorded, with what is missing."""
-    from app.console.questionnaire_records import QuestionnaireRecords
-    from app.console.store import RecordingError, SessionStore
+    from app.console.questionnaires.records import QuestionnaireRecords
+    from app.console.recording.store import RecordingError, SessionStore
     from app.scenarios.bundled import scenarios_root
     from app.studies.protocol import StudyError, load_protocol
     from app.studies.report import ReportError, build_report, protocol_for, write_report

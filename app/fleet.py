@@ -16,7 +16,7 @@ T = TypeVar("T")
 
 MAX_ROBOTS = 64
 """Robots one console serves at most. A fleet's robots each run in a process of their own
-(app.console.robot_process), about 100 MB of memory apiece (PSS, measured with four
+(app.console.robot.process_world), about 100 MB of memory apiece (PSS, measured with four
 robots): 64 fit a 24 GiB machine many times over; what limits a fleet is the CPU its
 robots' renders and policies take, which the control-room benchmark measures
 (``benchmarks/console_latency.py --robots N``)."""

@@ -1,6 +1,6 @@
 """The console's own path, without a page: an operator's action to the robot's new frame.
 
-At the desk (app.console.desk), with real robots: robot 1 asks at every step (the
+At the desk (app.console.desk.desk), with real robots: robot 1 asks at every step (the
 expert with the ``always`` gate) and the action goes in through ``submit_action``; the
 time is taken until the robot's camera shows the frame it led to (its frame number
 grows), whether the robot's world runs in the console's process or in a worker of its
@@ -23,10 +23,10 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from app.console.desk import OperatorDesk  # noqa: E402
-from app.console.robot import Robot  # noqa: E402
-from app.console.session import plain_plan  # noqa: E402
-from app.console.store import SessionStore  # noqa: E402
+from app.console.desk.desk import OperatorDesk  # noqa: E402
+from app.console.desk.session import plain_plan  # noqa: E402
+from app.console.recording.store import SessionStore  # noqa: E402
+from app.console.robot.robot import Robot  # noqa: E402
 from app.scenarios.bundled import pooled_episodes  # noqa: E402
 from benchmarks.console_latency import _stats  # noqa: E402  (one reading of p50, p95 and max)
 from tests.console_harness import EXAMPLE  # noqa: E402

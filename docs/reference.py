@@ -124,8 +124,8 @@ def openapi() -> dict:
     """The console's OpenAPI document, as ``GET /openapi.json`` serves it, from the app
     object alone: the routes read the desk and the recording only when a request comes,
     so none is made here (with the coordinator's routes, which a console always has)."""
-    from app.console.api import create_app
-    from app.console.context import ConsoleContext
+    from app.console.web.api import create_app
+    from app.console.web.context import ConsoleContext
 
     app = create_app(ConsoleContext(desk=None, store=None, viser_port=0), make_session=lambda protocol, who: None)
     return app.openapi()

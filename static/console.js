@@ -14,7 +14,7 @@
   // The page's inline head script has already pointed viser at the console's /viser
   // (?websocket=). No token is read here: the first visit with ?token= traded it for an
   // HttpOnly session cookie, which the browser sends with this page's own requests.
-  // The key map and the step-rate bounds are the server's (app/console/keymap.py and
+  // The key map and the step-rate bounds are the server's (app/console/web/keymap.py and
   // app/console/settings.py), served in window.ASKHELP: the side panel's key table and
   // the API's limits come from the same definitions.
   const KEYMAP = cfg.keymap;
@@ -131,7 +131,7 @@
     noticeRequest();
   }
 
-  // An adaptive gate's success target (app/console/success_target.py): the target, the
+  // An adaptive gate's success target (app/console/robot/success_target.py): the target, the
   // success so far with its interval, and whether the robot asks more or less than it began.
   function renderTarget() {
     const el = panel.querySelector("#askhelp-target");
@@ -153,7 +153,7 @@
   // -- a fleet: a tile per robot, beside the large view -------------------------------------
   // Each tile is this script's box (its caption written with textContent only) showing
   // that robot's view: its column of viser's strip of every robot's tile, which viser makes
-  // after the large view's image (app/console/ui.py).
+  // after the large view's image (app/console/web/viser_page.py).
   const tiles = document.createElement("div");
   tiles.id = "askhelp-tiles";
   tiles.hidden = true;

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from app.console.store import SessionStore
+from app.console.recording.store import SessionStore
 from app.scenarios.loader import load_scenario
 
 REPO = Path(__file__).resolve().parent.parent

@@ -116,9 +116,9 @@ def in_process_console(tmp_path: Path, gate: str | None = None, agent: str = "ex
     point; ``options``: any other :class:`~app.console.settings.ConsoleOptions` field."""
     from fastapi.testclient import TestClient
 
-    from app.console.api import create_app
-    from app.console.server import build_console, study_session_factory
     from app.console.settings import ConsoleOptions
+    from app.console.web.api import create_app
+    from app.console.web.server import build_console, study_session_factory
 
     db = db or tmp_path / f"console-{free_port()}.db"
     given = {"scenario": scenario, "agent": agent, "gate": gate or "always", "episodes": episodes} if scenario else {}

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from app.console.robot import Robot
-from app.console.session_state import SessionState
-from app.console.store import SessionStore
+from app.console.recording.store import SessionStore
+from app.console.robot.robot import Robot
+from app.console.robot.session_state import SessionState
 from tests.waiting import until
 
 

@@ -2,7 +2,7 @@
 
 Each scripted participant plays their protocol plan through the real step loop
 (:class:`app.episode.EpisodeRun`) with the shortest-path expert as their hands, and
-every step is written to a real recording (:class:`app.console.store.SessionStore`)
+every step is written to a real recording (:class:`app.console.recording.store.SessionStore`)
 the way the console writes it: sessions with their plans, attempts, steps, and a
 response time on the first action after each help request. Response times are drawn
 from a log-normal distribution with a per-participant median, and each participant slips
@@ -14,7 +14,7 @@ each page is recorded as the console records it. A crash can be
 staged: an attempt is begun, a few steps are recorded, and the attempt is marked
 interrupted as ``--resume`` would mark it.
 
-For tests and benchmarks; the console itself records through :mod:`app.console.robot`.
+For tests and benchmarks; the console itself records through :mod:`app.console.robot.robot`.
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ from pathlib import Path
 import numpy as np
 
 from app.agents import build_agent
-from app.console.questionnaire_records import QuestionnaireRecords
-from app.console.store import SessionStore
+from app.console.questionnaires.records import QuestionnaireRecords
+from app.console.recording.store import SessionStore
 from app.episode import EpisodeRun
 from app.gates import build_gate
 from app.helpers import ExpertHelper

@@ -34,7 +34,7 @@ def test_contracts_hold_on_the_source_tree():
     result = lint(REPO)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "BROKEN" not in result.stdout
-    assert result.stdout.count("KEPT") == 8, result.stdout
+    assert result.stdout.count("KEPT") == 9, result.stdout  # every contract of .importlinter
 
 
 @pytest.fixture()
@@ -56,19 +56,22 @@ def _append(path: Path, line: str) -> None:
     ("app/sim/config.py", "import torch  # noqa", "know nothing of torch or the web"),
     ("app/scenarios/schema.py", "import fastapi  # noqa", "know nothing of torch or the web"),
     # the policies must not reach into the console
-    ("policies/gate/network.py", "import app.console.store  # noqa", "The policies know nothing of the console"),
+    ("policies/gate/network.py", "import app.console.recording.store  # noqa", "The policies know nothing of the console"),
     # ray is an optional extra: only the Ray backend may import it
     ("app/runner.py", "import ray  # noqa", "Only the Ray backend imports ray"),
     ("policies/gate/rollouts.py", "import ray  # noqa", "Only the Ray backend imports ray"),
     # two siblings importing each other
-    ("app/console/topdown.py", "import app.console.replay  # noqa", "No import cycles between sibling modules"),
-    # a robot serves no page and never reaches for the operator
-    ("app/console/robot.py", "import fastapi  # noqa", "A robot knows nothing of the web or of the operator desk"),
-    ("app/console/camera.py", "import app.console.desk  # noqa", "A robot knows nothing of the web or of the operator"),
-    # the desk routes input; the routes are the web's
-    ("app/console/desk.py", "import starlette  # noqa", "The operator desk knows nothing of the web"),
-    # a replay re-renders frames with the drawing module alone
-    ("app/console/replay.py", "import app.console.robot  # noqa", "Replays draw their frames without the live robot"),
+    ("app/console/drawing/frame.py", "import app.console.drawing.camera  # noqa", "No import cycles between sibling modules"),
+    # the console's rooms: the flow runs one way, from the browser edge down to the drawing
+    ("app/console/drawing/camera.py", "import app.console.desk.desk  # noqa", "The console's rooms"),
+    ("app/console/recording/store.py", "import app.console.robot.help_request  # noqa", "The console's rooms"),
+    ("app/console/robot/robot.py", "import app.console.web.context  # noqa", "The console's rooms"),
+    # a robot, the desk and the recording serve no page
+    ("app/console/robot/robot.py", "import fastapi  # noqa", "know nothing of the web"),
+    ("app/console/desk/desk.py", "import starlette  # noqa", "know nothing of the web"),
+    ("app/console/recording/store.py", "import viser  # noqa", "Only the browser edge and the drawing's camera speak viser"),
+    # a replay re-renders frames with the drawing alone
+    ("app/console/recording/replay.py", "import app.console.drawing.camera  # noqa", "Replays draw their frames without the live robot"),
 ])
 def test_a_breach_in_a_scratch_copy_fails(scratch: Path, module: str, line: str, broken: str):
     _append(scratch / module, line)
@@ -83,7 +86,7 @@ def test_no_class_of_the_console_is_longer_than_300_lines():
     import ast
 
     long = []
-    for path in sorted((REPO / "app" / "console").glob("*.py")):
+    for path in sorted((REPO / "app" / "console").rglob("*.py")):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(node, ast.ClassDef) and node.end_lineno - node.lineno + 1 > 300:
                 long.append(f"{path.name}: {node.name} ({node.end_lineno - node.lineno + 1} lines)")

@@ -87,8 +87,8 @@ def test_gamepad_drives_when_help_is_requested(tmp_path):
 def test_page_takes_step_rate_bounds_and_keys_from_the_server(tmp_path):
     """The slider's range is the one the API enforces, and the page drives with the key
     map the server hands it (the one the side panel's table is rendered from)."""
-    from app.console import keymap
     from app.console.settings import STEP_RATE
+    from app.console.web import keymap
 
     with console(tmp_path, gate="always") as c, browser() as b:
         page = open_console_page(b, c)

@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import pytest
 
-from app.console.desk import OPERATOR_LEFT, OperatorDesk
-from app.console.episode_stream import EpisodeStream
-from app.console.help_request import NotInHelpMode
-from app.console.robot import NO_TAKEOVER, Robot
-from app.console.session import plain_plan
-from app.console.session_state import SessionLifecycle, SessionNotRunning, SessionState
-from app.console.store import SessionStore
+from app.console.desk.desk import OPERATOR_LEFT, OperatorDesk
+from app.console.desk.session import plain_plan
+from app.console.recording.store import SessionStore
+from app.console.robot.episode_stream import EpisodeStream
+from app.console.robot.help_request import NotInHelpMode
+from app.console.robot.robot import NO_TAKEOVER, Robot
+from app.console.robot.session_state import SessionLifecycle, SessionNotRunning, SessionState
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action
 from tests.console_harness import EXAMPLE
@@ -50,8 +50,8 @@ def test_the_desk_helps_the_robot_that_asked_first_and_routes_input_to_it(store)
         assert desk.state()["session_id"] == first.session_id and desk.state()["operators"] == 0
         # the robot's state is what RobotState declares (no field it does not), idle or playing,
         # and so is the desk's, as ConsoleState extends it: the API's schema tells the truth
-        from app.console.api_models import ConsoleState
-        from app.console.robot_state import RobotState
+        from app.console.robot.state import RobotState
+        from app.console.web.models import ConsoleState
 
         idle = _robot(store, "never")
         try:

@@ -11,11 +11,11 @@ from dataclasses import replace
 
 import pytest
 
-from app.console.desk import OperatorDesk
-from app.console.session import new_fleet, plain_plan
-from app.console.session_state import SessionNotRunning, SessionState
+from app.console.desk.desk import OperatorDesk
+from app.console.desk.session import new_fleet, plain_plan
+from app.console.recording.store import SessionStore
+from app.console.robot.session_state import SessionNotRunning, SessionState
 from app.console.settings import ConsoleOptions
-from app.console.store import SessionStore
 from app.fleet import MAX_ROBOTS, deal
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action
@@ -332,8 +332,8 @@ def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_n
 # -- the help queue's clocks and order, without robots ---------------------------------------
 
 def test_a_requests_wait_runs_only_while_it_waits_for_the_operator(monkeypatch):
-    from app.console import help_request
-    from app.console.help_request import HelpRequest
+    from app.console.robot.help_request import HelpRequest
+    from app.console.robot import help_request
 
     now = [100.0]
     monkeypatch.setattr(help_request.time, "monotonic", lambda: now[0])
@@ -388,7 +388,7 @@ class _FakeRobot:
 
 
 def test_the_queue_orders_by_waiting_time_or_by_the_gates_certainty():
-    from app.console.desk import NobodyWaiting, NoSuchRobot
+    from app.console.desk.desk import NobodyWaiting, NoSuchRobot
 
     robots = [_FakeRobot(1, 5.0, 0.9, 0.1), _FakeRobot(2, 1.0, None), _FakeRobot(3, 3.0, 0.2, 0.5),
               _FakeRobot(4, 2.0, 0.5, 0.9, violation=True)]
@@ -439,8 +439,8 @@ def test_a_format_3_recording_reads_as_robot_1_without_waits_and_migrates(tmp_pa
     import subprocess
     import sys
 
-    from app.console import store as store_module
-    from app.console.help_request import HelpRecord
+    from app.console.recording import store as store_module
+    from app.console.recording.help_records import HelpRecord
     from tests.console_harness import REPO
 
     db = tmp_path / "old.db"
@@ -470,7 +470,7 @@ def test_a_format_3_recording_reads_as_robot_1_without_waits_and_migrates(tmp_pa
     assert rw.episodes("s")[0]["total_wait_s"] == 0.5
     # format 6's questionnaires: the column and the tables are there, and empty for the old sessions
     assert rw.session("s")["questionnaires"] == "" and rw.has_table("questionnaire_pages")
-    from app.console.questionnaire_records import QuestionnaireRecords
+    from app.console.questionnaires.records import QuestionnaireRecords
 
     assert QuestionnaireRecords(rw).pages() == []
     # format 7's operators: old steps and requests name nobody, new ones their operator

@@ -10,12 +10,12 @@ import threading
 
 import pytest
 
-from app.console.desk import OperatorDesk, RobotTaken
-from app.console.operator_seats import OperatorNotAllowed
-from app.console.robot import Robot
-from app.console.session import plain_plan
-from app.console.session_state import SessionState
-from app.console.store import SessionStore
+from app.console.desk.desk import OperatorDesk, RobotTaken
+from app.console.desk.seats import OperatorNotAllowed
+from app.console.desk.session import plain_plan
+from app.console.recording.store import SessionStore
+from app.console.robot.robot import Robot
+from app.console.robot.session_state import SessionState
 from app.operator_names import BadOperatorName, check_operator, check_operators
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from app.console.store import CONSOLE_COLUMNS, STEP_COLUMNS, RecordingError, SessionStore
+from app.console.recording.store import CONSOLE_COLUMNS, STEP_COLUMNS, RecordingError, SessionStore
 from app.logs import log_file_beside
 from tests.console_harness import EXAMPLE, REPO, browser, console, open_console_page
 
@@ -89,7 +89,7 @@ RECORDING_WRITER = r"""
 import sys
 import time
 
-from app.console.store import SessionStore
+from app.console.recording.store import SessionStore
 from app.records import EpisodeRecord, StepRecord
 
 store = SessionStore(sys.argv[1])
@@ -256,7 +256,7 @@ def test_session_loop_error_is_logged_with_traceback_and_shown(tmp_path):
         log = log_file_beside(db).read_text()
         assert log_file_beside(db) == tmp_path / "broken.log"
     assert "askhelp console: open http://127.0.0.1:" in log  # the start-up lines, in the file too
-    assert "ERROR app.console.session" in log and "the session loop failed" in log
+    assert "ERROR app.console.robot.session_state" in log and "the session loop failed" in log
     assert "Traceback (most recent call last)" in log and "ScenarioError: episode" in log
     stamp = log.splitlines()[0].split(" ", 1)[0]
     assert _assert_iso_utc(stamp)
@@ -269,7 +269,7 @@ def test_log_level_option(tmp_path):
     _record(db, "close").wait(timeout=30)
     res = _cli("--log-level", "debug", "export", "--db", str(db), "--out", str(tmp_path / "x.csv"))
     assert res.returncode == 0, res.stderr
-    assert "debug: app.console.store: opened" in res.stderr and "read-only" in res.stderr
+    assert "debug: app.console.recording.store: opened" in res.stderr and "read-only" in res.stderr
     assert res.stdout.startswith("wrote ")  # logs stay off stdout
     res = _cli("--log-level", "warning", "export", "--db", str(db), "--out", str(tmp_path / "x.csv"))
     assert res.returncode == 0 and "debug:" not in res.stderr

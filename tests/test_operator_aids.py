@@ -17,8 +17,8 @@ import cv2
 import numpy as np
 import pytest
 
-from app.console.frame import BEARING_ARROW, Dial, FrameSettings
-from app.console.store import CONSOLE_COLUMNS, SessionStore
+from app.console.drawing.frame import BEARING_ARROW, Dial, FrameSettings
+from app.console.recording.store import CONSOLE_COLUMNS, SessionStore
 from app.studies.aids import AID_COLUMNS, OperatorAids
 from app.studies.protocol import StudyError, load_protocol
 from tests.console_harness import EXAMPLE, REPO, border_color, browser, console, open_console_page
@@ -305,7 +305,7 @@ def test_a_format_2_recording_exports_with_empty_aid_columns_and_migrates(tmp_pa
     """Recordings made before the aids existed stay readable, and a console may go on writing them."""
     db = tmp_path / "old.db"
     con = sqlite3.connect(db)
-    from app.console import store as store_module
+    from app.console.recording import store as store_module
 
     con.executescript(store_module.SCHEMA.replace(" operator_aids TEXT,", ""))
     con.execute("PRAGMA user_version = 2")

@@ -353,8 +353,8 @@ def test_sigkill_with_a_questionnaire_open_keeps_every_submitted_page_and_resume
 # -- the report of a scripted study -------------------------------------------------------------
 
 def test_report_scores_per_condition_with_intervals_and_names_a_missing_questionnaire(tmp_path):
-    from app.console.questionnaire_records import QuestionnaireRecords
-    from app.console.store import SessionStore
+    from app.console.questionnaires.records import QuestionnaireRecords
+    from app.console.recording.store import SessionStore
     from app.studies import stats
     from app.studies.report import build_report
     from tests.study_recording import record_study

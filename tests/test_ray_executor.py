@@ -293,10 +293,10 @@ def _robot_steps(store, robot) -> list[tuple]:
 def test_console_robots_in_ray_actors_record_what_they_record_here(cluster, tmp_path):
     """Two robots whose worlds are actors (dealt out over the two nodes) record the very
     steps the same robots record with their worlds in the console's process."""
-    from app.console.robot import Robot
-    from app.console.session import plain_plan
-    from app.console.session_state import SessionState
-    from app.console.store import SessionStore
+    from app.console.desk.session import plain_plan
+    from app.console.recording.store import SessionStore
+    from app.console.robot.robot import Robot
+    from app.console.robot.session_state import SessionState
     from app.scenarios.bundled import pooled_episodes
     from tests.console_harness import EXAMPLE
     from tests.waiting import until
@@ -331,9 +331,9 @@ def test_console_robots_in_ray_actors_record_what_they_record_here(cluster, tmp_
 def test_a_killed_robot_actor_stops_only_its_session_and_resume_plays_it_again(cluster, tmp_path):
     import re
 
-    from app.console.robot import Robot
-    from app.console.session import plain_plan, resume_robot
-    from app.console.store import SessionStore
+    from app.console.desk.session import plain_plan, resume_robot
+    from app.console.recording.store import SessionStore
+    from app.console.robot.robot import Robot
     from app.scenarios.bundled import pooled_episodes
     from tests.console_harness import EXAMPLE
     from tests.killed_robot import kill_one_and_check

@@ -1,4 +1,4 @@
-"""A fleet's robots in processes of their own (app.console.robot_process).
+"""A fleet's robots in processes of their own (app.console.robot.process_world).
 
 The same robot plays the same episodes to the same recording whether its world runs in
 the console's process or in a worker; a worker killed with SIGKILL stops only its own
@@ -14,10 +14,10 @@ import signal
 
 import pytest
 
-from app.console.robot import Robot
-from app.console.session import plain_plan
-from app.console.session_state import SessionState
-from app.console.store import SessionStore
+from app.console.desk.session import plain_plan
+from app.console.recording.store import SessionStore
+from app.console.robot.robot import Robot
+from app.console.robot.session_state import SessionState
 from app.scenarios.bundled import pooled_episodes
 from tests.console_harness import EXAMPLE
 from tests.waiting import until
@@ -42,7 +42,7 @@ def test_a_robot_in_a_process_records_what_it_records_in_the_console(store):
 
 
 def test_sigkill_of_one_robot_process_stops_only_its_session_and_loses_nothing(store):
-    from app.console.session import resume_robot
+    from app.console.desk.session import resume_robot
     from tests.killed_robot import kill_one_and_check
 
     plan = plain_plan(pooled_episodes(EXAMPLE), 4, 0, "expert", "always")
@@ -122,8 +122,8 @@ def test_a_robot_the_operator_is_not_on_yields_the_cpu_and_takes_it_back_when_ta
     """Of two robots asking and one driving itself, the operator's robot's worker runs at
     normal priority and the others at SCHED_IDLE (where this machine allows coming back
     from it); the one taken next comes back to normal before it shows its frame."""
-    from app.console.desk import OperatorDesk
-    from app.console.robot_priority import may_come_back
+    from app.console.desk.desk import OperatorDesk
+    from app.console.robot.priority import may_come_back
 
     episodes = pooled_episodes(EXAMPLE)
     plans = [plain_plan(episodes, 2, 0, "expert", "always"), plain_plan(episodes, 2, 1, "expert", "always"),

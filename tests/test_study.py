@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from app.console.store import CONSOLE_COLUMNS, SessionStore
+from app.console.recording.store import CONSOLE_COLUMNS, SessionStore
 from app.studies.protocol import StudyError, balanced_latin_square, load_protocol
 from tests.console_harness import (
     EXAMPLE,
@@ -257,8 +257,8 @@ def test_two_participants_two_conditions_end_to_end_then_replay(tmp_path):
 
 def test_replay_detects_a_tampered_recording(tmp_path):
     """The replay check can fail: move one recorded position and it must say so."""
-    from app.console.replay import load_replay
-    from app.console.session import ConsoleSession, plain_plan
+    from app.console.desk.session import ConsoleSession, plain_plan
+    from app.console.recording.replay import load_replay
     from app.scenarios.bundled import pooled_episodes
 
     db = tmp_path / "r.db"

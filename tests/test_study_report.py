@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from app.console.store import SessionStore
+from app.console.recording.store import SessionStore
 from app.records import EpisodeRecord
 from app.studies import stats
 from app.studies.analysis import SUMMARY_COLUMNS, StudyNotRecorded

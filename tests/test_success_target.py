@@ -9,7 +9,7 @@ import signal
 
 import pytest
 
-from app.console.success_target import SuccessTarget
+from app.console.robot.success_target import SuccessTarget
 from app.gates import build_gate
 from app.records import EpisodeRecord
 from app.sim.config import SimConfig

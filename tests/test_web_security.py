@@ -26,7 +26,7 @@ from websockets.exceptions import ConnectionClosed, InvalidStatus
 from websockets.sync.client import connect
 from websockets.typing import Subprotocol
 
-from app.console.limits import INPUT_BURST, INPUTS_PER_S, MAX_BODY_BYTES, Pace
+from app.console.web.limits import INPUT_BURST, INPUTS_PER_S, MAX_BODY_BYTES, Pace
 from app.logs import log_file_beside
 from tests.console_harness import EXAMPLE, browser, console, free_port, open_console_page
 

@@ -46,7 +46,7 @@ ROBOT_PROCESSES = ("auto", "on", "off")
 
 def robot_place(mode: str, robots: int, ray: bool = False) -> str:
     """Where each robot of a fleet of ``robots`` runs under ``--robot-processes mode``
-    (app.console.robot_world.PLACES): a process of its own, or with ``--ray`` (``ray``)
+    (app.console.robot.world.PLACES): a process of its own, or with ``--ray`` (``ray``)
     a Ray actor; ``here``, the console's process, for ``off`` and a lone robot on ``auto``."""
     if mode not in ROBOT_PROCESSES:
         raise ValueError(f"--robot-processes must be one of {', '.join(ROBOT_PROCESSES)}, got {mode!r}")

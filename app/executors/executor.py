@@ -134,7 +134,7 @@ class Executor(Protocol):
              files: Mapping[str, bytes] | None = None) -> Hosted:
         """``factory(*args)`` built and kept in a process of the executor's, one call at
         a time (an executor that cannot, the local one, raises ExecutorError: the
-        console's local robots have their own processes, app.console.robot_process)."""
+        console's local robots have their own processes, app.console.robot.process_world)."""
         ...
 
     def describe(self) -> dict | None:

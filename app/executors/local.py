@@ -84,7 +84,7 @@ class LocalExecutor:
     def host(self, factory: Callable[..., Any], *args: Any, name: str = "",
              files: Mapping[str, bytes] | None = None) -> Any:
         raise ExecutorError("local processes host no objects: a robot in a local process of its own is "
-                            "app.console.robot_process's (--robot-processes on)")
+                            "app.console.robot.process_world's (--robot-processes on)")
 
     def describe(self) -> dict | None:
         return None

@@ -1,6 +1,6 @@
 """What participants said: questionnaire scores per condition, with intervals and paired tests.
 
-The input is the recorded pages (:meth:`app.console.questionnaire_records.QuestionnaireRecords.pages`:
+The input is the recorded pages (:meth:`app.console.questionnaires.records.QuestionnaireRecords.pages`:
 one dict per submitted page, with its participant, what it followed and its ``scores``)
 and the study as :func:`app.studies.analysis.load_study` sorted it out. The rules are
 the behaviour metrics' (:mod:`app.studies.analysis`), so the two halves of a report read

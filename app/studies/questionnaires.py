@@ -5,7 +5,7 @@ condition (NASA-TLX), usability at the end (the System Usability Scale) and any 
 preference items a study needs. A protocol (:mod:`app.studies.protocol`) lists them,
 each asked ``after`` every condition, every block or the session; the console shows the
 due ones before the next condition can start and records each submitted page in one
-transaction (:mod:`app.console.questionnaire_records`); export and the study report
+transaction (:mod:`app.console.questionnaires.records`); export and the study report
 score them with the functions here, so the page, the CSV and the report cannot disagree.
 
 Scoring, as the instruments define it:

@@ -60,7 +60,7 @@ def build_report(recording: analysis.StudyRecording, name: str, protocol: Protoc
     """The report of study ``name`` in ``recording`` (the console's store, read-only is
     enough). ``protocol`` lists the participants who have not started yet;
     ``questionnaire_pages``: the study's recorded questionnaire pages
-    (app.console.questionnaire_records), whose scores the report adds."""
+    (app.console.questionnaires.records), whose scores the report adds."""
     result = analysis.analyse(analysis.load_study(recording, name, protocol, protocol_note))
     said = _questionnaires(result, protocol, questionnaire_pages or [])
     return StudyReport(result, render_html(result, said), analysis.summary_csv(result) + _score_rows(said), said)
