@@ -43,6 +43,43 @@ def gate_reading(gate: object) -> tuple[float | None, float | None]:
     return out[0], out[1]
 
 
+RECORD_FIELDS = ("steps", "human_steps", "success", "threshold", "target")
+"""The record's fields an episode's :class:`RunProgress` carries while it plays."""
+
+
+@dataclass(frozen=True)
+class RunProgress:
+    """What a console reads of an episode while it plays, in one declaration: a robot
+    playing in this process reads it off the :class:`EpisodeRun`, one in a worker process
+    or a Ray actor is sent it after every call (app.console.robot.process_world), so a new
+    field is added here and nowhere else."""
+
+    steps: int
+    human_steps: int
+    success: bool
+    threshold: float | None
+    target: float | None
+    done: bool
+    pointgoal: tuple[float, float]
+    """The goal's distance and bearing from the robot's GPS + compass."""
+    takeover: tuple[int, bool] | None
+    """The open takeover's steps so far and whether the helper may hand back now; None if none is open."""
+    last_released_by: str | None
+    certainty: float | None
+    risk: float | None
+    """The gate's certainty c_t and P(ask) in its last decision (:func:`gate_reading`)."""
+
+    @classmethod
+    def of(cls, run: EpisodeRun) -> RunProgress:
+        rec, take = run.record, run.open_takeover
+        certainty, risk = gate_reading(run.gate)
+        goal = run.observation["pointgoal_with_gps_compass"]
+        return cls(**{name: getattr(rec, name) for name in RECORD_FIELDS}, done=run.done,
+                   pointgoal=(float(goal[0]), float(goal[1])),
+                   takeover=None if take is None else (take.steps, take.may_release(run.takeover_config)),
+                   last_released_by=run.last_released_by, certainty=certainty, risk=risk)
+
+
 class EpisodeRun:
     """One episode in progress. Call :meth:`decide`, then :meth:`execute`, until :attr:`done`."""
 

@@ -18,8 +18,8 @@ from pathlib import Path
 from app.console.questionnaires.desk import QuestionnaireDesk
 from app.console.questionnaires.records import QuestionnaireRecords
 from app.console.recording.store import SessionStore
-from app.console.robot.robot import Robot, RobotSettings
 from app.console.robot import priority as robot_priority
+from app.console.robot.robot import Robot, RobotSettings
 from app.console.robot.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions, robot_place
 from app.defaults import CONSOLE_TAKEOVER, nav_for_gate, with_default_gate

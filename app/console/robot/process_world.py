@@ -36,6 +36,7 @@ import numpy as np
 from app.console.drawing.frame import TILE_SIZE, FrameMode, FrameSettings
 from app.console.robot.local_world import LocalSim
 from app.console.robot.priority import Background
+from app.episode import RECORD_FIELDS, RunProgress
 from app.records import EpisodeRecord, StepRecord
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
@@ -166,15 +167,7 @@ class WorldCalls:
         return cam.shown_small
 
     def view(self) -> dict:
-        run = self.run
-        take = run.open_takeover
-        certainty, risk = (getattr(run.gate, n, None) for n in ("last_certainty", "last_p_ask"))
-        return {"steps": run.record.steps, "human_steps": run.record.human_steps, "success": run.record.success,
-                "threshold": run.record.threshold, "target": run.record.target,
-                "done": run.done, "pose": self.world.pose(),
-                "pointgoal": [float(v) for v in run.observation["pointgoal_with_gps_compass"]],
-                "takeover": None if take is None else (take.steps, take.may_release(run.takeover_config)),
-                "last_released_by": run.last_released_by, "certainty": certainty, "risk": risk}
+        return {"progress": RunProgress.of(self.run), "pose": self.world.pose()}
 
     def do_ready(self, item: PlanItem) -> tuple[bool, tuple[float, float, float]]:
         ok = self.world.ready(item)
@@ -398,14 +391,15 @@ class RemoteCamera:
 
 
 class _Record:
-    """What the loop reads of an episode's record while it plays (the worker has the record)."""
+    """What the loop reads of an episode's record while it plays (the worker has the record):
+    the fields :class:`~app.episode.RunProgress` carries of it, and the steps so far."""
 
     def __init__(self) -> None:
+        for name in RECORD_FIELDS:
+            setattr(self, name, None)
         self.steps = self.human_steps = 0
         self.success = False
         self.trajectory: list[StepRecord] = []
-        self.threshold: float | None = None
-        self.target: float | None = None
 
 
 class _Takeover:
@@ -439,14 +433,14 @@ class RemoteRun:
         self._apply(view)
 
     def _apply(self, v: dict) -> None:
-        rec = self.record
-        rec.steps, rec.human_steps, rec.success = v["steps"], v["human_steps"], v["success"]
-        rec.threshold, rec.target = v["threshold"], v["target"]
-        self.done = v["done"]
-        self.observation = {"pointgoal_with_gps_compass": np.asarray(v["pointgoal"], np.float32)}
-        self.open_takeover = _Takeover(*v["takeover"]) if v["takeover"] is not None else None
-        self.last_released_by = v["last_released_by"]
-        self.gate.last_certainty, self.gate.last_p_ask = v["certainty"], v["risk"]
+        p: RunProgress = v["progress"]
+        for name in RECORD_FIELDS:
+            setattr(self.record, name, getattr(p, name))
+        self.done = p.done
+        self.observation = {"pointgoal_with_gps_compass": np.asarray(p.pointgoal, np.float32)}
+        self.open_takeover = _Takeover(*p.takeover) if p.takeover is not None else None
+        self.last_released_by = p.last_released_by
+        self.gate.last_certainty, self.gate.last_p_ask = p.certainty, p.risk
         self._sim._pose = tuple(v["pose"])
 
     def decide(self) -> _Decided:
