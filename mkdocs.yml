@@ -1,5 +1,5 @@
 # The docs site: `mkdocs serve` (http://127.0.0.1:8000/, live reload) or `mkdocs build --strict`
-# (into site/; the test suite runs it, tests/test_docs.py, so a broken link, anchor or page fails).
+# (into site/; the test suite runs it, tests/project/test_docs.py, so a broken link, anchor or page fails).
 site_name: askhelp
 site_description: Point-goal navigation that learns when to ask a human for help.
 docs_dir: docs

@@ -7,7 +7,7 @@ by the batch size, and a different algorithm sums in a different order: measured
 project's networks, a row computed alone differs from the same row in a batch by up to
 1e-6, while any batch of :data:`MIN_ROWS` rows or more gives every row bit for bit the
 same result, whatever the other rows hold, where the row sits or how many there are
-(``tests/test_batch_invariance.py`` checks this on the machine it runs on).
+(``tests/policies/test_batch_invariance.py`` checks this on the machine it runs on).
 
 So a forward pass over fewer rows pads the batch to :data:`MIN_ROWS` with zeros and
 keeps only its own rows: an episode's actions, and so its record, do not depend on how

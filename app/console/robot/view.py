@@ -55,7 +55,7 @@ class RobotView:
                            "goal_angle_deg": round(math.degrees(angle), 1),
                            "steps": rec.steps, "human_steps": rec.human_steps,
                            "interaction_rate": round(metrics.interaction_rate(rec.human_steps, rec.steps), 3)})
-        return st  # RobotState's fields (tests/test_console_desk.py validates it against the declaration)
+        return st  # RobotState's fields (tests/console/test_console_desk.py validates it against the declaration)
 
     def tile_state(self) -> dict:
         """The robot's line in the fleet: what its tile on the page shows."""

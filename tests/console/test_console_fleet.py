@@ -332,8 +332,8 @@ def test_a_click_on_a_tile_and_a_shoulder_button_take_robots_and_one_robot_has_n
 # -- the help queue's clocks and order, without robots ---------------------------------------
 
 def test_a_requests_wait_runs_only_while_it_waits_for_the_operator(monkeypatch):
-    from app.console.robot.help_request import HelpRequest
     from app.console.robot import help_request
+    from app.console.robot.help_request import HelpRequest
 
     now = [100.0]
     monkeypatch.setattr(help_request.time, "monotonic", lambda: now[0])

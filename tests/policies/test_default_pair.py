@@ -30,7 +30,7 @@ def _deploy_like(row: dict) -> dict:
 def test_the_shipped_default_is_the_pair_improve_made_and_passed_the_shipping_rule(repo_root):
     doc = json.loads((repo_root / "results" / "improve-ft" / "improve.json").read_text())
     # It shipped when the rule read val (the rule reads deploy now: better_than_round0 over
-    # deploy_figures, tests/test_improve.py); its record, by the two counts of that time:
+    # deploy_figures, tests/experiments/test_improve.py); its record, by the two counts of that time:
     first, last = doc["rows"][0], doc["rows"][-1]
     assert last["val_autonomous_success"] > first["val_autonomous_success"]
     assert last["val_gate_success"] >= 0.90 and last["val_gate_operator_s"] < first["val_gate_operator_s"]

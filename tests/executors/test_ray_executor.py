@@ -55,7 +55,7 @@ def cluster():
 
 def _cli(args: list[str], cwd: Path, **kw) -> subprocess.Popen | subprocess.CompletedProcess:
     cmd = [sys.executable, "-m", "app.cli", *args]
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(Path(__file__).resolve().parents[1]),
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(Path(__file__).resolve().parents[2]),
                                                         os.environ.get("PYTHONPATH", "")])}
     if kw.pop("background", False):
         # Ctrl-C as from a terminal: a shell that started the suite in the background hands
@@ -101,7 +101,7 @@ def test_missing_ray_fails_with_one_line_naming_the_extra(tmp_path):
              "'--ray', 'auto']\n"
              "app.cli.main()\n")
     res = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, timeout=120,
-                         check=False, env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])})
+                         check=False, env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])})
     assert res.returncode != 0
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and "pip install 'askhelp[ray]'" in lines[0], res.stderr

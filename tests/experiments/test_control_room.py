@@ -1,8 +1,8 @@
 """Several operators at one desk: a control room over a fleet (issue: the control room).
 
 Real robots (pybullet, the policies, a SQLite recording) at the desk, as in
-tests/test_console_desk.py; two or three named operators serve their help queue. The
-live two-page version, in Chromium, is tests/test_control_room_live.py."""
+tests/console/test_console_desk.py; two or three named operators serve their help queue. The
+live two-page version, in Chromium, is tests/console/test_control_room_live.py."""
 
 from __future__ import annotations
 

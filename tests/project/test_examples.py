@@ -21,7 +21,7 @@ def run_example(repo_root, name: str, *args: str, timeout: int = 300) -> str:
 
 
 def test_every_example_has_a_smoke_test_and_a_header(repo_root):
-    source = (repo_root / "tests" / "test_examples.py").read_text()
+    source = (repo_root / "tests" / "project" / "test_examples.py").read_text()
     for script in sorted((repo_root / "examples").glob("*.py")):
         text = script.read_text()
         assert text.startswith('"""'), f"{script.name} starts without its header"

@@ -22,7 +22,7 @@ from app.defaults import default_policies
 from app.sim.config import SimConfig
 from tests.console_harness import free_port, stop_process, wait_until_up
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 SOURCES = ["pyproject.toml", "setup.py", "README.md", "app", "policies", "scenarios", "static"]
 """What a wheel is built from (the Dockerfile copies the same)."""
 

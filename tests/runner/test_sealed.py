@@ -16,7 +16,7 @@ import pytest
 from app.scenarios.bundled import split_episodes, split_path
 from app.sealed import LEDGER_COLUMNS, refuse_sealed, refuse_sealed_episodes, refuse_sealed_path, shown_command
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 
 
 def _cli(*args: str, env: dict | None = None, timeout: int = 300) -> subprocess.CompletedProcess:

@@ -1,0 +1,1 @@
+"""The tables and simulations of app.experiments, on tiny budgets."""

@@ -1,0 +1,1 @@
+"""The nav policy, the interaction policies and gates, batched inference."""

@@ -1,0 +1,1 @@
+"""The project's own promises: contracts, docs, packaging, README commands, examples."""

@@ -1,0 +1,1 @@
+"""The simulator, its scenes and the scenario files."""

@@ -1,0 +1,1 @@
+"""Study protocols and their reports."""
