@@ -2,7 +2,7 @@
 
 They are made from the code at every build (``mkdocs build`` loads this file as a hook,
 see ``mkdocs.yml``), not written by hand, so a new command, option or route cannot be
-missing from the docs: the command-line reference from the typer app in ``app/cli.py``,
+missing from the docs: the command-line reference from the typer app in ``app/cli/``,
 the HTTP API from the console's OpenAPI document (the FastAPI app built without a
 server, robots or recording behind it: building it only lays out its routes), the
 architecture's contracts from ``.importlinter``. The built site also carries the

@@ -1,0 +1,94 @@
+"""What every command shares: the ``askhelp`` app and its groups, the global options
+(log level, CPU priority), one clear error instead of a traceback, and the options several
+commands take alike (``--ray``, ``--t-switch``, ``--t-action``)."""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+from collections.abc import Iterator
+from enum import Enum
+
+import typer
+
+from app.batch_priority import BATCH_NICE, NICE_ENV, give_way
+from app.logs import LEVELS, setup_logging
+
+log = logging.getLogger("app.cli")  # the same under `python -m app.cli`, where __name__ is __main__
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="askhelp: point-goal navigation that learns when to ask a human for help.")
+scenarios_app = typer.Typer(no_args_is_help=True, help="Generate and validate scenario files.")
+app.add_typer(scenarios_app, name="scenarios")
+study_app = typer.Typer(no_args_is_help=True, help="Study protocols: participants, conditions, counterbalancing.")
+app.add_typer(study_app, name="study")
+train_app = typer.Typer(no_args_is_help=True, help="Train the navigation policy (and, later, the help gate).")
+app.add_typer(train_app, name="train")
+interventions_app = typer.Typer(no_args_is_help=True, help="The help the robot got, as data to learn from.")
+app.add_typer(interventions_app, name="interventions")
+
+
+LogLevel = Enum("LogLevel", {name: name for name in LEVELS}, type=str)
+
+
+def fail(message: str, code: int = 2) -> None:
+    typer.secho(f"error: {message}", fg=typer.colors.RED, err=True)
+    raise typer.Exit(code)
+
+
+RAY_ENV = "ASKHELP_RAY_ADDRESS"
+
+
+def ray_option() -> typer.models.OptionInfo:
+    return typer.Option(None, "--ray", envvar=RAY_ENV, metavar="auto|local|ADDRESS",
+                        help="run on a Ray cluster instead of local processes: auto (the cluster this machine is "
+                             "part of), local (start one here) or the head's host:port; needs Ray (the ray extra)")
+
+
+@contextlib.contextmanager
+def on_cluster(ray: str | None) -> Iterator[None]:
+    """The command's fan-out on the Ray cluster ``ray`` names (none: local processes)."""
+    if ray is None:
+        yield
+        return
+    from app import executors
+
+    try:
+        executor = executors.connect_ray(ray)
+    except executors.ExecutorError as exc:
+        fail(str(exc))
+    try:
+        with executors.using(executor):
+            yield
+    finally:
+        executor.close()
+
+
+@app.callback()
+def _options(
+    ctx: typer.Context,
+    log_level: LogLevel = typer.Option("info", "--log-level", case_sensitive=False,
+                                       help="how much to log (stderr; the console: stdout and <db>.log)"),
+    nice: int = typer.Option(BATCH_NICE, "--nice", envvar=NICE_ENV, min=0, max=19,
+                             help="how much batch commands (run, train, improve, the tables, fleet-sim, calibrate, "
+                                  "evaluate) lower their CPU priority, so a console on the same machine stays "
+                                  "quick; 0 keeps it"),
+) -> None:
+    """askhelp: point-goal navigation that learns when to ask a human for help."""
+    setup_logging(log_level.value)
+    now = give_way(ctx.invoked_subcommand, nice, program=AS_PROGRAM[0])
+    if now is not None:
+        process, group = now
+        log.debug("%s runs at nice %d%s (--nice / %s)", ctx.invoked_subcommand, process,
+                  "" if group is None else f" in a session of its own at autogroup nice {group}", NICE_ENV)
+
+
+
+T_SWITCH = typer.Option(None, "--t-switch", help="seconds a handover costs the operator (default: the KLM "
+                                                   "estimate, 3.1): operator time is recomputed from each episode's "
+                                                   "recorded handovers and actions, nothing replayed; the table is "
+                                                   "written as ...-tswitchS")
+T_ACTION = typer.Option(None, "--t-action", help="seconds each helper action costs (default 0.53); as --t-switch")
+
+AS_PROGRAM = [False]
+"""Whether this process is the ``askhelp`` command (main), not a caller of ``app``."""
