@@ -183,7 +183,7 @@ class Improve:
         self.state.setdefault("rounds", {})
 
     # -- bookkeeping -------------------------------------------------------------------
-    def _save(self) -> None:
+    def save(self) -> None:
         write_text_atomic(self.state_path, json.dumps(self.state, indent=2) + "\n")
 
     def _round(self, r: int) -> dict:
@@ -195,7 +195,7 @@ class Improve:
             t0 = time.time()
             rd[name] = fn()
             rd.setdefault("wall_s", {})[name] = round(time.time() - t0, 1)
-            self._save()
+            self.save()
         return rd[name]
 
     # -- the loop ----------------------------------------------------------------------
@@ -206,11 +206,11 @@ class Improve:
         r0.setdefault("nav", nav)
         r0.setdefault("gate", gate)
         r0.setdefault("takeover", takeover)
-        self._evaluate(0)
+        self.evaluate(0)
         self._write_results(self.rows())
         for r in range(1, self.cfg.rounds + 1):
             self._improve(r)
-            self._evaluate(r)
+            self.evaluate(r)
             self._write_results(self.rows())  # a run stopped later still leaves its table so far
         return self.rows()
 
@@ -218,7 +218,7 @@ class Improve:
         prev, rd = self._round(r - 1), self._round(r)
         folder = self.work / f"round-{r}"
         rd.setdefault("takeover", prev["takeover"])
-        self._stage(r, "deploy", lambda: self._deploy(r, prev["nav"], _gate_spec(prev), prev["takeover"], folder))
+        self._stage(r, "deploy", lambda: self.deploy(r, prev["nav"], gate_spec(prev), prev["takeover"], folder))
         used = [str(self.work / f"round-{k}" / "interventions") for k in range(1, r + 1)]
         tuned = str(folder / "nav.pt")
         base = prev["nav"] if self.cfg.finetune_from == "previous" else self._round(0)["nav"]
@@ -229,9 +229,9 @@ class Improve:
             rd["nav"] = tuned
         rd["gate"] = str(folder / "gate.pt")
         self._stage(r, "refit", lambda: self._refit(prev["gate"], rd["nav"], rd["gate"], folder / "gate-ppo"))
-        self._save()
+        self.save()
 
-    def _deploy(self, r: int, nav: str, gate: str, takeover: str, folder: Path) -> dict:
+    def deploy(self, r: int, nav: str, gate: str, takeover: str, folder: Path) -> dict:
         pool = split_episodes(self.cfg.split)
         order = [ep for ep, _ in select_episodes(pool, len(pool), self.cfg.seed)]
         n = self.cfg.episodes_per_round
@@ -290,7 +290,7 @@ class Improve:
                                 RunSpec(f"nav:{nav}", "never", self.sim, TakeoverConfig()),
                                 self.work / "nav-select" / name, workers=c.workers, progress=episode_progress(bar))
             seen[nav] = {"success": s["success"], "spl": s["spl"]}
-            self._save()
+            self.save()
         return seen[nav]
 
     def _refit(self, gate: str, nav: str, out: str, work: Path) -> dict:
@@ -336,7 +336,7 @@ class Improve:
         rd["operating_point"] = best["point"]
         return {"tried": tried, "chosen": best["point"], "reached_target": bool(good)}
 
-    def _evaluate(self, r: int) -> None:
+    def evaluate(self, r: int) -> None:
         rd = self._round(r)
         folder = self.work / f"round-{r}" / "eval"
         nav = f"nav:{rd['nav']}"
@@ -353,7 +353,7 @@ class Improve:
         self._stage(r, "val_autonomous", lambda: run("val-autonomous", c.eval_split, "never", c.eval_episodes,
                                                      c.eval_seed, TakeoverConfig()))
         self._stage(r, "calibrate", lambda: self._calibrate(r))
-        self._stage(r, "val_gate", lambda: run("val-gate", c.eval_split, _gate_spec(rd), c.eval_episodes,
+        self._stage(r, "val_gate", lambda: run("val-gate", c.eval_split, gate_spec(rd), c.eval_episodes,
                                                c.eval_seed, takeover))
         self._stage(r, "train_autonomous", lambda: run("train-autonomous", "train", "never", c.train_eval_episodes,
                                                        c.eval_seed, TakeoverConfig()))
@@ -372,10 +372,10 @@ class Improve:
             rd = self.state["rounds"][str(row["round"])]
             rd["files"] = _fingerprints(self.work / f"round-{row['round']}")
             bundle_round(self.work / f"round-{row['round']}", rd["files"], out / BUNDLE / f"round-{row['round']}")
-        self._save()
+        self.save()
         doc = {"command": self.command, "settings": self.state["settings"], "rows": rows,
                "rounds": self.state["rounds"]}
-        write_text_atomic(out / "improve.json", json.dumps(_portable(doc), indent=2) + "\n")
+        write_text_atomic(out / "improve.json", json.dumps(portable(doc), indent=2) + "\n")
         if rows:
             _plot(out / "improve.png", rows)
 
@@ -440,7 +440,7 @@ def bundle_episodes(rounds: dict, work: Path, bundle: Path) -> None:
         for name in EVAL_KEPT:
             stage = name.replace("-", "_")
             source = work / f"round-{key}" / "eval" / name
-            if _recorded_episodes([source], rd.get(stage, {})) is None:
+            if recorded_episodes([source], rd.get(stage, {})) is None:
                 continue
             dest = bundle / f"round-{key}" / "eval" / name / "episodes.csv"
             text = _portable_csv(source / "episodes.csv")
@@ -453,14 +453,14 @@ def bundle_episodes(rounds: dict, work: Path, bundle: Path) -> None:
 def _portable_csv(path: Path) -> str:
     """A per-episode file as the results keep it: the checkpoints its ``agent`` and
     ``gate`` specs name (``nav:/…/nav.pt``, ``learned:/…/gate.pt:greedy:ask=0.9``) written
-    as :func:`_portable` writes paths, not as this machine's folders."""
+    as :func:`portable` writes paths, not as this machine's folders."""
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(rows[0])
     for row in rows[1:]:
-        writer.writerow([":".join(_portable(part) for part in cell.split(":")) if ":/" in cell else cell
+        writer.writerow([":".join(portable(part) for part in cell.split(":")) if ":/" in cell else cell
                          for cell in row])
     return out.getvalue()
 
@@ -476,7 +476,7 @@ def _intervals(rd: dict, eval_dirs: list[Path], counts: bool = True) -> dict:
     out = {}
     for key, (stage, folder, column) in INTERVAL_SOURCES.items():
         figs, iv = rd.get(stage, {}), None
-        eps = _recorded_episodes([d / folder for d in eval_dirs], figs)
+        eps = recorded_episodes([d / folder for d in eval_dirs], figs)
         if eps is not None:
             iv = run_interval(eps, column)
         elif counts and column == "success" and figs.get("n_episodes"):
@@ -494,8 +494,8 @@ def _vs_round0(eval_dirs: list[Path], round0_dirs: list[Path], rd: dict, rd0: di
     out = {}
     for key in ("val_autonomous_success", "val_gate_success", "val_gate_operator_s"):
         stage, folder, column = INTERVAL_SOURCES[key]
-        mine = _recorded_episodes([d / folder for d in eval_dirs], rd[stage])
-        theirs = _recorded_episodes([d / folder for d in round0_dirs], rd0[stage])
+        mine = recorded_episodes([d / folder for d in eval_dirs], rd[stage])
+        theirs = recorded_episodes([d / folder for d in round0_dirs], rd0[stage])
         if mine is not None and theirs is not None:
             iv = paired_difference(mine, theirs, column)
             out.update({f"{key}_vs_round0": row[key] - first[key], f"{key}_vs_round0_lo": iv.lo,
@@ -503,7 +503,7 @@ def _vs_round0(eval_dirs: list[Path], round0_dirs: list[Path], rd: dict, rd0: di
     return out
 
 
-def _recorded_episodes(folders: list[Path], figs: dict) -> Episodes | None:
+def recorded_episodes(folders: list[Path], figs: dict) -> Episodes | None:
     """The per-episode file of a stage's run, from the first of ``folders`` where it is the
     run the stage recorded (as many episodes, the same success rate): a work folder reused
     by another run, or a run killed and made again, is not read for this one's intervals."""
@@ -529,7 +529,7 @@ def rewrite_results(out: Path) -> list[dict]:
     bundle_episodes(rounds, work, out / BUNDLE)
     rows = table_rows(rounds, max(int(k) for k in rounds), work, out / BUNDLE)
     _write_table(out, rows)
-    write_text_atomic(out / "improve.json", json.dumps(_portable({**doc, "rows": rows}), indent=2) + "\n")
+    write_text_atomic(out / "improve.json", json.dumps(portable({**doc, "rows": rows}), indent=2) + "\n")
     if rows:
         _plot(out / "improve.png", rows)
     return rows
@@ -640,7 +640,7 @@ def held_on_deploy(improve: "Improve", dest: Path, nav_name: str, gate_name: str
         seen[key] = {"round": r, "deploy_autonomous_success": alone["success"],
                      "deploy_gate_success": helped["success"],
                      "deploy_gate_operator_s": helped["operator_seconds_per_episode"]}
-        improve._save()
+        improve.save()
     return seen[key]
 
 
@@ -688,7 +688,7 @@ def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
         save_atomic(dest / name, lambda f, b=data: f.write(b))
         card = json.loads(src.with_suffix(".json").read_text())
         card["checkpoint"] = name
-        card["shipped"] = _portable({"from": str(src), **extra, **provenance})
+        card["shipped"] = portable({"from": str(src), **extra, **provenance})
         write_text_atomic((dest / name).with_suffix(".json"), json.dumps(card, indent=2) + "\n")
     log.info("shipped round %d as %s and %s in %s", r, nav_name, gate_name, dest)
     return {"round": r, "nav": nav_name, "gate": gate_name, "operating_point": rd.get("operating_point", "")}
@@ -700,7 +700,7 @@ def _point_label(point: str) -> str:
     return (bare or "sampled") + point[len(bare):]
 
 
-def _gate_spec(rd: dict) -> str:
+def gate_spec(rd: dict) -> str:
     """A round's gate as it is run: its checkpoint at its calibrated operating point."""
     return f"learned:{rd['gate']}{rd.get('operating_point', '')}"
 
@@ -736,13 +736,13 @@ def _gate_settings(gate: str):
     return GatePPOConfig(**kw)
 
 
-def _portable(x):
+def portable(x):
     """Paths below the working directory written relative to it (the committed files
     name ``runs/improve/...``, not this machine's folders)."""
     if isinstance(x, dict):
-        return {k: _portable(v) for k, v in x.items()}
+        return {k: portable(v) for k, v in x.items()}
     if isinstance(x, list):
-        return [_portable(v) for v in x]
+        return [portable(v) for v in x]
     if isinstance(x, str) and x.startswith("/"):
         return shown_path(Path(x))
     return x

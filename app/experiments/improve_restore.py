@@ -27,9 +27,9 @@ from app.experiments.improve import (
     ROUND_FILES,
     Improve,
     ImproveConfig,
-    _gate_spec,
-    _portable,
-    _recorded_episodes,
+    gate_spec,
+    portable,
+    recorded_episodes,
 )
 from policies.resources import CHECKPOINTS, shown_path
 
@@ -62,8 +62,8 @@ def restore(loop: Improve, source: Path) -> dict:
         raise RestoreError(f"--restore-from {source}: no improve.json there") from None
     except json.JSONDecodeError as exc:
         raise RestoreError(f"--restore-from {source}: improve.json is not JSON ({exc})") from None
-    wanted = _portable(loop.state["settings"])  # as the results wrote them
-    defaults = _portable(json.loads(json.dumps(asdict(ImproveConfig()))))
+    wanted = portable(loop.state["settings"])  # as the results wrote them
+    defaults = portable(json.loads(json.dumps(asdict(ImproveConfig()))))
     stored = {**{k: v for k, v in defaults.items() if k in wanted}, **doc.get("settings", {})}
     differ = sorted(k for k in wanted if stored.get(k) != wanted[k])
     if differ:
@@ -105,7 +105,7 @@ def restore(loop: Improve, source: Path) -> dict:
     t0 = time.time()
     for k in range(1, len(kept)):
         prev, rd = kept[str(k - 1)], kept[str(k)]
-        again = loop._deploy(k, prev["nav"], _gate_spec(prev), prev["takeover"], loop.work / f"round-{k}")
+        again = loop.deploy(k, prev["nav"], gate_spec(prev), prev["takeover"], loop.work / f"round-{k}")
         recorded = rd.get("deploy", {})
         off = {f: (recorded.get(f), again.get(f)) for f in REPLAYED if recorded.get(f) != again.get(f)}
         if off:
@@ -114,7 +114,7 @@ def restore(loop: Improve, source: Path) -> dict:
     loop.state["rounds"] = kept
     record = {"from": shown_path(source), "rounds": sorted(int(k) for k in kept), "replay_s": round(time.time() - t0, 1)}
     loop.state["restored"] = [record]
-    loop._save()
+    loop.save()
     log.info("restored rounds %s from %s; their deployments replayed in %.0f s", record["rounds"], source,
              record["replay_s"])
     record["evaluations_replayed"] = _replay_evaluations(loop, source)
@@ -138,15 +138,15 @@ def _replay_evaluations(loop: Improve, source: Path) -> list[str]:
         for name in REPLAYED_EVALUATIONS:
             stage = name.replace("-", "_")
             kept = [source / BUNDLE / f"round-{key}" / "eval" / name, loop.work / f"round-{key}" / "eval" / name]
-            if _recorded_episodes(kept, rd.get(stage, {})) is not None:
+            if recorded_episodes(kept, rd.get(stage, {})) is not None:
                 continue
             recorded, wall = rd.pop(stage), dict(rd.get("wall_s", {}))
             try:
-                loop._evaluate(int(key))
+                loop.evaluate(int(key))
             finally:
                 again = rd.get(stage)
                 rd[stage], rd["wall_s"] = recorded, wall
-                loop._save()
+                loop.save()
             if again != recorded:
                 raise RestoreError(f"round {key}'s {name} did not replay as recorded (recorded {recorded}, again "
                                    f"{again}); the weights or the code differ from the run's")

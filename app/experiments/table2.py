@@ -200,7 +200,7 @@ def operator_figures(folder: Path, model: metrics.OperatorModel = metrics.OPERAT
             "operator_minutes_per_100": 100 * metrics.mean(secs) / 60}
 
 
-def _mean_of(figs: list[dict]) -> dict:
+def mean_of(figs: list[dict]) -> dict:
     return {k: metrics.mean(f[k] for f in figs) for k in figs[0]}
 
 
@@ -238,7 +238,7 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
                 figs.append(operator_figures(runs_out / "runs" / name, model))
                 episodes_of.setdefault(p.name, []).append(Episodes.read(runs_out / "runs" / name, model))
             rows.append({"family": p.family, "name": p.name, "gate": p.gate, "takeover": p.takeover,
-                         "knob": p.knob, "draws": p.draws, **_with_intervals(_mean_of(figs), episodes_of[p.name])})
+                         "knob": p.knob, "draws": p.draws, **with_intervals(mean_of(figs), episodes_of[p.name])})
     names = list(dict.fromkeys(r["family"] for r in rows))
     curves = {f: [(r["operator_minutes_per_100"], r["success"]) for r in rows if r["family"] == f] for f in names}
     random_family = next((f for f in names if f.startswith("random")), None)
@@ -269,7 +269,7 @@ INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.intervals: 10,00
                   "counted as more time than the sweep buys: an upper bound of Infinity)")
 
 
-def _with_intervals(figs: dict, draws: list[Episodes]) -> dict:
+def with_intervals(figs: dict, draws: list[Episodes]) -> dict:
     """A row's figures with the intervals of :data:`ROW_INTERVALS` beside them."""
     out = {}
     for key, value in figs.items():

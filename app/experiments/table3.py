@@ -43,12 +43,12 @@ from app.experiments.calibration import TAKEOVER, THRESHOLDS
 from app.experiments.table2 import (
     FAMILIES,
     OPENINGS,
-    _mean_of,
-    _with_intervals,
     family_key,
+    mean_of,
     operator_figures,
     random_points,
     sweep,
+    with_intervals,
 )
 from app.intervals import (
     Episodes,
@@ -153,7 +153,7 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
             if figs:
                 rows.append({"family": p.family, "name": p.name, "agent": p.agent, "gate": p.gate,
                              "takeover": p.takeover, "knob": p.knob, "draws": len(figs),
-                             **_with_intervals(_mean_of(figs), episodes_of[p.name])})
+                             **with_intervals(mean_of(figs), episodes_of[p.name])})
     pts = [p for p in pts if p.name in episodes_of]
     controls = {p.family: p.control for p in pts}
     summary = _readings(rows, episodes_of, controls)

@@ -49,7 +49,7 @@ class Scenario:
     path: Path | None = None
 
 
-def _format_location(loc: tuple) -> str:
+def format_location(loc: tuple) -> str:
     out = ""
     for part in loc:
         if isinstance(part, int):
@@ -65,7 +65,7 @@ def _pydantic_message(path: Path | str, err: ValidationError) -> str:
         # Drop the discriminator tag pydantic inserts for tagged unions ("box", "cylinder").
         loc = tuple(p for p in e["loc"] if p not in ("box", "cylinder", "function-after[_inside_floor(), ScenarioFile]"))
         msg = e["msg"].removeprefix("Value error, ")
-        lines.append(f"  - {_format_location(loc)}: {msg}")
+        lines.append(f"  - {format_location(loc)}: {msg}")
     return "\n".join(lines)
 
 

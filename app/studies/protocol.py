@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from app.fleet import MAX_ROBOTS
 from app.operator_names import BadOperatorName, check_operators
-from app.scenarios.loader import Episode, ScenarioError, _format_location
+from app.scenarios.loader import Episode, ScenarioError, format_location
 from app.studies.aids import OperatorAids
 from app.studies.questionnaires import Questionnaire, QuestionnaireSpec, Schedule
 from app.success_targets import with_target
@@ -233,7 +233,7 @@ def _message(path: Path, err: ValidationError) -> str:
     lines = [f"{path}: invalid study protocol ({err.error_count()} problem(s))"]
     for e in err.errors():
         loc = tuple(p for p in e["loc"] if p not in ("int", "list[str]"))
-        lines.append(f"  - {_format_location(loc)}: {e['msg'].removeprefix('Value error, ')}")
+        lines.append(f"  - {format_location(loc)}: {e['msg'].removeprefix('Value error, ')}")
     return "\n".join(lines)
 
 

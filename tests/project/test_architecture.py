@@ -91,3 +91,18 @@ def test_no_class_of_the_console_is_longer_than_300_lines():
             if isinstance(node, ast.ClassDef) and node.end_lineno - node.lineno + 1 > 300:
                 long.append(f"{path.name}: {node.name} ({node.end_lineno - node.lineno + 1} lines)")
     assert not long, long
+
+
+def test_no_module_imports_another_modules_private_name():
+    """A name with a leading underscore is its module's own: another module that needs it
+    needs it public (one of each shared piece, named for what it is)."""
+    import ast
+
+    private = []
+    for root in ("app", "policies"):
+        for path in sorted((REPO / root).rglob("*.py")):
+            for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+                if isinstance(node, ast.ImportFrom) and node.module and node.module != "__future__":
+                    private += [f"{path.relative_to(REPO)}: {node.module}.{a.name}" for a in node.names
+                                if a.name.startswith("_") and not a.name.startswith("__")]
+    assert not private, private

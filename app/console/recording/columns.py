@@ -22,6 +22,6 @@ REQUEST_COLUMNS = ["session_id", "fleet", "robot", "participant", "protocol", "c
                    "takeover_s", "certainty", "stale_inputs", "operator", "opened_at_unix"]
 """One row per help request (``askhelp export --requests``)."""
 
-_TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",
+TIME_COLUMNS = {"started_at": "started_at_unix", "ended_at": "ended_at_unix", "t": "t_unix",
                  "opened_at": "opened_at_unix", "shown_at": "shown_at_unix", "submitted_at": "submitted_at_unix"}
 """Timestamp columns (ISO 8601 UTC in the CSV) and the epoch-seconds column each gets."""

@@ -37,10 +37,10 @@ from pathlib import Path
 from app import metrics
 from app.atomic import write_text_atomic
 from app.console.recording.columns import (  # re-exported: callers name them here
-    _TIME_COLUMNS,
     CONSOLE_COLUMNS,
     REQUEST_COLUMNS,
     STEP_COLUMNS,
+    TIME_COLUMNS,
 )
 from app.console.recording.help_records import HelpRecord
 from app.console.recording.store_rows import RecordingRows
@@ -431,7 +431,7 @@ def csv_text(rows: list[dict], columns: list[str]) -> str:
     w.writeheader()
     for r in rows:
         r = dict(r)
-        for col, unix in _TIME_COLUMNS.items():
+        for col, unix in TIME_COLUMNS.items():
             if col in columns and col in r:
                 r[unix], r[col] = r[col], iso_utc(r[col])
         w.writerow({k: (round(v, 6) if isinstance(v, float) else v) for k, v in r.items()})

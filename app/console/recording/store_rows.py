@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable, Sequence
 
-from app.console.recording.columns import _TIME_COLUMNS, ENDED, REQUEST_COLUMNS, STEP_COLUMNS
+from app.console.recording.columns import ENDED, REQUEST_COLUMNS, STEP_COLUMNS, TIME_COLUMNS
 from app.studies.aids import OperatorAids
 
 
@@ -89,7 +89,7 @@ class RecordingRows:
         args: list = []
         q += _filters("t.session_id", session_id, participant, protocol, sessions, args)
         q += " ORDER BY s.started_at, t.episode_index, t.attempt, t.step"
-        columns = [c for c in STEP_COLUMNS if c not in _TIME_COLUMNS.values()]
+        columns = [c for c in STEP_COLUMNS if c not in TIME_COLUMNS.values()]
         return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
 
     def request_rows(self, session_id: str | None = None, participant: str | None = None,
@@ -107,7 +107,7 @@ class RecordingRows:
         args: list = []
         q += _filters("h.session_id", session_id, participant, protocol, sessions, args)
         q += " ORDER BY s.started_at, h.episode_index, h.attempt, h.request"
-        columns = [c for c in REQUEST_COLUMNS if c not in _TIME_COLUMNS.values()]
+        columns = [c for c in REQUEST_COLUMNS if c not in TIME_COLUMNS.values()]
         return [dict(zip(columns, r, strict=True)) for r in self._read(q, tuple(args))]
 
     @property
