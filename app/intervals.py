@@ -83,6 +83,12 @@ class Interval:
     unreached: float = 0.0
     level: float = LEVEL
     resamples: int = RESAMPLES
+    n: int | None = None
+    """How many units (episodes, participants) it was read over, where that is part of it."""
+    sd: float | None = None
+    """The units' spread (sample standard deviation), where a report shows it."""
+    note: str = ""
+    """Why there is no interval (one participant, none), where there is none."""
 
     def text(self, digits: int = 3, bound_digits: int | None = None, sign: bool = False) -> str:
         """``0.905 [0.85, 0.94]``: the bounds one digit shorter than the figure (they are

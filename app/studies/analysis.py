@@ -32,6 +32,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from app.intervals import Interval
 from app.studies import stats
 from app.studies.protocol import Protocol as StudyProtocol
 from app.studies.protocol import StudyError
@@ -279,7 +280,7 @@ class LevelEffect:
     """A metric by a within-participant level (position in the order, or block)."""
 
     metric: str
-    levels: list[tuple[str, stats.Interval]]
+    levels: list[tuple[str, Interval]]
     test: stats.TestResult
 
 
@@ -289,7 +290,7 @@ class StudyAnalysis:
     summary: list[dict]
     """summary.csv's rows: per condition and metric."""
     per_participant: dict[tuple[str, str], dict[str, Cell]]
-    intervals: dict[tuple[str, str], stats.Interval]
+    intervals: dict[tuple[str, str], Interval]
     comparisons: list[Comparison]
     mixed: list[Comparison]
     order: list[LevelEffect]
@@ -319,8 +320,8 @@ def analyse(data: StudyData) -> StudyAnalysis:
                        per[(p, cond)][m.key].value is not None]
             iv = stats.bootstrap_mean([c.value for c in present])
             intervals[(cond, m.key)] = iv
-            summary.append({"condition": cond, "metric": m.key, "unit": m.unit, "mean": iv.mean, "ci_low": iv.low,
-                            "ci_high": iv.high, "n_participants": iv.n,
+            summary.append({"condition": cond, "metric": m.key, "unit": m.unit, "mean": iv.value, "ci_low": iv.lo,
+                            "ci_high": iv.hi, "n_participants": iv.n,
                             "n_episodes": sum(c.episodes for c in present), "sd": iv.sd})
 
     comparisons, mixed = [], []

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.intervals import Interval
 from app.studies import stats
 from app.studies.questionnaires import SCORE_LABELS, SUS_AVERAGE
 
@@ -47,10 +48,10 @@ class QuestionnaireAnalysis:
     conditions: list[str]
     per_participant: dict[tuple[str, str, str], float]
     """(score, participant, condition) -> that participant's value."""
-    intervals: dict[tuple[str, str], stats.Interval]
+    intervals: dict[tuple[str, str], Interval]
     """(score, condition) -> the mean over participants with its interval."""
     comparisons: list[ScoreComparison]
-    overall: list[tuple[str, str, stats.Interval]]
+    overall: list[tuple[str, str, Interval]]
     """Scores asked after a block or the session: (score, what it covers, interval)."""
     pages: int = 0
     notes: list[str] = field(default_factory=list)

@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from app.atomic import write_text_atomic
+from app.intervals import Interval
 from app.studies import analysis, stats
 from app.studies.analysis import METRIC, METRICS, ReportError, StudyAnalysis, StudyNotRecorded
 from app.studies.protocol import Protocol
@@ -91,8 +92,8 @@ def _score_rows(q: QuestionnaireAnalysis | None) -> str:
     cells = [(c, s, iv) for s in q.scores for c in q.conditions for iv in [q.intervals[(s, c)]]]
     cells += [(what, s, iv) for s, what, iv in q.overall]
     for cond, score, iv in cells:
-        row = {"condition": cond, "metric": score, "unit": SCORE_LABELS.get(score, (score, ""))[1], "mean": iv.mean,
-               "ci_low": iv.low, "ci_high": iv.high, "n_participants": iv.n, "n_episodes": None, "sd": iv.sd}
+        row = {"condition": cond, "metric": score, "unit": SCORE_LABELS.get(score, (score, ""))[1], "mean": iv.value,
+               "ci_low": iv.lo, "ci_high": iv.hi, "n_participants": iv.n, "n_episodes": None, "sd": iv.sd}
         w.writerow({k: ("" if v is None else round(v, 6) if isinstance(v, float) else v) for k, v in row.items()})
     return buf.getvalue()
 
@@ -123,12 +124,12 @@ def _fmt(metric: str, v: float | None) -> str:
     return f"{v:.2f}"
 
 
-def _interval(metric: str, iv: stats.Interval) -> str:
-    if iv.mean is None:
+def _interval(metric: str, iv: Interval) -> str:
+    if iv.value is None:
         return "—"
-    if iv.low is None:
-        return _fmt(metric, iv.mean)
-    return f"{_fmt(metric, iv.mean)} <span class=ci>[{_fmt(metric, iv.low)}, {_fmt(metric, iv.high)}]</span>"
+    if iv.lo is None:
+        return _fmt(metric, iv.value)
+    return f"{_fmt(metric, iv.value)} <span class=ci>[{_fmt(metric, iv.lo)}, {_fmt(metric, iv.hi)}]</span>"
 
 
 def _p(p: float | None) -> str:
@@ -192,11 +193,11 @@ def condition_plot(a: StudyAnalysis) -> str | None:
                     label="one line per participant" if p == people[0] else None)
         for i, c in enumerate(conds):
             iv = a.intervals[(c, key)]
-            if iv.mean is None:
+            if iv.value is None:
                 continue
-            lo = iv.mean - iv.low if iv.low is not None else 0
-            hi = iv.high - iv.mean if iv.high is not None else 0
-            ax.errorbar([i + 0.22], [iv.mean * scale], yerr=[[lo * scale], [hi * scale]], fmt="o", color="black",
+            lo = iv.value - iv.lo if iv.lo is not None else 0
+            hi = iv.hi - iv.value if iv.hi is not None else 0
+            ax.errorbar([i + 0.22], [iv.value * scale], yerr=[[lo * scale], [hi * scale]], fmt="o", color="black",
                         ms=6, capsize=4, lw=1.6, zorder=3, label=f"mean, {stats.CONFIDENCE:.0%} interval" if i == 0
                         else None)
         ax.set_xticks(x, [_label(c) for c in conds])
@@ -322,12 +323,12 @@ def _score(v: float | None) -> str:
     return "—" if v is None or not math.isfinite(v) else f"{v:.1f}"
 
 
-def _score_interval(iv: stats.Interval) -> str:
-    if iv.mean is None:
+def _score_interval(iv: Interval) -> str:
+    if iv.value is None:
         return "—"
-    if iv.low is None:
-        return _score(iv.mean)
-    return f"{_score(iv.mean)} <span class=ci>[{_score(iv.low)}, {_score(iv.high)}]</span>"
+    if iv.lo is None:
+        return _score(iv.value)
+    return f"{_score(iv.value)} <span class=ci>[{_score(iv.lo)}, {_score(iv.hi)}]</span>"
 
 
 def score_plot(q: QuestionnaireAnalysis) -> str | None:
@@ -348,21 +349,21 @@ def score_plot(q: QuestionnaireAnalysis) -> str | None:
                         lw=1, ms=3.5, alpha=0.8, zorder=1, label="one line per participant" if p == people[0] else None)
             for i, c in enumerate(conds):
                 iv = q.intervals[(score, c)]
-                if iv.mean is None:
+                if iv.value is None:
                     continue
-                err = [[iv.mean - (iv.low if iv.low is not None else iv.mean)],
-                       [(iv.high if iv.high is not None else iv.mean) - iv.mean]]
-                ax.errorbar([i + 0.15], [iv.mean], yerr=err, fmt="o", color="black", ms=6, capsize=4, lw=1.6,
+                err = [[iv.value - (iv.lo if iv.lo is not None else iv.value)],
+                       [(iv.hi if iv.hi is not None else iv.value) - iv.value]]
+                ax.errorbar([i + 0.15], [iv.value], yerr=err, fmt="o", color="black", ms=6, capsize=4, lw=1.6,
                             zorder=3, label=f"mean, {stats.CONFIDENCE:.0%} interval" if i == 0 else None)
             ax.set_xticks(x, [_label(c) for c in conds])
             ax.set_xlim(-0.5, len(conds) - 0.3)
             ax.set_title(f"{label} per condition")
         else:
-            rows = [(what, iv) for s, what, iv in q.overall if s == score and iv.mean is not None]
+            rows = [(what, iv) for s, what, iv in q.overall if s == score and iv.value is not None]
             for i, (what, iv) in enumerate(rows):
-                err = [[iv.mean - (iv.low if iv.low is not None else iv.mean)],
-                       [(iv.high if iv.high is not None else iv.mean) - iv.mean]]
-                ax.errorbar([i], [iv.mean], yerr=err, fmt="o", color="black", ms=6, capsize=4, lw=1.6)
+                err = [[iv.value - (iv.lo if iv.lo is not None else iv.value)],
+                       [(iv.hi if iv.hi is not None else iv.value) - iv.value]]
+                ax.errorbar([i], [iv.value], yerr=err, fmt="o", color="black", ms=6, capsize=4, lw=1.6)
             ax.set_xticks(range(len(rows)), [_label(w) for w, _ in rows])
             ax.set_xlim(-0.7, max(len(rows), 1) - 0.3)
             ref = sus_reference(score)

@@ -22,24 +22,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from app.intervals import Interval
+
 CONFIDENCE = 0.95
 BOOTSTRAP_RESAMPLES = 10_000
 BOOTSTRAP_SEED = 0
 """Every interval draws its resamples from a fresh ``numpy.random.default_rng(0)``, so the
 same recording gives the same report, and each interval can be recomputed on its own."""
-
-
-@dataclass(frozen=True)
-class Interval:
-    """A mean over participants and its bootstrap interval (None where it cannot be had)."""
-
-    mean: float | None
-    low: float | None
-    high: float | None
-    n: int
-    sd: float | None = None
-    """Spread across participants: the sample standard deviation (n - 1)."""
-    note: str = ""
 
 
 def bootstrap_mean(values: Sequence[float], resamples: int = BOOTSTRAP_RESAMPLES, seed: int = BOOTSTRAP_SEED,
@@ -58,17 +47,17 @@ def bootstrap_mean(values: Sequence[float], resamples: int = BOOTSTRAP_RESAMPLES
     x = np.asarray(list(values), dtype=float)
     n = len(x)
     if n == 0:
-        return Interval(None, None, None, 0, None, "no participant has a value")
+        return Interval(None, None, None, n=0, note="no participant has a value")
     mean = float(x.mean())
     sd = float(x.std(ddof=1)) if n > 1 else None
     if n == 1:
-        return Interval(mean, None, None, 1, None, "one participant: no interval")
+        return Interval(mean, None, None, n=1, note="one participant: no interval")
     rng = np.random.default_rng(seed)
     idx = rng.integers(0, n, size=(resamples, n))
     means = x[idx].mean(axis=1)
     tail = 100 * (1 - confidence) / 2
     low, high = np.percentile(means, [tail, 100 - tail])
-    return Interval(mean, float(low), float(high), n, sd)
+    return Interval(mean, float(low), float(high), n=n, sd=sd, level=confidence, resamples=resamples)
 
 
 @dataclass(frozen=True)

@@ -393,10 +393,10 @@ def test_report_scores_per_condition_with_intervals_and_names_a_missing_question
                                                                                      len(values)))
         lo, hi = np.percentile(values[idx].mean(axis=1), [2.5, 97.5])
         iv = q.intervals[("raw_tlx", cond)]
-        assert (iv.mean, iv.low, iv.high, iv.n) == (pytest.approx(values.mean()), pytest.approx(lo),
+        assert (iv.value, iv.lo, iv.hi, iv.n) == (pytest.approx(values.mean()), pytest.approx(lo),
                                                    pytest.approx(hi), 4)
     # the scripted participants drove every step of b and none of a: more workload under b
-    assert q.intervals[("raw_tlx", "b")].mean > q.intervals[("raw_tlx", "a")].mean
+    assert q.intervals[("raw_tlx", "b")].value > q.intervals[("raw_tlx", "a")].value
     (cmp,) = q.comparisons
     assert (cmp.a, cmp.b, cmp.result.n) == ("a", "b", 4) and cmp.result.test.startswith("Wilcoxon")
     (sus,) = q.overall

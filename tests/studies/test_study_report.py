@@ -259,10 +259,10 @@ def test_degenerate_data_gives_notes_instead_of_p_values():
     assert exact.test == "Wilcoxon signed-rank, exact" and exact.p == pytest.approx(0.03125)
 
     one = stats.bootstrap_mean([0.7])
-    assert one.mean == 0.7 and one.low is None and "one participant" in one.note
-    assert stats.bootstrap_mean([]).mean is None
+    assert one.value == 0.7 and one.lo is None and "one participant" in one.note
+    assert stats.bootstrap_mean([]).value is None
     again = [stats.bootstrap_mean([0.2, 0.4, 0.9, 0.5]) for _ in range(2)]
-    assert again[0] == again[1] and again[0].low < 0.5 < again[0].high  # fixed seed: the same interval
+    assert again[0] == again[1] and again[0].lo < 0.5 < again[0].hi  # fixed seed: the same interval
 
     singular = stats.mixed_success(["a", "a", "b", "b"], ["x", "y", "x", "y"], [1, 0, 1, 0], "y", "x")
     assert singular.p is None and singular.estimate == 1.0 and "singular" in singular.note
