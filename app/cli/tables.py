@@ -18,7 +18,6 @@ from app.cli.common import (
     ray_option,
 )
 from app.scenarios.loader import ScenarioError
-from app.sim.config import SimConfig
 
 log = logging.getLogger("app.cli")
 
@@ -115,97 +114,18 @@ def fleet_sim(
     a control room: M operators over N robots for a shift, an allocation deciding which
     asking robot a free operator takes, reported with Fleet-DAgger's return on human
     effort (ROHE), utilisation, idle time, handovers and waits (fleet-room.*)."""
-    from app.allocation import ALLOCATIONS
-    from app.defaults import default_policies, nav_for_gate
-    from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, saturation
-    from app.fleet import MAX_ROBOTS
-    from app.metrics import OPERATOR, OperatorModel
-    from app.takeover import TakeoverConfig
+    from app.experiments.fleet_command import fleet_sim as simulate_fleets
+    from app.experiments.fleet_command import fleet_times
 
     try:
-        sizes = sorted({int(k) for k in robots.split(",") if k.strip()})
-    except ValueError:
-        fail(f"--robots wants whole numbers separated by commas, got {robots!r}")
-    room = None
-    if operators is not None:
-        try:
-            room = sorted({int(k) for k in operators.split(",") if k.strip()})
-        except ValueError:
-            fail(f"--operators wants whole numbers separated by commas, got {operators!r}")
-        allocs = [a.strip() for a in allocation.split(",") if a.strip()]
-        bad = [a for a in allocs if a not in ALLOCATIONS]
-        if not room or min(room) < 1 or bad or not allocs:
-            fail(f"--operators: counts from 1; --allocation: {', '.join(ALLOCATIONS)}"
-                  + (f" (not {', '.join(bad)})" if bad else ""))
-        if not sizes or max(sizes) > episodes or min(sizes) < 1:
-            fail(f"--robots: from 1 to --episodes ({episodes}): every robot needs an episode")
-    elif not sizes or not all(1 <= k <= 64 for k in sizes):
-        fail(f"--robots: fleet sizes from 1 to 64 (the console itself serves up to {MAX_ROBOTS})")
-    runs = []
-    for spec in gate:
-        if spec == "default":
-            d_agent, g, takeover = default_policies()
-            shown = g if d_agent == "nav" else f"{d_agent}, {g}"  # the old default's label, so its rows reproduce
-            runs.append(GateRun(g, takeover, f"default ({shown}, {takeover})", agent=d_agent))
-        else:
-            g, _, takeover = spec.partition("@")
-            own = nav_for_gate(g)  # a shipped pair's gate drives with its own nav policy
-            runs.append(GateRun(g, takeover or "per-step", f"{g} ({takeover})" if takeover else "",
-                                agent=None if own == "nav" else own))
-    times = FleetTimes(1.0 / step_rate, OperatorModel(OPERATOR.t_switch_s if t_switch is None else t_switch,
-                                                      OPERATOR.t_action_s if t_action is None else t_action))
-    try:
-        from app.agents import build_agent
-        from app.gates import build_gate
-
-        build_agent(agent, SimConfig())
-        for r in runs:
-            build_agent(r.agent or agent, SimConfig()), build_gate(r.gate, SimConfig())
-            TakeoverConfig.parse(r.takeover)
         with on_cluster(ray):
-            if room is not None:
-                _fleet_room(runs, room, sizes, allocs, split, agent, episodes, seed, workers, out, times, shift_h,
-                            resamples)
-                return
-            rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
+            lines = simulate_fleets(robots, split, gate, agent, episodes, seed, workers, out,
+                                    fleet_times(step_rate, t_switch, t_action), operators, allocation, shift_h,
+                                    resamples)
     except (ScenarioError, ValueError) as exc:
         fail(str(exc))
-    shown = ["gate", "robots", "success_rate", "successes_per_operator_hour", "robot_time_waiting_fraction",
-             "mean_wait_s", "p95_wait_s", "operator_busy_fraction"]
-    typer.echo("| " + " | ".join(shown) + " |")
-    typer.echo("|" + "---|" * len(shown))
-    for r in rows:
-        typer.echo("| " + " | ".join(f"{r[k]:.3f}" if isinstance(r[k], float) else str(r[k]) for k in shown) + " |")
-    for r in runs:
-        n = saturation(rows, r.label)
-        typer.echo(f"{r.label}: successes per operator-hour " +
-                   (f"stop growing (by 5 % or more) past {n} robot(s)" if n else "still grow at the largest fleet"))
-    typer.echo(f"wrote {out / 'fleet.csv'} and {out / 'fleet.png'}")
-
-
-def _fleet_room(runs, operators, robots, allocations, split, agent, episodes, seed, workers, out, times, shift_h,
-                resamples) -> None:
-    """``fleet-sim --operators``: the control-room table (app.experiments.fleet_room)."""
-    from app.experiments.fleet_room import most_robots_per_operator, paired_difference, room_table, write_room
-    from app.experiments.fleet_sim import play_outlines
-
-    named = [(r.label, play_outlines(split, r.agent or agent, r.gate, r.takeover, episodes, seed, workers,
-                                     out / "fleet-runs")) for r in runs]
-    rows, draws = room_table(named, operators, robots, allocations, shift_h * 3600, times, resamples, workers)
-    write_room(rows, draws, out)
-    for name, _ in named:
-        for alloc in allocations:
-            most = most_robots_per_operator(rows, name, alloc)
-            if most["rows"]:
-                served = f"up to {most['largest']} robot(s)" if most["largest"] else "none of the fleet sizes"
-                typer.echo(f"{name}, {alloc}: one operator serves {served} in the table with each robot waiting at "
-                           f"most 25 % of its time")
-        if {"cur", "oldest"} <= set(allocations) and max(operators) <= max(robots):
-            cell = (max(operators), max(robots))
-            d = paired_difference(draws, rows, name, (*cell, "cur"), (*cell, "oldest"), "rohe")
-            typer.echo(f"{name}, {cell[0]} x {cell[1]}: ROHE C.U.R. - oldest = {1000 * d.value:+.3f} x 1e-3 "
-                       f"[{1000 * d.lo:+.3f}, {1000 * d.hi:+.3f}]")
-    typer.echo(f"wrote {out / 'fleet-room.csv'}, {out / 'fleet-room.md'} and {out / 'fleet-room.png'}")
+    for line in lines:
+        typer.echo(line)
 
 
 @app.command()
