@@ -32,6 +32,10 @@ _COLLISION_EXTRUSION = 2.0
 _PRISM_SIDES = 12
 
 
+DEPTH_NEAR, DEPTH_FAR = 0.05, 60.0
+"""The camera's near and far clipping planes (metres)."""
+
+
 @dataclass(frozen=True)
 class MoveResult:
     collided: bool
@@ -301,7 +305,7 @@ class Simulator:
         if k not in self._proj_cache:
             # pybullet takes the vertical field of view; the spec fixes the horizontal one.
             vfov = math.degrees(2 * math.atan(math.tan(math.radians(self.config.hfov_deg) / 2) * height / width))
-            self._proj_cache[k] = pb.computeProjectionMatrixFOV(vfov, width / height, 0.05, 60.0,
+            self._proj_cache[k] = pb.computeProjectionMatrixFOV(vfov, width / height, DEPTH_NEAR, DEPTH_FAR,
                                                                 physicsClientId=self._cid)
         return self._proj_cache[k]
 
@@ -321,6 +325,25 @@ class Simulator:
                                              lightDirection=list(self.config.light_direction),
                                              physicsClientId=self._cid)
         return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
+
+    def render_depth(self, width: int | None = None, height: int | None = None,
+                     pose: tuple[float, float, float] | None = None) -> np.ndarray:
+        """Egocentric depth (H, W) float32, metres along the optical axis, from the same
+        camera as :meth:`render` (its near and far planes: 0.05 and 60 m; nothing seen
+        reads as the far plane). A depth camera beside the RGB one: the policies keep their
+        inputs, an operator's map is built from this (app.sensing.occupancy)."""
+        self._require_scene()
+        w = width or self.config.rgb_width
+        h = height or self.config.rgb_height
+        z = self.config.camera_height_m
+        x, y, heading = pose if pose is not None else (self._x, self._y, self._heading)
+        c, s = math.cos(heading), math.sin(heading)
+        view = pb.computeViewMatrix([x, y, z], [x + c, y + s, z], [0, 0, 1], physicsClientId=self._cid)
+        _, _, _, buf, _ = pb.getCameraImage(w, h, view, self._projection(w, h), renderer=pb.ER_TINY_RENDERER,
+                                            flags=pb.ER_NO_SEGMENTATION_MASK, shadow=0,
+                                            physicsClientId=self._cid)
+        d = np.asarray(buf, dtype=np.float64).reshape(h, w)
+        return (DEPTH_FAR * DEPTH_NEAR / (DEPTH_FAR - (DEPTH_FAR - DEPTH_NEAR) * d)).astype(np.float32)
 
     def render_display(self) -> np.ndarray:
         """The high-resolution frame for a human display."""

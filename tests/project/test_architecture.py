@@ -34,7 +34,7 @@ def test_contracts_hold_on_the_source_tree():
     result = lint(REPO)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "BROKEN" not in result.stdout
-    assert result.stdout.count("KEPT") == 9, result.stdout  # every contract of .importlinter
+    assert result.stdout.count("KEPT") == 10, result.stdout  # every contract of .importlinter
 
 
 @pytest.fixture()
@@ -70,6 +70,8 @@ def _append(path: Path, line: str) -> None:
     ("app/console/robot/robot.py", "import fastapi  # noqa", "know nothing of the web"),
     ("app/console/desk/desk.py", "import starlette  # noqa", "know nothing of the web"),
     ("app/console/recording/store.py", "import viser  # noqa", "Only the browser edge and the drawing's camera speak viser"),
+    # the robot's own map reads no scene and no true map
+    ("app/sensing/occupancy.py", "import app.scenarios.navgrid  # noqa", "The robot's own map knows nothing"),
     # a replay re-renders frames with the drawing alone
     ("app/console/recording/replay.py", "import app.console.drawing.camera  # noqa", "Replays draw their frames without the live robot"),
 ])

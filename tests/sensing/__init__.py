@@ -1,0 +1,1 @@
+"""The robot's own map from its depth rays."""
