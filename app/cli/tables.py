@@ -175,6 +175,9 @@ def table4(
     targets: str = typer.Option("0.85,0.9,0.95", help="success targets, comma-separated"),
     cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
                                                  "the missing ones"),
+    horizon: Optional[int] = typer.Option(None, min=2, help="each adaptive gate's step from the bound for streams "
+                                                             "of this many episodes (default: the gate's own); "
+                                                             "writes table4-SPLIT-hH"),
     ray: str | None = ray_option(),
     t_switch: Optional[float] = T_SWITCH,
     t_action: Optional[float] = T_ACTION,
@@ -190,7 +193,8 @@ def table4(
         with on_cluster(ray):
             build_table4(split, episodes, seed, orders, workers, out,
                          score_names=tuple(x.strip() for x in scores.split(",") if x.strip()), targets=wanted,
-                         cached_only=cached_only, model=model)
+                         cached_only=cached_only, model=model, horizon=horizon)
     except (ScenarioError, ValueError) as exc:
         fail(str(exc))
-    typer.echo((out / f"table4-{split}{model_suffix(model)}.md").read_text())
+    stem = f"table4-{split}" + (f"-h{horizon}" if horizon is not None else "")
+    typer.echo((out / f"{stem}{model_suffix(model)}.md").read_text())

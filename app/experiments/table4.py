@@ -134,14 +134,45 @@ def _at_threshold(gate: str, tau: float) -> str:
     return f"{head}:ask={tau:g}{tail}"
 
 
-def adaptive_gate(score: str, target: float) -> str:
-    return f"adaptive:{target:g}:over={score}"
+def adaptive_gate(score: str, target: float, horizon: int | None = None) -> str:
+    """The gate spec of a score at a target; ``horizon``: with the step the bound gives for
+    streams of that many episodes (None: the gate's own default step)."""
+    spec = f"adaptive:{target:g}:over={score}"
+    if horizon is None:
+        return spec
+    from app.gates import build_gate
+    from app.sim.config import SimConfig
+
+    step = build_gate(spec, SimConfig()).step_for_horizon(horizon)
+    return f"{spec}:step={step:.6g}"
+
+
+HORIZONS = (1000, 200, 100)
+"""The stream lengths whose bound-given steps the deploy selection compares (longest first)."""
+
+
+def choose_horizon(runs: Path, target: float = 0.90, horizons: tuple[int, ...] = HORIZONS) -> dict:
+    """The rule written before the deploy runs (docs/adaptive.md): the longest horizon
+    whose pooled success on deploy reaches ``target`` - 0.02, else the shortest. ``runs``
+    holds ``horizon-H/summary.json`` for each; a missing one is named, and nothing chosen."""
+    seen, missing = {}, []
+    for h in horizons:
+        path = runs / f"horizon-{h}" / "summary.json"
+        if not path.exists():
+            missing.append(h)
+            continue
+        seen[h] = json.loads(path.read_text())["success"]
+    if missing:
+        return {"chosen": None, "missing": missing, "success": seen}
+    ok = [h for h in horizons if round(seen[h], 9) >= round(target - 0.02, 9)]
+    return {"chosen": max(ok) if ok else min(horizons), "success": seen, "target": target,
+            "rule": "the longest horizon whose pooled success on deploy reaches target - 0.02, else the shortest"}
 
 
 def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, orders: int = ORDERS,
                  workers: int = 2, out: Path = Path("results"), score_names: tuple[str, ...] = SCORES,
                  targets: tuple[float, ...] = TARGETS, cached_only: bool = False,
-                 model: metrics.OperatorModel = metrics.OPERATOR) -> dict:
+                 model: metrics.OperatorModel = metrics.OPERATOR, horizon: int | None = None) -> dict:
     """Run (or read from ``OUT/table4-runs/SPLIT/`` and Table III's ``OUT/table3-runs/SPLIT/``)
     every run, read the table, write ``table4-SPLIT.{md,csv,json,png}``. ``cached_only``:
     run nothing; what is missing is named in the table."""
@@ -179,14 +210,15 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
         for sc in chosen:
             grid, control = fixed_runs(sc.fixed), fixed_runs(sc.control)
             for target in targets:
-                gate = adaptive_gate(sc.key, target)
-                name = f"{sc.key}-{target:g}"
+                gate = adaptive_gate(sc.key, target, horizon)
+                name = f"{sc.key}-{target:g}" + (f"-h{horizon}" if horizon is not None else "")
                 played = get(out / "table4-runs" / split / name, sc.agent, gate, sc.takeover, orders)
                 bar.update(1)
                 if played is None:
                     continue
                 taus = thresholds[name]
-                rows.append({"score": sc.key, "label": sc.label, "target": target, "gate": gate, "run": name,
+                rows.append({"score": sc.key, "label": sc.label + (f", step for {horizon} episodes" if horizon else ""),
+                             "target": target, "gate": gate, "run": name, "horizon": horizon,
                              **_readings(played, grid, control, target),
                              "threshold_start": taus[0][0],
                              "threshold_last_mean": float(np.mean([t[-1] for t in taus])),
@@ -194,7 +226,7 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
                              "threshold_last_hi": max(t[-1] for t in taus)})
                 curves[(sc.key, target)] = _running_success(played)
     calibrated = _calibrated(out / "table3-runs" / split, targets, model) if "counterfactual" in score_names else []
-    result = {"split": split, "episodes": episodes, "seed": seed, "orders": orders, "last": LAST,
+    result = {"split": split, "episodes": episodes, "seed": seed, "orders": orders, "last": LAST, "horizon": horizon,
               "targets": list(targets), "operator_model": vars(model), "rows": rows, "calibrated": calibrated,
               "missing_runs": missing,
               "intervals": "95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0), an "
@@ -202,7 +234,7 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
                            "resampled episodes (paired); 'orders' gives the lowest and highest of the orders' "
                            "own figures; a time the comparison's frontier does not reach counts as more than its "
                            "sweep buys (Infinity)"}
-    stem = f"table4-{split}{metrics.model_suffix(model)}"
+    stem = f"table4-{split}" + (f"-h{horizon}" if horizon is not None else "") + metrics.model_suffix(model)
     write_text_atomic(out / f"{stem}.json", json.dumps(result, indent=2) + "\n")
     write_text_atomic(out / f"{stem}.md", markdown(result))
     write_text_atomic(out / f"{stem}.csv", _csv(rows))

@@ -76,6 +76,10 @@ class AdaptiveGate:
         self.name = name or f"adaptive:{target:g}"
         self.threshold_in_force: float | None = None
 
+    def step_for_horizon(self, episodes: int) -> float:
+        """The step the bound gives for a stream of ``episodes`` (its slack 0.05 after them)."""
+        return default_step(self.start, self._knob.lo, self._knob.hi, episodes=episodes)
+
     def _fresh(self) -> OnlineThreshold:
         return OnlineThreshold(self.target, self.start, self.step, self._knob.lo, self._knob.hi)
 

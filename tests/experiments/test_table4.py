@@ -61,3 +61,26 @@ def test_each_score_pairs_with_random_takeovers_driving_its_own_nav_policy():
     assert {f.gate.split("ask=")[1].split("+")[0] for f in by_key["default"].fixed} >= {"0.98", "0.5"}
     with pytest.raises(ValueError, match="unknown Table IV scores"):
         scores(("magic",))
+
+
+def test_the_step_is_the_longest_horizon_that_keeps_the_target_on_deploy(tmp_path):
+    import json
+
+    from app.experiments.table4 import adaptive_gate, choose_horizon
+
+    def write(h, success):
+        (tmp_path / f"horizon-{h}").mkdir()
+        (tmp_path / f"horizon-{h}" / "summary.json").write_text(json.dumps({"success": success}))
+
+    write(1000, 0.84)
+    assert choose_horizon(tmp_path)["chosen"] is None  # nothing is chosen before every run is in
+    write(200, 0.885)
+    write(100, 0.91)
+    assert choose_horizon(tmp_path)["chosen"] == 200  # 0.885 >= 0.90 - 0.02; the longest that does
+    (tmp_path / "horizon-200" / "summary.json").write_text(json.dumps({"success": 0.87}))
+    assert choose_horizon(tmp_path)["chosen"] == 100
+    (tmp_path / "horizon-100" / "summary.json").write_text(json.dumps({"success": 0.86}))
+    assert choose_horizon(tmp_path)["chosen"] == 100  # none reaches it: the shortest
+    assert adaptive_gate("handover", 0.9) == "adaptive:0.9:over=handover"
+    spec = adaptive_gate("handover", 0.9, 200)
+    assert spec.startswith("adaptive:0.9:over=handover:step=") and abs(float(spec.rsplit("=", 1)[1]) - 0.5 / 9) < 1e-6
