@@ -5,7 +5,7 @@ seed; each then gets its own seed derived from (run seed, position in the run).
 Each record is a pure function of (episode, seed, agent spec, gate spec, config), so
 the plan can be cut into chunks that a pool of processes, or of machines, plays: the
 executor (:mod:`app.executors`) does, each chunk played many episodes in lockstep
-(:func:`play_chunk`, :mod:`app.lockstep`), and hands the records back in plan order.
+(:func:`play_chunk`, :mod:`app.episode.lockstep`), and hands the records back in plan order.
 """
 
 from __future__ import annotations
@@ -19,22 +19,23 @@ from pathlib import Path
 
 import numpy as np
 
-from app import executors, metrics
-from app.agents import build_agent
-from app.atomic import atomic_write, write_text_atomic
+from app import executors
+from app.episode.interventions import InterventionWriter
+from app.episode.lockstep import Slot, play
+from app.episode.records import EpisodeRecord, csv_columns
 from app.executors.executor import DEFAULT_BATCH
 from app.executors.files import recording
-from app.gates import build_gate
-from app.helpers import build_helper
-from app.interventions import InterventionWriter
-from app.lockstep import Slot, play
-from app.records import EpisodeRecord, csv_columns
+from app.measures import metrics
+from app.roles.agents import build_agent
+from app.roles.gates import build_gate
+from app.roles.helpers import build_helper
+from app.roles.takeover import RELEASERS, TakeoverConfig
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
-from app.sealed import SEALED_SPLIT, record_test_look
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
-from app.takeover import RELEASERS, TakeoverConfig
+from app.tools.atomic import atomic_write, write_text_atomic
+from app.tools.sealed import SEALED_SPLIT, record_test_look
 
 
 @dataclass(frozen=True)
@@ -80,7 +81,7 @@ def _worker_slots(spec: RunSpec, count: int, episode: Episode) -> list[Slot]:
 
 def play_chunk(job: tuple[RunSpec, int], planned: Sequence[tuple[Episode, int]]) -> Iterator[EpisodeRecord]:
     """Play a chunk of the plan in this process, ``batch`` episodes in lockstep
-    (:mod:`app.lockstep`); each record is a pure function of (episode, seed, spec), so
+    (:mod:`app.episode.lockstep`); each record is a pure function of (episode, seed, spec), so
     a chunk may run anywhere, in any company."""
     spec, batch = job
     if not planned:
@@ -160,9 +161,9 @@ def iter_records(plan: Sequence[tuple[Episode, int]], spec: RunSpec, workers: in
     """Records in plan order, computed in this process, a pool of ``workers``, or on the
     executor a command installed (a Ray cluster), each worker playing ``batch`` episodes
     in lockstep; ``placed`` hears where each chunk ran. The records are the same for any
-    ``workers``, ``batch`` and executor (:mod:`app.lockstep`).
+    ``workers``, ``batch`` and executor (:mod:`app.episode.lockstep`).
     Every evaluation goes through here, so a plan that plays any episode of the sealed
-    test split is entered in the test ledger (app.sealed) before it starts; ``seed``, the
+    test split is entered in the test ledger (app.tools.sealed) before it starts; ``seed``, the
     run's, is only written there."""
     _ledger_test_look(plan, spec, seed)
     executor = executor or executors.current(workers)
@@ -256,7 +257,7 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
              interventions: Path | None = None, batch: int | None = None,
              orders: int | None = None) -> tuple[list[EpisodeRecord], dict]:
     """``interventions``: a folder the run's helped steps are written to, with their
-    frames (app.interventions), as the records arrive; written here, on the driver.
+    frames (app.episode.interventions), as the records arrive; written here, on the driver.
     ``orders`` (a gate that learns online): the ``n`` episodes are played that many
     times, each in another order and as one stream (:func:`ordered_plan`)."""
     plan = select_episodes(episodes, n, seed)

@@ -21,7 +21,7 @@ import numpy as np
 import torch
 from scipy.stats import mannwhitneyu
 
-from app.atomic import write_text_atomic
+from app.tools.atomic import write_text_atomic
 from policies.gate.counterfactual_gate import COUNTERFACTUAL_GATE
 from policies.gate.counterfactual_labels import label_plan, load_labels
 from policies.gate.risk_model import FitConfig, load_risk, thetas

@@ -27,12 +27,12 @@ POINTS = ("+stop-check", ":greedy:ask=0.5+stop-check")
 
 
 def main() -> None:
-    from app.atomic import write_text_atomic
     from app.experiments.improve import ImproveConfig, refit_config
+    from app.roles.takeover import TakeoverConfig
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
     from app.sim.config import SimConfig
-    from app.takeover import TakeoverConfig
+    from app.tools.atomic import write_text_atomic
     from policies.gate.ppo import train_gate
     from policies.resources import shipped_or_given
 

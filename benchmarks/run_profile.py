@@ -22,14 +22,14 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from app import lockstep  # noqa: E402
-from app.defaults import with_default_gate  # noqa: E402
-from app.episode import EpisodeRun  # noqa: E402
-from app.helpers import ExpertHelper  # noqa: E402
+from app.episode.loop import EpisodeRun  # noqa: E402
+from app.roles.helpers import ExpertHelper  # noqa: E402
+from app.roles.takeover import TakeoverConfig  # noqa: E402
 from app.runner import RunSpec, run_many  # noqa: E402
 from app.scenarios.bundled import pooled_episodes, split_path  # noqa: E402
 from app.sim.env import PointNavEnv  # noqa: E402
 from app.sim.simulator import Simulator  # noqa: E402
-from app.takeover import TakeoverConfig  # noqa: E402
+from policies.defaults import with_default_gate  # noqa: E402
 
 SPENT: collections.Counter[str] = collections.Counter()
 

@@ -83,7 +83,7 @@ def compare_csv(now: Path, old: Path) -> dict:
     a, b = (now / "episodes.csv").read_bytes(), (old / "episodes.csv").read_bytes()
     if a == b:
         return {"identical": True, "episodes_differing": 0}
-    from app.intervals import mean_interval
+    from app.measures.intervals import mean_interval
 
     ra = list(csv.DictReader(a.decode().splitlines()))
     rb = list(csv.DictReader(b.decode().splitlines()))
@@ -120,11 +120,11 @@ def renderer_bound(args: list[str], episodes: int, workers: int, split: str) -> 
     """The steps/s of the same episodes if rendering their frames were all there was to
     do: their trajectories (this commit's run), each pose rendered once in ``workers``
     processes, the bound = steps / (render seconds / workers)."""
-    from app.defaults import with_default_gate
+    from app.roles.takeover import TakeoverConfig
     from app.runner import RunSpec, iter_records
     from app.scenarios.bundled import pooled_episodes, split_path
     from app.scenarios.sampling import select_episodes
-    from app.takeover import TakeoverConfig
+    from policies.defaults import with_default_gate
 
     opts = dict(zip(args[::2], args[1::2]))
     agent, gate, takeover = opts.get("--agent"), opts["--gate"], opts.get("--takeover")

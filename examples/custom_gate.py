@@ -3,12 +3,12 @@ gate that asks as often, on the same episodes.
 
 A gate is any object with a ``name``, ``reset(episode, seed)`` (called at each episode's start)
 and ``ask(observation, proposal, ctx) -> bool`` (called at every step: should the helper act
-now?); see ``app/policy_api.py: HelpGate``. It sees what the robot senses (the observation: the
+now?); see ``app/roles/protocols.py: HelpGate``. It sees what the robot senses (the observation: the
 RGB frame and the GPS+compass goal vector), what the agent proposes (``proposal.action``, and its
 action distribution and features where the agent has them) and the loop's record of the robot's
 sensed recent progress (``ctx.recent``).
 
-Gates are built by name from a spec ``NAME[:ARG]`` (``app/registry.py``). This script registers
+Gates are built by name from a spec ``NAME[:ARG]`` (``app/tools/registry.py``). This script registers
 its gate in-process, so it runs with ``--workers 1``. To offer a gate to every ``askhelp``
 command, from the shell and in worker processes, declare its factory in your package's
 ``pyproject.toml`` and install the package:
@@ -29,8 +29,8 @@ import json
 from pathlib import Path
 
 from app.cli import app
-from app.gates import GATES
-from app.policy_api import Observation, Proposal, StepContext
+from app.roles.gates import GATES
+from app.roles.protocols import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
 

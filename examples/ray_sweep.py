@@ -22,9 +22,9 @@ import json
 from pathlib import Path
 
 from app import executors
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes, split_path
-from app.takeover import TakeoverConfig
 
 
 def main() -> None:

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import torch
 
-from app.atomic import save_atomic, write_text_atomic
 from app.executors import files
+from app.tools.atomic import save_atomic, write_text_atomic
 
 log = logging.getLogger(__name__)
 

@@ -1,7 +1,7 @@
 """Forward passes whose every row is the same whatever batch it is computed in.
 
 Why: headless evaluation steps many episodes in lockstep and runs the policies once per
-step for all of them (:mod:`app.lockstep`), while the console runs one robot at batch 1.
+step for all of them (:mod:`app.episode.lockstep`), while the console runs one robot at batch 1.
 CPU kernels (oneDNN's convolutions, MKL's small-M matrix products) pick their algorithm
 by the batch size, and a different algorithm sums in a different order: measured on this
 project's networks, a row computed alone differs from the same row in a batch by up to

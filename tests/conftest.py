@@ -17,7 +17,7 @@ REPO = Path(__file__).resolve().parent.parent
 EXAMPLE = REPO / "scenarios" / "examples" / "small-flat.yaml"
 
 # The commands the tests start keep the normal CPU priority: a batch command lowers its own
-# (app.batch_priority) to give way to a console, and here it would give way to the suite's
+# (app.tools.batch_priority) to give way to a console, and here it would give way to the suite's
 # other worker instead, starved of the CPU its test waits on. test_cli checks the lowering.
 os.environ.setdefault("ASKHELP_NICE", "0")
 

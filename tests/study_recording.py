@@ -1,7 +1,7 @@
 """Scripted participants, recorded headless: a study recording without a browser or a server.
 
 Each scripted participant plays their protocol plan through the real step loop
-(:class:`app.episode.EpisodeRun`) with the shortest-path expert as their hands, and
+(:class:`app.episode.loop.EpisodeRun`) with the shortest-path expert as their hands, and
 every step is written to a real recording (:class:`app.console.recording.store.SessionStore`)
 the way the console writes it: sessions with their plans, attempts, steps, and a
 response time on the first action after each help request. Response times are drawn
@@ -24,17 +24,17 @@ from pathlib import Path
 
 import numpy as np
 
-from app.agents import build_agent
 from app.console.questionnaires.records import QuestionnaireRecords
 from app.console.recording.store import SessionStore
-from app.episode import EpisodeRun
-from app.gates import build_gate
-from app.helpers import ExpertHelper
+from app.episode.loop import EpisodeRun
+from app.roles.agents import build_agent
+from app.roles.gates import build_gate
+from app.roles.helpers import ExpertHelper
+from app.roles.takeover import TakeoverConfig
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 from app.studies.protocol import Protocol
 from app.studies.questionnaires import Questionnaire
-from app.takeover import TakeoverConfig
 
 _MOVES = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
 

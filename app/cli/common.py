@@ -11,8 +11,8 @@ from enum import Enum
 
 import typer
 
-from app.batch_priority import BATCH_NICE, NICE_ENV, give_way
-from app.logs import LEVELS, setup_logging
+from app.tools.batch_priority import BATCH_NICE, NICE_ENV, give_way
+from app.tools.logs import LEVELS, setup_logging
 
 log = logging.getLogger("app.cli")  # the same under `python -m app.cli`, where __name__ is __main__
 
@@ -52,7 +52,6 @@ def on_cluster(ray: str | None) -> Iterator[None]:
         yield
         return
     from app import executors
-
     try:
         executor = executors.connect_ray(ray)
     except executors.ExecutorError as exc:

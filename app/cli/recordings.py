@@ -15,10 +15,10 @@ from app.cli.common import (
     fail,
     on_cluster,
 )
-from app.cli_options import Given, options_from
+from app.cli.options import Given, options_from
 from app.console.settings import ConsoleOptions
-from app.logs import log_file_beside, setup_logging
 from app.scenarios.loader import ScenarioError
+from app.tools.logs import log_file_beside, setup_logging
 
 log = logging.getLogger("app.cli")
 
@@ -40,7 +40,7 @@ def console(given: Given[ConsoleOptions]) -> None:
     if opts.protocol and (opts.robots or opts.queue):
         fail("--protocol sets how many robots a participant looks after and their queue order (its robots: and "
               "queue:): it takes no --robots or --queue")
-    from app.allocation import ALLOCATIONS
+    from app.fleets.allocation import ALLOCATIONS
 
     if opts.queue not in (None, *ALLOCATIONS):
         fail(f"--queue must be one of {', '.join(ALLOCATIONS)}, got {opts.queue!r}")

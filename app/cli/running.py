@@ -58,10 +58,10 @@ def run(
                                                            "(Table IV's draws; instead of --streams)"),
 ) -> None:
     """Run episodes headless with the scripted expert as the helper; write CSV and summary."""
-    from app.progress import episode_progress, progress_bar
+    from app.roles.takeover import TakeoverConfig
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import pooled_episodes, split_path
-    from app.takeover import TakeoverConfig
+    from app.tools.progress import episode_progress, progress_bar
 
     if (split is None) == (scenario is None):
         fail("give exactly one of --split NAME or --scenario PATH")
@@ -71,19 +71,19 @@ def run(
         path = split_path(split) if split else scenario
         pool = pooled_episodes(path)
         config = replace(SimConfig(), rgb_width=rgb_size, rgb_height=rgb_size, max_episode_steps=max_steps)
-        from app.agents import build_agent
-        from app.gates import build_gate
+        from app.roles.agents import build_agent
+        from app.roles.gates import build_gate
 
         if gate == "default":
-            from app.defaults import with_default_gate
+            from policies.defaults import with_default_gate
 
             agent, gate, takeover = with_default_gate(agent, takeover)
         elif gate.startswith("adaptive") and agent is None:
-            from app.defaults import CONSOLE_TAKEOVER, nav_for_gate
+            from policies.defaults import CONSOLE_TAKEOVER, nav_for_gate
 
             agent, takeover = nav_for_gate(gate), takeover or CONSOLE_TAKEOVER  # the pair and help of its score
         agent = agent or "expert"
-        from app.helpers import build_helper
+        from app.roles.helpers import build_helper
 
         build_agent(agent, config), build_gate(gate, config), build_helper(helper, config)  # fail fast, before any work
         spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover or "per-step"), helper=helper,
@@ -98,7 +98,7 @@ def run(
     if out:
         typer.echo(f"wrote {out / 'episodes.csv'} and {out / 'summary.json'}")
     if record_interventions:
-        from app.interventions import describe
+        from app.episode.interventions import describe
 
         totals = describe(record_interventions)
         typer.echo(f"wrote {totals['interventions']} interventions ({totals['episodes']} helped episodes) to "
@@ -131,7 +131,7 @@ def interventions_export(
 @interventions_app.command("show")
 def interventions_show(folder: Path = typer.Argument(..., help="an interventions folder")) -> None:
     """What an interventions folder holds: totals, shards and where the help came from."""
-    from app.interventions import InterventionError, describe
+    from app.episode.interventions import InterventionError, describe
 
     try:
         typer.echo(json.dumps(describe(folder), indent=2))
@@ -153,12 +153,12 @@ def evaluate(
     card: Optional[Path] = typer.Option(None, help="a checkpoint card (.json) to record the table in"),
 ) -> None:
     """``run`` over several splits with one agent and gate; a Markdown table and, optionally, the card."""
-    from app.agents import build_agent
-    from app.atomic import write_text_atomic
-    from app.gates import build_gate
-    from app.progress import episode_progress, progress_bar
+    from app.roles.agents import build_agent
+    from app.roles.gates import build_gate
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
+    from app.tools.atomic import write_text_atomic
+    from app.tools.progress import episode_progress, progress_bar
 
     config = SimConfig()
     try:

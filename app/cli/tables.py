@@ -68,7 +68,7 @@ def table2(
 ) -> None:
     """Table II: every gate swept over its knob, compared at matched operator time."""
     from app.experiments.table2 import build_table2
-    from app.metrics import model_suffix, operator_model
+    from app.measures.metrics import model_suffix, operator_model
 
     try:
         model = operator_model(t_switch, t_action)
@@ -149,7 +149,7 @@ def table3(
     """Table III: the counterfactual gate against every other gate and random takeovers with
     the same nav policy, operator time to reach 0.90 with paired intervals, and calibrated:T."""
     from app.experiments.table3 import build_table3
-    from app.metrics import model_suffix, operator_model
+    from app.measures.metrics import model_suffix, operator_model
 
     try:
         model = operator_model(t_switch, t_action)
@@ -185,7 +185,7 @@ def table4(
     """Table IV: adaptive gates against their success targets, paired with random takeovers
     and the best fixed threshold in hindsight at the same success, and split conformal."""
     from app.experiments.table4 import build_table4
-    from app.metrics import model_suffix, operator_model
+    from app.measures.metrics import model_suffix, operator_model
 
     try:
         model = operator_model(t_switch, t_action)

@@ -18,7 +18,7 @@ from app.cli.common import (
     ray_option,
     train_app,
 )
-from app.cli_options import Given, options_from
+from app.cli.options import Given, options_from
 from app.scenarios.loader import ScenarioError
 from policies.gate.ppo_config import GatePPOConfig
 from policies.nav.imitation_config import ImitationConfig
@@ -62,7 +62,7 @@ def improve(
     the deploy split with the expert helping, fine-tunes the nav policy on every
     intervention so far (HG-DAgger), re-fits the gate, and measures both on val."""
     from app.experiments.improve import Improve, ImproveConfig, tiny_improve_config
-    from app.sealed import refuse_sealed
+    from app.tools.sealed import refuse_sealed
 
     try:  # before any work: the sealed split is neither learned from nor shipped on
         refuse_sealed(split, "shipping (askhelp improve --ship)" if ship else "learning from deployment "
@@ -240,7 +240,7 @@ def calibrate(
     path = shipped_or_given(gate)
     command = "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == ["calibrate"] else None
     try:
-        from app.sealed import refuse_sealed_episodes
+        from app.tools.sealed import refuse_sealed_episodes
         from policies.gate.counterfactual_labels import deploy_halves
 
         refuse_sealed_episodes([ep for half in deploy_halves() for ep in half], "calibration")  # before any work
@@ -262,8 +262,8 @@ def calibrate(
         typer.echo(f"calibrated:{target:g} -> " + ("not certifiable on this grid" if tau is None else f"ask > {tau:g}"))
     typer.echo(f"wrote {calibration_path(path)}")
     if default:
-        from app.atomic import write_text_atomic
         from app.experiments.calibration import against_default
+        from app.tools.atomic import write_text_atomic
 
         verdict = against_default(cal, work_dir, workers=workers)
         write_text_atomic(calibration_path(path).with_name(path.stem + "-vs-default.json"),

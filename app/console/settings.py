@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from app.fleet import MAX_ROBOTS
-from app.setting_field import setting
+from app.fleets.dealing import MAX_ROBOTS
+from app.tools.setting_field import setting
 
 
 @dataclass(frozen=True)

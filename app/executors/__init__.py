@@ -19,7 +19,7 @@ from collections.abc import Iterator
 
 from app.executors.executor import Executor, ExecutorError, Hosted, HostGone, Node, Placements, WorkerGroup
 from app.executors.local import LocalExecutor
-from app.net import is_loopback
+from app.tools.loopback import is_loopback
 
 __all__ = ["Executor", "ExecutorError", "HostGone", "Hosted", "LocalExecutor", "Node", "Placements", "WorkerGroup",
            "connect_ray", "current", "using"]

@@ -22,7 +22,7 @@ R = TypeVar("R")
 
 
 DEFAULT_BATCH = 16
-"""Episodes a headless worker steps in lockstep unless told otherwise (app.lockstep).
+"""Episodes a headless worker steps in lockstep unless told otherwise (app.episode.lockstep).
 Measured on a 2-core machine (docs/performance.md): the nav policy's cost per step falls
 about threefold from batch 1 to 16 and little after, while each slot holds a simulator
 (about 30 MB) and a larger batch lengthens the tail of a chunk."""

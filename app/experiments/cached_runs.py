@@ -16,12 +16,12 @@ import logging
 from dataclasses import dataclass
 from pathlib import Path
 
-from app.atomic import write_text_atomic
-from app.progress import episode_progress, progress_bar
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, policy_files, run_many
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
-from app.takeover import TakeoverConfig
+from app.tools.atomic import write_text_atomic
+from app.tools.progress import episode_progress, progress_bar
 
 log = logging.getLogger(__name__)
 

@@ -16,10 +16,10 @@ import json
 import logging
 from pathlib import Path
 
-from app.atomic import write_text_atomic
 from app.experiments.cached_runs import cached_run
-from app.sealed import refuse_sealed_episodes
 from app.sim.config import SimConfig
+from app.tools.atomic import write_text_atomic
+from app.tools.sealed import refuse_sealed_episodes
 from policies.gate.counterfactual_gate import calibration_path
 from policies.gate.counterfactual_labels import deploy_halves
 from policies.resources import shown_path
@@ -82,8 +82,8 @@ def against_default(cal: dict, work: Path, target: float = 0.90, workers: int = 
     verdict is a necessary condition, not the evidence (that is Table III, on test)."""
     import numpy as np
 
-    from app.defaults import default_policies
-    from app.intervals import Episodes, paired_difference, run_interval
+    from app.measures.intervals import Episodes, paired_difference, run_interval
+    from policies.defaults import default_policies
     from policies.gate.conformal import crc_threshold
 
     tau, _ = crc_threshold(cal["thresholds"], np.asarray(cal["success"]), target)

@@ -11,17 +11,17 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from app.allocation import ALLOCATIONS
-from app.defaults import default_policies, nav_for_gate
 from app.experiments.fleet_room import most_robots_per_operator, paired_difference, room_table, write_room
 from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, play_outlines, saturation
-from app.fleet import MAX_ROBOTS
-from app.metrics import OPERATOR, OperatorModel
+from app.fleets.allocation import ALLOCATIONS
+from app.fleets.dealing import MAX_ROBOTS
+from app.measures.metrics import OPERATOR, OperatorModel
+from app.roles.takeover import TakeoverConfig
 from app.sim.config import SimConfig
-from app.takeover import TakeoverConfig
+from policies.defaults import default_policies, nav_for_gate
 
 SIMULATED_FLEET_MAX = 64
-"""The largest fleet simulated (the console itself serves up to :data:`app.fleet.MAX_ROBOTS`)."""
+"""The largest fleet simulated (the console itself serves up to :data:`app.fleets.dealing.MAX_ROBOTS`)."""
 SHOWN = ("gate", "robots", "success_rate", "successes_per_operator_hour", "robot_time_waiting_fraction",
          "mean_wait_s", "p95_wait_s", "operator_busy_fraction")
 
@@ -52,8 +52,8 @@ def check_fleet(sizes: Sequence[int]) -> None:
 def gate_runs(specs: Sequence[str], agent: str) -> list[GateRun]:
     """``default`` (the console's gate with its nav policy and takeovers) or ``GATE[@TAKEOVER]``
     each, checked by building them (a bad spec fails before any episode)."""
-    from app.agents import build_agent
-    from app.gates import build_gate
+    from app.roles.agents import build_agent
+    from app.roles.gates import build_gate
 
     runs = []
     for spec in specs:

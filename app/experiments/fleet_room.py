@@ -10,17 +10,17 @@ episodes, exactly:
   Each is kept as its **outline**: its runs of autonomous steps and helper actions, and for
   each help request what an allocation reads (a collision or being stuck, the gate's
   certainty, its P(ask)).
-- The episodes are dealt out round-robin to N robots (as :func:`app.fleet.deal` deals the
+- The episodes are dealt out round-robin to N robots (as :func:`app.fleets.dealing.deal` deals the
   console's); each robot plays its share over and over until the shift ends.
 - A robot drives at the console's rate (``step_s`` per step). When it asks, a free
   operator takes it at once; otherwise it **waits, standing still** (the console's
   rule), in the help queue, and the next operator to come free takes the robot the
-  allocation (:mod:`app.allocation`: oldest, uncertain or C.U.R.) puts first. A robot
+  allocation (:mod:`app.fleets.allocation`: oldest, uncertain or C.U.R.) puts first. A robot
   that waits stands still, so its episode goes on exactly as it was played: only its
   clock moves. (A robot that kept driving on its own while it waited would play another
   episode than the one recorded; that choice is not modelled here.)
 - An operator taking a robot pays the operator-time model's T_switch, then T_action per
-  helper action (:class:`app.metrics.OperatorModel`), and stays on the robot at least
+  helper action (:class:`app.measures.metrics.OperatorModel`), and stays on the robot at least
   ``min_int_steps`` helper actions' time (Fleet-DAgger's ``min_int_time``): a request the
   robot makes meanwhile is theirs at once, with no switch.
 - Only what happens before the shift's end counts: successes of episodes that ended in
@@ -44,7 +44,7 @@ interval from bootstrapping episodes through the whole simulation (:func:`resamp
 - ``p95_wait_s``: the 95th percentile of the waits of the requests taken.
 
 Deterministic for a seed: the simulation has no randomness, ties go to the lower robot
-and operator number, and the resamples are drawn with :mod:`app.intervals`' seed.
+and operator number, and the resamples are drawn with :mod:`app.measures.intervals`' seed.
 """
 
 from __future__ import annotations
@@ -57,10 +57,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.allocation import ALLOCATIONS, MIN_INT_STEPS, Asking, check_allocation
-from app.atomic import atomic_write, save_atomic, write_text_atomic
 from app.experiments.fleet_sim import EpisodeOutline, FleetTimes
-from app.intervals import SEED, Interval, percentile_interval, resample_indices
+from app.fleets.allocation import ALLOCATIONS, MIN_INT_STEPS, Asking, check_allocation
+from app.measures.intervals import SEED, Interval, percentile_interval, resample_indices
+from app.tools.atomic import atomic_write, save_atomic, write_text_atomic
 
 log = logging.getLogger(__name__)
 
@@ -133,7 +133,7 @@ def simulate_room(outlines: Sequence[EpisodeOutline], robots: int, operators: in
         raise ValueError("a room needs at least one operator and one robot")
     if robots > len(outlines):
         raise ValueError(f"{robots} robots need at least {robots} episodes; there are {len(outlines)}")
-    shares = [list(outlines[k::robots]) for k in range(robots)]  # app.fleet.deal's rule, past the console's cap
+    shares = [list(outlines[k::robots]) for k in range(robots)]  # app.fleets.dealing.deal's rule, past the console's cap
     fleet = [_Robot(share) for share in shares]
     t_switch, t_action, step_s = times.operator.t_switch_s, times.operator.t_action_s, times.step_s
     events: list[tuple[float, int, int, int]] = []  # (time, kind, robot or operator, order) ; kinds below
@@ -272,7 +272,7 @@ def resampled(outlines: Sequence[EpisodeOutline], cells: Sequence[tuple[int, int
               workers: int = 1) -> dict[tuple[int, int, str], dict[str, np.ndarray]]:
     """Every figure of :data:`ROOM_FIGURES` on each resample of the episodes, per cell
     (operators, robots, allocation): the episodes drawn with replacement
-    (``app.intervals.resample_indices``: the same draws for every gate and allocation, so
+    (``app.measures.intervals.resample_indices``: the same draws for every gate and allocation, so
     comparisons are paired), dealt out in the order drawn, and the room simulated again.
     ``workers`` processes share the resamples; each resample's draw is fixed beforehand, so
     the result does not depend on how many."""
@@ -379,7 +379,7 @@ def room_markdown(rows: Sequence[dict], draws: dict) -> str:
                          f"{d2.text(1, 1, sign=True)} |")
     shift = rows[0]["shift_h"] if rows else 0
     lines += ["", f"One shift of {shift:g} h per cell. Intervals: 95 % percentile bootstrap over episodes "
-                  f"({resamples} resamples, seed {SEED}; `app/intervals.py`), each resample dealt out and the "
+                  f"({resamples} resamples, seed {SEED}; `app/measures/intervals.py`), each resample dealt out and the "
                   f"room simulated again (`app/experiments/fleet_room.py`); with so few resamples an interval's "
                   f"ends are themselves uncertain by a sizeable part of its width."]
     return "\n".join(lines) + "\n"

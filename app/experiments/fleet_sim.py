@@ -3,14 +3,14 @@
 How far does one person's help go when they serve several robots? The episodes are
 played headless first, as ``askhelp run`` plays them (the nav policy driving, the gate
 asking, the scripted expert helping), keeping who acted at every step; the same
-episodes are then dealt out round-robin to N robots (:func:`app.fleet.deal`, as the
+episodes are then dealt out round-robin to N robots (:func:`app.fleets.dealing.deal`, as the
 console deals them) and the fleet is simulated, event by event, with one operator:
 
 - a robot drives at the console's autonomous rate: one step takes ``step_s`` seconds
   (0.25 s at the console's default 4 steps/s);
 - a help request (a run of consecutive helper steps: one handover) costs the operator
   the operator-time model's context switch, T_switch, then T_action per helper action
-  (:class:`app.metrics.OperatorModel`, the figures behind ``operator_seconds``); the
+  (:class:`app.measures.metrics.OperatorModel`, the figures behind ``operator_seconds``); the
   robot stands still meanwhile;
 - a request that comes while the operator is busy with another robot waits in the help
   queue, standing still, and the operator serves the queue oldest first (the console's
@@ -47,17 +47,17 @@ from pathlib import Path
 
 import numpy as np
 
-from app import metrics
-from app.allocation import stuck
-from app.atomic import atomic_write, save_atomic, write_text_atomic
-from app.fleet import deal
-from app.intervals import SEED, Interval, percentile_interval, resample_indices
-from app.records import EpisodeRecord
+from app.episode.records import EpisodeRecord
+from app.fleets.allocation import stuck
+from app.fleets.dealing import deal
+from app.measures import metrics
+from app.measures.intervals import SEED, Interval, percentile_interval, resample_indices
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, iter_records
 from app.scenarios.bundled import split_episodes
 from app.scenarios.sampling import select_episodes
 from app.sim.config import SimConfig
-from app.takeover import TakeoverConfig
+from app.tools.atomic import atomic_write, save_atomic, write_text_atomic
 
 log = logging.getLogger(__name__)
 
@@ -228,8 +228,8 @@ def _weights(agent: str, gate: str) -> dict[str, str]:
     by the specs alone would be reused for weights that never played them."""
     import hashlib
 
-    from app.defaults import nav_checkpoint
-    from app.gates import build_gate
+    from app.roles.gates import build_gate
+    from policies.defaults import nav_checkpoint
 
     paths = [nav_checkpoint(agent), getattr(build_gate(gate, SimConfig()), "path", None)]
     return {Path(p).name: hashlib.sha1(Path(p).read_bytes()).hexdigest()  # by name: the same in any folder
@@ -282,7 +282,7 @@ def fleet_table(gates: Sequence[GateRun], robots: Sequence[int], split: str, age
 def resampled_rows(outlines: Sequence[EpisodeOutline], robots: Sequence[int], times: FleetTimes = FleetTimes(),
                    resamples: int = FLEET_RESAMPLES, seed: int = SEED) -> dict[int, dict[str, np.ndarray]]:
     """Every figure of :data:`FLEET_INTERVALS` on each resample of the episodes, per fleet
-    size: the episodes are drawn with replacement (``app.intervals.resample_indices``: the
+    size: the episodes are drawn with replacement (``app.measures.intervals.resample_indices``: the
     same draws for every gate over as many episodes, so gates are compared on the same
     resampled episodes), dealt out in the order drawn, and the fleet simulated again."""
     idx = resample_indices(len(outlines), resamples, seed)
@@ -331,7 +331,7 @@ def fleet_markdown(rows: Sequence[dict], resampled: Mapping[tuple[str, int], Map
                 bounds = percentile_interval(ratios) if len(ratios) else (None, None)
                 lines.append(f"| {g} | {n} | {Interval(value, *bounds).text(2, 2)} |")
     lines += ["", f"Intervals: 95 % percentile bootstrap over episodes ({FLEET_RESAMPLES:,} resamples, seed {SEED}; "
-                  f"`app/intervals.py`), each resample's episodes dealt out and the fleet simulated again."]
+                  f"`app/measures/intervals.py`), each resample's episodes dealt out and the fleet simulated again."]
     return "\n".join(lines) + "\n"
 
 

@@ -2,7 +2,7 @@
 
 Each round deploys the current nav policy and gate on fresh episodes of the deploy
 split with the scripted expert as the helper, and records every helped step
-(app.interventions). The nav policy is then fine-tuned on the train data plus every
+(app.episode.interventions). The nav policy is then fine-tuned on the train data plus every
 intervention so far (HG-DAgger: the states where help was given, labelled with the
 helper's action; policies.nav.finetune), the gate is re-fitted to the new nav policy by
 PPO on the deploy split (where it works; starting from the previous gate's weights,
@@ -29,18 +29,18 @@ import time
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
-from app.atomic import atomic_write, save_atomic, write_text_atomic
+from app.episode.interventions import describe
 from app.executors.files import fingerprint
-from app.gates import STOP_CHECK, build_gate
-from app.intervals import Episodes, mean_interval, paired_difference, run_interval
-from app.interventions import describe
-from app.progress import episode_progress, progress_bar
+from app.measures.intervals import Episodes, mean_interval, paired_difference, run_interval
+from app.roles.gates import STOP_CHECK, build_gate
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
 from app.scenarios.sampling import select_episodes
-from app.sealed import refuse_sealed, refuse_sealed_episodes
 from app.sim.config import SimConfig
-from app.takeover import TakeoverConfig
+from app.tools.atomic import atomic_write, save_atomic, write_text_atomic
+from app.tools.progress import episode_progress, progress_bar
+from app.tools.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.resources import parse_nav_arg, shipped_or_given, shown_path
 
 log = logging.getLogger(__name__)
@@ -98,7 +98,7 @@ class ImproveConfig:
     decisions asked 0.29 to 0.58 of the steps on deploy, round 0's 0.22), because a
     confident ask costs almost nothing at λ_h of order 1 (README, the λ_h sweep)."""
     stop_check: bool = False
-    """Every round's gate, round 0's included, is run with :class:`app.gates.StopCheck`
+    """Every round's gate, round 0's included, is run with :class:`app.roles.gates.StopCheck`
     (it also asks when the nav policy would stop short of the goal), and re-fitted with
     it on, so that PPO learns the rest of the asking."""
     stop_check_thresholds: tuple[float, ...] = (0.95, 0.97)
@@ -147,7 +147,7 @@ def _resolve(cfg: ImproveConfig) -> tuple[str, str, str]:
 
     gate, takeover, nav = cfg.gate, cfg.takeover, cfg.nav
     if gate == "default":  # the shipped pair: the gate and the nav policy it reads
-        from app.defaults import with_default_gate
+        from policies.defaults import with_default_gate
 
         agent, gate, takeover = with_default_gate(f"nav:{nav}" if nav else None, takeover)
         nav = parse_nav_arg(agent.partition(":")[2])[0] or nav
@@ -466,7 +466,7 @@ def _portable_csv(path: Path) -> str:
 
 
 def _intervals(rd: dict, eval_dirs: list[Path], counts: bool = True) -> dict:
-    """Each figure's 95 % interval over episodes (``app.intervals``: 10,000 resamples, seed 0),
+    """Each figure's 95 % interval over episodes (``app.measures.intervals``: 10,000 resamples, seed 0),
     from the run's ``episodes.csv`` in the first of ``eval_dirs`` that holds it. Without
     it (results from before the episodes were kept with them), a success rate still has
     its interval, from its count: the bootstrap of a 0/1 figure depends only on how many of
@@ -622,7 +622,7 @@ def held_on_deploy(improve: "Improve", dest: Path, nav_name: str, gate_name: str
     alone on the same deploy episodes, and its gate at its operating point, with the
     takeovers ``default`` runs it with, on round ``r``'s calibration episodes. Kept in the
     state by the pair's SHA-1s, so a second ``--ship`` does not run them again."""
-    from app.defaults import CONSOLE_TAKEOVER
+    from policies.defaults import CONSOLE_TAKEOVER
 
     c = improve.cfg
     nav, gate = dest / nav_name, dest / gate_name
@@ -647,7 +647,7 @@ def held_on_deploy(improve: "Improve", dest: Path, nav_name: str, gate_name: str
 def ship(improve: "Improve", dest: Path, nav_name: str, gate_name: str) -> dict:
     """Copy the last round's nav policy and gate into ``dest`` as ``nav_name`` and
     ``gate_name``, with cards that say where they came from, the gate's operating point
-    (which :func:`app.defaults.default_policies` runs it at) and the nav weights' SHA-1
+    (which :func:`policies.defaults.default_policies` runs it at) and the nav weights' SHA-1
     the gate was fitted to, so the pair cannot be split unnoticed. The decision reads
     deploy only (:func:`better_than_round0`); the sealed test split is refused."""
     refuse_sealed(improve.cfg.split, "shipping (askhelp improve --ship)")

@@ -28,11 +28,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from app import metrics
-from app.atomic import atomic_write, save_atomic, write_text_atomic
-from app.episode import EpisodeRun
-from app.gates import DecidedGate, build_gate
-from app.intervals import (
+from app.episode.loop import EpisodeRun
+from app.measures import metrics
+from app.measures.intervals import (
     Episodes,
     Interval,
     bootstrap_reading,
@@ -40,16 +38,18 @@ from app.intervals import (
     paired_difference,
     run_interval,
 )
-from app.policy_api import Proposal
-from app.progress import episode_progress, progress_bar
+from app.roles.gates import DecidedGate, build_gate
+from app.roles.protocols import Proposal
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
-from app.sealed import refuse_sealed, refuse_sealed_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
-from app.takeover import TakeoverConfig
+from app.tools.atomic import atomic_write, save_atomic, write_text_atomic
+from app.tools.progress import episode_progress, progress_bar
+from app.tools.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.gate.checkpoint import default_gate_path
 from policies.gate.gates import NOVELTY_STATS, NoveltyGate
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT
@@ -125,7 +125,7 @@ def run_cached(name: str, gate: str, pool: list[Episode], episodes: int, seed: i
 
 def calibrate_thresholds(episodes: int = 40, seed: int = 1, split: str = "train") -> dict[str, list[float]]:
     """Thresholds at the (1 - r) quantiles of train-split scores, r in TARGET_RATES. A
-    calibration: the sealed test split is refused (app.sealed), before any work."""
+    calibration: the sealed test split is refused (app.tools.sealed), before any work."""
     refuse_sealed(split, "calibration (the baselines' thresholds)")
     pool = split_episodes(split)
     refuse_sealed_episodes(pool, "calibration (the baselines' thresholds)")  # by label: a copy elsewhere too
@@ -276,12 +276,12 @@ def _build_table1(split: str, episodes: int, seed: int, workers: int, out: Path,
 TABLE_FIELDS = ["lambda_h", "spl", "spl_lo", "spl_hi", "success", "success_lo", "success_hi", "interaction_rate",
                 "interaction_rate_lo", "interaction_rate_hi", "xi", "xi_lo", "xi_hi"]
 """``table1.csv``: each figure with its 95 % interval over episodes beside it."""
-INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); ξ re-read "
+INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.measures.intervals: 10,000 resamples, seed 0); ξ re-read "
                   "from the gate's and the autonomous run's episodes resampled together; comparisons paired over "
                   "the same episodes (episode_id, seed), each gate's draws pooled per episode (its mean over the "
                   "draws), so the interval covers the episodes' spread and the SE the draws'")
 INTERVALS_MD = ("Intervals: 95 % percentile bootstrap over the episodes (10,000 resamples, seed 0; "
-                "`app/intervals.py`); ξ from the gate's and the autonomous run's episodes resampled together.")
+                "`app/measures/intervals.py`); ξ from the gate's and the autonomous run's episodes resampled together.")
 
 
 def _row_figures(row: Row) -> dict:

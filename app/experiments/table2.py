@@ -2,7 +2,7 @@
 
 Table I compares gates by the interaction rate, which counts actions only. A person
 also pays a context switch for every handover, so here every gate is swept over its
-own knob and compared on success against operator time (``app.metrics``: handovers x
+own knob and compared on success against operator time (``app.measures.metrics``: handovers x
 T_switch + helper actions x T_action), under the takeover rules it would be used with:
 
 - the paper's learned gates, per step (Table I's runs, reused from its cache);
@@ -19,10 +19,10 @@ interrupted table resumes, and a finished one is rebuilt from its files. The ope
 figures are computed from each run's ``episodes.csv`` (handovers and helper actions), so
 they can be recomputed with another operator's T_switch and T_action.
 
-Every figure carries its 95 % interval over episodes (``app.intervals``): a row's from its
+Every figure carries its 95 % interval over episodes (``app.measures.intervals``): a row's from its
 episodes (a row of 3 draws pools them per episode); a family's operator time to reach
 the target and its success at the scarce budget, read off its frontier by the one
-reading rule (:func:`app.intervals.frontier`), from bootstrapping episodes through the
+reading rule (:func:`app.measures.intervals.frontier`), from bootstrapping episodes through the
 whole reading, every run of every family resampled on the same episodes; and each
 family's difference and ratio to random takeovers, paired the same way.
 """
@@ -36,10 +36,9 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from app import metrics
-from app.atomic import save_atomic, write_text_atomic
 from app.experiments.table1 import run_cached
-from app.intervals import (
+from app.measures import metrics
+from app.measures.intervals import (
     Episodes,
     Interval,
     bootstrap_readings,
@@ -50,9 +49,10 @@ from app.intervals import (
     run_interval,
     success_at,
 )
-from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
-from app.sealed import refuse_sealed, refuse_sealed_episodes
+from app.tools.atomic import save_atomic, write_text_atomic
+from app.tools.progress import progress_bar
+from app.tools.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.resources import HANDOVER_GATE
 
 log = logging.getLogger(__name__)
@@ -156,7 +156,7 @@ def select_length(workers: int = 2, out: Path = Path("results"), target: float =
     (ties: the shorter). Random opening is the control Table II measures the learned gate
     against, so it gets its best length, and that choice is made where nothing is
     reported. Cached in ``OUT/takeovers/random-length-train/`` with its ``selection.json``.
-    A selection: the sealed test split is refused (app.sealed), before any work."""
+    A selection: the sealed test split is refused (app.tools.sealed), before any work."""
     refuse_sealed(split, "selection (the random takeovers' length)")
     folder = out / "takeovers" / f"random-length-{split}"
     pool = split_episodes(split)
@@ -261,7 +261,7 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
     return result
 
 
-INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); a row of "
+INTERVALS_NOTE = ("95 % percentile bootstrap over episodes (app.measures.intervals: 10,000 resamples, seed 0); a row of "
                   "several draws pools them per episode; each family's readings (operator time to the target, "
                   "success at the scarce budget) re-read off its frontier on every resample, all runs resampled on "
                   "the same episodes, so the differences and ratios to random takeovers are paired; *_unreached: "
@@ -305,7 +305,7 @@ class _Sweeps:
 def read_intervals(rows: list[dict], episodes_of: dict[str, list[Episodes]], random_family: str | None,
                    target: float, scarce_success: float) -> dict[str, Interval]:
     """The intervals of the summary's readings, from bootstrapping episodes through them
-    (:func:`app.intervals.bootstrap_readings`): each family's operator minutes to
+    (:func:`app.measures.intervals.bootstrap_readings`): each family's operator minutes to
     ``target`` (unreached: more than its sweep buys, so ``inf``), the scarce budget
     (random takeovers' time to ``scarce_success``), each family's success there (no value
     where its sweep does not come down to it: left out, and counted), and each family
@@ -421,10 +421,10 @@ def _markdown(res: dict) -> str:
     if b is not None:
         lines += ["", f"Scarce budget: {Interval(scarce, b['lo'], b['hi']).text(1)} operator min / 100 ep, where "
                       f"random takeovers reach {res.get('scarce_random_success', SCARCE_SUCCESS):.2f} on their frontier (re-read on every resample)."]
-    lines += ["", "Intervals: 95 % percentile bootstrap over episodes (10,000 resamples, seed 0; `app/intervals.py`); "
+    lines += ["", "Intervals: 95 % percentile bootstrap over episodes (10,000 resamples, seed 0; `app/measures/intervals.py`); "
                   "a row of several draws pools them per episode. Each family's readings come from bootstrapping "
                   "episodes through the whole reading: every run resampled on the same episodes, every point "
-                  "recomputed, the family's frontier re-read (one reading rule: `app.intervals.frontier`); the "
+                  "recomputed, the family's frontier re-read (one reading rule: `app.measures.intervals.frontier`); the "
                   "differences and ratios to random takeovers are paired in the same way. A resample whose sweep "
                   f"falls short of {target:.2f} counts as more time than the sweep buys (an unbounded end, ∞)."]
     return "\n".join(lines) + "\n"

@@ -13,7 +13,7 @@ over its knob with the expert helping, the same episodes and seeds for every run
   ``nav.pt`` (their control).
 
 Each family's operator minutes per 100 episodes to reach 0.90 is read by the one rule
-(:mod:`app.intervals`: linear on the family's frontier), with its interval from
+(:mod:`app.measures.intervals`: linear on the family's frontier), with its interval from
 bootstrapping episodes through the whole reading; each family is compared with random
 takeovers *driving the same nav policy*, paired over the same episodes (difference and
 ratio of the times, with intervals), so a better nav policy is never credited to the
@@ -35,9 +35,6 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from app import metrics
-from app.atomic import write_text_atomic
-from app.defaults import default_policies
 from app.experiments.cached_runs import cached_run
 from app.experiments.calibration import TAKEOVER, THRESHOLDS
 from app.experiments.table2 import (
@@ -50,7 +47,8 @@ from app.experiments.table2 import (
     sweep,
     with_intervals,
 )
-from app.intervals import (
+from app.measures import metrics
+from app.measures.intervals import (
     Episodes,
     Interval,
     bootstrap_readings,
@@ -60,8 +58,10 @@ from app.intervals import (
     run_interval,
     time_to_reach,
 )
-from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
+from app.tools.atomic import write_text_atomic
+from app.tools.progress import progress_bar
+from policies.defaults import default_policies
 from policies.gate.counterfactual_gate import COUNTERFACTUAL_GATE, calibrated_threshold
 from policies.resources import CHECKPOINTS, IMPROVED_NAV
 
@@ -164,7 +164,7 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
               "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(model),
               "rows": rows, "families": summary, "calibrated": calibrated,
               "robustness": robust, "slipping_helper": SLIPPING_HELPER, "missing_runs": missing,
-              "intervals": "95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0); "
+              "intervals": "95 % percentile bootstrap over episodes (app.measures.intervals: 10,000 resamples, seed 0); "
                            "readings re-read off each family's frontier on every resample with the same resampled "
                            "episodes for every run, so differences and ratios are paired; a time not reached on a "
                            "resample counts as more than the sweep buys (Infinity)"}
@@ -271,7 +271,7 @@ def _iv(entry: dict, key: str, digits: int = 1, sign: bool = False) -> str:
 def markdown(res: dict) -> str:
     lines = [f"Table III on `{res['split']}` ({res['episodes']} episodes, seed {res['seed']}); 95 % intervals "
              f"over episodes. Operator minutes per 100 episodes to reach success {res['target_success']:.2f} "
-             "(the frontier reading of app.intervals); the control is random takeovers with the same nav policy, "
+             "(the frontier reading of app.measures.intervals); the control is random takeovers with the same nav policy, "
              "paired over the same episodes.", "",
              "| family | operator min / 100 ep to 0.90 | control | − control | ÷ control |", "|---|---|---|---|---|"]
     if res.get("missing_runs"):

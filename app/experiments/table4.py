@@ -13,7 +13,7 @@ and moving after every episode. For targets 0.85 / 0.90 / 0.95 and each score:
 - paired over the same episodes with **random 8-step takeovers driving the same nav
   policy** and with **the best fixed threshold in hindsight** (the score's own grid of
   fixed thresholds, Table III's runs where it has them), both read *at the adaptive
-  gate's success* off their frontiers by :func:`app.intervals.time_to_reach` (so a gate
+  gate's success* off their frontiers by :func:`app.measures.intervals.time_to_reach` (so a gate
   that overshoots its target is compared with what that success costs, not with the
   target's), the ratio and difference of the times with intervals;
 - beside it, ``calibrated:TARGET`` (split conformal on deploy, the counterfactual score).
@@ -36,12 +36,10 @@ from pathlib import Path
 
 import numpy as np
 
-from app import metrics
-from app.atomic import write_text_atomic
-from app.defaults import CONSOLE_TAKEOVER, default_policies
 from app.experiments.cached_runs import cached_run
 from app.experiments.table3 import RANDOM_DEPLOY, TABLE3_FAMILIES, points
-from app.intervals import (
+from app.measures import metrics
+from app.measures.intervals import (
     Episodes,
     Interval,
     bootstrap_readings,
@@ -52,8 +50,10 @@ from app.intervals import (
     run_interval,
     time_to_reach,
 )
-from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
+from app.tools.atomic import write_text_atomic
+from app.tools.progress import progress_bar
+from policies.defaults import CONSOLE_TAKEOVER, default_policies
 from policies.gate.counterfactual_gate import COUNTERFACTUAL_GATE, calibrated_threshold
 from policies.resources import CHECKPOINTS, HANDOVER_GATE, IMPROVED_NAV
 
@@ -140,7 +140,7 @@ def adaptive_gate(score: str, target: float, horizon: int | None = None) -> str:
     spec = f"adaptive:{target:g}:over={score}"
     if horizon is None:
         return spec
-    from app.gates import build_gate
+    from app.roles.gates import build_gate
     from app.sim.config import SimConfig
 
     step = build_gate(spec, SimConfig()).step_for_horizon(horizon)
@@ -229,7 +229,7 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
     result = {"split": split, "episodes": episodes, "seed": seed, "orders": orders, "last": LAST, "horizon": horizon,
               "targets": list(targets), "operator_model": vars(model), "rows": rows, "calibrated": calibrated,
               "missing_runs": missing,
-              "intervals": "95 % percentile bootstrap over episodes (app.intervals: 10,000 resamples, seed 0), an "
+              "intervals": "95 % percentile bootstrap over episodes (app.measures.intervals: 10,000 resamples, seed 0), an "
                            f"episode's {orders} orders resampled together and every run of the comparison on the same "
                            "resampled episodes (paired); 'orders' gives the lowest and highest of the orders' "
                            "own figures; a time the comparison's frontier does not reach counts as more than its "

@@ -5,8 +5,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from app.resources import scenarios_dir
 from app.scenarios.loader import Episode, ScenarioError, load_scenarios
+from app.tools.resources import scenarios_dir
 
 
 def scenarios_root() -> Path:

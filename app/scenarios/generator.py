@@ -467,7 +467,7 @@ def build_bundled_splits(root: str | Path, *, agent_radius: float, resolution: f
         # learns there must carry to val, which it never trains on.
         "deploy": generate_split("val", root / "deploy", 24, 25, seed=404, split_label="deploy",
                                  name_prefix="deploy", **agent),
-        # Test: sealed, for final reports only (app.sealed). Val's style and size with a seed
+        # Test: sealed, for final reports only (app.tools.sealed). Val's style and size with a seed
         # no other split used; no training, calibration, selection or shipping reads it,
         # and every evaluation on it is entered in results/test-ledger.csv.
         "test": generate_split("val", root / "test", 12, 20, seed=505, split_label="test", name_prefix="test",

@@ -15,7 +15,7 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from app.scenarios.schema import EpisodeSpec, ScenarioFile, SceneSpec
-from app.yaml_files import parse_yaml, read_text
+from app.tools.yaml_files import parse_yaml, read_text
 
 
 class ScenarioError(ValueError):
@@ -26,7 +26,7 @@ class ScenarioError(ValueError):
 class Episode:
     """One point-goal episode, self-contained: it carries its scene.
 
-    Self-containment is what makes ``app.lockstep.run_episode(episode, seed, ...)`` a pure
+    Self-containment is what makes ``app.episode.lockstep.run_episode(episode, seed, ...)`` a pure
     function that can be shipped to another process or machine.
     """
 

@@ -18,7 +18,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from app import metrics
+from app.measures import metrics
 from app.scenarios.loader import Episode, ScenarioError
 from app.scenarios.navgrid import GeodesicField, NavGrid, navgrid_for
 from app.sim.config import Action, SimConfig

@@ -32,7 +32,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from app.intervals import Interval
+from app.measures.intervals import Interval
 from app.studies import stats
 from app.studies.protocol import Protocol as StudyProtocol
 from app.studies.protocol import StudyError
@@ -78,7 +78,7 @@ METRICS: tuple[Metric, ...] = (
     Metric("operator_seconds", "operator time", "s per episode (modelled)"),
     Metric("response_s", "response time", "s from a help request to the operator's first action"),
 )
-"""The summary's metrics, in the report's order (definitions in app/metrics.py)."""
+"""The summary's metrics, in the report's order (definitions in app/measures/metrics.py)."""
 METRIC = {m.key: m for m in METRICS}
 _COLUMN = {"success": "success", "spl": "spl", "interaction_rate": "interaction_rate", "handovers": "help_requests",
            "operator_seconds": "operator_seconds"}

@@ -21,13 +21,13 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from app.fleet import MAX_ROBOTS
-from app.operator_names import BadOperatorName, check_operators
+from app.fleets.dealing import MAX_ROBOTS
+from app.fleets.operator_names import BadOperatorName, check_operators
+from app.roles.success_targets import with_target
 from app.scenarios.loader import Episode, ScenarioError, format_location
 from app.studies.aids import OperatorAids
 from app.studies.questionnaires import Questionnaire, QuestionnaireSpec, Schedule
-from app.success_targets import with_target
-from app.yaml_files import parse_yaml, read_text
+from app.tools.yaml_files import parse_yaml, read_text
 
 FORMAT_ID = "askhelp-study/1"
 
@@ -142,7 +142,7 @@ class PlanItem:
     condition: str = ""
     block: int = 0
     takeover: str = "per-step"
-    """How help is given: per-step decisions, or sustained takeovers (app.takeover)."""
+    """How help is given: per-step decisions, or sustained takeovers (app.roles.takeover)."""
     aids: OperatorAids = field(default_factory=OperatorAids)
     """What the console does to help the operator in this episode."""
     target: float | None = None
@@ -238,8 +238,8 @@ def _message(path: Path, err: ValidationError) -> str:
 
 
 def _check_specs(path: Path, model: ProtocolFile) -> None:
-    from app.agents import agent_names
-    from app.gates import gate_names
+    from app.roles.agents import agent_names
+    from app.roles.gates import gate_names
 
     gates, agents = set(gate_names()), set(agent_names())
     for i, c in enumerate(model.conditions):

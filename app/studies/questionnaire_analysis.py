@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app.intervals import Interval
+from app.measures.intervals import Interval
 from app.studies import stats
 from app.studies.questionnaires import SCORE_LABELS, SUS_AVERAGE
 

@@ -28,13 +28,13 @@ from pathlib import Path
 
 import numpy as np
 
-from app.atomic import write_text_atomic
-from app.intervals import Interval
+from app.measures.intervals import Interval
 from app.studies import analysis, stats
 from app.studies.analysis import METRIC, METRICS, ReportError, StudyAnalysis, StudyNotRecorded
 from app.studies.protocol import Protocol
 from app.studies.questionnaire_analysis import QuestionnaireAnalysis, analyse_questionnaires, sus_reference
 from app.studies.questionnaires import SCORE_LABELS
+from app.tools.atomic import write_text_atomic
 
 __all__ = ["ReportError", "StudyNotRecorded", "StudyReport", "build_report", "protocol_for", "write_report"]
 

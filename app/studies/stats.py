@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.intervals import Interval
+from app.measures.intervals import Interval
 
 CONFIDENCE = 0.95
 BOOTSTRAP_RESAMPLES = 10_000

@@ -3,7 +3,7 @@
 Why: the console's default and the deploy-calibrated thresholds fall below their success
 in a new building (Table III on transfer: the default 0.860, ``calibrated:0.90`` 0.750).
 This gate wraps a gate that reads a score against a threshold and moves that threshold
-after every finished episode by the online rule of :mod:`app.online_threshold`, whose
+after every finished episode by the online rule of :mod:`app.roles.online_threshold`, whose
 long-run bound holds for any sequence of episodes (its docstring states the bound, its
 assumption and what it does not promise).
 
@@ -16,10 +16,10 @@ assumption and what it does not promise).
   (the shipped pair's operating point, the counterfactual model's conformal threshold for
   TARGET), or, for the handover-aware gate, which has none, P(ask) > P(proceed) (0.5);
 - ``step``: set from the bound alone (its slack at most 0.05 after 1,000 episodes,
-  :func:`app.online_threshold.default_step`), so no split's outcomes choose it.
+  :func:`app.roles.online_threshold.default_step`), so no split's outcomes choose it.
 
 The rule follows the order in which one robot plays its episodes: a *stream*. Headless,
-the runner plays such a gate stream by stream (``app.lockstep``): each stream starts
+the runner plays such a gate stream by stream (``app.episode.lockstep``): each stream starts
 from ``start`` (:meth:`AdaptiveGate.begin_stream`) and is told each outcome in order
 (:meth:`AdaptiveGate.episode_ended`); every record carries the threshold it was played at.
 """
@@ -29,9 +29,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from app.gates import StopCheck, build_gate, prepare_gates
-from app.online_threshold import OnlineThreshold, default_step
-from app.policy_api import HelpGate, Observation, Proposal, StepContext
+from app.roles.gates import StopCheck, build_gate, prepare_gates
+from app.roles.online_threshold import OnlineThreshold, default_step
+from app.roles.protocols import HelpGate, Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
 from policies.gate.counterfactual_gate import CounterfactualGate, calibrated_threshold
@@ -134,7 +134,7 @@ class AdaptiveGate:
 
 def _inner_spec(score: str, target: float) -> str:
     if score == "default":
-        from app.defaults import default_policies
+        from policies.defaults import default_policies
 
         return default_policies()[1]
     if score == "handover":

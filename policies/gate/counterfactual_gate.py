@@ -23,9 +23,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from app import metrics
 from app.executors import files
-from app.policy_api import Observation, Proposal, StepContext
+from app.measures import metrics
+from app.roles.protocols import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
 from policies.gate.conformal import budget_threshold, crc_threshold

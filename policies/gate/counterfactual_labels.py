@@ -39,15 +39,16 @@ from pathlib import Path
 
 import numpy as np
 
-from app import executors, metrics
-from app.atomic import save_atomic, write_text_atomic
+from app import executors
 from app.executors.executor import DEFAULT_BATCH
-from app.helpers import ExpertHelper
-from app.policy_api import StepContext
-from app.recent_progress import RecentProgress
+from app.measures import metrics
+from app.roles.helpers import ExpertHelper
+from app.roles.protocols import StepContext
+from app.roles.recent_progress import RecentProgress
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
+from app.tools.atomic import save_atomic, write_text_atomic
 
 NO_LABEL = -1
 """A helped outcome that was not played (a hand-back sample): masked out of the loss."""
@@ -335,7 +336,7 @@ def label_plan(train_episodes: int = 60, deploy_episodes: int = 150, seed: int =
     never val, transfer or test (those are reported, not learned from)."""
     from app.scenarios.bundled import split_episodes
     from app.scenarios.sampling import select_episodes
-    from app.sealed import refuse_sealed_episodes
+    from app.tools.sealed import refuse_sealed_episodes
 
     plan = select_episodes(split_episodes("train"), train_episodes, seed) + \
         select_episodes(deploy_halves()[0], deploy_episodes, seed)

@@ -13,7 +13,7 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
-from app.progress import progress_bar
+from app.tools.progress import progress_bar
 from policies.gate.counterfactual_labels import LabelConfig, collect, label_plan, load_labels, summary
 from policies.gate.risk_model import FitConfig, RiskNetConfig, fit, save_risk
 

@@ -1,6 +1,6 @@
 """Gates that read the navigation policy: the learned interaction policy and two
 uncertainty baselines from the paper's related work: the ``askhelp.gates`` entry points
-this package declares (pyproject.toml), which :mod:`app.gates` builds by name.
+this package declares (pyproject.toml), which :mod:`app.roles.gates` builds by name.
 
 - ``learned[:CKPT][:greedy]``: the PPO-trained MLP; asks with probability P(a_h | theta_t),
   drawn per step as in training (``greedy``: asks when P(a_h) > P(a_r)).
@@ -22,14 +22,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from app import metrics
-from app.atomic import save_atomic, write_text_atomic
 from app.executors import files
-from app.gates import split_draw
-from app.policy_api import Observation, Proposal, StepContext
+from app.measures import metrics
+from app.roles.gates import split_draw
+from app.roles.protocols import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
-from app.seeds import LEARNED_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
+from app.tools.atomic import save_atomic, write_text_atomic
+from app.tools.seeds import LEARNED_GATE_SALT, draw_seed
 from policies.gate.checkpoint import default_gate_path, load_gate
 from policies.gate.network import ASK, certainty, theta_for
 from policies.inference import by_network

@@ -5,7 +5,7 @@ certainty is the margin between the two, c_t = |P(a_h | theta_t) - P(a_r | theta
 and 1 - c_t is the implicit uncertainty estimate the interaction penalty scales with.
 
 The handover-aware gate reads more than one frame, each input an option (and an
-ablation): the robot's sensed recent progress (:mod:`app.recent_progress`), the nav
+ablation): the robot's sensed recent progress (:mod:`app.roles.recent_progress`), the nav
 policy's recurrent state, and whether a takeover is open and for how long. Under
 sustained takeovers the same two outputs mean "the helper drives this step": opening a
 takeover when none is open, keeping it when one is (P(a_r) is then the release).
@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-from app.recent_progress import RECENT_FEATURES
+from app.roles.recent_progress import RECENT_FEATURES
 from policies.inference import MIN_ROWS, pad_rows
 from policies.nav.network import GOAL_FEATURES, goal_features
 

@@ -7,18 +7,18 @@ import json
 import numpy as np
 
 from app import executors
-from app.atomic import write_text_atomic
-from app.episode import EpisodeRun
+from app.episode.loop import EpisodeRun
 from app.executors.files import recording
-from app.gates import DecidedGate
-from app.policy_api import Proposal
-from app.progress import progress_bar
+from app.roles.gates import DecidedGate
+from app.roles.protocols import Proposal
 from app.scenarios.bundled import split_episodes
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
-from app.sealed import refuse_sealed_episodes
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
+from app.tools.atomic import write_text_atomic
+from app.tools.progress import progress_bar
+from app.tools.sealed import refuse_sealed_episodes
 from policies.gate.gates import NOVELTY_STATS, fit_novelty_stats
 from policies.nav.agent import build_nav_agent
 

@@ -18,12 +18,12 @@ import numpy as np
 import torch
 from torch.distributions import Categorical
 
-from app.atomic import save_atomic
-from app.progress import progress_bar
+from app.roles.takeover import TakeoverConfig
 from app.scenarios.bundled import split_episodes
-from app.sealed import refuse_sealed, refuse_sealed_episodes
 from app.sim.config import SimConfig
-from app.takeover import TakeoverConfig
+from app.tools.atomic import save_atomic
+from app.tools.progress import progress_bar
+from app.tools.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.checkpoint_io import jsonable
 from policies.gate.checkpoint import load_gate, save_gate
 from policies.gate.network import GatePolicy

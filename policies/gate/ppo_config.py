@@ -10,8 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from app.setting_field import setting
 from app.sim.config import SimConfig
+from app.tools.setting_field import setting
 from policies.gate.reward import RewardConfig
 from policies.resources import NAV_CHECKPOINT
 
@@ -68,7 +68,7 @@ class GatePPOConfig:
     read_recent: bool = setting(False, "the gate also reads the robot's sensed recent progress")
     read_nav_hidden: bool = setting(False, "the gate also reads the nav policy's recurrent state")
     stop_check: bool = setting(False, "the helper also drives whenever the nav policy would stop short of the goal "
-                                      "(app.gates.StopCheck); those steps are no decision of the gate's")
+                                      "(app.roles.gates.StopCheck); those steps are no decision of the gate's")
     init_from: str | None = setting(None, "start from this gate checkpoint's weights (re-fitting a gate to a retrained "
                                  "nav policy); none: fresh weights")
     net: GateNetConfig = field(default_factory=_gate_net_config)

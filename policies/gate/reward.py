@@ -28,7 +28,7 @@ an episode, where the frozen policy tends to get lost, is worth more.) This is
 h_t and a_t are the human and agent action counts up to and including step t, and c_t
 the certainty of the gate's own distribution when it acted (computed at collection).
 
-Help a person gives (sustained takeovers, :mod:`app.takeover`) also costs a context
+Help a person gives (sustained takeovers, :mod:`app.roles.takeover`) also costs a context
 switch each time control passes to them, which Eq. 4 does not see: a gate that asks
 for 30 one-step takeovers pays the same as one that asks for three of ten steps. The
 extension charges a per-handover cost lambda_s at the step a takeover opens:

@@ -1,7 +1,7 @@
 """Episodes played by the frozen nav policy under an interaction policy being trained.
 
 Rollout workers each step ``num_envs`` environments in lock-step through the same
-:class:`app.episode.EpisodeRun` loop the runner uses: the nav policy proposes (one
+:class:`app.episode.loop.EpisodeRun` loop the runner uses: the nav policy proposes (one
 batched forward), the gate decides (one batched forward, sampled), the shortest-path
 expert acts when help was asked. Each episode comes back with what PPO needs: the
 gate's inputs theta_t, its action and log-probability, its probabilities (for the
@@ -17,16 +17,17 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from app import executors, metrics
-from app.episode import EpisodeRun
+from app import executors
+from app.episode.loop import EpisodeRun
 from app.executors.files import recording
-from app.gates import DecidedGate, stops_short
-from app.helpers import ExpertHelper
+from app.measures import metrics
+from app.roles.gates import DecidedGate, stops_short
+from app.roles.helpers import ExpertHelper
+from app.roles.takeover import TakeoverConfig
 from app.scenarios.loader import Episode
-from app.seeds import LEARNED_GATE_SALT, draw_seed
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
-from app.takeover import TakeoverConfig
+from app.tools.seeds import LEARNED_GATE_SALT, draw_seed
 from policies.gate.network import ASK, GateNetConfig, GatePolicy, theta_for
 from policies.nav.batched import BatchedNav
 from policies.nav.checkpoint import load_checkpoint
@@ -70,7 +71,7 @@ def play_chunk(nav: torch.nn.Module, slots: Callable[[int, Episode], list[PointN
     """Play (episode, seed) jobs to the end in ``slots(n, first_episode)`` environments;
     pure in its arguments (every episode resets its environment: scene, pose, seeds).
     ``stop_check``: a step where the nav policy would stop short of the goal is the
-    helper's, as :class:`app.gates.StopCheck` makes it when the gate is run."""
+    helper's, as :class:`app.roles.gates.StopCheck` makes it when the gate is run."""
     gate = GatePolicy(GateNetConfig(**gate_cfg))
     gate.load_state_dict(torch.load(io.BytesIO(gate_state), weights_only=True))
     gate.eval()

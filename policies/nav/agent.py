@@ -14,10 +14,10 @@ import numpy as np
 import torch
 
 from app.executors import files
-from app.policy_api import Observation, Proposal, StepContext
+from app.roles.protocols import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
-from app.seeds import NAV_AGENT_SALT, draw_seed
 from app.sim.config import Action, SimConfig
+from app.tools.seeds import NAV_AGENT_SALT, draw_seed
 from policies.inference import by_network
 from policies.nav.checkpoint import DEFAULT_CHECKPOINT, load_checkpoint
 from policies.nav.network import NavPolicy, PolicyOutput

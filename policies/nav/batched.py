@@ -3,7 +3,7 @@
 Training the interaction policy needs hundreds of thousands of steps, and a batch-1
 forward pass per environment would dominate them. :class:`BatchedNav` runs one
 forward pass for every environment slot, and hands each slot's result to a
-per-slot :class:`SlotAgent`, which plugs into :class:`app.episode.EpisodeRun`
+per-slot :class:`SlotAgent`, which plugs into :class:`app.episode.loop.EpisodeRun`
 like any other agent: the step loop, its counting and its records stay the ones
 used everywhere else.
 """
@@ -13,10 +13,10 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from app.policy_api import Observation, Proposal, StepContext
+from app.roles.protocols import Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
-from app.seeds import NAV_AGENT_SALT, draw_seed
 from app.sim.config import Action
+from app.tools.seeds import NAV_AGENT_SALT, draw_seed
 from policies.nav.network import NavPolicy
 from policies.nav.rollouts import START_ACTION
 

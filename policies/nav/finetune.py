@@ -20,12 +20,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from app.atomic import save_atomic
-from app.interventions import InterventionSet
+from app.episode.interventions import InterventionSet
 from app.scenarios.bundled import split_episodes
-from app.sealed import refuse_sealed_episodes
-from app.setting_field import setting
 from app.sim.config import SimConfig
+from app.tools.atomic import save_atomic
+from app.tools.sealed import refuse_sealed_episodes
+from app.tools.setting_field import setting
 from policies.checkpoint_io import jsonable
 from policies.nav.checkpoint import load_checkpoint, save_checkpoint
 from policies.nav.imitation import train_epochs

@@ -20,10 +20,10 @@ import numpy as np
 import torch
 from torch.nn import functional as F
 
-from app.atomic import save_atomic, write_text_atomic
-from app.progress import progress_bar
 from app.scenarios.bundled import split_episodes
-from app.sealed import refuse_sealed, refuse_sealed_episodes
+from app.tools.atomic import save_atomic, write_text_atomic
+from app.tools.progress import progress_bar
+from app.tools.sealed import refuse_sealed, refuse_sealed_episodes
 from policies.checkpoint_io import jsonable
 from policies.nav.checkpoint import save_checkpoint
 from policies.nav.imitation_config import ImitationConfig

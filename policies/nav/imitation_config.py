@@ -9,8 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from app.setting_field import setting
 from app.sim.config import SimConfig
+from app.tools.setting_field import setting
 
 if TYPE_CHECKING:
     from policies.nav.network import NavNetConfig

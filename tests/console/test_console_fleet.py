@@ -16,7 +16,7 @@ from app.console.desk.session import new_fleet, plain_plan
 from app.console.recording.store import SessionStore
 from app.console.robot.session_state import SessionNotRunning, SessionState
 from app.console.settings import ConsoleOptions
-from app.fleet import MAX_ROBOTS, deal
+from app.fleets.dealing import MAX_ROBOTS, deal
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action
 from app.studies.protocol import StudyError, load_protocol
@@ -374,7 +374,7 @@ class _FakeRobot:
         self.status, self.session_id, self.attended = SessionState.RUNNING, f"s{number}", None
 
     def asking(self):
-        from app.allocation import Asking
+        from app.fleets.allocation import Asking
 
         since = self.queued_at if self.queued_at is not None else self.asking_since
         return None if since is None else Asking(self.number, since, self.certainty, self.risk, self.violation)

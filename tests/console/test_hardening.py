@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 
 from app.console.recording.store import CONSOLE_COLUMNS, STEP_COLUMNS, RecordingError, SessionStore
-from app.logs import log_file_beside
+from app.tools.logs import log_file_beside
 from tests.console_harness import EXAMPLE, REPO, browser, console, open_console_page
 
 
@@ -90,7 +90,7 @@ import sys
 import time
 
 from app.console.recording.store import SessionStore
-from app.records import EpisodeRecord, StepRecord
+from app.episode.records import EpisodeRecord, StepRecord
 
 store = SessionStore(sys.argv[1])
 store.start_session("s1", "small-flat", "expert", "always", participant="p1")

@@ -62,7 +62,7 @@ def test_the_page_shows_a_killed_robot_and_the_others_play_on(tmp_path):
         page = b.new_page(viewport={"width": 1280, "height": 800})
         page.goto(c.url + "/")
         page.wait_for_function("document.querySelectorAll('[data-askhelp-tile]').length === 3", timeout=30000)
-        from app.logs import log_file_beside
+        from app.tools.logs import log_file_beside
 
         log = log_file_beside(c.db).read_text()
         pids = {int(k): int(p) for k, p in re.findall(r"robot (\d) plays in process (\d+)", log)}

@@ -10,11 +10,11 @@ import signal
 import pytest
 
 from app.console.robot.success_target import SuccessTarget
-from app.gates import build_gate
-from app.records import EpisodeRecord
+from app.episode.records import EpisodeRecord
+from app.roles.gates import build_gate
+from app.roles.success_targets import keeps_target, with_target
 from app.sim.config import SimConfig
 from app.studies.protocol import Condition
-from app.success_targets import keeps_target, with_target
 from tests.console_harness import EXAMPLE, ScriptedOperator, browser, console, open_console_page
 
 NAV = "nav:nav-deploy.pt"

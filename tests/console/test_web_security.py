@@ -27,7 +27,7 @@ from websockets.sync.client import connect
 from websockets.typing import Subprotocol
 
 from app.console.web.limits import INPUT_BURST, INPUTS_PER_S, MAX_BODY_BYTES, Pace
-from app.logs import log_file_beside
+from app.tools.logs import log_file_beside
 from tests.console_harness import EXAMPLE, browser, console, free_port, open_console_page
 
 VISER_CAMERA = msgspec.msgpack.encode({

@@ -156,8 +156,8 @@ def test_adaptive_streams_on_two_nodes_equal_local(cluster, tmp_path):
     """An adaptive gate's streams (each played in order from its start) spread over the
     cluster's two nodes: the same records, thresholds included, as one local process, and
     execution.json counts the episodes each node ran."""
-    from app.defaults import CONSOLE_TAKEOVER
-    from app.takeover import TakeoverConfig
+    from app.roles.takeover import TakeoverConfig
+    from policies.defaults import CONSOLE_TAKEOVER
 
     _, executor = cluster
     spec = RunSpec("nav:nav-deploy.pt", "adaptive:0.9:step=0.2", replace(SimConfig(), max_episode_steps=40),
@@ -360,7 +360,7 @@ def test_askhelp_console_ray_plays_its_robots_on_the_cluster(cluster, tmp_path):
     nothing the console opened leaves loopback."""
     import re
 
-    from app.logs import log_file_beside
+    from app.tools.logs import log_file_beside
     from tests.console_harness import console
 
     c, _ = cluster

@@ -16,7 +16,7 @@ from app.console.desk.session import plain_plan
 from app.console.recording.store import SessionStore
 from app.console.robot.robot import Robot
 from app.console.robot.session_state import SessionState
-from app.operator_names import BadOperatorName, check_operator, check_operators
+from app.fleets.operator_names import BadOperatorName, check_operator, check_operators
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action
 from tests.console_harness import EXAMPLE

@@ -10,10 +10,10 @@ import sys
 
 import pytest
 
-from app.allocation import Asking, order, stuck
 from app.experiments.fleet_room import rohe, simulate_room
 from app.experiments.fleet_sim import EpisodeOutline, FleetTimes
-from app.metrics import OperatorModel
+from app.fleets.allocation import Asking, order, stuck
+from app.measures.metrics import OperatorModel
 
 TIMES = FleetTimes(step_s=1.0, operator=OperatorModel(t_switch_s=2.0, t_action_s=1.0))
 """Round numbers, so every case below can be worked by hand."""

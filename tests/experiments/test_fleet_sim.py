@@ -10,6 +10,7 @@ import sys
 import numpy as np
 import pytest
 
+from app.episode.records import EpisodeRecord, StepRecord
 from app.experiments.fleet_sim import (
     COLUMNS,
     FLEET_INTERVALS,
@@ -20,9 +21,8 @@ from app.experiments.fleet_sim import (
     saturation,
     simulate,
 )
-from app.intervals import Interval, percentile_interval
-from app.metrics import OperatorModel
-from app.records import EpisodeRecord, StepRecord
+from app.measures.intervals import Interval, percentile_interval
+from app.measures.metrics import OperatorModel
 
 TIMES = FleetTimes(step_s=1.0, operator=OperatorModel(t_switch_s=2.0, t_action_s=1.0))
 A = EpisodeOutline("a", True, (2, 3, 1))  # drives 2 steps, the helper acts 3 times, drives 1

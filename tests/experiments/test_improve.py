@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from app.defaults import CONSOLE_TAKEOVER, default_policies
+from app.episode.interventions import InterventionSet
 from app.experiments.improve import (
     CSV_FIELDS,
     Improve,
@@ -23,7 +23,7 @@ from app.experiments.improve import (
     tiny_improve_config,
 )
 from app.experiments.improve_restore import RestoreError, restore
-from app.interventions import InterventionSet
+from policies.defaults import CONSOLE_TAKEOVER, default_policies
 from policies.resources import IMPROVED_GATE, IMPROVED_NAV, shown_path
 
 
@@ -191,10 +191,10 @@ def test_a_round_deploys_learns_refits_and_measures_and_resumes_where_it_stopped
                                        CONSOLE_TAKEOVER)
     from dataclasses import replace
 
+    from app.roles.takeover import TakeoverConfig
     from app.runner import RunSpec, run_many
     from app.scenarios.bundled import split_episodes
     from app.sim.config import SimConfig
-    from app.takeover import TakeoverConfig
 
     _, summary = run_many(split_episodes("val"), 1, 0, RunSpec(agent, gate, replace(SimConfig(), max_episode_steps=30),
                                                                TakeoverConfig.parse(takeover)), None)
@@ -303,7 +303,7 @@ def test_the_shipping_rule_wants_a_better_nav_policy_and_a_cheaper_gate_at_090_o
 
 
 def test_the_default_gate_starts_improve_from_the_shipped_pair():
-    from app.defaults import default_policies
+    from policies.defaults import default_policies
     from policies.resources import shipped_or_given
 
     agent, gate, takeover = default_policies()

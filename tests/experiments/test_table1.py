@@ -28,7 +28,7 @@ from app.experiments.table1 import (
     monotonic_rates,
     signed,
 )
-from app.intervals import Interval
+from app.measures.intervals import Interval
 from policies.gate.checkpoint import default_gate_path
 
 ALL_LAMBDAS = LAMBDAS + tuple(lam for lam in SWEEP_LAMBDAS if default_gate_path(lam).exists())

@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from app import metrics
 from app.experiments.table2 import (
     DRAWS,
     FAMILIES,
@@ -24,7 +23,8 @@ from app.experiments.table2 import (
     success_at,
     sweep,
 )
-from app.intervals import Interval
+from app.measures import metrics
+from app.measures.intervals import Interval
 
 
 def test_interpolation_on_a_sweep():

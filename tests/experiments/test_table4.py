@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from app.experiments.table4 import _readings, _running_success, scores
-from app.intervals import Episodes
+from app.measures.intervals import Episodes
 
 
 def _episodes(keys, success, seconds) -> Episodes:

@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from app.gates import build_gate
+from app.roles.gates import build_gate
 from app.sim.config import SimConfig
 from policies.gate.adaptive import AdaptiveGate
 

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.agents import build_agent
-from app.helpers import ExpertHelper
-from app.lockstep import run_episode
+from app.episode.lockstep import run_episode
+from app.roles.agents import build_agent
+from app.roles.helpers import ExpertHelper
 from app.scenarios.loader import load_scenario
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
@@ -167,8 +167,8 @@ def test_gate_refuses_an_agent_without_features(tmp_path):
 
 
 def test_a_slipping_helper_presses_wrong_driving_keys_at_its_rate(example_scenario):
-    from app.helpers import ExpertHelper, SlippingHelper, build_helper
-    from app.policy_api import StepContext
+    from app.roles.helpers import ExpertHelper, SlippingHelper, build_helper
+    from app.roles.protocols import StepContext
     from app.sim.config import Action
 
     ep = example_scenario.episodes[0]
@@ -201,7 +201,7 @@ def test_calibration_sets_the_gates_threshold_and_belongs_to_its_checkpoint(tmp_
     import json
 
     from app.experiments.calibration import calibrate
-    from app.gates import build_gate
+    from app.roles.gates import build_gate
     from policies.gate.counterfactual_gate import calibration_path
     from policies.gate.counterfactual_labels import deploy_halves
     from policies.gate.risk_model import RiskNet, save_risk
@@ -266,7 +266,7 @@ def test_table3_reads_each_family_by_the_frontier_rule_with_paired_intervals():
     import math
 
     from app.experiments.table3 import _readings
-    from app.intervals import Episodes, percentile_interval, resample_indices, time_to_reach
+    from app.measures.intervals import Episodes, percentile_interval, resample_indices, time_to_reach
 
     rng = np.random.default_rng(3)
     keys = tuple((f"e/{i}", i) for i in range(40))

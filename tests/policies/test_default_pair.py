@@ -12,8 +12,8 @@ import os
 import subprocess
 import sys
 
-from app.defaults import CONSOLE_TAKEOVER, default_policies
 from app.experiments.improve import better_than_round0
+from policies.defaults import CONSOLE_TAKEOVER, default_policies
 from policies.resources import CHECKPOINTS, HANDOVER_GATE, IMPROVED_GATE, IMPROVED_NAV, NAV_CHECKPOINT
 
 
@@ -62,7 +62,7 @@ def test_run_with_the_default_gate_drives_with_its_own_nav_policy_and_refuses_an
 
 
 def test_a_gate_named_without_an_agent_drives_with_the_nav_policy_it_was_fitted_to():
-    from app.defaults import nav_for_gate
+    from policies.defaults import nav_for_gate
 
     assert nav_for_gate(default_policies()[1]) == default_policies()[0]  # the shipped pair's, from its card
     for gate in ("learned", f"learned:{HANDOVER_GATE}", f"learned:{HANDOVER_GATE}:greedy:ask=0.3+stop-check",

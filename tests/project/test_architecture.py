@@ -34,7 +34,7 @@ def test_contracts_hold_on_the_source_tree():
     result = lint(REPO)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "BROKEN" not in result.stdout
-    assert result.stdout.count("KEPT") == 10, result.stdout  # every contract of .importlinter
+    assert result.stdout.count("KEPT") == 12, result.stdout  # every contract of .importlinter
 
 
 @pytest.fixture()
@@ -51,7 +51,7 @@ def _append(path: Path, line: str) -> None:
 
 @pytest.mark.parametrize(("module", "line", "broken"), [
     # a low layer reaching up closes a cycle through the layers
-    ("app/metrics.py", "import app.runner  # noqa", "From the command line down to the metrics"),
+    ("app/measures/metrics.py", "import app.runner  # noqa", "From the command line down to the metrics"),
     # the simulator must not need torch or the web stack
     ("app/sim/config.py", "import torch  # noqa", "know nothing of torch or the web"),
     ("app/scenarios/schema.py", "import fastapi  # noqa", "know nothing of torch or the web"),

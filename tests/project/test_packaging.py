@@ -18,8 +18,8 @@ from pathlib import Path
 import httpx
 import pytest
 
-from app.defaults import default_policies
 from app.sim.config import SimConfig
+from policies.defaults import default_policies
 from tests.console_harness import free_port, stop_process, wait_until_up
 
 REPO = Path(__file__).resolve().parents[2]
@@ -80,7 +80,7 @@ def test_wheel_holds_code_page_scenarios_and_checkpoints(wheel, source):
                    "app/data/scenarios/val/val-000.yaml", "app/data/scenarios/studies/pilot.yaml",
                    "app/data/scenarios/transfer/stata-fixed.yaml", "app/data/scenarios/examples/small-flat.yaml",
                    "policies/checkpoints/nav.pt", "policies/checkpoints/gate-lh0.5.pt",
-                   "policies/checkpoints/novelty-stats.npz", "app/resources.py", "policies/resources.py"]:
+                   "policies/checkpoints/novelty-stats.npz", "app/tools/resources.py", "policies/resources.py"]:
         assert needed in names, needed
     expected = {f"app/data/{p.relative_to(source).as_posix()}"
                 for folder in ("scenarios", "static") for p in (source / folder).rglob("*") if p.is_file()}
@@ -100,7 +100,7 @@ def test_wheel_holds_code_page_scenarios_and_checkpoints(wheel, source):
 def test_installed_package_finds_its_files_outside_the_checkout(installed, elsewhere):
     probe = textwrap.dedent("""
         import json, app, policies
-        from app.resources import scenarios_dir, static_dir
+        from app.tools.resources import scenarios_dir, static_dir
         from app.scenarios.bundled import scenarios_root
         from policies.resources import CHECKPOINTS
         print(json.dumps([app.__file__, policies.__file__, str(static_dir()), str(scenarios_root()),

@@ -7,13 +7,13 @@ import math
 
 import pytest
 
-from app import metrics
-from app.agents import build_agent
-from app.episode import EpisodeRun
-from app.gates import build_gate
-from app.helpers import ExpertHelper
-from app.lockstep import run_episode
-from app.records import CSV_COLUMNS
+from app.episode.lockstep import run_episode
+from app.episode.loop import EpisodeRun
+from app.episode.records import CSV_COLUMNS
+from app.measures import metrics
+from app.roles.agents import build_agent
+from app.roles.gates import build_gate
+from app.roles.helpers import ExpertHelper
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes, split_path
 from app.scenarios.sampling import select_episodes

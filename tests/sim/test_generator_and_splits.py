@@ -109,7 +109,7 @@ def test_deploy_split_is_val_like_and_disjoint_from_every_other_split():
 
 @pytest.mark.slow
 def test_test_split_is_sealed_val_like_and_disjoint_from_every_other_split(tmp_path):
-    """For final reports only (app.sealed): as many scenes and episodes as val, in val's
+    """For final reports only (app.tools.sealed): as many scenes and episodes as val, in val's
     style with a seed no other split used (505), sharing no layout, scene or episode with
     any other split; ``askhelp scenarios bundle`` writes it back byte for byte."""
     test = load_scenarios(split_path("test"))

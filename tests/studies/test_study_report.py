@@ -22,7 +22,7 @@ import pandas as pd
 import pytest
 
 from app.console.recording.store import SessionStore
-from app.records import EpisodeRecord
+from app.episode.records import EpisodeRecord
 from app.studies import stats
 from app.studies.analysis import SUMMARY_COLUMNS, StudyNotRecorded
 from app.studies.protocol import load_protocol

@@ -16,13 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
-from app import metrics
 from app.console.desk.desk import OperatorDesk
 from app.console.desk.session import Fleet
 from app.console.drawing.topdown import draw_map
 from app.console.questionnaires.records import QuestionnaireRecords
 from app.console.recording.replay import FrameRenderer, Replay, load_replay, replay_map
 from app.console.recording.store import SessionStore, episodes_csv, requests_csv, steps_csv
+from app.measures import metrics
 from app.studies.protocol import StudyError, load_protocol
 from app.studies.report import build_report, protocol_for
 

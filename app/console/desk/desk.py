@@ -6,7 +6,7 @@ page's large view shows it, and a request it makes is served at once. No robot i
 driven by two operators. Any other robot that asks waits in the **help queue**, which
 every operator present serves, standing still (no autonomous steps) until an operator
 takes it, and its robot keeps the time it waits. The queue is ordered by an allocation
-of :mod:`app.allocation`: how long each robot has been waiting (``oldest``, the
+of :mod:`app.fleets.allocation`: how long each robot has been waiting (``oldest``, the
 default), the gate's certainty c_t when it asked, the least certain first
 (``uncertain``; robots whose gate has no certainty come after, oldest first), or
 Fleet-DAgger's C.U.R. (``cur``: a robot that collided or is stuck first, then the gate's
@@ -22,7 +22,7 @@ closes leaves: the robot they were on goes back to the **head** of the queue, wh
 free operator takes it at once, or the next Tab of anyone present. A desk of one robot
 is always on it: the console of one robot behaves as it always has.
 
-Operators are named (:mod:`app.operator_names`, :mod:`app.console.desk.seats`); a page or API client that names
+Operators are named (:mod:`app.fleets.operator_names`, :mod:`app.console.desk.seats`); a page or API client that names
 none is the default operator, so a console with one person at it needs no name. A
 protocol may fix a session's operators; then only they may join. A robot that asks
 while no operator's page is there at all pauses until one is back, rather than let
@@ -41,7 +41,6 @@ from __future__ import annotations
 import threading
 from collections.abc import Iterable, Sequence
 
-from app.allocation import ALLOCATIONS, Asking
 from app.console.desk.fleet_controls import FleetControls
 from app.console.desk.seats import Seat, Seats
 from app.console.questionnaires.desk import DeskQuestionnaires
@@ -49,13 +48,14 @@ from app.console.robot.help_request import NOT_ASKING, ActionTicket, NotInHelpMo
 from app.console.robot.listeners import Listener, Listeners
 from app.console.robot.robot import NO_TAKEOVER, Robot
 from app.console.robot.session_state import SessionState
-from app.operator_names import DEFAULT_OPERATOR, check_operator
+from app.fleets.allocation import ALLOCATIONS, Asking
+from app.fleets.operator_names import DEFAULT_OPERATOR, check_operator
 from app.sim.config import Action
 
 OPERATOR_LEFT = "operator disconnected"
 """The pause reason of a robot that asked while no operator's page was connected."""
 QUEUE_ORDERS = tuple(ALLOCATIONS)
-"""How the help queue is ordered (app.allocation, the same rules the fleet simulation
+"""How the help queue is ordered (app.fleets.allocation, the same rules the fleet simulation
 plays): the robot waiting longest first, the least certain (the gate's c_t when it asked)
 first, or Fleet-DAgger's C.U.R. (a robot that collided or is stuck first, then the most
 uncertain, then the riskiest)."""

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from app.console.robot.robot import Robot
 from app.console.robot.session_state import SessionNotRunning, SessionState
-from app.operator_names import DEFAULT_OPERATOR
+from app.fleets.operator_names import DEFAULT_OPERATOR
 
 
 class FleetControls:

@@ -15,7 +15,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from app.operator_names import DEFAULT_OPERATOR
+from app.fleets.operator_names import DEFAULT_OPERATOR
 
 
 class OperatorNotAllowed(PermissionError):

@@ -22,16 +22,16 @@ from app.console.robot import priority as robot_priority
 from app.console.robot.robot import Robot, RobotSettings
 from app.console.robot.session_state import SessionNotRunning
 from app.console.settings import ConsoleOptions, robot_place
-from app.defaults import CONSOLE_TAKEOVER, nav_for_gate, with_default_gate
-from app.fleet import deal
+from app.fleets.dealing import deal
+from app.roles.success_targets import keeps_target, with_target
+from app.roles.takeover import TakeoverConfig
 from app.scenarios.bundled import pooled_episodes, scenarios_root, split_path
 from app.scenarios.loader import Episode
 from app.scenarios.sampling import select_episodes
 from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem, StudyError, load_protocol
 from app.studies.questionnaires import Schedule
-from app.success_targets import keeps_target, with_target
-from app.takeover import TakeoverConfig
+from policies.defaults import CONSOLE_TAKEOVER, nav_for_gate, with_default_gate
 
 log = logging.getLogger("app.console")
 
@@ -125,7 +125,7 @@ def new_fleet(opts: ConsoleOptions, store: SessionStore) -> Fleet:
     """The robots the options ask for, each with its own session: a fleet resumed from the
     recording, a participant's under a study protocol (as many robots as it names), or
     a plain run over a scenario (``--robots``, default 1). A plan is dealt out among
-    the robots round-robin (:func:`app.fleet.deal`)."""
+    the robots round-robin (:func:`app.fleets.dealing.deal`)."""
     settings = RobotSettings(step_rate_hz=opts.step_rate_hz)
     if opts.resume:
         sid = store.latest_unfinished() if opts.resume == "latest" else opts.resume

@@ -20,9 +20,9 @@ import json
 import time
 from collections.abc import Mapping
 
-from app.atomic import write_text_atomic
 from app.console.recording.store import SessionStore, csv_text
 from app.studies.questionnaires import Due, Questionnaire
+from app.tools.atomic import write_text_atomic
 
 QUESTIONNAIRE_COLUMNS = ["row", "fleet", "session_id", "participant", "protocol", "questionnaire", "kind", "after",
                          "block", "condition", "due_key", "item", "position", "value", "item_text", "shown_at",

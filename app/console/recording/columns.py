@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from app.records import CSV_COLUMNS
+from app.episode.records import CSV_COLUMNS
 from app.studies.aids import AID_COLUMNS
 
 ENDED = ("finished", "skipped", "interrupted")

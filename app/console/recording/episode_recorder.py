@@ -13,7 +13,7 @@ from collections.abc import Sequence
 
 from app.console.recording.help_records import HelpRecord
 from app.console.recording.store import SessionStore
-from app.records import EpisodeRecord, StepRecord
+from app.episode.records import EpisodeRecord, StepRecord
 from app.studies.protocol import PlanItem
 
 

@@ -14,11 +14,11 @@ import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from app.agents import build_agent
 from app.console.recording.replay import ReplayError, load_replay
 from app.console.recording.store import SessionStore
-from app.interventions import START_ACTION, InterventionWriter, StepLog
-from app.policy_api import StepContext
+from app.episode.interventions import START_ACTION, InterventionWriter, StepLog
+from app.roles.agents import build_agent
+from app.roles.protocols import StepContext
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 

@@ -1,4 +1,4 @@
-"""Fitting the operator-time model (:class:`app.metrics.OperatorModel`) to a person.
+"""Fitting the operator-time model (:class:`app.measures.metrics.OperatorModel`) to a person.
 
 The defaults of T_switch and T_action come from the Keystroke-Level Model; a console
 recording holds what a real operator did, so headless results can be recomputed with
@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from app.console.recording.store import SessionStore
-from app.metrics import OPERATOR, OperatorModel
+from app.measures.metrics import OPERATOR, OperatorModel
 
 MAX_ACTION_GAP_S = 10.0
 """Intervals longer than this between two helper actions are pauses, not actions."""

@@ -34,8 +34,6 @@ from contextlib import contextmanager
 from datetime import UTC, datetime
 from pathlib import Path
 
-from app import metrics
-from app.atomic import write_text_atomic
 from app.console.recording.columns import (  # re-exported: callers name them here
     CONSOLE_COLUMNS,
     REQUEST_COLUMNS,
@@ -44,8 +42,10 @@ from app.console.recording.columns import (  # re-exported: callers name them he
 )
 from app.console.recording.help_records import HelpRecord
 from app.console.recording.store_rows import RecordingRows
-from app.records import EpisodeRecord, StepRecord
+from app.episode.records import EpisodeRecord, StepRecord
+from app.measures import metrics
 from app.studies.aids import OperatorAids
+from app.tools.atomic import write_text_atomic
 
 log = logging.getLogger(__name__)
 

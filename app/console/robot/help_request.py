@@ -119,7 +119,7 @@ class HelpRequest:
         """The gate asks for this step: opens a request unless one is open. Returns
         whether it opened now (the page then shows the blue border). ``certainty``,
         ``risk`` (the gate's P(ask)) and ``violation`` (the robot collided or is stuck)
-        are what an allocation ranks the request by (app.allocation)."""
+        are what an allocation ranks the request by (app.fleets.allocation)."""
         if self.since is not None:
             return False
         now = time.monotonic()

@@ -2,7 +2,7 @@
 
 The robot's loop (:mod:`app.console.robot.loop`) plays its episodes through these few
 calls: show the next episode's start view, build a condition's policies, begin an
-episode (an :class:`~app.episode.EpisodeRun` it then steps), read the robot's pose,
+episode (an :class:`~app.episode.loop.EpisodeRun` it then steps), read the robot's pose,
 and the camera's. :class:`LocalSim` answers them here; a fleet's robots answer them from
 a process each (:class:`app.console.robot.process_world.ProcessSim`), with the same calls, so
 the loop is one piece of code whichever it is.
@@ -12,18 +12,18 @@ from __future__ import annotations
 
 import logging
 
-from app.agents import build_agent
 from app.console.drawing.camera import DisplayCamera
 from app.console.drawing.frame import FrameSettings
-from app.episode import EpisodeRun
-from app.gates import build_gate
-from app.policy_api import Agent, HelpGate
-from app.records import EpisodeRecord
+from app.episode.loop import EpisodeRun
+from app.episode.records import EpisodeRecord
+from app.roles.agents import build_agent
+from app.roles.gates import build_gate
+from app.roles.protocols import Agent, HelpGate
+from app.roles.takeover import TakeoverConfig
 from app.scenarios.loader import Episode, ScenarioError
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 from app.studies.protocol import PlanItem
-from app.takeover import TakeoverConfig
 
 log = logging.getLogger("app.console.robot")
 

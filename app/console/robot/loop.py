@@ -14,12 +14,12 @@ import time
 
 import numpy as np
 
-from app.allocation import STUCK_WINDOW, stuck
 from app.console.robot.help_request import ActionTicket
 from app.console.robot.process_world import RobotProcessDied
 from app.console.robot.session_state import QUESTIONNAIRE, SessionState
-from app.episode import EpisodeRun, gate_reading
-from app.records import StepRecord
+from app.episode.loop import EpisodeRun, gate_reading
+from app.episode.records import StepRecord
+from app.fleets.allocation import STUCK_WINDOW, stuck
 from app.sim.config import Action
 
 log = logging.getLogger("app.console.robot")
@@ -48,7 +48,7 @@ class RobotLoop:
     def _reading(run: EpisodeRun) -> dict:
         """What the allocation ranks a request by: the gate's certainty c_t and P(ask) in
         the decision just made (gates that have them), and whether the robot collided on
-        its last step or is stuck (app.allocation)."""
+        its last step or is stuck (app.fleets.allocation)."""
         certainty, risk = gate_reading(run.gate)
         steps = run.record.trajectory
         violation = bool(steps and steps[-1].collided) or stuck([s.distance_to_goal for s in

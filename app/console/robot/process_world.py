@@ -36,12 +36,12 @@ import numpy as np
 from app.console.drawing.frame import TILE_SIZE, FrameMode, FrameSettings
 from app.console.robot.local_world import LocalSim
 from app.console.robot.priority import Background
-from app.episode import RECORD_FIELDS, RunProgress
-from app.records import EpisodeRecord, StepRecord
+from app.episode.loop import RECORD_FIELDS, RunProgress
+from app.episode.records import EpisodeRecord, StepRecord
+from app.roles.takeover import TakeoverConfig
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 from app.studies.protocol import PlanItem
-from app.takeover import TakeoverConfig
 
 log = logging.getLogger("app.console.robot")
 
@@ -222,7 +222,7 @@ def _context() -> mp.context.BaseContext:
     global _CONTEXT
     if _CONTEXT is None:
         ctx = mp.get_context("forkserver")
-        ctx.set_forkserver_preload(["torch", "pybullet", "app.console.robot.process_world", "app.agents", "app.gates"])
+        ctx.set_forkserver_preload(["torch", "pybullet", "app.console.robot.process_world", "app.roles.agents", "app.roles.gates"])
         _CONTEXT = ctx
     return _CONTEXT
 
@@ -392,7 +392,7 @@ class RemoteCamera:
 
 class _Record:
     """What the loop reads of an episode's record while it plays (the worker has the record):
-    the fields :class:`~app.episode.RunProgress` carries of it, and the steps so far."""
+    the fields :class:`~app.episode.loop.RunProgress` carries of it, and the steps so far."""
 
     def __init__(self) -> None:
         for name in RECORD_FIELDS:
@@ -411,14 +411,14 @@ class _Takeover:
 
 
 class _Reading:
-    """The gate's last certainty and P(ask), as :func:`app.episode.gate_reading` reads them."""
+    """The gate's last certainty and P(ask), as :func:`app.episode.loop.gate_reading` reads them."""
 
     last_certainty: float | None = None
     last_p_ask: float | None = None
 
 
 class RemoteRun:
-    """:class:`~app.episode.EpisodeRun`'s calls for an episode played in a worker: each
+    """:class:`~app.episode.loop.EpisodeRun`'s calls for an episode played in a worker: each
     call is forwarded, and what the loop and the page read (the record's counts, the
     goal's bearing, the open takeover, the gate's reading) comes back with its answer."""
 

@@ -26,11 +26,11 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from app import executors
-from app.agents import build_agent
 from app.console.drawing.frame import FrameSettings
 from app.console.robot.local_world import LocalSim
 from app.console.robot.process_world import RemoteWorld, RobotProcessDied, WorldCalls
 from app.executors import files
+from app.roles.agents import build_agent
 from app.scenarios.loader import Episode
 from app.sim.config import SimConfig
 from app.studies.protocol import PlanItem
@@ -114,7 +114,7 @@ _FILES: dict[tuple[str, str, SimConfig], dict[str, bytes]] = {}
 def policy_files(plan: Sequence[PlanItem], config: SimConfig) -> dict[str, bytes]:
     """The files every (agent, gate) of ``plan`` is built from, read here (once per pair):
     what an actor on a node without this machine's disk is sent."""
-    from app.gates import build_gate
+    from app.roles.gates import build_gate
 
     sent: dict[str, bytes] = {}
     for agent, gate in dict.fromkeys((it.agent, it.gate) for it in plan):

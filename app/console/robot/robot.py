@@ -2,7 +2,7 @@
 recording.
 
 A robot plays its session's plan in its own thread, through the same step loop as the
-headless runner (:class:`app.episode.EpisodeRun`). While it drives, it steps at the
+headless runner (:class:`app.episode.loop.EpisodeRun`). While it drives, it steps at the
 chosen autonomous rate; when its gate asks for help it waits for a helper's action (one
 discrete action per input, as in the paper), records how long the first one took, and
 acknowledges each only once the step it caused is committed. It knows nothing of HTTP,
@@ -30,7 +30,6 @@ from typing import Protocol
 
 import numpy as np
 
-from app.allocation import Asking
 from app.console.drawing.frame import FrameSettings
 from app.console.questionnaires.desk import QuestionnaireDesk
 from app.console.recording.episode_recorder import EpisodeRecorder
@@ -46,11 +45,12 @@ from app.console.robot.success_target import SuccessTarget
 from app.console.robot.view import RobotView
 from app.console.robot.world import open_world
 from app.console.settings import STEP_RATE
-from app.episode import EpisodeRun
+from app.episode.loop import EpisodeRun
+from app.fleets.allocation import Asking
+from app.roles.success_targets import keeps_target
 from app.sim.config import Action, SimConfig
 from app.studies.aids import OperatorAids
 from app.studies.protocol import PlanItem
-from app.success_targets import keeps_target
 
 log = logging.getLogger("app.console.robot")
 
@@ -337,7 +337,7 @@ class Robot(RobotView, RobotLoop):
         return self._help.certainty
 
     def asking(self) -> Asking | None:
-        """The open request as an allocation sees it (app.allocation), or None."""
+        """The open request as an allocation sees it (app.fleets.allocation), or None."""
         since = self._help.queued_at if self._help.queued_at is not None else self._help.since
         if since is None:
             return None

@@ -18,9 +18,9 @@ from dataclasses import replace
 
 from statsmodels.stats.proportion import proportion_confint
 
-from app.records import EpisodeRecord
+from app.episode.records import EpisodeRecord
+from app.roles.success_targets import keeps_target
 from app.studies.protocol import PlanItem
-from app.success_targets import keeps_target
 
 
 class SuccessTarget:

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import math
 
-from app import metrics
 from app.console.robot.state import TILE_FIELDS
-from app.episode import EpisodeRun
+from app.episode.loop import EpisodeRun
+from app.measures import metrics
 from app.studies.protocol import PlanItem
 
 

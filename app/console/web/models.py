@@ -12,7 +12,7 @@ from fastapi.responses import Response
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
 from app.console.robot.state import TILE_FIELDS, RobotState
-from app.fleet import MAX_ROBOTS
+from app.fleets.dealing import MAX_ROBOTS
 
 
 class ActionReceipt(BaseModel):

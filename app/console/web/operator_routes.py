@@ -33,7 +33,7 @@ from app.console.web.models import (
     csv_response,
 )
 from app.console.web.ws_messages import Frame, RobotNumber
-from app.operator_names import DEFAULT_OPERATOR, NAME_PATTERN, NAME_RULE
+from app.fleets.operator_names import DEFAULT_OPERATOR, NAME_PATTERN, NAME_RULE
 from app.sim.config import Action
 
 ACTION_WAIT_S = 5.0

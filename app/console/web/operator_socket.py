@@ -24,7 +24,7 @@ from app.console.web.context import ConsoleContext
 from app.console.web.limits import MAX_WS_MESSAGE, Pace
 from app.console.web.operator_routes import ACTION_WAIT_S, receipt
 from app.console.web.ws_messages import ActionMessage, BadMessage, HandBackMessage, TakeMessage, parse_message
-from app.operator_names import BadOperatorName, check_operator
+from app.fleets.operator_names import BadOperatorName, check_operator
 
 PUSH_POLL_S = 0.02
 REFUSED_OPERATOR = 4403

@@ -25,7 +25,7 @@ from app.console.settings import STEP_RATE
 from app.console.web import keymap
 from app.console.web.auth import COOKIE, QUERY, Right
 from app.console.web.context import ConsoleContext
-from app.resources import static_dir
+from app.tools.resources import static_dir
 
 STATIC = static_dir()
 _VISER_INDEX = Path(viser.__file__).parent / "client" / "build" / "index.html"

@@ -27,7 +27,7 @@ from app.console.web.context import ConsoleContext
 from app.console.web.guard import OriginPolicy, default_hosts
 from app.console.web.limits import WS_MAX_BYTES
 from app.console.web.viser_page import ConsoleUI
-from app.net import is_loopback
+from app.tools.loopback import is_loopback
 
 log = logging.getLogger(__name__)
 

@@ -32,7 +32,7 @@ import viser
 from app.console.desk.desk import OperatorDesk
 from app.console.drawing.frame import TILE_SIZE
 from app.console.web.keymap import help_markdown
-from app.operator_names import BadOperatorName, check_operator
+from app.fleets.operator_names import BadOperatorName, check_operator
 from app.sim.config import SimConfig
 
 

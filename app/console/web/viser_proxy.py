@@ -26,7 +26,7 @@ from app.console.web.access import Access
 from app.console.web.auth import Right
 from app.console.web.context import ConsoleContext
 from app.console.web.viser_page import OPERATOR_HEADER, PROXY_HEADER, VISER_HOST
-from app.operator_names import BadOperatorName, check_operator
+from app.fleets.operator_names import BadOperatorName, check_operator
 
 log = logging.getLogger(__name__)
 UPSTREAM_OPEN_S = 10.0

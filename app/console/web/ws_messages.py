@@ -22,7 +22,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, TypeAdapter, ValidationError
 
-from app.fleet import MAX_ROBOTS
+from app.fleets.dealing import MAX_ROBOTS
 from app.sim.config import Action
 
 ACTION_NAMES = tuple(a.name.lower() for a in Action)

@@ -12,11 +12,19 @@ import sys
 import numpy as np
 import pytest
 
-from app.interventions import FORMAT, NO_HELP, InterventionError, InterventionSet, InterventionWriter, StepLog, describe
+from app.episode.interventions import (
+    FORMAT,
+    NO_HELP,
+    InterventionError,
+    InterventionSet,
+    InterventionWriter,
+    StepLog,
+    describe,
+)
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes
 from app.sim.config import Action, SimConfig
-from app.takeover import TakeoverConfig
 from tests.console_harness import EXAMPLE, REPO, ScriptedOperator, in_process_console
 
 

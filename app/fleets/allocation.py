@@ -32,7 +32,7 @@ MIN_INT_STEPS = 5
 STUCK_WINDOW = 10
 STUCK_PROGRESS_M = 0.25
 """A robot is stuck when its distance to the goal fell by less than this over the last
-:data:`STUCK_WINDOW` steps (the stuck gate's rule, app.gates.StuckGate)."""
+:data:`STUCK_WINDOW` steps (the stuck gate's rule, app.roles.gates.StuckGate)."""
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""A batch command that moved into a session of its own (app.batch_priority) still stops
+"""A batch command that moved into a session of its own (app.tools.batch_priority) still stops
 as a terminal's job does: Ctrl-Z and Ctrl-C reach it and every worker process it started, and if
 the command's own process is killed outright nothing of the session runs on."""
 
@@ -14,7 +14,7 @@ from collections.abc import Iterator
 
 import pytest
 
-from app.batch_priority import autogroups_on
+from app.tools.batch_priority import autogroups_on
 
 pytestmark = pytest.mark.skipif(not autogroups_on(), reason="the kernel does not group sessions "
                                                             "(kernel.sched_autogroup_enabled is 0)")

@@ -11,11 +11,11 @@ full until the work runs out.
 Nothing about an episode depends on the slots beside it:
 
 - each slot keeps its own environment, seeds, recurrent state, takeover state and
-  helper, and every record is made by :class:`app.episode.EpisodeRun` as before;
+  helper, and every record is made by :class:`app.episode.loop.EpisodeRun` as before;
 - the networks' forward passes are batch-invariant (``policies.inference``): a row's
   result is bit for bit the one it gets alone, so the batch changes speed, never a
   decision. Agents and gates offer batching by a static ``propose_many`` /
-  ``prepare_many`` (duck-typed, :func:`prepare_agents`, :func:`app.gates.prepare_gates`):
+  ``prepare_many`` (duck-typed, :func:`prepare_agents`, :func:`app.roles.gates.prepare_gates`):
   this module imports none of them, and one that offers none is simply asked alone.
 
 So the same plan gives the same records with any number of slots, any worker count and
@@ -28,15 +28,15 @@ from collections import deque
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from app.episode import EpisodeRun
-from app.gates import prepare_gates
-from app.interventions import START_ACTION, StepLog
-from app.policy_api import Agent, Helper, HelpGate, Observation
-from app.records import EpisodeRecord
+from app.episode.interventions import START_ACTION, StepLog
+from app.episode.loop import EpisodeRun
+from app.episode.records import EpisodeRecord
+from app.roles.gates import prepare_gates
+from app.roles.protocols import Agent, Helper, HelpGate, Observation
+from app.roles.takeover import TakeoverConfig
 from app.scenarios.loader import Episode
 from app.sim.config import Action
 from app.sim.env import PointNavEnv
-from app.takeover import TakeoverConfig
 
 
 @dataclass
@@ -74,7 +74,7 @@ def play(slots: Sequence[Slot], plan: Sequence[tuple[Episode, int]], *, takeover
     its start (a gate that learns from outcomes, an adaptive threshold, is told the
     stream began: ``begin_stream``); without them any free slot takes the next episode.
     ``keep_trajectory``: each record keeps its per-step trajectory. ``record_help``: each
-    carries its helped steps with their frames (``record.helped``; see app.interventions)."""
+    carries its helped steps with their frames (``record.helped``; see app.episode.interventions)."""
     if not slots:
         raise ValueError("lockstep play needs at least one slot")
     queue = deque(deque(s) for s in streams) if streams is not None else deque(deque([i]) for i in range(len(plan)))

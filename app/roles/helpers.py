@@ -12,11 +12,11 @@ import math
 import numpy as np
 
 from app.expert import ShortestPathExpert
-from app.policy_api import Observation, StepContext
+from app.roles.protocols import Observation, StepContext
 from app.scenarios.loader import Episode
 from app.scenarios.navgrid import navgrid_for
-from app.seeds import HELPER_SLIP_SALT, draw_seed
 from app.sim.config import Action, SimConfig
+from app.tools.seeds import HELPER_SLIP_SALT, draw_seed
 
 
 class ExpertHelper:

@@ -59,7 +59,7 @@ def nav_for_gate(gate: str) -> str:
     a shipped pair's gate was fitted to (its card says which), else the frozen ``nav``,
     which every other shipped learned gate read in training. So naming a gate never pairs
     it with features it was not fitted to."""
-    from app.gates import build_gate
+    from app.roles.gates import build_gate
     from app.sim.config import SimConfig
 
     path = getattr(build_gate(gate, SimConfig()), "path", None)  # the spec parsed where gates are built

@@ -1,4 +1,4 @@
-"""Bootstrap intervals over episodes (app/intervals.py), each against a computation written
+"""Bootstrap intervals over episodes (app/measures/intervals.py), each against a computation written
 here independently: a percentile bootstrap of the resampled indices by hand, scipy's
 bootstrap, a normal approximation; the paired difference refusing runs that hold other
 episodes; and a reading's bootstrap equal to re-reading by hand the resampled data."""
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from app.intervals import (
+from app.measures.intervals import (
     RESAMPLES,
     SEED,
     Episodes,
@@ -176,8 +176,8 @@ def test_the_reading_rule_and_how_figures_are_written():
 def test_another_handover_cost_recomputes_operator_time_from_the_recorded_counts(tmp_path):
     """``--t-switch`` / ``--t-action``: operator seconds from each row's handovers and helper
     actions under the given model, the file name saying which model (nothing replayed)."""
-    from app.intervals import Episodes
-    from app.metrics import OPERATOR, model_suffix, operator_model
+    from app.measures.intervals import Episodes
+    from app.measures.metrics import OPERATOR, model_suffix, operator_model
 
     path = tmp_path / "episodes.csv"
     path.write_text("episode_id,seed,success,spl,interaction_rate,help_requests,human_steps,operator_seconds\n"

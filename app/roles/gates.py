@@ -13,11 +13,11 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from app.policy_api import HelpGate, Observation, Proposal, StepContext
-from app.registry import Registry
+from app.roles.protocols import HelpGate, Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
-from app.seeds import RANDOM_GATE_SALT, draw_seed
 from app.sim.config import Action, SimConfig
+from app.tools.registry import Registry
+from app.tools.seeds import RANDOM_GATE_SALT, draw_seed
 
 STOP_CHECK = "+stop-check"
 """The suffix of a gate spec that adds :class:`StopCheck` to the gate."""

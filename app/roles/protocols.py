@@ -6,7 +6,7 @@
 - A :class:`Helper` supplies the action when help is asked: the shortest-path expert
   headless, a person in the console.
 
-The loop in :mod:`app.episode` knows only these protocols, which is what lets a
+The loop in :mod:`app.episode.loop` knows only these protocols, which is what lets a
 learned gate, a scripted expert and a human plug in without special cases.
 """
 
@@ -17,7 +17,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from app.recent_progress import RecentProgress
+from app.roles.recent_progress import RecentProgress
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
 

@@ -3,7 +3,7 @@
 A settings dataclass (the console's options, the training configs) is the one place a
 setting's default, meaning and limits are written. Its fields declared with
 :func:`setting` say what they are in their metadata, and readers such as the command
-line (:mod:`app.cli_options`) take everything from there instead of restating it.
+line (:mod:`app.cli.options`) take everything from there instead of restating it.
 """
 
 from __future__ import annotations

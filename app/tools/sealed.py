@@ -72,7 +72,7 @@ def ledger_path() -> Path:
 
 def _commit() -> str:
     """The project's git HEAD when askhelp runs from its checkout, else its version."""
-    root = Path(__file__).resolve().parent.parent
+    root = Path(__file__).resolve().parents[2]
     if (root / ".git").exists():
         try:
             res = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,

@@ -12,18 +12,18 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from app import metrics
-from app.agents import ExpertAgent, build_agent
-from app.episode import EpisodeRun
-from app.gates import DecidedGate, RandomGate, StuckGate, build_gate
-from app.helpers import ExpertHelper
-from app.lockstep import run_episode
-from app.policy_api import Proposal
-from app.recent_progress import RecentProgress
+from app.episode.lockstep import run_episode
+from app.episode.loop import EpisodeRun
+from app.measures import metrics
+from app.roles.agents import ExpertAgent, build_agent
+from app.roles.gates import DecidedGate, RandomGate, StuckGate, build_gate
+from app.roles.helpers import ExpertHelper
+from app.roles.protocols import Proposal
+from app.roles.recent_progress import RecentProgress
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
-from app.takeover import TakeoverConfig
 from policies.gate.reward import RewardConfig, interaction_rewards
 
 CFG = SimConfig()
@@ -289,7 +289,7 @@ def test_console_hand_back_from_keyboard_gamepad_and_button(tmp_path):
 
 
 def test_the_stop_check_asks_for_a_stop_short_of_the_goal_and_holds_the_takeover_through_it(example_scenario):
-    from app.gates import StopCheck
+    from app.roles.gates import StopCheck
 
     gate = build_gate("never+stop-check", CFG)
     assert isinstance(gate, StopCheck) and gate.name == "never+stop-check" and gate.decision is False  # read through

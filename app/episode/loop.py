@@ -3,10 +3,10 @@
 Each step: the agent proposes, the gate decides whether to ask for help, then
 either the agent's action or the helper's is executed. :class:`EpisodeRun` exposes
 that loop one decision at a time, so the headless runner (helper = expert, called
-inline, many episodes in lockstep: :mod:`app.lockstep`), the console (helper = a person, whose action arrives later over HTTP) and
+inline, many episodes in lockstep: :mod:`app.episode.lockstep`), the console (helper = a person, whose action arrives later over HTTP) and
 the gate's PPO rollouts drive the very same code.
 
-With sustained takeovers (:mod:`app.takeover`) a request opens a takeover in which the
+With sustained takeovers (:mod:`app.roles.takeover`) a request opens a takeover in which the
 helper acts every step until the helper or the gate hands control back; the agent
 still proposes every step (its memory follows what happened, and the release rule
 compares its proposals with the helper's actions).
@@ -17,14 +17,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from app import metrics
-from app.policy_api import Agent, HelpGate, Observation, Proposal, StepContext
-from app.recent_progress import RecentProgress
-from app.records import EpisodeRecord, StepRecord
+from app.episode.records import EpisodeRecord, StepRecord
+from app.measures import metrics
+from app.roles.protocols import Agent, HelpGate, Observation, Proposal, StepContext
+from app.roles.recent_progress import RecentProgress
+from app.roles.takeover import Takeover, TakeoverConfig
 from app.scenarios.loader import Episode
 from app.sim.config import Action
 from app.sim.env import PointNavEnv
-from app.takeover import Takeover, TakeoverConfig
 
 
 @dataclass(frozen=True)
@@ -114,7 +114,7 @@ class EpisodeRun:
         self.recent.start(self.observation["pointgoal_with_gps_compass"])
         self.open_takeover: Takeover | None = None
         self.last_released_by: str | None = None
-        """Who ended the most recent takeover (see :data:`app.takeover.RELEASERS`)."""
+        """Who ended the most recent takeover (see :data:`app.roles.takeover.RELEASERS`)."""
         self.done = False
 
     def context(self) -> StepContext:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-_APP = Path(__file__).resolve().parent
+_APP = Path(__file__).resolve().parents[1]
 
 
 def _bundled(name: str) -> Path:

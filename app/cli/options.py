@@ -1,7 +1,7 @@
 """Command-line options derived from a settings dataclass.
 
 A settings dataclass is the one place its options' defaults, types, help and limits
-are written (fields declared with :func:`app.setting_field.setting`); :func:`options_from`
+are written (fields declared with :func:`app.tools.setting_field.setting`); :func:`options_from`
 turns those fields into typer options, so a command cannot drift from the settings it
 fills. Fields without help text (nested configs, settings not meant for the command
 line) are not offered.
@@ -19,7 +19,7 @@ from typing import Any, Generic, Optional, TypeVar
 
 import typer
 
-from app.setting_field import HELP, LIMITS
+from app.tools.setting_field import HELP, LIMITS
 
 T = TypeVar("T")
 F = TypeVar("F", bound=Callable[..., Any])

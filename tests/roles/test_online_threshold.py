@@ -1,4 +1,4 @@
-"""The online threshold's long-run bound (app.online_threshold), played against
+"""The online threshold's long-run bound (app.roles.online_threshold), played against
 adversaries: it must hold for every sequence, and fail for a rule that does not adapt."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from app.online_threshold import OnlineThreshold, default_step, failure_bound
+from app.roles.online_threshold import OnlineThreshold, default_step, failure_bound
 
 LO, HI = 0.0, 1.0
 

@@ -1,4 +1,4 @@
-"""Headless episodes in lockstep (app.lockstep): many per worker, one forward pass per
+"""Headless episodes in lockstep (app.episode.lockstep): many per worker, one forward pass per
 step, and the records the same whatever the batch, the worker count or the company."""
 
 from __future__ import annotations
@@ -9,11 +9,11 @@ from dataclasses import replace
 
 import pytest
 
-from app.defaults import with_default_gate
+from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
 from app.scenarios.bundled import pooled_episodes, split_path
 from app.sim.config import SimConfig
-from app.takeover import TakeoverConfig
+from policies.defaults import with_default_gate
 
 SHORT = replace(SimConfig(), max_episode_steps=70)
 

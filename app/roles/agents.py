@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.helpers import ExpertHelper
-from app.policy_api import Agent, Observation, Proposal, StepContext
-from app.registry import Registry
+from app.roles.helpers import ExpertHelper
+from app.roles.protocols import Agent, Observation, Proposal, StepContext
 from app.scenarios.loader import Episode
 from app.sim.config import Action, SimConfig
+from app.tools.registry import Registry
 
 
 class RandomAgent:

@@ -30,7 +30,7 @@ figure over the same number of episodes shares, so the same files give the same
 interval on every machine, and a row's interval, a paired difference and a reading are
 computed from the same resampled episodes. Intervals are percentile intervals
 (``numpy.percentile``, linear); ``scipy.stats.bootstrap(method="percentile")`` agrees to
-its Monte Carlo error (tests/runner/test_intervals.py).
+its Monte Carlo error (tests/measures/test_intervals.py).
 
 The reading rule (:func:`frontier`, :func:`time_to_reach`, :func:`success_at`) is
 Table II's, fixed here once for every table that reads a sweep.
@@ -48,7 +48,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.metrics import OPERATOR, OperatorModel, operator_seconds
+from app.measures.metrics import OPERATOR, OperatorModel, operator_seconds
 
 RESAMPLES = 10_000
 SEED = 0

@@ -1,5 +1,5 @@
 """The sealed test split: what may not read it refuses it before any work, and every
-evaluation on it is entered in the test ledger (app.sealed)."""
+evaluation on it is entered in the test ledger (app.tools.sealed)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from app.scenarios.bundled import split_episodes, split_path
-from app.sealed import LEDGER_COLUMNS, refuse_sealed, refuse_sealed_episodes, refuse_sealed_path, shown_command
+from app.tools.sealed import LEDGER_COLUMNS, refuse_sealed, refuse_sealed_episodes, refuse_sealed_path, shown_command
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.atomic import save_atomic, write_text_atomic
+from app.tools.atomic import save_atomic, write_text_atomic
 
 FORMAT = "askhelp-interventions/1"
 MANIFEST = "manifest.json"

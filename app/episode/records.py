@@ -70,10 +70,10 @@ class EpisodeRecord:
     released_by_end: int = 0
     """Takeovers still open when the episode ended."""
     operator_seconds: float = 0.0
-    """Modelled operator time: handovers x T_switch + helper actions x T_action (app.metrics)."""
+    """Modelled operator time: handovers x T_switch + helper actions x T_action (app.measures.metrics)."""
     threshold: float | None = None
     """The ask threshold in force for the episode where an online rule sets it (an adaptive
-    gate: app.online_threshold); None for a gate whose threshold is fixed."""
+    gate: app.roles.online_threshold); None for a gate whose threshold is fixed."""
     target: float | None = None
     """The success target that threshold was moving to keep (an adaptive gate's; a console
     coordinator may change it between episodes); None with a fixed threshold."""
@@ -82,7 +82,7 @@ class EpisodeRecord:
     robot, or the order of the episodes (Table IV's draws); None otherwise."""
     trajectory: list[StepRecord] = field(default_factory=list, repr=False)
     helped: object | None = field(default=None, repr=False, compare=False)
-    """The episode's helped steps with their frames (``app.interventions.HelpedEpisode``),
+    """The episode's helped steps with their frames (``app.episode.interventions.HelpedEpisode``),
     when the run records interventions; never written to the CSV."""
 
     CSV_COLUMNS: ClassVar[tuple[str, ...]] = (

@@ -11,9 +11,9 @@ import typer
 from typer.testing import CliRunner
 
 from app.cli import app
-from app.cli_options import Given, options_from
+from app.cli.options import Given, options_from
 from app.console.settings import STEP_RATE, ConsoleOptions
-from app.setting_field import HELP, setting
+from app.tools.setting_field import HELP, setting
 from policies.gate.ppo_config import GatePPOConfig
 from policies.nav.imitation_config import ImitationConfig
 from tests.conftest import EXAMPLE
@@ -90,7 +90,7 @@ def test_a_command_receives_only_the_fields_given():
 
 
 def test_batch_commands_lower_their_cpu_priority_and_the_console_s_helpers_do_not(tmp_path):
-    """A batch command gives way to a console on the same machine (app.batch_priority):
+    """A batch command gives way to a console on the same machine (app.tools.batch_priority):
     ``--nice N`` lowers its priority by N, as the OS reports it back; a check does not."""
     import subprocess
     import sys
@@ -102,7 +102,7 @@ def test_batch_commands_lower_their_cpu_priority_and_the_console_s_helpers_do_no
 
     base = os.nice(0)
     ran = debug_log("--nice", "7", "run", "--split", "train", "--episodes", "1", "--out", str(tmp_path / "r"))
-    from app.batch_priority import autogroups_on
+    from app.tools.batch_priority import autogroups_on
 
     # where the kernel shares the CPU between sessions first, the run moved into its own and lowered it
     group = " in a session of its own at autogroup nice 7" if autogroups_on() else ""
