@@ -1,18 +1,31 @@
 """What every command shares: the ``askhelp`` app and its groups, the global options
-(log level, CPU priority), one clear error instead of a traceback, and the options several
-commands take alike (``--ray``, ``--t-switch``, ``--t-action``)."""
+(log level, CPU priority), one clear error instead of a traceback, the command line as
+typed (for the cards and results that record it), and the options several commands take
+alike (``--ray``, ``--seed``, ``--workers``, ``--split``, ``--out``, ``--t-switch``,
+``--t-action``).
+
+The shared options are ``typing.Annotated`` aliases (``seed: Seed = 0``): the flag, its
+limits and its help are written once, and each command gives its own default. Where the
+help says what this command's value is for (``--out``: which files go there), a factory
+takes that part and keeps the rest shared.
+"""
 
 from __future__ import annotations
 
 import contextlib
 import logging
+import sys
 from collections.abc import Iterator
 from enum import Enum
+from pathlib import Path
+from typing import Annotated, Optional
 
 import typer
+from typer.models import OptionInfo
 
 from app.tools.batch_priority import BATCH_NICE, NICE_ENV, give_way
 from app.tools.logs import LEVELS, setup_logging
+from app.tools.sealed import SEALED_NOTE
 
 log = logging.getLogger("app.cli")  # the same under `python -m app.cli`, where __name__ is __main__
 
@@ -38,11 +51,49 @@ def fail(message: str, code: int = 2) -> None:
 
 RAY_ENV = "ASKHELP_RAY_ADDRESS"
 
+Ray = Annotated[Optional[str], typer.Option(
+    "--ray", envvar=RAY_ENV, metavar="auto|local|ADDRESS",
+    help="run on a Ray cluster instead of local processes: auto (the cluster this machine is part of), local "
+         "(start one here) or the head's host:port; needs Ray (the ray extra)")]
+"""``--ray``: where a command's episodes or rollouts fan out (:func:`on_cluster`); default None."""
 
-def ray_option() -> typer.models.OptionInfo:
-    return typer.Option(None, "--ray", envvar=RAY_ENV, metavar="auto|local|ADDRESS",
-                        help="run on a Ray cluster instead of local processes: auto (the cluster this machine is "
-                             "part of), local (start one here) or the head's host:port; needs Ray (the ray extra)")
+
+def split_option(what: str) -> OptionInfo:
+    """``--split``, a bundled split, its help ``what`` it is for and the sealed split's rule."""
+    return typer.Option(help=f"{what} ({SEALED_NOTE})")
+
+
+ReportedSplit = Annotated[str, split_option("the bundled split reported on")]
+"""``--split`` of a table: the split its figures are read on."""
+
+
+Seed = Annotated[int, typer.Option()]
+"""``--seed``: the run's seed (same seed, same episodes); a command gives its default."""
+
+
+def workers_option(help: str | None = None) -> OptionInfo:
+    """``--workers``: how many local processes (at least one), ``help`` saying what they play."""
+    return typer.Option(min=1, help=help)
+
+
+Workers = Annotated[int, workers_option()]
+"""``--workers``: the processes a command's runs are spread over."""
+
+
+def out_option(help: str) -> OptionInfo:
+    """``--out``: the folder (or file) a command writes to, its help naming what goes there."""
+    return typer.Option(help=help)
+
+
+RESULTS = Path("results")
+"""Where the tables and the fleet simulation write by default."""
+
+
+def command_line(name: str) -> str | None:
+    """The command as typed (``askhelp NAME ...``), for the cards and results that record how
+    they were made; None when ``app`` is called from Python with other arguments than the
+    process's."""
+    return "askhelp " + " ".join(sys.argv[1:]) if sys.argv[1:2] == [name] else None
 
 
 @contextlib.contextmanager
@@ -82,12 +133,13 @@ def _options(
                   "" if group is None else f" in a session of its own at autogroup nice {group}", NICE_ENV)
 
 
-
-T_SWITCH = typer.Option(None, "--t-switch", help="seconds a handover costs the operator (default: the KLM "
-                                                   "estimate, 3.1): operator time is recomputed from each episode's "
-                                                   "recorded handovers and actions, nothing replayed; the table is "
-                                                   "written as ...-tswitchS")
-T_ACTION = typer.Option(None, "--t-action", help="seconds each helper action costs (default 0.53); as --t-switch")
+TSwitch = Annotated[Optional[float], typer.Option(
+    "--t-switch", help="seconds a handover costs the operator (default: the KLM estimate, 3.1): operator time is "
+                       "recomputed from each episode's recorded handovers and actions, nothing replayed; the table "
+                       "is written as ...-tswitchS")]
+"""``--t-switch`` of the tables read at another operator-time model; default None."""
+TAction = Annotated[Optional[float], typer.Option(
+    "--t-action", help="seconds each helper action costs (default 0.53); as --t-switch")]
 
 AS_PROGRAM = [False]
 """Whether this process is the ``askhelp`` command (main), not a caller of ``app``."""

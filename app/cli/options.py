@@ -80,12 +80,15 @@ def _options(cls: type, flags: Mapping[str, str]) -> tuple[list[inspect.Paramete
     return params, tuples
 
 
-def options_from(cls: type, *, param: str = "given", flags: Mapping[str, str] | None = None) -> Callable[[F], F]:
+def options_from(cls: type, *, param: str = "given", flags: Mapping[str, str] | None = None,
+                 after: Mapping[str, str] | None = None) -> Callable[[F], F]:
     """Give a typer command one option per field of ``cls`` that has help text, with the
-    field's default, help and limits, ahead of the command's own parameters; ``flags``
-    renames an option (``{"step_rate_hz": "--step-rate"}``), the others are spelt after
-    their field. The command receives them as ``param``: a :class:`Given` of the fields
-    named on the command line."""
+    field's default, help and limits, ahead of the command's own parameters; ``after``
+    lists one of those right after a field's option instead (``{"ray": "workers"}``), so a
+    shared option sits beside the ones it belongs with. ``flags`` renames an option
+    (``{"step_rate_hz": "--step-rate"}``), the others are spelt after their field. The
+    command receives them as ``param``: a :class:`Given` of the fields named on the
+    command line."""
 
     def decorate(func: F) -> F:
         own = inspect.signature(func, eval_str=True)
@@ -110,7 +113,15 @@ def options_from(cls: type, *, param: str = "given", flags: Mapping[str, str] | 
 
         # typer hands a command its context through a parameter of that type.
         context = inspect.Parameter(_CONTEXT, inspect.Parameter.KEYWORD_ONLY, annotation=typer.Context)
-        params = derived + rest + [context]
+        placed = dict(after or {})
+        stray = (set(placed) - {p.name for p in rest}) | (set(placed.values()) - {p.name for p in derived})
+        if stray:
+            raise TypeError(f"{func.__name__}: after= names {', '.join(sorted(stray))}, neither its own parameter "
+                            f"nor an option of {cls.__name__}")
+        params = []
+        for field_param in derived:
+            params += [field_param, *(p for p in rest if placed.get(p.name) == field_param.name)]
+        params += [p for p in rest if p.name not in placed] + [context]
         command.__signature__ = own.replace(parameters=params)  # type: ignore[attr-defined]
         command.__annotations__ = {p.name: p.annotation for p in params}
         for attr in ("__module__", "__name__", "__qualname__", "__doc__"):

@@ -5,17 +5,24 @@ from __future__ import annotations
 import json
 import logging
 from pathlib import Path
-from typing import Optional
+from typing import Annotated, Optional
 
 import typer
 
 from app.cli.common import (
-    T_ACTION,
-    T_SWITCH,
+    RESULTS,
+    Ray,
+    ReportedSplit,
+    Seed,
+    TAction,
+    TSwitch,
+    Workers,
     app,
     fail,
     on_cluster,
-    ray_option,
+    out_option,
+    split_option,
+    workers_option,
 )
 from app.scenarios.loader import ScenarioError
 
@@ -24,14 +31,13 @@ log = logging.getLogger("app.cli")
 
 @app.command()
 def table1(
-    split: str = typer.Option("val", help="the bundled split reported on (test: sealed, for final reports only; "
-                                          "entered in results/test-ledger.csv)"),
+    split: ReportedSplit = "val",
     episodes: int = typer.Option(200, min=1),
-    seed: int = typer.Option(0),
-    workers: int = typer.Option(2, min=1),
-    out: Path = typer.Option(Path("results"), help="table1.csv, table1.md, pareto.csv, pareto.png, runs/"),
+    seed: Seed = 0,
+    workers: Workers = 2,
+    out: Annotated[Path, out_option("table1.csv, table1.md, pareto.csv, pareto.png, runs/")] = RESULTS,
     sweeps: bool = typer.Option(True, help="also sweep the random, entropy and novelty gates (Pareto plot)"),
-    ray: str | None = ray_option(),
+    ray: Ray = None,
 ) -> None:
     """The paper's Table I from the committed checkpoints, plus the Pareto plot."""
     from app.experiments.table1 import build_table1
@@ -48,23 +54,18 @@ def table1(
     typer.echo("\n" + result["monotonic_md"])
 
 
-
-
-
-
 @app.command()
 def table2(
-    split: str = typer.Option("val", help="the bundled split reported on (test: sealed, for final reports only; "
-                                          "entered in results/test-ledger.csv)"),
+    split: ReportedSplit = "val",
     episodes: int = typer.Option(200, min=1),
-    seed: int = typer.Option(0),
-    workers: int = typer.Option(2, min=1),
-    out: Path = typer.Option(Path("results"), help="table2.md/.csv/.json, operator-pareto.png, runs/"),
+    seed: Seed = 0,
+    workers: Workers = 2,
+    out: Annotated[Path, out_option("table2.md/.csv/.json, operator-pareto.png, runs/")] = RESULTS,
     families: str = typer.Option("paper,handover,ablations,stuck,entropy,novelty,random",
                                  help="which gate families to run, comma-separated"),
-    ray: str | None = ray_option(),
-    t_switch: Optional[float] = T_SWITCH,
-    t_action: Optional[float] = T_ACTION,
+    ray: Ray = None,
+    t_switch: TSwitch = None,
+    t_action: TAction = None,
 ) -> None:
     """Table II: every gate swept over its knob, compared at matched operator time."""
     from app.experiments.table2 import build_table2
@@ -85,16 +86,15 @@ def table2(
 @app.command("fleet-sim")
 def fleet_sim(
     robots: str = typer.Option("1,2,4,8", help="fleet sizes to simulate, comma-separated"),
-    split: str = typer.Option("val", help="bundled split (test: sealed, for final reports only; entered in "
-                                          "results/test-ledger.csv)"),
+    split: Annotated[str, split_option("bundled split")] = "val",
     gate: list[str] = typer.Option(["default"], help="a gate (per-step help; GATE@TAKEOVER for sustained help) or "
                                                      "default (the console's gate, with its nav policy and "
                                                      "takeovers); repeatable: one row per gate and fleet size"),
     agent: str = typer.Option("nav", help="who drives autonomously (--gate default brings its own nav policy)"),
     episodes: int = typer.Option(200, min=1, help="episodes, dealt out round-robin among the robots"),
-    seed: int = typer.Option(0),
-    workers: int = typer.Option(2, min=1, help="processes to play the episodes in"),
-    out: Path = typer.Option(Path("results"), help="folder for fleet.csv, fleet.png and fleet-runs/ (the episodes)"),
+    seed: Seed = 0,
+    workers: Annotated[int, workers_option("processes to play the episodes in")] = 2,
+    out: Annotated[Path, out_option("folder for fleet.csv, fleet.png and fleet-runs/ (the episodes)")] = RESULTS,
     step_rate: float = typer.Option(4.0, min=0.01, help="autonomous steps per second (the console's default)"),
     t_switch: Optional[float] = typer.Option(None, min=0, help="seconds per handover (default: the operator-time "
                                                                "model's T_switch)"),
@@ -106,7 +106,7 @@ def fleet_sim(
                                                   "comma-separated: oldest, uncertain, cur (Fleet-DAgger's C.U.R.)"),
     shift_h: float = typer.Option(1.0, min=0.01, help="with --operators: the shift each cell plays, hours"),
     resamples: int = typer.Option(100, min=1, help="with --operators: bootstrap resamples of the episodes"),
-    ray: str | None = ray_option(),
+    ray: Ray = None,
 ) -> None:
     """N robots and one simulated operator (the expert, paying T_switch per handover and
     T_action per action; requests queue while it is busy) in simulated time: successes per
@@ -115,26 +115,23 @@ def fleet_sim(
     asking robot a free operator takes, reported with Fleet-DAgger's return on human
     effort (ROHE), utilisation, idle time, handovers and waits (fleet-room.*)."""
     from app.experiments.fleet_command import fleet_sim as simulate_fleets
-    from app.experiments.fleet_command import fleet_times
 
     try:
         with on_cluster(ray):
-            lines = simulate_fleets(robots, split, gate, agent, episodes, seed, workers, out,
-                                    fleet_times(step_rate, t_switch, t_action), operators, allocation, shift_h,
-                                    resamples)
+            lines = simulate_fleets(robots, split, gate, agent, episodes, seed, workers, out, step_rate, t_switch,
+                                    t_action, operators, allocation, shift_h, resamples)
     except (ScenarioError, ValueError) as exc:
         fail(str(exc))
-    for line in lines:
-        typer.echo(line)
+    typer.echo("\n".join(lines))
 
 
 @app.command()
 def table3(
     split: str = typer.Option("test", help="test (sealed: entered in results/test-ledger.csv) or transfer"),
     episodes: int = typer.Option(200, min=1),
-    seed: int = typer.Option(0),
-    workers: int = typer.Option(2, min=1),
-    out: Path = typer.Option(Path("results"), help="table3-SPLIT.md/.csv/.json, table3-runs/SPLIT/"),
+    seed: Seed = 0,
+    workers: Workers = 2,
+    out: Annotated[Path, out_option("table3-SPLIT.md/.csv/.json, table3-runs/SPLIT/")] = RESULTS,
     families: str = typer.Option("counterfactual,random-deploy,default,paper,handover,stuck,entropy,novelty,random",
                                  help="which families to run, comma-separated"),
     robustness: bool = typer.Option(True, help="also run each family's 0.90 point with a helper who presses a "
@@ -142,35 +139,40 @@ def table3(
     cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
                                                  "the missing ones"),
     draw_zero_first: bool = typer.Option(False, help="make every point's first draw before any second draw"),
-    ray: str | None = ray_option(),
-    t_switch: Optional[float] = T_SWITCH,
-    t_action: Optional[float] = T_ACTION,
+    helper: str = typer.Option("expert", help="who helps: expert, or explorer[:settle=S,...] (plans only on the "
+                                              "robot's own map; every row paired with the expert's)"),
+    ray: Ray = None,
+    t_switch: TSwitch = None,
+    t_action: TAction = None,
 ) -> None:
     """Table III: the counterfactual gate against every other gate and random takeovers with
     the same nav policy, operator time to reach 0.90 with paired intervals, and calibrated:T."""
-    from app.experiments.table3 import build_table3
+    from app.experiments.table3 import build_table3, helper_suffix
     from app.measures.metrics import model_suffix, operator_model
+    from app.roles.helpers import build_helper
+    from app.sim.config import SimConfig
 
     try:
         model = operator_model(t_switch, t_action)
+        build_helper(helper, SimConfig())  # a malformed helper fails before any run
         with on_cluster(ray):
             build_table3(split, episodes, seed, workers, out,
                          families=tuple(f.strip() for f in families.split(",") if f.strip()), robustness=robustness,
-                         cached_only=cached_only, draw_zero_first=draw_zero_first, model=model)
+                         cached_only=cached_only, draw_zero_first=draw_zero_first, model=model, helper=helper)
     except (ScenarioError, ValueError) as exc:
         fail(str(exc))
-    typer.echo((out / f"table3-{split}{model_suffix(model)}.md").read_text())
+    typer.echo((out / f"table3-{split}{helper_suffix(helper)}{model_suffix(model)}.md").read_text())
 
 
 @app.command()
 def table4(
     split: str = typer.Option("transfer", help="transfer or test (sealed: entered in results/test-ledger.csv)"),
     episodes: int = typer.Option(200, min=1),
-    seed: int = typer.Option(0),
+    seed: Seed = 0,
     orders: int = typer.Option(5, min=1, help="orders each adaptive gate plays the episodes in (its draws)"),
-    workers: int = typer.Option(2, min=1),
-    out: Path = typer.Option(Path("results"), help="table4-SPLIT.md/.csv/.json/.png, table4-runs/SPLIT/ (and "
-                                                   "Table III's runs in table3-runs/SPLIT/, reused)"),
+    workers: Workers = 2,
+    out: Annotated[Path, out_option("table4-SPLIT.md/.csv/.json/.png, table4-runs/SPLIT/ (and Table III's runs "
+                                    "in table3-runs/SPLIT/, reused)")] = RESULTS,
     scores: str = typer.Option("handover,counterfactual,default", help="adaptive scores, comma-separated"),
     targets: str = typer.Option("0.85,0.9,0.95", help="success targets, comma-separated"),
     cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
@@ -178,9 +180,9 @@ def table4(
     horizon: Optional[int] = typer.Option(None, min=2, help="each adaptive gate's step from the bound for streams "
                                                              "of this many episodes (default: the gate's own); "
                                                              "writes table4-SPLIT-hH"),
-    ray: str | None = ray_option(),
-    t_switch: Optional[float] = T_SWITCH,
-    t_action: Optional[float] = T_ACTION,
+    ray: Ray = None,
+    t_switch: TSwitch = None,
+    t_action: TAction = None,
 ) -> None:
     """Table IV: adaptive gates against their success targets, paired with random takeovers
     and the best fixed threshold in hindsight at the same success, and split conformal."""

@@ -1,10 +1,16 @@
-"""A headless run kept on disk and keyed by everything it depends on.
+"""A headless run kept on disk and keyed by everything it depends on: the one cache of
+played episodes every table, the fleet simulation and the calibrations read.
 
-An experiment that runs many gates over the same episodes (a calibration grid, Table III)
-keeps each run in its own folder with a ``spec.json`` naming the agent, gate, takeover
-rules, episode pool, count and seed, and the SHA-1 of every file the policies were built
-from (``app.runner.policy_files``). A rerun with the same key reads the files instead of
-simulating; a retrained checkpoint changes the key, so a stale run is never reused.
+A run's key (:func:`run_key`) names the agent, gate, takeover rules, episode pool, count
+and seed, and the SHA-1 of every file the policies are built from
+(``app.runner.policy_files``: checkpoints, statistics). A shipped checkpoint keeps its
+name when ``improve --ship`` replaces its weights, and the novelty gate's statistics are
+read beside its threshold, so a key that digested fewer files would hand back episodes
+that other weights played. A retrained file changes the key, and the run is played again.
+
+A run of a table (:func:`cached_run`) lives in its own folder, with the key in
+``spec.json``, written last, so a folder without it is an interrupted run. The fleet
+simulation keeps its outlines in one file under the same key (``app.experiments.fleet_sim``).
 """
 
 from __future__ import annotations
@@ -15,6 +21,8 @@ import json
 import logging
 from dataclasses import dataclass
 from pathlib import Path
+
+from tqdm import tqdm
 
 from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, policy_files, run_many
@@ -39,6 +47,8 @@ class CachedRun:
 
 def run_key(agent: str, gate: str, takeover: str, pool_name: str, episodes: int, seed: int,
             config: SimConfig = SimConfig(), helper: str = "expert", orders: int | None = None) -> dict:
+    """What decides a run's episodes: the specs, the pool's name, count and seed, and the
+    SHA-1 of every file the agent and gate read, by file name (the same in any folder)."""
     spec = RunSpec(agent, gate, config, TakeoverConfig.parse(takeover), helper=helper)
     digests = {Path(name).name: hashlib.sha1(data).hexdigest() for name, data in sorted(policy_files(spec).items())}
     key = {"agent": agent, "gate": gate, "takeover": takeover, "pool": pool_name, "episodes": episodes,
@@ -66,6 +76,38 @@ def cached_run(folder: Path, agent: str, gate: str, takeover: str, pool: list[Ep
     summary = json.loads((folder / "summary.json").read_text())
     with open(folder / "episodes.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    log.info("%s: success %.3f, operator %.1f s/episode", folder.name, summary["success"],
-             summary["operator_seconds_per_episode"])
+    operator = summary.get("operator_seconds_per_episode")  # absent from some summaries (Table I's runs on val)
+    log.info("%s: success %.3f%s", folder.name, summary["success"],
+             "" if operator is None else f", operator {operator:.1f} s/episode")
     return CachedRun(folder, summary, rows)
+
+
+@dataclass(frozen=True)
+class PoolRuns:
+    """A table's runs on one pool: the same episodes and seeds for every gate (so the
+    runs pair episode by episode), each run in ``folder/<name>/``, and one bar over all
+    of them that ticks whether a run is read or played."""
+
+    folder: Path
+    pool: list[Episode]
+    pool_name: str
+    episodes: int
+    seed: int
+    workers: int = 2
+    bar: tqdm | None = None
+    agent: str = "nav"
+
+    def run(self, name: str, gate: str, takeover: str = "per-step") -> CachedRun:
+        if self.bar is not None:
+            self.bar.set_postfix_str(name, refresh=False)
+        run = cached_run(self.folder / name, self.agent, gate, takeover, self.pool, self.pool_name, self.episodes,
+                         self.seed, self.workers)
+        if self.bar is not None:
+            self.bar.update(1)
+        return run
+
+    def not_made(self, n: int) -> None:
+        """The bar, told that ``n`` of the runs it counts will not be made."""
+        if self.bar is not None:
+            self.bar.total -= n
+            self.bar.refresh()

@@ -11,10 +11,13 @@ and the gates read it from there.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import logging
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 from app.experiments.cached_runs import cached_run
 from app.sim.config import SimConfig
@@ -105,3 +108,46 @@ def against_default(cal: dict, work: Path, target: float = 0.90, workers: int = 
             **run_interval(theirs, "operator_seconds").fields("default_operator_seconds"),
             **d_success.fields("success_difference"), **d_time.fields("operator_seconds_difference"),
             "replaces_default": bool(better)}
+
+
+TARGETS = (0.85, 0.90, 0.95)
+"""The success targets ``askhelp calibrate`` reports the certified threshold of."""
+
+
+def calibrate_model(gate: str, episodes: int, seed: int, work: Path, workers: int = 2, default: bool = True,
+                    command: str | None = None,
+                    cluster: contextlib.AbstractContextManager[Any] = contextlib.nullcontext()) -> Iterator[str]:
+    """``askhelp calibrate``: check the model ``gate`` names (a path, or a shipped file's
+    name) and run its grid now, in ``cluster`` (ValueError, OSError: a refusal, or no such
+    model); return what to print: each threshold's figures, the threshold each target
+    certifies, and, with ``default``, the verdict against the console default, whose runs
+    are made (locally) only as those lines are read, after the calibration's are out."""
+    from policies.gate.risk_model import load_risk
+    from policies.resources import shipped_or_given
+
+    path = shipped_or_given(gate)
+    refuse_sealed_episodes([ep for half in deploy_halves() for ep in half], "calibration")  # before any work
+    load_risk(path)
+    nav = json.loads(path.with_suffix(".json").read_text()).get("nav", "nav.pt")
+    with cluster:
+        cal = calibrate(path, nav, work, THRESHOLDS, episodes, seed, workers=workers, command=command)
+    return calibrated(cal, path, work, workers, default)
+
+
+def calibrated(cal: dict, checkpoint: Path, work: Path, workers: int, default: bool) -> Iterator[str]:
+    """What ``calibrate_model`` says of a finished grid, then the comparison ``default`` asks for."""
+    import numpy as np
+
+    from policies.gate.conformal import crc_threshold
+
+    for row in cal["per_threshold"]:
+        yield f"ask > {row['ask']:<6g} success {row['success']:.3f}  operator {row['operator_seconds_per_episode']:.1f} s/ep"
+    for target in TARGETS:
+        tau, _ = crc_threshold(cal["thresholds"], np.asarray(cal["success"]), target)
+        yield f"calibrated:{target:g} -> " + ("not certifiable on this grid" if tau is None else f"ask > {tau:g}")
+    yield f"wrote {calibration_path(checkpoint)}"
+    if default:
+        verdict = against_default(cal, work, workers=workers)
+        write_text_atomic(calibration_path(checkpoint).with_name(checkpoint.stem + "-vs-default.json"),
+                          json.dumps(verdict, indent=1) + "\n")
+        yield json.dumps(verdict, indent=1)

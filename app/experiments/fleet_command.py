@@ -74,15 +74,20 @@ def gate_runs(specs: Sequence[str], agent: str) -> list[GateRun]:
 
 
 def fleet_times(step_rate: float, t_switch: float | None, t_action: float | None) -> FleetTimes:
+    """The simulated clock: one autonomous step every ``1 / step_rate`` s, and the operator's
+    cost per handover and per action (None: the operator-time model's T_switch, T_action)."""
     return FleetTimes(1.0 / step_rate, OperatorModel(OPERATOR.t_switch_s if t_switch is None else t_switch,
                                                      OPERATOR.t_action_s if t_action is None else t_action))
 
 
 def fleet_sim(robots: str, split: str, gates: Sequence[str], agent: str, episodes: int, seed: int, workers: int,
-              out: Path, times: FleetTimes, operators: str | None = None, allocation: str = "oldest",
-              shift_h: float = 1.0, resamples: int = 100) -> list[str]:
+              out: Path, step_rate: float, t_switch: float | None = None, t_action: float | None = None,
+              operators: str | None = None, allocation: str = "oldest", shift_h: float = 1.0,
+              resamples: int = 100) -> list[str]:
     """Run the fleet table (or, with ``operators``, the control room) and return the lines
-    to print (ValueError: input that makes no simulation)."""
+    to print (ValueError: input that makes no simulation). ``step_rate``, ``t_switch`` and
+    ``t_action``: the simulated clock (:func:`fleet_times`)."""
+    times = fleet_times(step_rate, t_switch, t_action)
     sizes = counts(robots, "--robots")
     if operators is not None:
         room = counts(operators, "--operators")

@@ -52,8 +52,9 @@ from __future__ import annotations
 import csv
 import heapq
 import logging
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -134,38 +135,76 @@ def simulate_room(outlines: Sequence[EpisodeOutline], robots: int, operators: in
     if robots > len(outlines):
         raise ValueError(f"{robots} robots need at least {robots} episodes; there are {len(outlines)}")
     shares = [list(outlines[k::robots]) for k in range(robots)]  # app.fleets.dealing.deal's rule, past the console's cap
-    fleet = [_Robot(share) for share in shares]
-    t_switch, t_action, step_s = times.operator.t_switch_s, times.operator.t_action_s, times.step_s
-    events: list[tuple[float, int, int, int]] = []  # (time, kind, robot or operator, order) ; kinds below
-    ASK, DONE, FREE = 0, 1, 2
-    seq = 0
-    succ = finished = handovers = switches = 0
-    effort_s = 0.0
-    waits: list[float] = []
-    """The waits of the requests an operator took (those still waiting at the end count
-    in the idle time only)."""
-    waiting: dict[int, Asking] = {}
-    op_free = [True] * operators
-    op_robot = [-1] * operators  # the robot each operator is on (or was last on)
-    op_hold = [0.0] * operators  # until when an operator stays on it (its minimum time)
-    op_started = [0.0] * operators
-    serving: dict[int, tuple[int, int]] = {}  # robot -> (operator, helper actions of the open request)
-    holder: dict[int, int] = {}  # robot -> the operator on it (until they are free)
+    shift = _Shift([_Robot(share) for share in shares], operators, key, shift_s, times, min_int_steps)
+    shift.play()
+    return shift.result()
 
-    def push(t: float, kind: int, who: int) -> None:
-        nonlocal seq
-        heapq.heappush(events, (t, kind, who, seq))
-        seq += 1
 
-    def drive_on(r: int, t: float) -> None:
+_ASK, _DONE, _FREE = 0, 1, 2
+"""The kinds of event: a robot asks, a robot's request is served, an operator's minimum time on a robot is over."""
+
+
+class _Shift:
+    """One shift in progress: the events still to come, the robots, the operators, and the
+    tallies :class:`RoomResult` reports. An event is (time, kind, robot or operator, order):
+    the order it was pushed in breaks ties, so the same outlines always play the same shift."""
+
+    def __init__(self, fleet: list[_Robot], operators: int, key: Callable[[Asking], Any], shift_s: float,
+                 times: FleetTimes, min_int_steps: int) -> None:
+        self.fleet, self.operators, self.key, self.shift_s = fleet, operators, key, shift_s
+        self.t_switch, self.t_action, self.step_s = times.operator.t_switch_s, times.operator.t_action_s, times.step_s
+        self.min_int_steps = min_int_steps
+        self.events: list[tuple[float, int, int, int]] = []
+        self.seq = 0
+        self.succ = self.finished = self.handovers = self.switches = 0
+        self.effort_s = 0.0
+        self.waits: list[float] = []  # of the requests an operator took (those still waiting at the end: idle time only)
+        self.waiting: dict[int, Asking] = {}
+        self.op_free = [True] * operators
+        self.op_robot = [-1] * operators  # the robot each operator is on (or was last on)
+        self.op_hold = [0.0] * operators  # until when an operator stays on it (its minimum time)
+        self.op_started = [0.0] * operators
+        self.serving: dict[int, tuple[int, int]] = {}  # robot -> (operator, helper actions of the open request)
+        self.holder: dict[int, int] = {}  # robot -> the operator on it (until they are free)
+
+    def play(self) -> None:
+        for r in range(len(self.fleet)):
+            self.drive_on(r, 0.0)
+        while self.events:
+            t, kind, who, _ = heapq.heappop(self.events)
+            if t >= self.shift_s:
+                break
+            if kind == _ASK:
+                self.ask(who, t)
+            elif kind == _DONE:
+                self.served(who, t)
+            elif not self.op_free[who] and self.op_robot[who] not in self.serving:  # _FREE, with no request open
+                self.release(who, t)
+                self.dispatch(t)
+
+    def result(self) -> RoomResult:
+        """The shift's figures, with the time still running at its end: operators on a robot, robots waiting."""
+        shift_s = self.shift_s
+        for k in range(self.operators):
+            if not self.op_free[k]:
+                self.effort_s += shift_s - min(self.op_started[k], shift_s)
+        idle_s = float(sum(self.waits)) + sum(shift_s - a.since for a in self.waiting.values())
+        return RoomResult(self.operators, len(self.fleet), shift_s, self.finished, self.succ,
+                          self.effort_s / self.step_s, self.effort_s, idle_s, self.handovers, self.switches,
+                          tuple(self.waits))
+
+    def push(self, t: float, kind: int, who: int) -> None:
+        heapq.heappush(self.events, (t, kind, who, self.seq))
+        self.seq += 1
+
+    def drive_on(self, r: int, t: float) -> None:
         """Robot ``r`` drives from ``t`` until its next request (an ASK event) or the shift's end."""
-        nonlocal succ, finished
-        rb = fleet[r]
-        while t < shift_s:
+        rb = self.fleet[r]
+        while t < self.shift_s:
             if rb.segment >= len(rb.segments):
                 if rb.episode >= 0:
-                    finished += 1
-                    succ += rb.share[rb.episode % len(rb.share)].success
+                    self.finished += 1
+                    self.succ += rb.share[rb.episode % len(rb.share)].success
                 rb.episode += 1
                 ep = rb.share[rb.episode % len(rb.share)]
                 rb.segments, rb.requests = list(ep.segments()), list(ep.requests)
@@ -173,88 +212,75 @@ def simulate_room(outlines: Sequence[EpisodeOutline], robots: int, operators: in
                 continue
             kind, n = rb.segments[rb.segment]
             if kind == "help":
-                push(t, ASK, r)
+                self.push(t, _ASK, r)
                 return
             rb.segment += 1
-            t += n * step_s
+            t += n * self.step_s
 
-    def begin(op: int, r: int, t: float) -> None:
+    def ask(self, r: int, t: float) -> None:
+        """Robot ``r`` asks at ``t``: its operator takes it at once if still on it, else it waits."""
+        rb = self.fleet[r]
+        held = self.holder.get(r)
+        if held is not None and r not in self.serving and self.op_hold[held] > t:  # no switch
+            _, n = rb.segments[rb.segment]
+            self.serving[r] = (held, n)
+            self.handovers += 1
+            self.waits.append(0.0)
+            self.push(t + n * self.t_action, _DONE, r)
+            return
+        req = rb.requests[rb.request] if rb.request < len(rb.requests) else (False, None, None)
+        self.waiting[r] = Asking(r, t, req[1], req[2], req[0])
+        self.dispatch(t)
+
+    def served(self, r: int, t: float) -> None:
+        """Robot ``r``'s request is served at ``t``: it drives on, and its operator is free
+        once their minimum time on it is over."""
+        op, _ = self.serving.pop(r)
+        rb = self.fleet[r]
+        rb.segment += 1
+        rb.request += 1
+        self.drive_on(r, t)
+        if self.op_hold[op] > t:
+            self.push(self.op_hold[op], _FREE, op)
+        else:
+            self.release(op, t)
+            self.dispatch(t)
+
+    def begin(self, op: int, r: int, t: float) -> None:
         """Operator ``op`` takes robot ``r`` at ``t`` (its open request)."""
-        nonlocal handovers, switches
-        rb = fleet[r]
+        rb = self.fleet[r]
         _, n = rb.segments[rb.segment]
-        handovers += 1
+        self.handovers += 1
+        op_robot, holder = self.op_robot, self.holder
         if op_robot[op] != r and op_robot[op] != -1:
-            switches += 1
+            self.switches += 1
         if op_robot[op] in holder and holder[op_robot[op]] == op:
             del holder[op_robot[op]]
-        op_free[op], op_robot[op], op_started[op] = False, r, t
+        self.op_free[op], op_robot[op], self.op_started[op] = False, r, t
         holder[r] = op
-        op_hold[op] = t + t_switch + min_int_steps * t_action
-        serving[r] = (op, n)
-        push(t + t_switch + n * t_action, DONE, r)
+        self.op_hold[op] = t + self.t_switch + self.min_int_steps * self.t_action
+        self.serving[r] = (op, n)
+        self.push(t + self.t_switch + n * self.t_action, _DONE, r)
 
-    def dispatch(t: float) -> None:
+    def dispatch(self, t: float) -> None:
+        """Free operators take the waiting robots, the allocation's first first."""
+        waiting = self.waiting
         while waiting:
-            free = [k for k in range(operators) if op_free[k]]
+            free = [k for k in range(self.operators) if self.op_free[k]]
             if not free:
                 return
-            first = min(waiting.values(), key=key)
+            first = min(waiting.values(), key=self.key)
             r = first.robot
             del waiting[r]
-            wait = t - first.since
-            waits.append(wait)
-            begin(free[0], r, t)
+            self.waits.append(t - first.since)
+            self.begin(free[0], r, t)
 
-    def release(op: int, t: float) -> None:
+    def release(self, op: int, t: float) -> None:
         """The operator's time on their robot is over at ``t``: they are free."""
-        nonlocal effort_s
-        effort_s += min(t, shift_s) - min(op_started[op], shift_s)
-        op_free[op] = True
-        if holder.get(op_robot[op]) == op:
-            del holder[op_robot[op]]
-
-    for r in range(robots):
-        drive_on(r, 0.0)
-    while events:
-        t, kind, who, _ = heapq.heappop(events)
-        if t >= shift_s:
-            break
-        if kind == ASK:
-            rb = fleet[who]
-            held = holder.get(who)
-            if held is not None and who not in serving and op_hold[held] > t:  # its operator is still on it: at once, no switch
-                _, n = rb.segments[rb.segment]
-                serving[who] = (held, n)
-                handovers += 1
-                waits.append(0.0)
-                push(t + n * t_action, DONE, who)
-                continue
-            req = rb.requests[rb.request] if rb.request < len(rb.requests) else (False, None, None)
-            waiting[who] = Asking(who, t, req[1], req[2], req[0])
-            dispatch(t)
-        elif kind == DONE:
-            op, _ = serving.pop(who)
-            rb = fleet[who]
-            rb.segment += 1
-            rb.request += 1
-            drive_on(who, t)
-            if op_hold[op] > t:
-                push(op_hold[op], FREE, op)
-            else:
-                release(op, t)
-                dispatch(t)
-        else:  # FREE: the operator's minimum time on their robot is over
-            if not op_free[who] and op_robot[who] not in serving:
-                release(who, t)
-                dispatch(t)
-    # Time still running at the shift's end: operators on a robot, robots waiting.
-    for k in range(operators):
-        if not op_free[k]:
-            effort_s += shift_s - min(op_started[k], shift_s)
-    idle_s = float(sum(waits)) + sum(shift_s - a.since for a in waiting.values())
-    return RoomResult(operators, robots, shift_s, finished, succ, effort_s / step_s, effort_s, idle_s, handovers,
-                      switches, tuple(waits))
+        self.effort_s += min(t, self.shift_s) - min(self.op_started[op], self.shift_s)
+        self.op_free[op] = True
+        if self.holder.get(self.op_robot[op]) == op:
+            del self.holder[self.op_robot[op]]
 
 
 def _simulate_draws(outlines: Sequence[EpisodeOutline], rows: np.ndarray, cells: Sequence[tuple[int, int, str]],

@@ -48,6 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from app.episode.records import EpisodeRecord
+from app.experiments.cached_runs import run_key
 from app.fleets.allocation import stuck
 from app.fleets.dealing import deal
 from app.measures import metrics
@@ -204,36 +205,23 @@ def play_outlines(split: str, agent: str, gate: str, takeover: str, episodes: in
                   cache: Path | None = None) -> list[EpisodeOutline]:
     """The episodes of ``split`` (``episodes`` drawn with ``seed``) played headless with the
     scripted expert helping, as outlines; cached in ``cache/<spec>.json`` when given, so a
-    second table (another list of fleet sizes) reuses them."""
+    second table (another list of fleet sizes) reuses them. The file is named by the specs
+    and keyed as every cached run is (:func:`app.experiments.cached_runs.run_key`: the SHA-1
+    of every file the policies read), so new weights shipped under an old name play again."""
     spec = {"split": split, "agent": agent, "gate": gate, "takeover": takeover, "episodes": episodes, "seed": seed}
     path = cache / f"{_slug('-'.join(str(v) for v in spec.values()))}.json" if cache is not None else None
-    spec["weights"] = _weights(agent, gate)
-    spec["outline"] = OUTLINE_FORMAT
+    key = {**run_key(agent, gate, takeover, split, episodes, seed), "outline": OUTLINE_FORMAT}
     if path is not None and path.exists():
         data = json.loads(path.read_text())
-        if data.get("spec") == spec:
+        if data.get("spec") == key:
             return [EpisodeOutline(o["episode_id"], o["success"], tuple(o["runs"]),
                                    tuple(tuple(q) for q in o.get("requests", ()))) for o in data["outlines"]]
     plan = select_episodes(split_episodes(split), episodes, seed)
     run = RunSpec(agent, gate, SimConfig(), TakeoverConfig.parse(takeover), keep_trajectory=True)
     outlines = [EpisodeOutline.of(rec) for rec in iter_records(plan, run, workers)]
     if path is not None:
-        write_text_atomic(path, json.dumps({"spec": spec, "outlines": [asdict(o) for o in outlines]}) + "\n")
+        write_text_atomic(path, json.dumps({"spec": key, "outlines": [asdict(o) for o in outlines]}) + "\n")
     return outlines
-
-
-def _weights(agent: str, gate: str) -> dict[str, str]:
-    """SHA-1 of every checkpoint the agent and the gate load. A shipped checkpoint keeps its
-    name when ``improve --ship`` replaces its weights, so a cache of played episodes keyed
-    by the specs alone would be reused for weights that never played them."""
-    import hashlib
-
-    from app.roles.gates import build_gate
-    from policies.defaults import nav_checkpoint
-
-    paths = [nav_checkpoint(agent), getattr(build_gate(gate, SimConfig()), "path", None)]
-    return {Path(p).name: hashlib.sha1(Path(p).read_bytes()).hexdigest()  # by name: the same in any folder
-            for p in paths if p is not None}
 
 
 @dataclass(frozen=True)

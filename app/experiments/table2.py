@@ -36,7 +36,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from app.experiments.table1 import run_cached
+from app.experiments.cached_runs import PoolRuns
 from app.measures import metrics
 from app.measures.intervals import (
     Episodes,
@@ -164,8 +164,9 @@ def select_length(workers: int = 2, out: Path = Path("results"), target: float =
     pts = [p for length in lengths for p in random_points(length, openings=openings)]
     figures: dict[int, list[dict]] = {}
     with progress_bar(total=len(pts), desc=f"takeover length ({split})", unit="run") as bar:
+        runs = PoolRuns(folder / "runs", pool, split, episodes, SELECT_SEED, workers, bar)
         for p in pts:  # one draw each: a choice, not a reported figure
-            run_cached(p.name, p.gate, pool, episodes, SELECT_SEED, workers, folder, bar, takeover=p.takeover)
+            runs.run(p.name, p.gate, p.takeover)
             figures.setdefault(int(p.takeover.rsplit("=", 1)[1]), []).append(
                 {"p": p.knob, **operator_figures(folder / "runs" / p.name)})
     to_target = {length: interpolate_at([(f["operator_minutes_per_100"], f["success"]) for f in figs], target)
@@ -200,10 +201,6 @@ def operator_figures(folder: Path, model: metrics.OperatorModel = metrics.OPERAT
             "operator_minutes_per_100": 100 * metrics.mean(secs) / 60}
 
 
-def mean_of(figs: list[dict]) -> dict:
-    return {k: metrics.mean(f[k] for f in figs) for k in figs[0]}
-
-
 def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers: int = 2,
                  out: Path = Path("results"), target: float = 0.90, scarce_random_success: float = SCARCE_SUCCESS,
                  families: tuple[str, ...] = FAMILIES, lengths: tuple[int, ...] = LENGTHS,
@@ -229,16 +226,18 @@ def build_table2(split: str = "val", episodes: int = 200, seed: int = 0, workers
     rows: list[dict] = []
     episodes_of: dict[str, list[Episodes]] = {}
     with progress_bar(total=sum(p.draws for p in points), desc="table2 runs", unit="run") as bar:
+        runs = PoolRuns(runs_out / "runs", pool, split, episodes, seed, workers, bar)
         for p in points:
             figs = []
             for k in range(p.draws):
                 gate = p.gate + (f":draw={k}" if k else "")
                 name = p.name + (f"-draw{k}" if k else "")
-                run_cached(name, gate, pool, episodes, seed, workers, runs_out, bar, takeover=p.takeover)
+                runs.run(name, gate, p.takeover)
                 figs.append(operator_figures(runs_out / "runs" / name, model))
                 episodes_of.setdefault(p.name, []).append(Episodes.read(runs_out / "runs" / name, model))
             rows.append({"family": p.family, "name": p.name, "gate": p.gate, "takeover": p.takeover,
-                         "knob": p.knob, "draws": p.draws, **with_intervals(mean_of(figs), episodes_of[p.name])})
+                         "knob": p.knob, "draws": p.draws,
+                         **with_intervals(metrics.mean_over_draws(figs), episodes_of[p.name])})
     names = list(dict.fromkeys(r["family"] for r in rows))
     curves = {f: [(r["operator_minutes_per_100"], r["success"]) for r in rows if r["family"] == f] for f in names}
     random_family = next((f for f in names if f.startswith("random")), None)

@@ -41,7 +41,6 @@ from app.experiments.table2 import (
     FAMILIES,
     OPENINGS,
     family_key,
-    mean_of,
     operator_figures,
     random_points,
     sweep,
@@ -117,24 +116,29 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
                  out: Path = Path("results"), families: tuple[str, ...] = TABLE3_FAMILIES,
                  checkpoint: Path = CHECKPOINTS / COUNTERFACTUAL_GATE, robustness: bool = True,
                  cached_only: bool = False, draw_zero_first: bool = False,
-                 model: metrics.OperatorModel = metrics.OPERATOR) -> dict:
+                 model: metrics.OperatorModel = metrics.OPERATOR, helper: str = "expert") -> dict:
     """Run (or read from ``OUT/table3-runs/SPLIT/``) every point, read the table, write it.
     ``model``: the operator model the operator time is computed with, from each episode's
     recorded handovers and actions (nothing is replayed); another than the shipped one
     writes ``table3-SPLIT-tswitchS...``.
     ``cached_only``: run nothing; a point with none of its draws run yet is left out and a
     point with some is read on those, and the table names every run it is missing.
-    ``draw_zero_first``: make every point's first draw before any second one."""
+    ``draw_zero_first``: make every point's first draw before any second one.
+    ``helper``: who helps (app.roles.helpers); another than the expert plays its own runs
+    (``OUT/table3-runs/SPLIT-HELPER/``), writes ``table3-SPLIT-HELPER...`` and pairs every
+    row with the same row under the expert (read from the expert's runs, never run here),
+    so what a helper who does not know the building changes is read episode by episode."""
     unknown = sorted(set(families) - set(TABLE3_FAMILIES))
     if unknown:
         raise ValueError(f"unknown Table III families {', '.join(unknown)} (known: {', '.join(TABLE3_FAMILIES)})")
     pool = split_episodes(split)
-    runs_dir = out / "table3-runs" / split
+    runs_dir = out / "table3-runs" / (split + helper_suffix(helper))
     pts = points(families)
+    robustness = robustness and helper == "expert"  # the slipping helper is the expert's
     if draw_zero_first and not cached_only:  # a partial table is then most useful (the ledger's queue3.py)
         for p, k in [(p, 0) for p in pts] + [(p, k) for p in pts for k in range(1, p.draws)]:
             cached_run(runs_dir / (p.name + (f"-draw{k}" if k else "")), p.agent, p.gate + (f":draw={k}" if k else ""),
-                       p.takeover, pool, split, episodes, seed, workers)
+                       p.takeover, pool, split, episodes, seed, workers, helper=helper)
     rows, episodes_of, missing = [], {}, []
     with progress_bar(total=sum(p.draws for p in pts), desc=f"table3 runs ({split})", unit="run") as bar:
         for p in pts:
@@ -143,7 +147,7 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
                 name = p.name + (f"-draw{k}" if k else "")
                 gate = p.gate + (f":draw={k}" if k else "")
                 run = cached_run(runs_dir / name, p.agent, gate, p.takeover, pool, split, episodes, seed, workers,
-                                 cached_only=cached_only)
+                                 cached_only=cached_only, helper=helper)
                 bar.update(1)
                 if run is None:
                     missing.append(name)
@@ -153,7 +157,7 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
             if figs:
                 rows.append({"family": p.family, "name": p.name, "agent": p.agent, "gate": p.gate,
                              "takeover": p.takeover, "knob": p.knob, "draws": len(figs),
-                             **with_intervals(mean_of(figs), episodes_of[p.name])})
+                             **with_intervals(metrics.mean_over_draws(figs), episodes_of[p.name])})
     pts = [p for p in pts if p.name in episodes_of]
     controls = {p.family: p.control for p in pts}
     summary = _readings(rows, episodes_of, controls)
@@ -163,12 +167,14 @@ def build_table3(split: str = "test", episodes: int = 200, seed: int = 0, worker
     result = {"split": split, "episodes": episodes, "seed": seed, "target_success": TARGET,
               "random_takeover_length": RANDOM_LENGTH, "operator_model": vars(model),
               "rows": rows, "families": summary, "calibrated": calibrated,
-              "robustness": robust, "slipping_helper": SLIPPING_HELPER, "missing_runs": missing,
+              "robustness": robust, "slipping_helper": SLIPPING_HELPER, "missing_runs": missing, "helper": helper,
+              "vs_expert": _vs_expert(pts, episodes_of, out / "table3-runs" / split, pool, split, episodes, seed,
+                                      model) if helper != "expert" else [],
               "intervals": "95 % percentile bootstrap over episodes (app.measures.intervals: 10,000 resamples, seed 0); "
                            "readings re-read off each family's frontier on every resample with the same resampled "
                            "episodes for every run, so differences and ratios are paired; a time not reached on a "
                            "resample counts as more than the sweep buys (Infinity)"}
-    stem = f"table3-{split}{metrics.model_suffix(model)}"
+    stem = f"table3-{split}{helper_suffix(helper)}{metrics.model_suffix(model)}"
     write_text_atomic(out / f"{stem}.json", json.dumps(result, indent=2) + "\n")
     write_text_atomic(out / f"{stem}.md", markdown(result))
     _csv(out / f"{stem}.csv", rows)
@@ -242,6 +248,44 @@ def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[
     return out
 
 
+def helper_suffix(helper: str) -> str:
+    """What a table's files and runs folder gain for a helper other than the expert:
+    ``explorer:settle=5`` -> ``-explorer-settle5``."""
+    if helper == "expert":
+        return ""
+    return "-" + "".join(c if c.isalnum() or c == "." else "-" for c in helper.replace("=", "")).strip("-")
+
+
+def _vs_expert(pts: list[Point], episodes_of: dict[str, list[Episodes]], expert_dir: Path, pool, split: str,
+               episodes: int, seed: int, model: metrics.OperatorModel) -> list[dict]:
+    """Each row beside the same row under the expert, paired over the same episodes (the
+    same seed plays the same episodes in the same order): success and operator minutes per
+    100 episodes, each helper's with its interval and the difference with its own. A row
+    whose expert runs are not all made has no entry (they are read, never run, here)."""
+    out = []
+    for p in pts:
+        expert = []
+        for k in range(p.draws):
+            name = p.name + (f"-draw{k}" if k else "")
+            run = cached_run(expert_dir / name, p.agent, p.gate + (f":draw={k}" if k else ""), p.takeover, pool,
+                             split, episodes, seed, 1, cached_only=True)
+            if run is None:
+                break
+            expert.append(Episodes.read(run.folder / "episodes.csv", model))
+        mine = episodes_of.get(p.name, [])
+        if len(expert) < p.draws or len(mine) != len(expert):
+            continue
+        out.append({"family": p.family, "run": p.name, "draws": len(mine),
+                    **run_interval(mine, "success").fields("success"),
+                    **run_interval(expert, "success").fields("expert_success"),
+                    **paired_difference(mine, expert, "success").fields("success_minus_expert"),
+                    **run_interval(mine, "operator_seconds", 100 / 60).fields("operator_minutes_per_100"),
+                    **run_interval(expert, "operator_seconds", 100 / 60).fields("expert_operator_minutes_per_100"),
+                    **paired_difference(mine, expert, "operator_seconds", 100 / 60).fields(
+                        "operator_minutes_minus_expert")})
+    return out
+
+
 def _calibrated(rows: list[dict], episodes_of: dict[str, list[Episodes]], checkpoint: Path) -> list[dict]:
     out = []
     for target in CALIBRATED_TARGETS:
@@ -306,6 +350,16 @@ def markdown(res: dict) -> str:
         for r in res["robustness"]:
             lines.append(f"| {r['family']} | {r['run']} | {r['clean_success']:.3f} | {_iv(r, 'slipping_success', 3)} | "
                          f"{_iv(r, 'slipping_minus_clean', 3, True)} | {_iv(r, 'slipping_operator_minutes_per_100')} |")
+    if res.get("vs_expert"):
+        lines += ["", f"Helped by `{res['helper']}` against the shortest-path expert: each row paired with the same "
+                  "row under the expert, over the same episodes.", "",
+                  "| run | family | success | success, expert | − expert | operator min / 100 ep | "
+                  "operator min, expert | − expert |", "|---|---|---|---|---|---|---|---|"]
+        for r in res["vs_expert"]:
+            lines.append(f"| {r['run']} | {r['family']} | {_iv(r, 'success', 3)} | {_iv(r, 'expert_success', 3)} | "
+                         f"{_iv(r, 'success_minus_expert', 3, True)} | {_iv(r, 'operator_minutes_per_100')} | "
+                         f"{_iv(r, 'expert_operator_minutes_per_100')} | "
+                         f"{_iv(r, 'operator_minutes_minus_expert', 1, True)} |")
     return "\n".join(lines) + "\n"
 
 

@@ -7,7 +7,7 @@ here, so a figure means the same thing wherever it appears.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -65,6 +65,12 @@ def mean(values: Iterable[float]) -> float:
     (numpy sums long arrays pairwise); nan for no values."""
     vals = list(values)
     return float(sum(vals) / len(vals)) if vals else math.nan
+
+
+def mean_over_draws(draws: Sequence[Mapping[str, float]]) -> dict[str, float]:
+    """Each figure's :func:`mean` over a point's draws (its runs on the same episodes and
+    seeds, apart from the gate's own coin flips): what a table row of several draws reports."""
+    return {k: mean(d[k] for d in draws) for k in draws[0]}
 
 
 # -- what help costs a person ---------------------------------------------------------------

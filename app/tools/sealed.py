@@ -28,6 +28,9 @@ from pathlib import Path
 SEALED_SPLIT = "test"
 """The split nothing but a final report may read."""
 
+SEALED_NOTE = f"{SEALED_SPLIT}: sealed, for final reports only; entered in results/test-ledger.csv"
+"""What the help of an option that takes a split says of the sealed one."""
+
 LEDGER_ENV = "ASKHELP_TEST_LEDGER"
 """Where the ledger goes instead of ``results/test-ledger.csv`` (the test suite sets it)."""
 

@@ -124,7 +124,7 @@ def test_played_episodes_are_reused_only_for_the_weights_that_played_them(tmp_pa
     shutil.copy(CHECKPOINTS / "gate-lh0.5.pt", gate)  # other weights, the same name
     play_outlines(*args, cache=cache)
     assert file.stat().st_mtime_ns != stamp
-    weights = json.loads(file.read_text())["spec"]["weights"]
+    weights = json.loads(file.read_text())["spec"]["files_sha1"]
     assert weights["gate.pt"] == hashlib.sha1(gate.read_bytes()).hexdigest() and "nav.pt" in weights
 
 

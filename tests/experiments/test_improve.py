@@ -15,10 +15,10 @@ from app.experiments.improve import (
     CSV_FIELDS,
     Improve,
     ImproveConfig,
-    _resolve,
     better_on_deploy,
     better_than_round0,
     deploy_figures,
+    resolve_round0,
     ship,
     tiny_improve_config,
 )
@@ -307,13 +307,13 @@ def test_the_default_gate_starts_improve_from_the_shipped_pair():
     from policies.resources import shipped_or_given
 
     agent, gate, takeover = default_policies()
-    nav, gate_path, take = _resolve(ImproveConfig())
+    nav, gate_path, take = resolve_round0(ImproveConfig())
     assert gate.startswith(f"learned:{gate_path.rsplit('/', 1)[-1]}") and take == takeover
     from policies.resources import NAV_CHECKPOINT
 
     assert nav == str(shipped_or_given(agent.split(":")[1]) if ":" in agent else NAV_CHECKPOINT)
     with pytest.raises(ValueError, match="reads the features"):
-        _resolve(ImproveConfig(nav="gate-lh1.pt"))
+        resolve_round0(ImproveConfig(nav="gate-lh1.pt"))
 
 
 def test_improve_refuses_a_gate_it_cannot_refit_and_a_split_it_may_not_learn_on(tmp_path):
@@ -459,14 +459,14 @@ def test_the_improve_table_reads_its_intervals_again_from_the_episodes_kept_with
 
 
 def test_the_kept_episodes_name_checkpoints_as_the_results_do_not_by_this_machines_folders(tmp_path):
-    from app.experiments.improve import _portable_csv
+    from app.experiments.improve import portable_csv
     from policies.resources import CHECKPOINTS
 
     path = tmp_path / "episodes.csv"
     path.write_text("episode_id,success,agent,gate\r\n"
                     f"val-000/000,True,nav:{CHECKPOINTS / 'nav.pt'},learned:{CHECKPOINTS / 'gate-ho-lh1.pt'}:greedy:ask=0.9\r\n"
                     "val-001/000,False,nav:runs/x/nav.pt,never\r\n")
-    assert _portable_csv(path) == ("episode_id,success,agent,gate\n"
+    assert portable_csv(path) == ("episode_id,success,agent,gate\n"
                                    "val-000/000,True,nav:policies/checkpoints/nav.pt,"
                                    "learned:policies/checkpoints/gate-ho-lh1.pt:greedy:ask=0.9\n"
                                    "val-001/000,False,nav:runs/x/nav.pt,never\n")

@@ -23,11 +23,11 @@ from app.experiments.table1 import (
     SWEEP_LAMBDAS,
     TABLE_FIELDS,
     Row,
-    _compared,
     build_table1,
     monotonic_rates,
     signed,
 )
+from app.experiments.table1_comparisons import comparison_row
 from app.measures.intervals import Interval
 from policies.gate.checkpoint import default_gate_path
 
@@ -140,11 +140,11 @@ def test_compared_row_difference_and_its_standard_error():
     def rows(successes, rate):
         return [Row(f"r{k}", f"g:draw={k}", {"success": s, "interaction_rate": rate}) for k, s in enumerate(successes)]
 
-    r = _compared(2.0, rows([0.70, 0.72, 0.74], 0.16), rows([0.60, 0.66, 0.63], 0.17))
+    r = comparison_row(2.0, rows([0.70, 0.72, 0.74], 0.16), rows([0.60, 0.66, 0.63], 0.17))
     assert r["learned_minus_random"] == pytest.approx(0.72 - 0.63)
     assert r["se"] == pytest.approx(math.sqrt(0.02 ** 2 / 3 + 0.03 ** 2 / 3))
     assert r["learned"]["interaction_rate"] == pytest.approx(0.16) and r["random"]["gate"] == "g:draw=0"
-    assert _compared(4.0, rows([0.565, 0.570, 0.595], 0.1), rows([0.570, 0.610, 0.550], 0.1))[
+    assert comparison_row(4.0, rows([0.565, 0.570, 0.595], 0.1), rows([0.570, 0.610, 0.550], 0.1))[
         "learned_minus_random"] == 0.0  # equal means: no float noise, no sign
     assert [signed(x) for x in (0.05, -0.0222, 1e-16, -0.0004)] == ["+0.050", "-0.022", "0.000", "0.000"]
 

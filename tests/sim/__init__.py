@@ -1,1 +1,1 @@
-"""The simulator, its scenes and the scenario files."""
+"""Tests of app/sim: the simulator and the Gymnasium environment."""

@@ -3,7 +3,7 @@ protocol, set the success target, end it, follow its progress and the live map, 
 the recording (sessions, exports, replays, the study's report).
 
 Coordinators may see the top-down map; operators may not, so none of this reaches the
-operator's page. The routes (app.console.web.coordinator_routes) only translate: a request
+operator's page. The routes (app.console.web.routes.coordinator) only translate: a request
 into one call here, this room's errors into HTTP statuses.
 """
 
@@ -23,9 +23,12 @@ from app.console.questionnaires.records import QuestionnaireRecords
 from app.console.recording.replay import FrameRenderer, Replay, load_replay, replay_map
 from app.console.recording.store import SessionStore, episodes_csv, requests_csv, steps_csv
 from app.measures import metrics
+from app.scenarios.bundled import scenarios_root
 from app.studies.protocol import StudyError, load_protocol
 from app.studies.report import build_report, protocol_for
 
+STUDIES = scenarios_root() / "studies"
+"""The studies folder a console's coordinator reads protocols from unless told another."""
 REPLAY_CACHE = 4
 """Replays kept open at once: each holds a simulator."""
 PROGRESS_FIELDS = ("robot", "episode_index", "attempt", "episode_id", "condition", "block", "status", "success",

@@ -1,6 +1,7 @@
-"""The browser edge: the server and the app's assembly, the routes and the operator's
-socket, who may read and who may drive (tokens, cookies, ``Origin`` and ``Host``
-checks), request limits, the viser page and its proxy, the page's HTML.
+"""The browser edge: the server and the app's assembly, the routers (``routes/``: the
+operator's routes and socket, the coordinator's and the questionnaires' routes, the pages'
+HTML, the viser proxy), who may read and who may drive (tokens, cookies, ``Origin`` and
+``Host`` checks), request limits, the answers' models and the viser page.
 
 It may import every room below it (the desk, a robot's life, the questionnaires, the
 recording, the drawing); nothing below imports it, so a request's path runs one way:

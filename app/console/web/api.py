@@ -1,9 +1,10 @@
 """The console's web app, assembled from its parts: the ``Host`` rule and the body cap
 for every request, the rights (app/console/web/access.py) each route names once, and the
-routers: the pages (page.py), the operator's routes (operator_routes.py) and
-WebSocket (operator_socket.py), the viser proxy (viser_proxy.py) and the
-coordinator's routes (coordinator.py). The operator desk (desk.py) routes the
-operator's input, and the robot (robot.py) plays the session.
+routers of app/console/web/routes/: the pages (page.py), the operator's routes
+(operator.py) and WebSocket (operator_socket.py), the questionnaire page's route
+(questionnaire.py), the viser proxy (viser_proxy.py) and the coordinator's routes
+(coordinator.py). The operator desk (app/console/desk/desk.py) routes the operator's
+input, and the robot (app/console/robot/robot.py) plays the session.
 """
 
 from __future__ import annotations
@@ -21,11 +22,11 @@ from app.console.desk.session import Fleet
 from app.console.web.access import Access
 from app.console.web.context import ConsoleContext
 from app.console.web.limits import BodyLimit
-from app.console.web.operator_routes import operator_router
-from app.console.web.operator_socket import socket_router
-from app.console.web.page import STATIC, pages_router
-from app.console.web.questionnaire_routes import questionnaire_router
-from app.console.web.viser_proxy import viser_router
+from app.console.web.routes.operator import operator_router
+from app.console.web.routes.operator_socket import socket_router
+from app.console.web.routes.page import STATIC, pages_router
+from app.console.web.routes.questionnaire import questionnaire_router
+from app.console.web.routes.viser_proxy import viser_router
 
 
 def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Fleet] | None = None,
@@ -42,7 +43,8 @@ def create_app(ctx: ConsoleContext, make_session: Callable[[Path, str], Fleet] |
     app.add_middleware(TrustedHostMiddleware, allowed_hosts=list(ctx.hosts))
     access = Access(ctx.secrets, ctx.origins)
     if make_session is not None:
-        from app.console.web.coordinator_routes import STUDIES, create_coordinator_router
+        from app.console.desk.coordinator import STUDIES
+        from app.console.web.routes.coordinator import create_coordinator_router
 
         app.include_router(create_coordinator_router(ctx, access, make_session, studies or STUDIES))
     app.include_router(operator_router(ctx, access))

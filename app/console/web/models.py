@@ -1,18 +1,29 @@
 """What the console's routes answer, declared so the OpenAPI document tells the truth.
 
 Generated clients and tools such as schemathesis trust the document: every status code
-and content type a route can answer is listed here once and attached to the routes.
+and content type a route can answer is listed here once and attached to the routes, and
+:func:`statuses` turns the rooms' errors into those codes, so a route's declaration and
+its answers are read side by side.
 """
 
 from __future__ import annotations
 
+import asyncio
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Annotated, Any
 
+from fastapi import HTTPException
 from fastapi.responses import Response
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
+from app.console.robot.help_request import ActionTicket
 from app.console.robot.state import TILE_FIELDS, RobotState
 from app.fleets.dealing import MAX_ROBOTS
+
+ACTION_WAIT_S = 5.0
+"""How long the answer to an operator's action waits for its step to be committed; past
+it, the receipt says the input was taken but not yet recorded."""
 
 
 class ActionReceipt(BaseModel):
@@ -20,6 +31,20 @@ class ActionReceipt(BaseModel):
     recorded: bool = Field(description="the step it caused is committed to the recording")
     step: int | None = Field(None, description="that step's number in the episode")
     detail: str = ""
+
+
+async def receipt_once_recorded(ticket: ActionTicket) -> ActionReceipt:
+    """The answer to an operator's action (on the REST route and on the socket alike), given
+    once its step is committed to the recording, the input was dropped, or
+    :data:`ACTION_WAIT_S` passed. The wait is in a worker thread: the event loop goes on
+    serving the other pages meanwhile."""
+    await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
+    name = ticket.action.name.lower()
+    if ticket.status == "recorded":
+        return ActionReceipt(accepted=name, recorded=True, step=ticket.step)
+    detail = "dropped: the session paused, skipped or got a newer input first" if ticket.status == "dropped" \
+        else "taken but not yet recorded"
+    return ActionReceipt(accepted=name, recorded=False, detail=detail)
 
 
 def whole_number(value: Any) -> Any:
@@ -114,6 +139,23 @@ def ERRORS(*codes: int, **texts: str) -> dict[int | str, dict[str, Any]]:
     (``e409="..."``) override the default description."""
     return {code: {"description": texts.get(f"e{code}", _ERROR_TEXT[code]), "content": _ERROR_BODY}
             for code in codes}
+
+
+ErrorKinds = type[Exception] | tuple[type[Exception], ...]
+
+
+@contextmanager
+def statuses(*rules: tuple[ErrorKinds, int]) -> Iterator[None]:
+    """The rooms' errors inside the block as the statuses a route declares (``ERRORS``):
+    the first rule whose kinds match the error gives the status, and the error's own text
+    is the body's ``detail``. Any other error goes on as it is."""
+    try:
+        yield
+    except Exception as exc:
+        status = next((code for kinds, code in rules if isinstance(exc, kinds)), None)
+        if status is None:
+            raise
+        raise HTTPException(status_code=status, detail=str(exc)) from None
 
 
 def csv_response(text: str, filename: str) -> CSVResponse:

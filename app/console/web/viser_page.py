@@ -14,7 +14,7 @@ skip, taking a robot, the operator's actions) goes through the FastAPI routes in
 viser itself checks no ``Host``, ``Origin`` or token, so no page ever reaches it
 directly: its server listens on 127.0.0.1 only, whatever address the console is bound
 to, and lets in only connections that show the secret the console's own ``/viser``
-proxy sends (:mod:`app.console.web.viser_proxy`, where the web rules are checked). Any
+proxy sends (:mod:`app.console.web.routes.viser_proxy`, where the web rules are checked). Any
 other connection, a page of another origin on this machine included, is closed before
 viser sends it anything.
 """

@@ -13,12 +13,14 @@ from pathlib import Path
 from typing import Any
 
 import cv2
-from fastapi import APIRouter, Depends, HTTPException, Query
+import numpy as np
+from fastapi import APIRouter, Depends, Query
 from fastapi import Path as PathParam
 from fastapi.responses import HTMLResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from app.console.desk.coordinator import (
+    STUDIES,
     Coordinator,
     FrameOutOfRange,
     NoSuchProtocol,
@@ -30,14 +32,14 @@ from app.console.recording.replay import ReplayError
 from app.console.robot.session_state import SessionNotRunning
 from app.console.web.access import Access
 from app.console.web.context import ConsoleContext
-from app.console.web.models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response
-from app.scenarios.bundled import scenarios_root
+from app.console.web.models import ERRORS, STATE, CSVResponse, JPEGResponse, PNGResponse, csv_response, statuses
 from app.studies.protocol import StudyError
 from app.studies.report import ReportError, StudyNotRecorded
 
-STUDIES = scenarios_root() / "studies"
 _ID = r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$"
 """Ids, names and participants: no path separators, and never ``.`` or ``..``."""
+NOT_RECORDED = ((ReplayError, FrameOutOfRange), 404)
+"""A replay's errors: no such recorded episode, or no such frame of it."""
 
 
 class StartBody(BaseModel):
@@ -53,25 +55,32 @@ class TargetBody(BaseModel):
                                                   "next episodes on")
 
 
-def _png(img) -> PNGResponse:
+def _png(img: np.ndarray) -> PNGResponse:
     ok, buf = cv2.imencode(".png", img[:, :, ::-1])
     return PNGResponse(buf.tobytes())
+
+
+def _jpeg(img: np.ndarray) -> JPEGResponse:
+    ok, buf = cv2.imencode(".jpg", img[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, 85])
+    return JPEGResponse(buf.tobytes())
 
 
 def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session: Callable[[Path, str], Fleet],
                               studies: Path = STUDIES) -> APIRouter:
     """Every route reads (``access.read``); starting and ending a session drive too. The
-    coordinator's page itself is app/console/web/page.py's."""
+    coordinator's page itself is app/console/web/routes/page.py's."""
     r = APIRouter(dependencies=[Depends(access.read)], tags=["coordinator"], responses=access.read_responses)
+    co = Coordinator(ctx.desk, ctx.store, make_session, studies)
+    _session(r, co, access)
+    _recording(r, co)
+    _replays(r, co)
+    return r
+
+
+def _session(r: APIRouter, co: Coordinator, access: Access) -> None:
+    """A participant's session: the protocols, starting and ending it, its target, its progress."""
     drive = [Depends(access.drive)]
     guarded = access.drive_responses
-    co = Coordinator(ctx.desk, ctx.store, make_session, studies)
-
-    def replayed(call: Callable[[], Any]) -> Any:
-        try:
-            return call()
-        except (ReplayError, FrameOutOfRange) as exc:
-            raise HTTPException(status_code=404, detail=str(exc)) from None
 
     @r.get("/api/coordinator/protocols", response_model=list[dict[str, Any]])
     def protocols() -> list[dict]:
@@ -81,24 +90,16 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
             responses={**guarded, **ERRORS(400, 404, 409, 413, e404="no such protocol",
                                            e409="a session is still running")})
     def start_session(body: StartBody) -> dict:
-        try:
+        with statuses((NoSuchProtocol, 404), (SessionStillRunning, 409), ((StudyError, SessionNotRunning), 422)):
             return co.start(body.protocol, body.participant)
-        except NoSuchProtocol as exc:
-            raise HTTPException(status_code=404, detail=str(exc)) from None
-        except SessionStillRunning as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
-        except (StudyError, SessionNotRunning) as exc:
-            raise HTTPException(status_code=422, detail=str(exc)) from None
 
     @r.post("/api/coordinator/target", **STATE, dependencies=drive,
             responses={**guarded, **ERRORS(400, 409, 413, e409="the session's gates keep fixed thresholds")})
     def set_target(body: TargetBody) -> dict:
         """A new success target for every robot, from its next episode on; each robot's
         threshold goes on from where it stands."""
-        try:
+        with statuses((ValueError, 409)):
             return co.set_target(body.target)
-        except ValueError as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
 
     @r.post("/api/coordinator/end", **STATE, dependencies=drive, responses=guarded)
     def end_session() -> dict:
@@ -112,10 +113,12 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
            responses=ERRORS(409, e409="no episode is being played"))
     def live_map() -> PNGResponse:
         """The map of the robot the operator's page shows."""
-        try:
+        with statuses((NothingPlayed, 409)):
             return _png(co.live_map())
-        except NothingPlayed as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
+
+
+def _recording(r: APIRouter, co: Coordinator) -> None:
+    """What is recorded: the sessions, their episodes, the exports, a study's report."""
 
     @r.get("/api/sessions", response_model=list[dict[str, Any]])
     def sessions() -> list[dict]:
@@ -140,34 +143,33 @@ def create_coordinator_router(ctx: ConsoleContext, access: Access, make_session:
     def study_report(name: str = PathParam(..., max_length=64, pattern=_ID)) -> HTMLResponse:
         """The study's report, the page ``askhelp study report`` writes as report.html, made
         from the recording as it is now: a study in progress gets one on what exists."""
-        try:
+        with statuses((StudyNotRecorded, 404), (ReportError, 409)):
             return HTMLResponse(co.report(name))
-        except StudyNotRecorded as exc:
-            raise HTTPException(status_code=404, detail=str(exc)) from None
-        except ReportError as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
+
+
+def _replays(r: APIRouter, co: Coordinator) -> None:
+    """A recorded episode replayed: its summary, its map and its frames."""
 
     @r.get("/api/replay/{session_id}/{index}", response_model=dict[str, Any],
            responses=ERRORS(404, e404="no such recorded episode"))
     def replay(session_id: str = PathParam(..., max_length=64, pattern=_ID),
                index: int = PathParam(..., ge=0, le=100000),
                attempt: int | None = Query(None, ge=1, le=1000)) -> dict:
-        return replayed(lambda: co.replay(session_id, index, attempt))
+        with statuses(NOT_RECORDED):
+            return co.replay(session_id, index, attempt)
 
     @r.get("/api/replay/{session_id}/{index}/map.png", response_class=PNGResponse,
            responses=ERRORS(404, e404="no such recorded episode"))
     def replay_map_png(session_id: str = PathParam(..., max_length=64, pattern=_ID),
                        index: int = PathParam(..., ge=0, le=100000),
                        attempt: int | None = Query(None, ge=1, le=1000)) -> PNGResponse:
-        return _png(replayed(lambda: co.replay_map(session_id, index, attempt)))
+        with statuses(NOT_RECORDED):
+            return _png(co.replay_map(session_id, index, attempt))
 
     @r.get("/api/replay/{session_id}/{index}/frame/{k}.jpg", response_class=JPEGResponse,
            responses=ERRORS(404, e404="no such recorded episode or frame"))
     def replay_frame(session_id: str = PathParam(..., max_length=64, pattern=_ID),
                      index: int = PathParam(..., ge=0, le=100000), k: int = PathParam(..., ge=0, le=100000),
                      attempt: int | None = Query(None, ge=1, le=1000)) -> JPEGResponse:
-        img = replayed(lambda: co.replay_frame(session_id, index, attempt, k))
-        ok, buf = cv2.imencode(".jpg", img[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, 85])
-        return JPEGResponse(buf.tobytes())
-
-    return r
+        with statuses(NOT_RECORDED):
+            return _jpeg(co.replay_frame(session_id, index, attempt, k))

@@ -15,7 +15,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from app.console.desk.desk import NobodyWaiting, NoSuchRobot, RobotTaken
 from app.console.recording.store import episodes_csv, steps_csv
-from app.console.robot.help_request import ActionTicket, NotInHelpMode, StaleInput
+from app.console.robot.help_request import NotInHelpMode, StaleInput
 from app.console.robot.session_state import SessionNotRunning
 from app.console.settings import STEP_RATE
 from app.console.web.access import Access
@@ -31,12 +31,12 @@ from app.console.web.models import (
     Health,
     TakeBody,
     csv_response,
+    receipt_once_recorded,
+    statuses,
 )
 from app.console.web.ws_messages import Frame, RobotNumber
 from app.fleets.operator_names import DEFAULT_OPERATOR, NAME_PATTERN, NAME_RULE
 from app.sim.config import Action
-
-ACTION_WAIT_S = 5.0
 
 
 def _operator_name(name: Annotated[str | None, Query(alias="operator", pattern=NAME_PATTERN, max_length=32,
@@ -73,15 +73,6 @@ class StepRateBody(BaseModel):
                       description="autonomous steps per second")
 
 
-def receipt(ticket: ActionTicket) -> ActionReceipt:
-    name = ticket.action.name.lower()
-    if ticket.status == "recorded":
-        return ActionReceipt(accepted=name, recorded=True, step=ticket.step)
-    detail = "dropped: the session paused, skipped or got a newer input first" if ticket.status == "dropped" \
-        else "taken but not yet recorded"
-    return ActionReceipt(accepted=name, recorded=False, detail=detail)
-
-
 async def paced(paces: Paces, request: Request) -> None:
     """Wait for this client's turn (app.console.web.limits); 429 when the wait would be too long."""
     pace = paces.of(request.client.host if request.client else "")
@@ -94,12 +85,19 @@ async def paced(paces: Paces, request: Request) -> None:
 
 
 def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
+    """The operator's routes, in the order the OpenAPI document lists them: the session's
+    controls, the operator's input (at a person's pace), then the recorded episodes."""
     r = APIRouter()
+    _session_controls(r, ctx, access)
+    _operator_input(r, ctx, access)
+    _recorded_data(r, ctx, access)
+    return r
+
+
+def _session_controls(r: APIRouter, ctx: ConsoleContext, access: Access) -> None:
     read = {"dependencies": [Depends(access.read)], "responses": access.read_responses}
     drive = {"dependencies": [Depends(access.drive)]}
     guarded = access.drive_responses
-    paces = Paces()
-    inputs = {**ERRORS(413, 429, e429="more inputs than a person can press: wait and send again")}
 
     @r.get("/api/health", response_model=Health, response_model_exclude_none=True)
     def health(request: Request) -> dict:
@@ -120,10 +118,8 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
             responses={**guarded, **ERRORS(409, e409="the session has already finished or was stopped")})
     def start() -> dict:
         """Starts every robot of the console (a fleet of one: its session)."""
-        try:
+        with statuses((SessionNotRunning, 409)):
             ctx.desk.start()
-        except SessionNotRunning as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
         return ctx.desk.state()
 
     @r.post("/api/session/pause", **STATE, responses=guarded, **drive)
@@ -152,6 +148,14 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         ctx.desk.set_step_rate(body.hz)
         return ctx.desk.state()
 
+
+def _operator_input(r: APIRouter, ctx: ConsoleContext, access: Access) -> None:
+    """The operator's inputs, each at a person's pace (one :class:`Paces` for the three)."""
+    drive = {"dependencies": [Depends(access.drive)]}
+    guarded = access.drive_responses
+    paces = Paces()
+    inputs = {**ERRORS(413, 429, e429="more inputs than a person can press: wait and send again")}
+
     @r.post("/api/action", response_model=ActionReceipt, **drive,
             responses={**guarded, **inputs, **ERRORS(400, 409, e409="help is not requested (the robot drives), or "
                                                                     "the frame named is older than the robot's "
@@ -160,13 +164,10 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         """Answers once the step is taken and committed to the recording (or the input was
         dropped: the session paused, skipped or got a newer input first)."""
         await paced(paces, request)
-        try:
+        with statuses(((NotInHelpMode, StaleInput), 409)):
             ticket = ctx.desk.submit_action(Action[body.action.upper()], frame=body.frame, robot=body.robot,
                                             operator=allowed(ctx, operator))
-        except (NotInHelpMode, StaleInput) as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
-        await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
-        return receipt(ticket)
+        return await receipt_once_recorded(ticket)
 
     @r.post("/api/desk/take", **STATE, **drive,
             responses={**guarded, **inputs, **ERRORS(400, 404, 409, e404="no robot with that number",
@@ -176,12 +177,8 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         """The operator moves to a robot: the one named, or the next in the help queue (the
         page's Tab). The robot left, if it still asks, goes to the back of the queue."""
         await paced(paces, request)
-        try:
+        with statuses((NoSuchRobot, 404), ((NobodyWaiting, RobotTaken), 409)):
             await asyncio.to_thread(ctx.desk.take, body.robot, allowed(ctx, operator))
-        except NoSuchRobot as exc:
-            raise HTTPException(status_code=404, detail=str(exc)) from None
-        except (NobodyWaiting, RobotTaken) as exc:
-            raise HTTPException(status_code=409, detail=str(exc)) from None
         return await asyncio.to_thread(ctx.desk.state, operator)
 
     @r.post("/api/hand-back", response_model=HandBackReceipt, **drive,
@@ -194,6 +191,10 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         if why is not None:
             raise HTTPException(status_code=409, detail=why)
         return HandBackReceipt(handed_back=True)
+
+
+def _recorded_data(r: APIRouter, ctx: ConsoleContext, access: Access) -> None:
+    read = {"dependencies": [Depends(access.read)], "responses": access.read_responses}
 
     @r.get("/api/episodes", response_model=list[dict[str, Any]], **read)
     def episodes() -> list[dict]:
@@ -212,5 +213,3 @@ def operator_router(ctx: ConsoleContext, access: Access) -> APIRouter:
         operator who gave it (``askhelp export --steps`` writes the same rows)."""
         sessions = ctx.desk.session_ids
         return csv_response(steps_csv(ctx.store.step_rows(sessions=sessions)), f"askhelp-{sessions[0]}-steps.csv")
-
-    return r

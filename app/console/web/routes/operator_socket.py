@@ -22,7 +22,7 @@ from app.console.web.access import WATCH_ONLY, Access
 from app.console.web.auth import Right
 from app.console.web.context import ConsoleContext
 from app.console.web.limits import MAX_WS_MESSAGE, Pace
-from app.console.web.operator_routes import ACTION_WAIT_S, receipt
+from app.console.web.models import receipt_once_recorded
 from app.console.web.ws_messages import ActionMessage, BadMessage, HandBackMessage, TakeMessage, parse_message
 from app.fleets.operator_names import BadOperatorName, check_operator
 
@@ -147,5 +147,4 @@ async def _answer(ctx: ConsoleContext, raw: str | None, may_drive: bool, operato
         return {"type": "ignored", "detail": str(exc)}
     except StaleInput as exc:
         return {"type": "stale", "detail": str(exc), "frame": exc.frame, "robot": exc.robot}
-    await asyncio.to_thread(ticket.done.wait, ACTION_WAIT_S)
-    return {"type": "ack", **receipt(ticket).model_dump()}
+    return {"type": "ack", **(await receipt_once_recorded(ticket)).model_dump()}

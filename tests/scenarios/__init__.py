@@ -1,0 +1,1 @@
+"""Tests of app/scenarios: the scene format, the generator, the splits and their files."""
