@@ -286,8 +286,9 @@ def run_many(episodes: Sequence[Episode], n: int, seed: int, spec: RunSpec, out:
             progress(rec)
     if writer is not None:
         writer.close()
+    named = {"helper": spec.helper} if spec.helper != "expert" else {}  # the expert's summaries stay as they were
     summary = summarize(records, agent=spec.agent, gate=spec.gate, seed=seed, takeover=spec.takeover.spec(),
-                        config=asdict(spec.config))
+                        config=asdict(spec.config), **named)
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         write_csv(records, out / "episodes.csv")

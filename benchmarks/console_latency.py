@@ -133,19 +133,30 @@ def _protocol(tmp: Path, name: str, aids: OperatorAids) -> Path:
 AIDS = {"aids_on": OperatorAids(**{n: True for n in OperatorAids.model_fields}), "aids_off": OperatorAids.none()}
 
 
-def key_to_frame_aids_on_vs_off(trials: int, tmp: Path, gap_ms: int, seed: int = 0) -> dict[str, list[float]]:
-    """Paced key-to-frame latency with every aid on and every aid off, interleaved trial by
-    trial, in two rounds of ``trials / 2`` pairs: the second starts the two consoles in the
-    other order, so that neither configuration always has the first process and page."""
-    out: dict[str, list[float]] = {name: [] for name in AIDS}
-    for first in AIDS:
-        names = [first] + [n for n in AIDS if n != first]
-        for name, lat in _aids_round(names, trials // 2, tmp, gap_ms, seed).items():
+def one_aid(name: str) -> dict[str, OperatorAids]:
+    """The pair that differs in one aid only (``--aid NAME``), the others at their defaults."""
+    if name not in OperatorAids.model_fields:
+        raise SystemExit(f"--aid: unknown aid {name!r} (known: {', '.join(OperatorAids.model_fields)})")
+    return {"aids_on": OperatorAids(**{name: True}), "aids_off": OperatorAids(**{name: False})}
+
+
+def key_to_frame_aids_on_vs_off(trials: int, tmp: Path, gap_ms: int, seed: int = 0,
+                                pair: dict[str, OperatorAids] | None = None) -> dict[str, list[float]]:
+    """Paced key-to-frame latency with every aid on and every aid off (or ``pair``'s two),
+    interleaved trial by trial, in two rounds of ``trials / 2`` pairs: the second starts the
+    two consoles in the other order, so that neither configuration always has the first
+    process and page."""
+    pair = pair or AIDS
+    out: dict[str, list[float]] = {name: [] for name in pair}
+    for first in pair:
+        names = [first] + [n for n in pair if n != first]
+        for name, lat in _aids_round(names, trials // 2, tmp, gap_ms, seed, pair).items():
             out[name] += lat
     return out
 
 
-def _aids_round(names: list[str], trials: int, tmp: Path, gap_ms: int, seed: int) -> dict[str, list[float]]:
+def _aids_round(names: list[str], trials: int, tmp: Path, gap_ms: int, seed: int,
+                aids: dict[str, OperatorAids]) -> dict[str, list[float]]:
     import random
 
     rng = random.Random(seed)
@@ -154,11 +165,11 @@ def _aids_round(names: list[str], trials: int, tmp: Path, gap_ms: int, seed: int
         b = stack.enter_context(browser())
         pages = {}
         for name in names:
-            path = _protocol(tmp, name.replace("_", "-"), AIDS[name])
+            path = _protocol(tmp, name.replace("_", "-"), aids[name])
             c = stack.enter_context(console(tmp, scenario=None, extra=["--protocol", str(path), "--participant", "p1"]))
             pages[name] = _help_page(b, c)
-        assert pages["aids_on"].evaluate("window.askhelpState.operator_aids") == AIDS["aids_on"].model_dump()
-        assert pages["aids_off"].evaluate("window.askhelpState.operator_aids") == AIDS["aids_off"].model_dump()
+        assert pages["aids_on"].evaluate("window.askhelpState.operator_aids") == aids["aids_on"].model_dump()
+        assert pages["aids_off"].evaluate("window.askhelpState.operator_aids") == aids["aids_off"].model_dump()
         for k in range(trials + WARM_UP):
             key = rng.choice(KEYS)  # the same key on both: the two robots take the same path
             pair = {}
@@ -175,8 +186,8 @@ def _aids_round(names: list[str], trials: int, tmp: Path, gap_ms: int, seed: int
 
 
 def _paired(on: list[float], off: list[float], seed: int = 0, resamples: int = 2000) -> dict:
-    """The ratio of the medians (on / off) with a bootstrap 95 % interval that resamples the
-    trial pairs, and the median of the paired differences: on a shared machine the load
+    """The ratios of the medians and of the 95th percentiles (on / off), each with a bootstrap
+    95 % interval that resamples the trial pairs, and the median of the paired differences: on a shared machine the load
     drifts, and a pair (adjacent in time, the same key) sees the same load."""
     import numpy as np
 
@@ -184,8 +195,11 @@ def _paired(on: list[float], off: list[float], seed: int = 0, resamples: int = 2
     rng = np.random.default_rng(seed)
     idx = rng.integers(0, len(a), size=(resamples, len(a)))
     ratios = np.median(a[idx], axis=1) / np.median(b[idx], axis=1)
+    tails = np.percentile(a[idx], 95, axis=1) / np.percentile(b[idx], 95, axis=1)
     return {"p50_ratio_on_over_off": round(float(np.median(a) / np.median(b)), 3),
             "p50_ratio_95ci": [round(float(q), 3) for q in np.percentile(ratios, [2.5, 97.5])],
+            "p95_ratio_on_over_off": round(float(np.percentile(a, 95) / np.percentile(b, 95)), 3),
+            "p95_ratio_95ci": [round(float(q), 3) for q in np.percentile(tails, [2.5, 97.5])],
             "paired_difference_p50_ms": round(float(np.median(a - b)), 1)}
 
 
@@ -505,8 +519,14 @@ def main() -> None:
     ap.add_argument("--baseline", default=None, metavar="REV",
                     help="with --robots: also measure this git revision's fleet and single-robot console, side by "
                          "side")
+    ap.add_argument("--aid", default=None, metavar="NAME",
+                    help="measure only NAME on against NAME off (the other aids at their defaults), "
+                         "into results/console_latency_aid-NAME.json")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
+    if args.aid is not None:
+        aid_main(args)
+        return
     if args.robots > 1 or args.operators > 1:
         if args.operators > args.robots:
             ap.error("--operators: at most one per robot")
@@ -534,6 +554,26 @@ def main() -> None:
            "frames_per_s_while_driving": round(fps, 2), "asked_step_rate_hz": 15}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(res, indent=2) + "\n")
+    print(json.dumps(res, indent=2))
+
+
+def aid_main(args: argparse.Namespace) -> None:
+    """One aid's cost, paced, on against off, paired trial by trial."""
+    pair = one_aid(args.aid)
+    out = args.out or RESULTS.with_name(f"console_latency_aid-{args.aid}.json")
+    with tempfile.TemporaryDirectory() as d:
+        lat = key_to_frame_aids_on_vs_off(args.aids_trials, Path(d), args.gap_ms, pair=pair)
+    res = {"command": f"python benchmarks/console_latency.py --aid {args.aid}"
+                      + (f" --aids-trials {args.aids_trials}" if args.aids_trials != 300 else "")
+                      + (f" --gap-ms {args.gap_ms}" if args.gap_ms != 250 else ""),
+           f"key_to_frame_{args.aid}_on_vs_off_ms": {
+               "on": _stats(lat["aids_on"]), "off": _stats(lat["aids_off"]),
+               **_paired(lat["aids_on"], lat["aids_off"]), "gap_ms": args.gap_ms,
+               "aids_on": pair["aids_on"].model_dump(), "aids_off": pair["aids_off"].model_dump(),
+               "order": "interleaved: on, off, off, on, ... (the same key on both); two rounds, the consoles "
+                        "started in the other order in the second"}}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(res, indent=2) + "\n")
     print(json.dumps(res, indent=2))
 
 

@@ -114,6 +114,7 @@ def play(slots: Sequence[Slot], plan: Sequence[tuple[Episode, int]], *, takeover
         for k, slot in live:
             run = slot.run
             assert run is not None
+            slot.helper.observe(run.observation, run.context())
             decision = run.decide()
             action = slot.helper.act(run.observation, run.context()) if decision.help_requested else None
             if slot.log is not None:

@@ -120,7 +120,8 @@ class EpisodeRun:
     def context(self) -> StepContext:
         take = self.open_takeover
         return StepContext(self.episode, self.env.config, self.record.steps, self.env.sim.position,
-                           self.env.sim.heading, recent=self.recent, takeover_steps=take.steps if take else 0)
+                           self.env.sim.heading, recent=self.recent, takeover_steps=take.steps if take else 0,
+                           depth_camera=self.env.sim.render_depth)
 
     def propose(self) -> Proposal:
         """The agent's proposal for the current step (idempotent until :meth:`execute`).

@@ -1,7 +1,9 @@
 """Helpers: who acts when the gate asks for help.
 
-Headless, the helper is the shortest-path expert (the paper's simulated human). In
-the console a person is the helper; the console's operator desk routes their actions
+Headless, the helper is the shortest-path expert (the paper's simulated human), which
+knows the building, or the explorer (:mod:`app.roles.explorer`), which knows only what
+the robot has sensed, as a person new to the building does. In the console a person is
+the helper; the console's operator desk routes their actions
 to the robot asking, which feeds them into the same step loop.
 """
 
@@ -9,14 +11,13 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from app.expert import ShortestPathExpert
-from app.roles.protocols import Observation, StepContext
+from app.roles.explorer import ExplorerHelper
+from app.roles.protocols import Helper, Observation, StepContext
+from app.roles.slips import Slips
 from app.scenarios.loader import Episode
 from app.scenarios.navgrid import navgrid_for
 from app.sim.config import Action, SimConfig
-from app.tools.seeds import HELPER_SLIP_SALT, draw_seed
 
 
 class ExpertHelper:
@@ -44,51 +45,52 @@ class ExpertHelper:
             self._expert = ShortestPathExpert(grid, ep.goal, self.config)
         return self._expert.act(ctx.position, ctx.heading)
 
-
-WRONG_KEYS = (Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT)
-"""The keys a slip lands on: the three driving keys. A slip never presses stop, which a
-person gives deliberately (and which would end the episode outright)."""
+    def observe(self, observation: Observation, ctx: StepContext) -> None:
+        """Nothing to sense: the expert plans on the true map."""
 
 
 class SlippingHelper(ExpertHelper):
     """The expert, pressing a wrong driving key with probability ``wrong`` at each action
-    (uniformly one of the other two, or a driving key instead of stop): a person in a
-    hurry. Seeded from the episode's seed, so every gate meets the same slips where it
-    asks at the same steps. A gate that asks at the right moments should lose less to a
-    clumsy helper than one that asks at random (issue: robustness of Table III)."""
+    (:class:`app.roles.slips.Slips`): a person in a hurry. Seeded from the episode's seed,
+    so every gate meets the same slips where it asks at the same steps. A gate that asks
+    at the right moments should lose less to a clumsy helper than one that asks at random."""
 
     def __init__(self, config: SimConfig, wrong: float) -> None:
-        if not 0.0 <= wrong <= 1.0:
-            raise ValueError(f"a helper's wrong-key probability must be in [0, 1], got {wrong}")
+        self.slips = Slips(wrong)
         super().__init__(config)
         self.wrong = wrong
         self.name = f"expert:wrong={wrong:g}"
-        self._rng = np.random.default_rng(0)
 
     def reset(self, episode: Episode, seed: int) -> None:
         super().reset(episode, seed)
-        self._rng = np.random.default_rng(draw_seed(seed, HELPER_SLIP_SALT))
+        self.slips.reset(seed)
 
     def act(self, observation: Observation, ctx: StepContext) -> Action:
-        right = super().act(observation, ctx)
-        if self._rng.random() >= self.wrong:
-            return right
-        others = [a for a in WRONG_KEYS if a != right]
-        return others[int(self._rng.integers(len(others)))]
+        return self.slips.apply(super().act(observation, ctx))
 
 
-def build_helper(spec: str, config: SimConfig) -> ExpertHelper:
-    """``expert`` (the shortest-path expert) or ``expert:wrong=P`` (:class:`SlippingHelper`)."""
+def build_helper(spec: str, config: SimConfig) -> Helper:
+    """``expert`` (the shortest-path expert), ``expert:wrong=P`` (:class:`SlippingHelper`),
+    or ``explorer`` with options ``settle=S``, ``resettle=S``, ``wrong=P``, comma-separated
+    (:class:`app.roles.explorer.ExplorerHelper`: plans only on the robot's own map)."""
     name, _, arg = spec.partition(":")
-    if name != "expert":
-        raise ValueError(f"unknown helper {spec!r}: expected expert or expert:wrong=P")
-    if not arg:
+    if name not in ("expert", "explorer"):
+        raise ValueError(f"unknown helper {spec!r}: expected expert, expert:wrong=P or explorer[:settle=S,resettle=S,wrong=P]")
+    allowed = ("wrong",) if name == "expert" else ("settle", "resettle", "wrong")
+    options: dict[str, float] = {}
+    for part in filter(None, arg.replace(":", ",").split(",")):
+        key, _, value = part.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = math.nan
+        if key not in allowed or key in options or not math.isfinite(number):
+            raise ValueError(f"helper {spec!r}: expected {name} options {', '.join(k + '=NUMBER' for k in allowed)}, "
+                             f"each at most once")
+        options[key] = number
+    if name == "explorer":
+        return ExplorerHelper(config, settle_s=options.get("settle", 10.0), resettle_s=options.get("resettle"),
+                              wrong=options.get("wrong", 0.0))
+    if "wrong" not in options:
         return ExpertHelper(config)
-    key, _, value = arg.partition("=")
-    try:
-        wrong = float(value) if key == "wrong" else math.nan
-    except ValueError:
-        wrong = math.nan
-    if math.isnan(wrong):
-        raise ValueError(f"helper {spec!r}: expected expert:wrong=P with P a number in [0, 1]")
-    return SlippingHelper(config, wrong)
+    return SlippingHelper(config, options["wrong"])

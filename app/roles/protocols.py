@@ -13,7 +13,7 @@ learned gate, a scripted expert and a human plug in without special cases.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Callable, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -41,6 +41,10 @@ class StepContext:
     """The robot's sensed recent progress (GPS distance trend, bumps), kept by the loop."""
     takeover_steps: int = 0
     """Helper steps so far in the open takeover (0: the robot is driving)."""
+    depth_camera: Callable[[int, int], np.ndarray] | None = None
+    """The robot's depth camera, read on demand at (width, height): metres along the
+    optical axis. On demand, so only a role that maps what the robot sees pays for the
+    render; None where there is no live world (a replay)."""
 
 
 @dataclass(frozen=True)
@@ -81,3 +85,8 @@ class Helper(Protocol):
     def reset(self, episode: Episode, seed: int) -> None: ...
 
     def act(self, observation: Observation, ctx: StepContext) -> Action: ...
+
+    def observe(self, observation: Observation, ctx: StepContext) -> None:
+        """Called at every step, whoever drives, before the gate decides: a helper who
+        builds its picture from the robot's sensing (the explorer) needs every step, not
+        only those it is asked at."""

@@ -8,6 +8,7 @@ defined once, here; the console's frame drawing, its page and the recording read
 
 from __future__ import annotations
 
+import json
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, model_validator
@@ -22,6 +23,9 @@ class OperatorAids(BaseModel):
                                                   "robot's GPS+compass sensor")
     sound: StrictBool = Field(True, description="a short chime when help is requested (the operator can mute it)")
     title: StrictBool = Field(True, description="the tab's title and icon change while help is requested")
+    map: StrictBool = Field(True, description="the robot's own map beside the frame: what its depth camera has seen "
+                                              "of the building (free floor, walls, the frontier), its trail and the "
+                                              "goal, never the building's true map")
     notification: StrictBool = Field(False, description="a desktop notification while help is requested and the "
                                                         "page is not in front; the browser asks the operator's "
                                                         "permission once, so it is off unless a protocol asks")
@@ -41,6 +45,13 @@ class OperatorAids(BaseModel):
     def none(cls) -> OperatorAids:
         """Every aid off: what a recording from before the aids existed was played with."""
         return cls(**{name: False for name in cls.model_fields})
+
+    @classmethod
+    def from_record(cls, data: str | dict) -> OperatorAids:
+        """The aids a recording says an episode was played with. An aid the recording does
+        not name did not exist when it was made, so it was off, not at today's default."""
+        named = json.loads(data) if isinstance(data, str) else dict(data)
+        return cls(**{name: False for name in cls.model_fields} | named)
 
     def over(self, base: OperatorAids) -> OperatorAids:
         """These aids where they were given explicitly, ``base``'s elsewhere: a condition's

@@ -89,7 +89,8 @@ def _arrow_pixels(img: np.ndarray) -> tuple[np.ndarray, Dial]:
     """The dial's pixels of the arrow's colour, as offsets from the dial's centre."""
     s = FrameSettings()
     scale = img.shape[0] / s.display_height
-    d = Dial.for_frame(round(img.shape[1] / scale), s.display_height, s.border_px)
+    view_w = round(s.display_height * s.render_width / s.render_height)  # the view, left of the map aid's column
+    d = Dial.for_frame(view_w, s.display_height, s.border_px)
     cx, cy, r = d.cx * scale, d.cy * scale, d.radius * scale
     ys, xs = np.mgrid[0:img.shape[0], 0:img.shape[1]]
     near = np.hypot(xs - cx, ys - cy) < 0.95 * r
@@ -298,7 +299,7 @@ def test_condition_aids_override_the_protocols_and_validate_prints_them(tmp_path
     res = subprocess.run([sys.executable, "-m", "app.cli", "study", "validate", str(path)], capture_output=True,
                          text=True, timeout=120, cwd=REPO)
     assert res.returncode == 0, res.stderr
-    assert "operator aids under plain: title, notification" in res.stdout, res.stdout
+    assert "operator aids under plain: title, map, notification" in res.stdout, res.stdout
 
 
 def test_a_format_2_recording_exports_with_empty_aid_columns_and_migrates(tmp_path):
@@ -323,7 +324,7 @@ def test_a_format_2_recording_exports_with_empty_aid_columns_and_migrates(tmp_pa
                          capture_output=True, text=True, timeout=60, cwd=REPO)
     assert res.returncode == 0, res.stderr
     row = next(csv.DictReader(out.open()))
-    assert [row[c] for c in AID_COLUMNS] == ["", "", "", ""] and row["steps"] == "3"
+    assert [row[c] for c in AID_COLUMNS] == [""] * len(AID_COLUMNS) and row["steps"] == "3"
     rw = SessionStore(db)  # a console opening it for writing migrates it
     rw.start_episode("s", 1, "x/001", aids=OperatorAids(bearing=False))
     assert rw.episode_aids("s", 1, 1) == OperatorAids(bearing=False) and rw.episode_aids("s", 0, 1) is None

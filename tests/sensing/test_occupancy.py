@@ -12,18 +12,12 @@ from app.expert import ShortestPathExpert
 from app.scenarios.bundled import pooled_episodes, split_path
 from app.scenarios.geometry import scene_footprints
 from app.scenarios.navgrid import navgrid_for
+from app.sensing.mapper import odometry
 from app.sensing.occupancy import FREE, WALL, OccupancyMap, ray_cells, scan_rays
 from app.sim.config import SimConfig
 from app.sim.env import PointNavEnv
 
 ROW_W, ROW_H = 64, 48
-
-
-def _odometry(start: tuple[float, float, float], x: float, y: float, heading: float) -> tuple[float, float, float]:
-    """The pose GPS + compass give: in the frame of the episode's start."""
-    c, s = math.cos(-start[2]), math.sin(-start[2])
-    dx, dy = x - start[0], y - start[1]
-    return (c * dx - s * dy, s * dx + c * dy, heading - start[2])
 
 
 def _play(max_steps: int = 60):
@@ -37,7 +31,7 @@ def _play(max_steps: int = 60):
     m = OccupancyMap()
     cast = []
     for _ in range(max_steps):
-        pose = _odometry(start, *env.sim.position, env.sim.heading)
+        pose = odometry(start, env.sim.position, env.sim.heading)
         row = env.sim.render_depth(ROW_W, ROW_H)[ROW_H // 2]
         goal = tuple(float(v) for v in obs["pointgoal_with_gps_compass"])
         m.observe(pose, row, cfg.hfov_deg, goal)
@@ -87,3 +81,36 @@ def test_the_walls_it_marks_are_where_the_scene_has_them():
     gx, gy = ep.goal[0] - start[0], ep.goal[1] - start[1]
     assert math.isclose(m.goal[0], c * gx + s * gy, abs_tol=0.05) and math.isclose(m.goal[1], -s * gx + c * gy,
                                                                                      abs_tol=0.05)
+
+
+def test_the_operators_map_is_drawn_from_the_robots_map_alone():
+    """The console's aid: what it paints free, wall or unknown is what the map says, at
+    the robot's pose, and a window the robot has not seen is all unknown."""
+    from app.console.drawing.sensed_map import FREE_RGB, FRONTIER_RGB, UNKNOWN_RGB, WALL_RGB, draw_sensed_map
+
+    _, _, m, cast, _ = _play(max_steps=30)
+    pose = cast[-1][0]
+    img = draw_sensed_map(m, pose, size_px=240, window_m=12.0)
+    assert img.shape == (240, 240, 3) and img.dtype == np.uint8
+    colours = {tuple(c) for c in img.reshape(-1, 3)}
+    assert {FREE_RGB, WALL_RGB, UNKNOWN_RGB} <= colours
+    # a cell's pixel shows the cell's state (sampled at cell centres away from the drawn marks)
+    px_per_cell = 240 / 120
+    i0, j0 = math.floor((pose[0] - 6.0) / m.resolution), math.floor((pose[1] - 6.0) / m.resolution)
+    checked, frontier = 0, m.frontier()
+    for (i, j), v in list(m.cells.items())[::3]:
+        cx, cy = (i + 0.5) * m.resolution, (j + 0.5) * m.resolution
+        if math.hypot(cx - pose[0], cy - pose[1]) > 4.5 or any(math.hypot(cx - x, cy - y) < 0.3 for x, y in m.trail) \
+                or math.hypot(cx - m.goal[0], cy - m.goal[1]) < 0.8 or math.hypot(cx - pose[0], cy - pose[1]) < 0.8:
+            continue
+        col = int((i - i0 + 0.5) * px_per_cell)
+        row = int(240 - (j - j0 + 0.5) * px_per_cell)
+        if 2 <= col < 238 and 2 <= row < 238:
+            want = WALL_RGB if v == WALL else FRONTIER_RGB if (i, j) in frontier else FREE_RGB
+            assert tuple(int(c) for c in img[row, col]) == want
+            checked += 1
+    assert checked > 20
+    far = draw_sensed_map(m, (pose[0] + 100.0, pose[1], pose[2]), size_px=120)
+    inner = far[10:-10, 10:-10].reshape(-1, 3)
+    seen = {tuple(int(v) for v in c) for c in inner}
+    assert UNKNOWN_RGB in seen and FREE_RGB not in seen and WALL_RGB not in seen  # nothing known out there

@@ -66,7 +66,7 @@ def resume_robot(store: SessionStore, session_id: str, **kwargs) -> Robot:
     # A plan recorded before the operator aids existed was begun without any: it goes on so.
     plan = [PlanItem(by_id[s["episode_id"]], int(s["seed"]), s["agent"], s["gate"], s["condition"], s["block"],
                      s.get("takeover", "per-step"),
-                     OperatorAids.model_validate(s["operator_aids"]) if "operator_aids" in s else OperatorAids.none())
+                     OperatorAids.from_record(s["operator_aids"]) if "operator_aids" in s else OperatorAids.none())
             for s in specs]
     return Robot(plan, store, scenario=row["scenario"], session_id=session_id, participant=row["participant"],
                  protocol=row["protocol"], resume=True, number=int(row.get("robot") or 1), fleet=row.get("fleet") or "",

@@ -52,6 +52,16 @@ class FrameSettings:
     ~180 ms at 640x480 but ~45 ms at 320x240, which keeps input-to-frame latency low."""
     display_height: int = SimConfig.display_height
     border_px: int = 14
+    sharp_width: int = 480
+    sharp_height: int = 360
+    """Once the robot has stood still under the operator for :data:`SHARP_AFTER_S`, its
+    view is rendered again at this size (about 100 ms, too slow for every press, fine
+    for a look around while the operator decides) and shown in place of the fast one."""
+
+
+SHARP_AFTER_S = 0.5
+"""How long the robot stands still under the operator before its view is shown sharp:
+past a held key's 0.25 s repeat, so a driving operator's presses never wait for it."""
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ class RecordingRows:
             return None
         rows = self._read("SELECT operator_aids FROM episodes WHERE session_id = ? AND episode_index = ? AND "
                           "attempt = ?", (session_id, index, attempt))
-        return OperatorAids.model_validate_json(rows[0][0]) if rows and rows[0][0] else None
+        return OperatorAids.from_record(rows[0][0]) if rows and rows[0][0] else None
 
     def completed_indices(self, session_id: str) -> set[int]:
         """Plan positions whose episode was played to its end (finished or skipped)."""
@@ -61,7 +61,7 @@ class RecordingRows:
                         "help_responses": n_resp, "total_wait_s": total_w, "mean_wait_s": mean_w,
                         "max_wait_s": max_w})
             if aids_json:
-                row.update(OperatorAids.model_validate_json(aids_json).columns())
+                row.update(OperatorAids.from_record(aids_json).columns())
             out.append(row)
         return out
 

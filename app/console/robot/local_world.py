@@ -66,6 +66,7 @@ class LocalSim:
             log.warning("no start view for %s: %s", item.episode.episode_id, exc)
             return False
         goal = self.env.pointgoal()
+        self.camera.map_aid(item.aids.map)
         self.camera.show("ready", (float(goal[0]), float(goal[1])) if item.aids.bearing else None)
         return True
 
@@ -74,8 +75,10 @@ class LocalSim:
         agent, gate = self.prepare(item)
         steer(gate, item)
         self.camera.forget()
-        return EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
-                          takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
+        run = EpisodeRun(self.env, item.episode, item.seed, agent, gate, helper_name="human",
+                         takeover=TakeoverConfig.parse(item.takeover), scripted_helper=False)
+        self.camera.map_aid(item.aids.map)  # at the start pose: the episode's map begins here
+        return run
 
     @staticmethod
     def record_of(run: EpisodeRun) -> EpisodeRecord:

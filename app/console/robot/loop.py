@@ -14,6 +14,7 @@ import time
 
 import numpy as np
 
+from app.console.drawing.frame import SHARP_AFTER_S
 from app.console.robot.help_request import ActionTicket
 from app.console.robot.process_world import RobotProcessDied
 from app.console.robot.session_state import QUESTIONNAIRE, SessionState
@@ -79,6 +80,8 @@ class RobotLoop:
             self._own_move_frame = self.camera.seq
         self._listeners.notify()
         self._published_at = time.monotonic()
+        if not help_requested:
+            self.camera.sense()  # the map aid adds this pose; under the operator, once the frame is delivered
 
     def _render_ahead(self) -> bool:
         """While the helper decides, render the view one of their next moves would show,
@@ -221,6 +224,8 @@ class RobotLoop:
                 if ticket is None:
                     self._listeners.notify()  # the page shows why the robot waits
                     continue  # paused, stopped, skipped or handed back while waiting
+                if self.camera.sense_pending:  # a press within the frame's grace: the map still gets this pose
+                    self.camera.sense()
                 step = run.execute(ticket.action)
                 next_tick = time.monotonic()
                 self._after_step(step, response, help_shown=True, ticket=ticket, wait=wait)
@@ -266,15 +271,35 @@ class RobotLoop:
                 grace = self._published_at + _RENDER_AHEAD_AFTER_S - time.monotonic()
                 # Only the robot the operator is on renders ahead: one in a fleet's queue
                 # would take the CPU from the frames the operator is waiting for.
-                if ahead and grace <= 0 and self._help.attended:
+                still = self._published_at + SHARP_AFTER_S - time.monotonic()
+                if grace <= 0 and self.camera.sense_pending:
+                    # the map aid's sensing waits for the frame to reach the page (it holds
+                    # the interpreter, as rendering does), then goes before rendering ahead
+                    self._cv.release()
+                    try:
+                        self.camera.sense()
+                    finally:
+                        self._cv.acquire()
+                elif ahead and grace <= 0 and self._help.attended:
                     self._cv.release()
                     try:
                         ahead = self._render_ahead()
                     finally:
                         self._cv.acquire()
+                elif not ahead and still <= 0 and self._help.attended and not self.camera.shown_sharp:
+                    # the operator is looking, not pressing: the same view, sharper
+                    self._cv.release()
+                    try:
+                        if self.camera.sharpen():
+                            self._listeners.notify()
+                    finally:
+                        self._cv.acquire()
                 else:
                     # (a robot in the queue renders nothing ahead: it sleeps until it is attended or 0.1 s)
-                    self._cv.wait(grace if ahead and grace > 0 else 0.1)
+                    wait = grace if ahead and grace > 0 else 0.1
+                    if not ahead and still > 0:
+                        wait = min(wait, still)
+                    self._cv.wait(wait)
             if self._help.hand_back_asked and self._help.ticket is None:
                 self._help.hand_back_asked = False
                 if run.hand_back() is None:
