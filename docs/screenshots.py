@@ -3,7 +3,7 @@
 Run from the repository root: ``python docs/screenshots.py``. It starts a real console on the
 bundled default scenario with the shipped policies, opens it in headless Chromium and writes
 docs/console-autonomous.png, docs/console-help.png, docs/coordinator.png, docs/console-aids.png
-(a takeover: the goal-bearing dial on the frame, the takeover's running time),
+(a takeover: the goal-bearing dial on the frame, the robot's map beside it, the takeover's running time),
 docs/console-keys.png (the keys overlay, ``?``) and docs/console-fleet.png (three robots, two
 of them waiting in the help queue). ``python docs/screenshots.py fleet`` writes only the last.
 """
@@ -78,7 +78,7 @@ def main() -> None:
                 page.keyboard.press(key)
                 page.wait_for_timeout(300)
             page.wait_for_timeout(2200)  # the takeover's running time shows whole seconds
-            frame_and_panel = {"x": 0, "y": 0, "width": 680, "height": 760}
+            frame_and_panel = {"x": 0, "y": 0, "width": 896, "height": 760}  # the frame, the map beside it, the panel
             page.screenshot(path=str(DOCS / "console-aids.png"), clip=frame_and_panel)
             page.keyboard.press("?")
             page.wait_for_timeout(200)
