@@ -514,6 +514,8 @@ def test_a_robot_only_a_tile_shows_renders_small_and_a_taken_one_full_size(store
         # then); the robot the operator is on shows its next frame at full size.
         until(lambda: waiting.camera.small and not on.camera.small and not on.camera.shown_small,
                what="the waiting robot set to the tile's size, the driven one's frame at full size")
+        # (a tile the worker is writing at the moment of the first read is read at the next)
+        until(lambda: waiting.camera.tile()[1] is not None, what="the waiting robot's tile")
         assert waiting.camera.tile()[1].shape[:2] == (144, 192)
         assert waiting.frame()[1].shape == on.frame()[1].shape  # the large view's size either way
         desk.take()

@@ -83,6 +83,10 @@ class RobotLoop:
         if not help_requested:
             self.camera.sense()  # the map aid adds this pose; under the operator, once the frame is delivered
 
+    def _sharpen(self) -> None:
+        if self.camera.sharpen():
+            self._listeners.notify()
+
     def _render_ahead(self) -> bool:
         """While the helper decides, render the view one of their next moves would show,
         the last move first since held keys repeat it: rendering is most of the
@@ -272,26 +276,18 @@ class RobotLoop:
                 # Only the robot the operator is on renders ahead: one in a fleet's queue
                 # would take the CPU from the frames the operator is waiting for.
                 still = self._published_at + SHARP_AFTER_S - time.monotonic()
-                if grace <= 0 and self.camera.sense_pending:
-                    # the map aid's sensing waits for the frame to reach the page (it holds
-                    # the interpreter, as rendering does), then goes before rendering ahead
+                # the map aid's sensing waits for the frame to reach the page (it holds the
+                # interpreter, as rendering does), then goes before rendering ahead; once the
+                # operator has looked without pressing for a while, the same view, sharper
+                work = (self.camera.sense if grace <= 0 and self.camera.sense_pending else
+                        self._render_ahead if ahead and grace <= 0 and self._help.attended else
+                        self._sharpen if not ahead and still <= 0 and self._help.attended
+                        and not self.camera.shown_sharp else None)
+                if work is not None:
                     self._cv.release()
                     try:
-                        self.camera.sense()
-                    finally:
-                        self._cv.acquire()
-                elif ahead and grace <= 0 and self._help.attended:
-                    self._cv.release()
-                    try:
-                        ahead = self._render_ahead()
-                    finally:
-                        self._cv.acquire()
-                elif not ahead and still <= 0 and self._help.attended and not self.camera.shown_sharp:
-                    # the operator is looking, not pressing: the same view, sharper
-                    self._cv.release()
-                    try:
-                        if self.camera.sharpen():
-                            self._listeners.notify()
+                        done = work()
+                        ahead = done if work == self._render_ahead else ahead
                     finally:
                         self._cv.acquire()
                 else:
