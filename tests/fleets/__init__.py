@@ -1,0 +1,1 @@
+"""Tests of app/fleets: allocation, dealing a plan to robots, operator names."""
