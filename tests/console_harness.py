@@ -75,12 +75,14 @@ def console(tmp_path: Path, gate: str | None = None, agent: str = "expert", host
             step_rate: float = 4.0, episodes: int = 3, token: str | None = None, scenario: Path | None = EXAMPLE,
             db: Path | None = None, extra: list[str] | None = None, repo: Path = REPO,
             viewer_token: str | None = None, before: list[str] | None = None,
-            start_timeout: float = 60.0) -> Iterator[Console]:
+            start_timeout: float = 180.0) -> Iterator[Console]:
     """A console process. ``scenario=None`` (with ``extra`` such as ``--resume ID`` or
     ``--protocol FILE --participant P``) leaves the session to those options. ``repo``: the
     checkout whose code runs it (a benchmark's older version to compare with); ``before``:
     the command's global options (``--log-level debug``); ``start_timeout``: how long it may
-    take to answer (a fleet of Ray actors, each importing torch in a new process, takes longer)."""
+    take to answer (a fleet of Ray actors, each importing torch in a new process, takes longer;
+    on a machine another job keeps busy, a console's start alone can pass a minute, and one
+    that dies is reported at once whatever the limit)."""
     port, vport = free_port(), free_port()
     db = db or tmp_path / f"console-{port}.db"
     cmd = [sys.executable, "-m", "app.cli", *(before or []), "console", "--host", host, "--port", str(port), "--viser-port", str(vport),

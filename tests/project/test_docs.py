@@ -144,7 +144,7 @@ def test_the_results_index_names_everything_in_results(repo_root):
         if entry.name == "README.md":
             continue
         stem = entry.stem if entry.is_file() else entry.name
-        pattern = re.sub(rf"-({'|'.join(SPLITS)})$", "-<split>", stem)
+        pattern = re.sub(rf"-({'|'.join(SPLITS)})(?=-|$)", "-<split>", stem)  # table4-<split>-h200 too
         if stem not in index and pattern not in index:
             unnamed.append(entry.name)
     assert not unnamed, f"results/README.md does not say what these are: {unnamed}"
