@@ -313,18 +313,24 @@ class Simulator:
                pose: tuple[float, float, float] | None = None) -> np.ndarray:
         """Egocentric RGB (H, W, 3) uint8 from the camera at ``camera_height_m``, at the
         agent's pose or at ``pose`` = (x, y, heading)."""
+        w, h, view = self._camera(width, height, pose)
+        _, _, rgba, _, _ = pb.getCameraImage(w, h, view, self._projection(w, h), renderer=pb.ER_TINY_RENDERER,
+                                             flags=pb.ER_NO_SEGMENTATION_MASK, shadow=0,
+                                             lightDirection=list(self.config.light_direction),
+                                             physicsClientId=self._cid)
+        return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
+
+    def _camera(self, width: int | None, height: int | None,
+                pose: tuple[float, float, float] | None) -> tuple[int, int, list[float]]:
+        """The image size and the view matrix of the egocentric camera at the agent's pose
+        (or ``pose``): the RGB and the depth camera are one camera."""
         self._require_scene()
         w = width or self.config.rgb_width
         h = height or self.config.rgb_height
         z = self.config.camera_height_m
         x, y, heading = pose if pose is not None else (self._x, self._y, self._heading)
         c, s = math.cos(heading), math.sin(heading)
-        view = pb.computeViewMatrix([x, y, z], [x + c, y + s, z], [0, 0, 1], physicsClientId=self._cid)
-        _, _, rgba, _, _ = pb.getCameraImage(w, h, view, self._projection(w, h), renderer=pb.ER_TINY_RENDERER,
-                                             flags=pb.ER_NO_SEGMENTATION_MASK, shadow=0,
-                                             lightDirection=list(self.config.light_direction),
-                                             physicsClientId=self._cid)
-        return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
+        return w, h, pb.computeViewMatrix([x, y, z], [x + c, y + s, z], [0, 0, 1], physicsClientId=self._cid)
 
     def render_depth(self, width: int | None = None, height: int | None = None,
                      pose: tuple[float, float, float] | None = None) -> np.ndarray:
@@ -332,13 +338,7 @@ class Simulator:
         camera as :meth:`render` (its near and far planes: 0.05 and 60 m; nothing seen
         reads as the far plane). A depth camera beside the RGB one: the policies keep their
         inputs, an operator's map is built from this (app.sensing.occupancy)."""
-        self._require_scene()
-        w = width or self.config.rgb_width
-        h = height or self.config.rgb_height
-        z = self.config.camera_height_m
-        x, y, heading = pose if pose is not None else (self._x, self._y, self._heading)
-        c, s = math.cos(heading), math.sin(heading)
-        view = pb.computeViewMatrix([x, y, z], [x + c, y + s, z], [0, 0, 1], physicsClientId=self._cid)
+        w, h, view = self._camera(width, height, pose)
         _, _, _, buf, _ = pb.getCameraImage(w, h, view, self._projection(w, h), renderer=pb.ER_TINY_RENDERER,
                                             flags=pb.ER_NO_SEGMENTATION_MASK, shadow=0,
                                             physicsClientId=self._cid)
