@@ -40,11 +40,14 @@ from app.roles.slips import Slips
 from app.scenarios.loader import Episode
 from app.scenarios.navgrid import NavGrid
 from app.sensing.mapper import Mapper
-from app.sensing.occupancy import WALL, OccupancyMap
+from app.sensing.occupancy import OccupancyMap
 from app.sim.config import Action, SimConfig
 
 MARGIN_M = 3.0
 """Unknown space kept around what the map knows, so the plan can run past its edge."""
+COMFORT_MARGIN_M = 0.15
+"""The expert's cost field slows near walls out to this beyond the agent's radius
+(app.scenarios.navgrid.NavGrid.cost_field's default)."""
 
 
 class MapGrid(NavGrid):
@@ -55,17 +58,19 @@ class MapGrid(NavGrid):
 
     def __init__(self, occupancy: OccupancyMap, agent_radius: float, extra: list[tuple[float, float]]) -> None:
         res = occupancy.resolution
-        cells = list(occupancy.cells) + [occupancy.cell(*p) for p in extra]
+        extra_cells = [occupancy.cell(*p) for p in extra]
+        bounds = occupancy.bounds or (*extra_cells[0], *extra_cells[0])
         pad = int(math.ceil(MARGIN_M / res))
-        i0 = min(c[0] for c in cells) - pad
-        j0 = min(c[1] for c in cells) - pad
-        self.nx = max(c[0] for c in cells) + pad - i0 + 1
-        self.ny = max(c[1] for c in cells) + pad - j0 + 1
+        i0 = min([bounds[0]] + [c[0] for c in extra_cells]) - pad
+        j0 = min([bounds[1]] + [c[1] for c in extra_cells]) - pad
+        self.nx = max([bounds[2]] + [c[0] for c in extra_cells]) + pad - i0 + 1
+        self.ny = max([bounds[3]] + [c[1] for c in extra_cells]) + pad - j0 + 1
+        self.cell0 = (i0, j0)
         self.origin = (i0 * res, j0 * res)
         walls = np.zeros((self.ny, self.nx), dtype=bool)
-        for (i, j), v in occupancy.cells.items():
-            if v == WALL:
-                walls[j - j0, i - i0] = True
+        if occupancy.wall_log:
+            ij = np.array(occupancy.wall_log, dtype=np.int64)
+            walls[ij[:, 1] - j0, ij[:, 0] - i0] = True
         # A wall cell is a block of the cell's size: its surface lies half a cell from its centre.
         clearance = (distance_transform_edt(~walls) - 0.5) * res if walls.any() else np.full(walls.shape, 1e3)
         self.agent_radius = agent_radius
@@ -73,6 +78,24 @@ class MapGrid(NavGrid):
         self.clearance = clearance
         self.solid = walls
         self.navigable = clearance >= agent_radius
+
+    def add_walls(self, cells: list[tuple[int, int]]) -> None:
+        """Walls sensed after the grid was made, into its clearance (the distance transform's
+        minimum over walls, updated where a new wall is nearer) and navigability."""
+        res = self.resolution
+        r = int(math.ceil(self.agent_radius / res)) + 1
+        for ci, cj in cells:
+            i, j = ci - self.cell0[0], cj - self.cell0[1]
+            if not (0 <= i < self.nx and 0 <= j < self.ny):
+                continue
+            i0, i1, j0, j1 = max(i - r, 0), min(i + r + 1, self.nx), max(j - r, 0), min(j + r + 1, self.ny)
+            di = np.arange(i0, i1) - i
+            dj = np.arange(j0, j1) - j
+            near = (np.hypot(di[None, :], dj[:, None]) - 0.5) * res
+            block = self.clearance[j0:j1, i0:i1]
+            np.minimum(block, near, out=block)
+            self.solid[j, i] = True
+            self.navigable[j0:j1, i0:i1] = block >= self.agent_radius
 
     def local(self, x: float, y: float) -> tuple[float, float]:
         """A start-frame point in this grid's metric frame."""
@@ -105,12 +128,14 @@ class ExplorerHelper:
         self._handovers = 0
         self._looking = 0
         self._last_step = -2
+        self._plan: Plan | None = None
 
     def reset(self, episode: Episode, seed: int) -> None:
         self.mapper = Mapper(self.config.hfov_deg)
         self._handovers = 0
         self._looking = 0
         self._last_step = -2
+        self._plan = None
         self.slips.reset(seed)
 
     def observe(self, observation: Observation, ctx: StepContext) -> None:
@@ -134,13 +159,83 @@ class ExplorerHelper:
         return self.slips.apply(self.plan_action())
 
     def plan_action(self) -> Action:
-        """The expert's greedy action on a grid made from the map as it stands now."""
+        """The expert's greedy action on a grid made from the map: the plan made when it
+        was last needed, or a new one when what has been sensed since says it is stale."""
         if self.map.goal is None:
             raise RuntimeError("observe() before act(): the explorer has not sensed the goal yet")
         x, y, heading = self.mapper.pose
-        grid = MapGrid(self.map, self.config.agent_radius_m, [(x, y), self.map.goal])
-        expert = ShortestPathExpert(grid, grid.local(*self.map.goal), self.config)
-        return expert.act(grid.local(x, y), heading)
+        if self._plan is None or self._plan.stale(self.map, (x, y)):
+            self._plan = Plan(self.map, self.config, (x, y))
+        return self._plan.expert.act(self._plan.grid.local(x, y), heading)
+
+
+class Plan:
+    """A route on the map as it stood, kept while it stays the route the map would give.
+
+    Why: planning (a clearance transform and a fast-marching field over the whole map)
+    costs about 10 ms, and a new wall is sensed at almost every step, but most of them lie
+    away from the route. Walls only ever appear (a wall stays a wall, and unknown space was
+    already taken as free), so travel costs only grow: while no new wall brings a cell of
+    the route nearer a wall than it was, where nearness slows the expert (within the
+    agent's radius and the comfort margin), the kept route costs what it did and is still
+    the cheapest; the walls beside it enter the grid's clearance at once
+    (:meth:`MapGrid.add_walls`), so the greedy rule never steps into one. The goal moving
+    (as placed from the goal vector), the robot leaving the route (a slip) or nearing the
+    grid's edge also makes a new plan, as does a plan that found no route.
+    """
+
+    def __init__(self, occupancy: OccupancyMap, config: SimConfig, robot: tuple[float, float]) -> None:
+        self.grid = MapGrid(occupancy, config.agent_radius_m, [robot, occupancy.goal])
+        self.expert = ShortestPathExpert(self.grid, self.grid.local(*occupancy.goal), config)
+        self.goal = occupancy.goal
+        self.walls_seen = len(occupancy.wall_log)
+        self.reach = config.agent_radius_m + COMFORT_MARGIN_M
+        self.route = self._route(robot)
+
+    def _route(self, robot: tuple[float, float]) -> np.ndarray | None:
+        """The route's cells (metric centres in the map's start frame): steepest descent
+        on the field from the robot's cell to the goal's disc; None when there is none."""
+        values, res = self.expert.cost.values, self.grid.resolution
+        lx, ly = self.grid.local(*robot)
+        i, j = int(lx // res), int(ly // res)
+        ny, nx = values.shape
+        if not (0 <= i < nx and 0 <= j < ny) or not np.isfinite(values[j, i]):
+            return None
+        path = [(i, j)]
+        for _ in range(nx * ny):
+            if values[j, i] <= 0.0:
+                break
+            lo_j, lo_i = max(j - 1, 0), max(i - 1, 0)
+            window = values[lo_j:j + 2, lo_i:i + 2]
+            k = int(np.argmin(window))
+            nj, ni = lo_j + k // window.shape[1], lo_i + k % window.shape[1]
+            if not values[nj, ni] < values[j, i]:
+                break
+            i, j = ni, nj
+            path.append((i, j))
+        ij = np.array(path, dtype=np.int64)
+        self.route_clearance = self.grid.clearance[ij[:, 1], ij[:, 0]].copy()
+        return (ij + 0.5) * res + np.array(self.grid.origin)
+
+    def stale(self, occupancy: OccupancyMap, robot: tuple[float, float]) -> bool:
+        if self.route is None or math.dist(occupancy.goal, self.goal) > occupancy.resolution / 2:
+            return True  # the goal as placed from the goal vector has moved
+        lx, ly = self.grid.local(*robot)
+        edge = min(lx, ly, self.grid.nx * self.grid.resolution - lx, self.grid.ny * self.grid.resolution - ly)
+        if edge < MARGIN_M / 2:
+            return True
+        if np.hypot(self.route[:, 0] - robot[0], self.route[:, 1] - robot[1]).min() > self.reach:
+            return True  # off the route (a slip): its own way to the goal may pass the new walls
+        new = occupancy.wall_log[self.walls_seen:]
+        if new:
+            w = (np.array(new, dtype=np.float64) + 0.5) * occupancy.resolution
+            d = np.hypot(w[:, None, 0] - self.route[None, :, 0], w[:, None, 1] - self.route[None, :, 1])
+            d -= 0.5 * occupancy.resolution  # to the wall cell's surface, as MapGrid measures clearance
+            if ((d < self.route_clearance[None, :]) & (d < self.reach)).any():
+                return True  # a route cell is now nearer a wall where nearness slows or blocks
+            self.grid.add_walls(new)
+            self.walls_seen = len(occupancy.wall_log)
+        return False
 
 
 def look_presses(settle_s: float, model: OperatorModel = OPERATOR) -> int:

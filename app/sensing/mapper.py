@@ -14,9 +14,11 @@ import numpy as np
 
 from app.sensing.occupancy import OccupancyMap
 
-DEPTH_W, DEPTH_H = 64, 48
-"""The depth image read each step (its middle row gives the rays): one ray per 1.4
-degrees across a 90-degree field of view, enough to see a doorway at 5 m."""
+DEPTH_W, DEPTH_H = 64, 1
+"""The depth image read each step: one row, the rays at camera height, one per 1.4
+degrees across a 90-degree field of view, enough to see a doorway at 5 m. Only that row
+is used, and a one-row image gives the same depths as the middle row of a 64x48 one
+(the camera keeps its horizontal field of view) at a sixth of the render time."""
 
 
 def odometry(start: tuple[float, float, float], position: tuple[float, float],

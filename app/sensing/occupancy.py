@@ -68,6 +68,10 @@ class OccupancyMap:
     rays: list[Ray] = field(default_factory=list)
     trail: list[tuple[float, float]] = field(default_factory=list)
     goal: tuple[float, float] | None = None
+    wall_log: list[tuple[int, int]] = field(default_factory=list)
+    """Wall cells in the order they became walls, so a plan can ask what appeared since."""
+    bounds: tuple[int, int, int, int] | None = None
+    """(i0, j0, i1, j1): the smallest box of cells holding every known cell."""
 
     def cell(self, x: float, y: float) -> tuple[int, int]:
         return (math.floor(x / self.resolution), math.floor(y / self.resolution))
@@ -80,18 +84,38 @@ class OccupancyMap:
         if pointgoal is not None:
             dist, ang = pointgoal
             self.goal = (pose[0] + dist * math.cos(pose[2] + ang), pose[1] + dist * math.sin(pose[2] + ang))
-        for ray in scan_rays(depth_row, hfov_deg, pose, self.max_range):
-            self.add(ray)
+        self.add_rays(scan_rays(depth_row, hfov_deg, pose, self.max_range))
 
     def add(self, ray: Ray) -> None:
         """Mark the cells ``ray`` passed through free and, if it hit, its end a wall. A wall
         stays a wall: a later ray grazing its corner does not clear it."""
-        self.rays.append(ray)
-        for c in ray_cells(ray, self.resolution, include_end=not ray.hit):
-            if self.cells.get(c) != WALL:
-                self.cells[c] = FREE
-        if ray.hit:
-            self.cells[self.cell(*ray.end())] = WALL
+        self.add_rays([ray])
+
+    def add_rays(self, rays: list[Ray]) -> None:
+        """:meth:`add` for many rays at once, with the same cells: a cell ends a wall if any
+        ray ended on it, else free if any passed through, so the order of the rays does not
+        matter and their samples are traced together (:func:`scan_cells`)."""
+        self.rays.extend(rays)
+        free, walls = scan_cells(rays, self.resolution)
+        cells = self.cells
+        for c in free:
+            if cells.get(c) != WALL:
+                if c not in cells:
+                    self._grow(c)
+                cells[c] = FREE
+        for c in walls:
+            if cells.get(c) != WALL:
+                if c not in cells:
+                    self._grow(c)
+                cells[c] = WALL
+                self.wall_log.append(c)
+
+    def _grow(self, c: tuple[int, int]) -> None:
+        if self.bounds is None:
+            self.bounds = (c[0], c[1], c[0], c[1])
+        else:
+            i0, j0, i1, j1 = self.bounds
+            self.bounds = (min(i0, c[0]), min(j0, c[1]), max(i1, c[0]), max(j1, c[1]))
 
     def frontier(self) -> set[tuple[int, int]]:
         """Free cells with an unknown 4-neighbour: where exploring goes on."""
@@ -123,3 +147,48 @@ def ray_cells(ray: Ray, resolution: float, include_end: bool = True) -> list[tup
         if not seen or seen[-1] != c:
             seen.append(c)
     return seen
+
+
+def scan_cells(rays: list[Ray], resolution: float) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
+    """The cells :func:`ray_cells` gives for every ray (free: passed through) and the cells
+    the hitting rays ended in (walls), each list without repeats. Why not a loop over
+    :func:`ray_cells`: a step's 64 rays are about 10,000 samples, which one array pass
+    traces in well under a millisecond; the sampling is the same arithmetic, so the cells
+    are the same (tests/sensing check it against :func:`ray_cells`)."""
+    if not rays:
+        return [], []
+    ends = [r.end() for r in rays]
+    n = np.array([max(1, int(math.ceil(r.length / (resolution / 4)))) for r in rays], dtype=np.int64)
+    ox = np.array([r.origin[0] for r in rays])
+    oy = np.array([r.origin[1] for r in rays])
+    ex = np.array([e[0] for e in ends])
+    ey = np.array([e[1] for e in ends])
+    hit = np.array([r.hit for r in rays])
+    which = np.repeat(np.arange(len(rays)), n + 1)
+    start = np.cumsum(n + 1) - (n + 1)
+    k = np.arange(len(which)) - start[which]
+    t = k / n[which]
+    ci = np.floor((ox[which] + t * (ex - ox)[which]) / resolution).astype(np.int64)
+    cj = np.floor((oy[which] + t * (ey - oy)[which]) / resolution).astype(np.int64)
+    end_i = np.floor(ex / resolution).astype(np.int64)
+    end_j = np.floor(ey / resolution).astype(np.int64)
+    # A hitting ray stops before the first sample in its end cell (that cell is its wall).
+    at_end = hit[which] & (ci == end_i[which]) & (cj == end_j[which])
+    first_end = np.full(len(rays), np.iinfo(np.int64).max)
+    np.minimum.at(first_end, which[at_end], k[at_end])
+    keep = k < first_end[which]
+    free = _unique_cells(ci[keep], cj[keep])
+    walls = _unique_cells(end_i[hit], end_j[hit])
+    return free, walls
+
+
+def _unique_cells(i: np.ndarray, j: np.ndarray) -> list[tuple[int, int]]:
+    """The distinct (i, j) pairs, through one integer key per cell (a row-wise unique is
+    ten times slower); cells lie within 2**20 of the start, 100 km at 0.1 m."""
+    if len(i) == 0:
+        return []
+    key = np.unique((i + _OFFSET) * _SPAN + (j + _OFFSET))
+    return list(zip((key // _SPAN - _OFFSET).tolist(), (key % _SPAN - _OFFSET).tolist()))
+
+
+_OFFSET, _SPAN = 1 << 20, 1 << 21

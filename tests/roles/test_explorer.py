@@ -13,6 +13,7 @@ from app.roles.explorer import ExplorerHelper, look_presses
 from app.roles.gates import build_gate
 from app.roles.helpers import ExpertHelper, SlippingHelper, build_helper
 from app.scenarios.bundled import pooled_episodes, split_path
+from app.sensing.mapper import DEPTH_H, DEPTH_W
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
 
@@ -31,7 +32,7 @@ class Recorder:
         self.helper.reset(episode, seed)
 
     def observe(self, observation, ctx):
-        row = np.asarray(ctx.depth_camera(64, 48))
+        row = np.asarray(ctx.depth_camera(DEPTH_W, DEPTH_H))
         self.calls.append(("observe", dict(observation), ctx, row))
         self.helper.observe(observation, ctx)
 

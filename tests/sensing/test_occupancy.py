@@ -114,3 +114,20 @@ def test_the_operators_map_is_drawn_from_the_robots_map_alone():
     inner = far[10:-10, 10:-10].reshape(-1, 3)
     seen = {tuple(int(v) for v in c) for c in inner}
     assert UNKNOWN_RGB in seen and FREE_RGB not in seen and WALL_RGB not in seen  # nothing known out there
+
+
+def test_a_scan_traced_at_once_marks_the_cells_ray_by_ray_tracing_marks():
+    """The map traces a step's rays in one array pass (scan_cells); the cells must be those
+    ray_cells gives one ray at a time, rays that hit and rays that reach the range alike."""
+    from app.sensing.occupancy import Ray, scan_cells
+
+    rng = np.random.default_rng(7)
+    for _ in range(40):
+        rays = [Ray((float(rng.uniform(-20, 20)), float(rng.uniform(-20, 20))), float(rng.uniform(-4, 4)),
+                    float(rng.choice([rng.uniform(0.0, 5.0), 5.0, 0.0, 0.049])), bool(rng.random() < 0.7))
+                for _ in range(int(rng.integers(1, 70)))]
+        free, walls = scan_cells(rays, 0.1)
+        want_free = {c for r in rays for c in ray_cells(r, 0.1, include_end=not r.hit)}
+        want_walls = {(math.floor(r.end()[0] / 0.1), math.floor(r.end()[1] / 0.1)) for r in rays if r.hit}
+        assert set(free) == want_free and len(free) == len(want_free)
+        assert set(walls) == want_walls and len(walls) == len(want_walls)
