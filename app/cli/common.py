@@ -141,5 +141,10 @@ TSwitch = Annotated[Optional[float], typer.Option(
 TAction = Annotated[Optional[float], typer.Option(
     "--t-action", help="seconds each helper action costs (default 0.53); as --t-switch")]
 
+Helper = Annotated[str, typer.Option(
+    "--helper", help="who helps: expert (knows the building), expert:wrong=P, or explorer[:settle=S,resettle=S,"
+                     "wrong=P] (plans only on the robot's own map; see docs/running.md)")]
+"""``--helper`` of the tables and fleet-sim; default "expert"."""
+
 AS_PROGRAM = [False]
 """Whether this process is the ``askhelp`` command (main), not a caller of ``app``."""

@@ -11,6 +11,7 @@ import typer
 
 from app.cli.common import (
     RESULTS,
+    Helper,
     Ray,
     ReportedSplit,
     Seed,
@@ -106,6 +107,7 @@ def fleet_sim(
                                                   "comma-separated: oldest, uncertain, cur (Fleet-DAgger's C.U.R.)"),
     shift_h: float = typer.Option(1.0, min=0.01, help="with --operators: the shift each cell plays, hours"),
     resamples: int = typer.Option(100, min=1, help="with --operators: bootstrap resamples of the episodes"),
+    helper: Helper = "expert",
     ray: Ray = None,
 ) -> None:
     """N robots and one simulated operator (the expert, paying T_switch per handover and
@@ -119,7 +121,7 @@ def fleet_sim(
     try:
         with on_cluster(ray):
             lines = simulate_fleets(robots, split, gate, agent, episodes, seed, workers, out, step_rate, t_switch,
-                                    t_action, operators, allocation, shift_h, resamples)
+                                    t_action, operators, allocation, shift_h, resamples, helper)
     except (ScenarioError, ValueError) as exc:
         fail(str(exc))
     typer.echo("\n".join(lines))
@@ -139,15 +141,15 @@ def table3(
     cached_only: bool = typer.Option(False, help="run nothing: read the table from the runs made so far, naming "
                                                  "the missing ones"),
     draw_zero_first: bool = typer.Option(False, help="make every point's first draw before any second draw"),
-    helper: str = typer.Option("expert", help="who helps: expert, or explorer[:settle=S,...] (plans only on the "
-                                              "robot's own map; every row paired with the expert's)"),
+    helper: Helper = "expert",
     ray: Ray = None,
     t_switch: TSwitch = None,
     t_action: TAction = None,
 ) -> None:
     """Table III: the counterfactual gate against every other gate and random takeovers with
     the same nav policy, operator time to reach 0.90 with paired intervals, and calibrated:T."""
-    from app.experiments.table3 import build_table3, helper_suffix
+    from app.experiments.cached_runs import helper_suffix
+    from app.experiments.table3 import build_table3
     from app.measures.metrics import model_suffix, operator_model
     from app.roles.helpers import build_helper
     from app.sim.config import SimConfig

@@ -111,3 +111,11 @@ class PoolRuns:
         if self.bar is not None:
             self.bar.total -= n
             self.bar.refresh()
+
+
+def helper_suffix(helper: str) -> str:
+    """What a table's files and runs folder gain for a helper other than the expert:
+    ``explorer:settle=5`` -> ``-explorer-settle5``."""
+    if helper == "expert":
+        return ""
+    return "-" + "".join(c if c.isalnum() or c == "." else "-" for c in helper.replace("=", "")).strip("-")

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from app.experiments.cached_runs import helper_suffix
 from app.experiments.fleet_room import most_robots_per_operator, paired_difference, room_table, write_room
 from app.experiments.fleet_sim import FleetTimes, GateRun, fleet_table, play_outlines, saturation
 from app.fleets.allocation import ALLOCATIONS
@@ -83,21 +84,26 @@ def fleet_times(step_rate: float, t_switch: float | None, t_action: float | None
 def fleet_sim(robots: str, split: str, gates: Sequence[str], agent: str, episodes: int, seed: int, workers: int,
               out: Path, step_rate: float, t_switch: float | None = None, t_action: float | None = None,
               operators: str | None = None, allocation: str = "oldest", shift_h: float = 1.0,
-              resamples: int = 100) -> list[str]:
+              resamples: int = 100, helper: str = "expert") -> list[str]:
     """Run the fleet table (or, with ``operators``, the control room) and return the lines
     to print (ValueError: input that makes no simulation). ``step_rate``, ``t_switch`` and
-    ``t_action``: the simulated clock (:func:`fleet_times`)."""
+    ``t_action``: the simulated clock (:func:`fleet_times`); ``helper``: who the simulated
+    operator is (app.roles.helpers: the expert, or the explorer, who knows only the map)."""
+    from app.roles.helpers import build_helper
+
+    build_helper(helper, SimConfig())  # a malformed helper fails before any episode
     times = fleet_times(step_rate, t_switch, t_action)
+    suffix = helper_suffix(helper)
     sizes = counts(robots, "--robots")
     if operators is not None:
         room = counts(operators, "--operators")
         allocs = [a.strip() for a in allocation.split(",") if a.strip()]
         check_room(room, allocs, sizes, episodes)
         return control_room(gate_runs(gates, agent), room, sizes, allocs, split, agent, episodes, seed, workers,
-                            out, times, shift_h, resamples)
+                            out, times, shift_h, resamples, helper)
     check_fleet(sizes)
     runs = gate_runs(gates, agent)
-    rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times)
+    rows = fleet_table(runs, sizes, split, agent, episodes, seed, workers, out, times, helper)
     lines = ["| " + " | ".join(SHOWN) + " |", "|" + "---|" * len(SHOWN)]
     lines += ["| " + " | ".join(f"{r[k]:.3f}" if isinstance(r[k], float) else str(r[k]) for k in SHOWN) + " |"
               for r in rows]
@@ -105,18 +111,20 @@ def fleet_sim(robots: str, split: str, gates: Sequence[str], agent: str, episode
         n = saturation(rows, r.label)
         lines.append(f"{r.label}: successes per operator-hour " +
                      (f"stop growing (by 5 % or more) past {n} robot(s)" if n else "still grow at the largest fleet"))
-    lines.append(f"wrote {out / 'fleet.csv'} and {out / 'fleet.png'}")
+    lines.append(f"wrote {out / f'fleet{suffix}.csv'} and {out / f'fleet{suffix}.png'}")
     return lines
 
 
 def control_room(runs: Sequence[GateRun], operators: Sequence[int], robots: Sequence[int],
                  allocations: Sequence[str], split: str, agent: str, episodes: int, seed: int, workers: int,
-                 out: Path, times: FleetTimes, shift_h: float, resamples: int) -> list[str]:
-    """``fleet-sim --operators``: the control-room table (app.experiments.fleet_room), and what it says."""
+                 out: Path, times: FleetTimes, shift_h: float, resamples: int, helper: str = "expert") -> list[str]:
+    """``fleet-sim --operators``: the control-room table (app.experiments.fleet_room), and what it
+    says; another ``helper`` than the expert writes ``fleet-room-HELPER.*``."""
     named = [(r.label, play_outlines(split, r.agent or agent, r.gate, r.takeover, episodes, seed, workers,
-                                     out / "fleet-runs")) for r in runs]
+                                     out / "fleet-runs", helper)) for r in runs]
     rows, draws = room_table(named, operators, robots, allocations, shift_h * 3600, times, resamples, workers)
-    write_room(rows, draws, out)
+    stem = "fleet-room" + helper_suffix(helper)
+    write_room(rows, draws, out, stem)
     lines = []
     for name, _ in named:
         for alloc in allocations:
@@ -130,5 +138,5 @@ def control_room(runs: Sequence[GateRun], operators: Sequence[int], robots: Sequ
             d = paired_difference(draws, rows, name, (*cell, "cur"), (*cell, "oldest"), "rohe")
             lines.append(f"{name}, {cell[0]} x {cell[1]}: ROHE C.U.R. - oldest = {1000 * d.value:+.3f} x 1e-3 "
                          f"[{1000 * d.lo:+.3f}, {1000 * d.hi:+.3f}]")
-    lines.append(f"wrote {out / 'fleet-room.csv'}, {out / 'fleet-room.md'} and {out / 'fleet-room.png'}")
+    lines.append(f"wrote {out / f'{stem}.csv'}, {out / f'{stem}.md'} and {out / f'{stem}.png'}")
     return lines

@@ -48,7 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from app.episode.records import EpisodeRecord
-from app.experiments.cached_runs import run_key
+from app.experiments.cached_runs import helper_suffix, run_key
 from app.fleets.allocation import stuck
 from app.fleets.dealing import deal
 from app.measures import metrics
@@ -202,22 +202,23 @@ of format 1 lacks it and is played again."""
 
 
 def play_outlines(split: str, agent: str, gate: str, takeover: str, episodes: int, seed: int, workers: int,
-                  cache: Path | None = None) -> list[EpisodeOutline]:
-    """The episodes of ``split`` (``episodes`` drawn with ``seed``) played headless with the
-    scripted expert helping, as outlines; cached in ``cache/<spec>.json`` when given, so a
+                  cache: Path | None = None, helper: str = "expert") -> list[EpisodeOutline]:
+    """The episodes of ``split`` (``episodes`` drawn with ``seed``) played headless with
+    ``helper`` helping (the scripted expert, or the explorer: app.roles.helpers), as outlines; cached in ``cache/<spec>.json`` when given, so a
     second table (another list of fleet sizes) reuses them. The file is named by the specs
     and keyed as every cached run is (:func:`app.experiments.cached_runs.run_key`: the SHA-1
     of every file the policies read), so new weights shipped under an old name play again."""
     spec = {"split": split, "agent": agent, "gate": gate, "takeover": takeover, "episodes": episodes, "seed": seed}
-    path = cache / f"{_slug('-'.join(str(v) for v in spec.values()))}.json" if cache is not None else None
-    key = {**run_key(agent, gate, takeover, split, episodes, seed), "outline": OUTLINE_FORMAT}
+    name = _slug('-'.join(str(v) for v in spec.values())) + helper_suffix(helper)
+    path = cache / f"{name}.json" if cache is not None else None
+    key = {**run_key(agent, gate, takeover, split, episodes, seed, helper=helper), "outline": OUTLINE_FORMAT}
     if path is not None and path.exists():
         data = json.loads(path.read_text())
         if data.get("spec") == key:
             return [EpisodeOutline(o["episode_id"], o["success"], tuple(o["runs"]),
                                    tuple(tuple(q) for q in o.get("requests", ()))) for o in data["outlines"]]
     plan = select_episodes(split_episodes(split), episodes, seed)
-    run = RunSpec(agent, gate, SimConfig(), TakeoverConfig.parse(takeover), keep_trajectory=True)
+    run = RunSpec(agent, gate, SimConfig(), TakeoverConfig.parse(takeover), keep_trajectory=True, helper=helper)
     outlines = [EpisodeOutline.of(rec) for rec in iter_records(plan, run, workers)]
     if path is not None:
         write_text_atomic(path, json.dumps({"spec": key, "outlines": [asdict(o) for o in outlines]}) + "\n")
@@ -240,13 +241,15 @@ class GateRun:
 
 
 def fleet_table(gates: Sequence[GateRun], robots: Sequence[int], split: str, agent: str, episodes: int, seed: int,
-                workers: int, out: Path, times: FleetTimes = FleetTimes()) -> list[dict]:
+                workers: int, out: Path, times: FleetTimes = FleetTimes(), helper: str = "expert") -> list[dict]:
     """Every gate at every fleet size: ``out/fleet.csv``, ``out/fleet.md`` (with each figure's
     95 % interval from bootstrapping episodes through the simulation, :func:`resampled_rows`)
-    and ``out/fleet.png``; returns the rows."""
+    and ``out/fleet.png``; returns the rows. Another ``helper`` than the expert plays its own
+    episodes and writes ``fleet-HELPER.*`` (:func:`app.experiments.cached_runs.helper_suffix`)."""
     rows, resampled = [], {}
     for g in gates:
-        outlines = play_outlines(split, g.agent or agent, g.gate, g.takeover, episodes, seed, workers, out / "fleet-runs")
+        outlines = play_outlines(split, g.agent or agent, g.gate, g.takeover, episodes, seed, workers, out / "fleet-runs",
+                                 helper)
         stats = resampled_rows(outlines, robots, times)
         for n in robots:
             res = simulate(outlines, n, times)
@@ -257,13 +260,14 @@ def fleet_table(gates: Sequence[GateRun], robots: Sequence[int], split: str, age
             log.info("%s, %d robot(s): %.1f successes per operator-hour, waiting %.0f %% of robot time", g.label, n,
                      rows[-1]["successes_per_operator_hour"], 100 * rows[-1]["robot_time_waiting_fraction"])
     out.mkdir(parents=True, exist_ok=True)
-    with atomic_write(out / "fleet.csv", "w", newline="") as f:
+    stem = "fleet" + helper_suffix(helper)
+    with atomic_write(out / f"{stem}.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
         w.writeheader()
         for r in rows:
             w.writerow({k: round(v, 6) if isinstance(v, float) else v for k, v in r.items()})
-    write_text_atomic(out / "fleet.md", fleet_markdown(rows, resampled))
-    plot_fleet(rows, out / "fleet.png")
+    write_text_atomic(out / f"{stem}.md", fleet_markdown(rows, resampled))
+    plot_fleet(rows, out / f"{stem}.png")
     return rows
 
 

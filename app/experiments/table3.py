@@ -35,7 +35,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from app.experiments.cached_runs import cached_run
+from app.experiments.cached_runs import cached_run, helper_suffix
 from app.experiments.calibration import TAKEOVER, THRESHOLDS
 from app.experiments.table2 import (
     FAMILIES,
@@ -246,14 +246,6 @@ def _robustness(pts: list[Point], rows: list[dict], episodes_of: dict[str, list[
                     **paired_difference(slipped, episodes_of[p.name], "success").fields("slipping_minus_clean"),
                     **run_interval(slipped, "operator_seconds", 100 / 60).fields("slipping_operator_minutes_per_100")})
     return out
-
-
-def helper_suffix(helper: str) -> str:
-    """What a table's files and runs folder gain for a helper other than the expert:
-    ``explorer:settle=5`` -> ``-explorer-settle5``."""
-    if helper == "expert":
-        return ""
-    return "-" + "".join(c if c.isalnum() or c == "." else "-" for c in helper.replace("=", "")).strip("-")
 
 
 def _vs_expert(pts: list[Point], episodes_of: dict[str, list[Episodes]], expert_dir: Path, pool, split: str,

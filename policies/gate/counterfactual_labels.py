@@ -8,7 +8,7 @@ to the episode's end:
 
 - **alone**: the robot drives on. The nav policy is deterministic (arg-max), so this future
   *is* the rest of the recorded episode, and its outcome is the episode's: no second
-  rollout is needed (``tests/policies/test_counterfactual.py`` checks it against a replay).
+  rollout is needed (``tests/policies/gate/test_counterfactual.py`` checks it against a replay).
 - **helped**: the expert drives ``help_steps`` steps from the snapshot, then the robot
   drives alone to the end.
 

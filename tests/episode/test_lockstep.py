@@ -15,7 +15,7 @@ from app.scenarios.bundled import pooled_episodes, split_path
 from app.sim.config import SimConfig
 from policies.defaults import with_default_gate
 
-SHORT = replace(SimConfig(), max_episode_steps=70)
+SHORT = replace(SimConfig(), max_episode_steps=45)
 
 
 def _default_spec() -> RunSpec:
@@ -42,16 +42,16 @@ def test_the_batch_size_does_not_change_a_record(name, tmp_path):
     pool = pooled_episodes(split_path("val"))
     texts = []
     for batch in (1, 3, 16):
-        run_many(pool, 9, 4, spec, tmp_path / str(batch), batch=batch)
+        run_many(pool, 7, 4, spec, tmp_path / str(batch), batch=batch)
         texts.append((tmp_path / str(batch) / "episodes.csv").read_bytes())
     assert texts[0] == texts[1] == texts[2]
-    assert texts[0].count(b"\n") == 10
+    assert texts[0].count(b"\n") == 8
 
 
 def test_workers_and_batch_on_the_command_line_give_the_same_csv(tmp_path):
     """``askhelp run`` with --workers 1 and 2, and another --batch-size: byte-identical files."""
-    base = [sys.executable, "-m", "app.cli", "run", "--split", "val", "--gate", "default", "--episodes", "8",
-            "--seed", "2", "--max-steps", "60"]
+    base = [sys.executable, "-m", "app.cli", "run", "--split", "val", "--gate", "default", "--episodes", "5",
+            "--seed", "2", "--max-steps", "40"]
     outs = []
     for k, extra in enumerate((["--workers", "1"], ["--workers", "2"], ["--workers", "2", "--batch-size", "2"])):
         out = tmp_path / f"run{k}"

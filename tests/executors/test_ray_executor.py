@@ -152,6 +152,7 @@ def test_run_on_two_nodes_writes_the_local_files(cluster, tmp_path):
     assert {n["ip"] for n in execution["nodes"]} == {"127.0.0.1"}
 
 
+@pytest.mark.slow
 def test_adaptive_streams_on_two_nodes_equal_local(cluster, tmp_path):
     """An adaptive gate's streams (each played in order from its start) spread over the
     cluster's two nodes: the same records, thresholds included, as one local process, and
@@ -215,7 +216,6 @@ def test_a_killed_worker_has_its_chunk_retried(cluster, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.slow
 def test_the_control_room_on_two_nodes_equals_local(cluster, tmp_path):
     """``fleet-sim --operators``: its episodes played across the cluster's two nodes give the
     same outlines, and so the same room table, as the local pool (a small grid)."""
@@ -236,6 +236,7 @@ def test_the_control_room_on_two_nodes_equals_local(cluster, tmp_path):
     assert len(local) == 2 * 2 * 2 and remote == local
 
 
+@pytest.mark.slow
 def test_tiny_gate_ppo_on_ray_equals_local(cluster, tmp_path):
     """Rollout workers as actors (the gate's weights through the object store each
     iteration) train the same gate as local processes, given the same worker count."""

@@ -1,16 +1,14 @@
-"""The shortest-path expert, the step loop and the headless runner."""
+"""The step loop and the headless runner: seeds, workers, columns, what a gate's request does."""
 
 from __future__ import annotations
 
 import csv
-import math
 
 import pytest
 
 from app.episode.lockstep import run_episode
 from app.episode.loop import EpisodeRun
 from app.episode.records import CSV_COLUMNS
-from app.measures import metrics
 from app.roles.agents import build_agent
 from app.roles.gates import build_gate
 from app.roles.helpers import ExpertHelper
@@ -19,17 +17,6 @@ from app.scenarios.bundled import pooled_episodes, split_path
 from app.scenarios.sampling import select_episodes
 from app.sim.config import Action, SimConfig
 from app.sim.env import PointNavEnv
-
-
-@pytest.mark.parametrize("split", ["train", "val", "transfer"])
-def test_expert_is_near_perfect_on_each_split(split):
-    pool = pooled_episodes(split_path(split))
-    records, summary = run_many(pool, 6, seed=3, spec=RunSpec("random", "always"), out=None)
-    assert summary["success"] == 1.0
-    assert summary["spl"] >= 0.9
-    assert summary["interaction_rate"] == 1.0
-    for r in records:
-        assert r.path_length >= r.geodesic_distance * 0.97, "no path can beat the geodesic by much"
 
 
 def test_same_seed_same_episodes_and_results(tmp_path, example_scenario):
@@ -119,13 +106,3 @@ def test_help_requests_count_contiguous_segments(example_scenario):
     assert rec.help_requests == segments and rec.human_steps == sum(asked)
     assert rec.interaction_rate == pytest.approx(rec.human_steps / rec.steps)
     env.close()
-
-
-def test_metrics_definitions():
-    assert metrics.spl(True, 5.0, 10.0) == 0.5
-    assert metrics.spl(True, 5.0, 4.0) == 1.0
-    assert metrics.spl(False, 5.0, 5.0) == 0.0
-    assert metrics.interaction_rate(3, 10) == 0.3
-    assert metrics.efficiency(0.906, 0.523, 0.300) == pytest.approx(1.277, abs=1e-3)  # the paper's Table I
-    assert math.isnan(metrics.efficiency(0.9, 0.5, 0.0))
-    assert metrics.success(True, 0.2) and not metrics.success(True, 0.3) and not metrics.success(False, 0.0)

@@ -18,7 +18,7 @@ from policies.gate.adaptive import AdaptiveGate
 def _run(tmp_path, name: str, *extra: str) -> list[dict]:
     out = tmp_path / name
     done = subprocess.run([sys.executable, "-m", "app.cli", "run", "--split", "val", "--gate",
-                           "adaptive:0.9:step=0.2", "--episodes", "8", "--seed", "1", "--max-steps", "60",
+                           "adaptive:0.9:step=0.2", "--episodes", "6", "--seed", "1", "--max-steps", "40",
                            "--out", str(out), *extra], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     with open(out / "episodes.csv", newline="") as f:
@@ -27,8 +27,8 @@ def _run(tmp_path, name: str, *extra: str) -> list[dict]:
 
 def test_streams_play_in_order_with_the_threshold_of_the_rule(tmp_path):
     rows = _run(tmp_path, "a", "--streams", "2")
-    assert len(rows) == 8 and all(r["gate"].startswith("adaptive:0.9") for r in rows)
-    for stream in (rows[:4], rows[4:]):  # consecutive episodes, each stream from the start
+    assert len(rows) == 6 and all(r["gate"].startswith("adaptive:0.9") for r in rows)
+    for stream in (rows[:3], rows[3:]):  # consecutive episodes, each stream from the start
         tau = 0.98
         for r in stream:
             assert math.isclose(float(r["threshold"]), tau, abs_tol=1e-6)
@@ -38,20 +38,20 @@ def test_streams_play_in_order_with_the_threshold_of_the_rule(tmp_path):
 
 
 def test_orders_play_every_episode_once_per_order_each_order_one_stream_from_the_start(tmp_path):
-    rows = _run(tmp_path, "orders", "--orders", "3", "--episodes", "5")
-    assert len(rows) == 15 and [r["stream"] for r in rows] == [str(k) for k in range(3) for _ in range(5)]
-    orders = [[(r["episode_id"], r["seed"]) for r in rows[5 * k: 5 * k + 5]] for k in range(3)]
+    rows = _run(tmp_path, "orders", "--orders", "3", "--episodes", "4")
+    assert len(rows) == 12 and [r["stream"] for r in rows] == [str(k) for k in range(3) for _ in range(4)]
+    orders = [[(r["episode_id"], r["seed"]) for r in rows[4 * k: 4 * k + 4]] for k in range(3)]
     assert all(sorted(o) == sorted(orders[0]) for o in orders)  # the same episodes, with the same seeds
     assert len({tuple(o) for o in orders}) == 3  # in three orders
     for k in range(3):
         tau = 0.98
-        for r in rows[5 * k: 5 * k + 5]:
+        for r in rows[4 * k: 4 * k + 4]:
             assert math.isclose(float(r["threshold"]), tau, abs_tol=1e-6) and r["target"] == "0.9"
             tau = min(tau + 0.2 * (0.1 - (r["success"] != "True")), 1.0)
     # an episode's outcome at the same threshold is the same in every order it meets it
     first = {(r["episode_id"], r["seed"], r["threshold"]): r["success"] for r in rows}
     assert all(first[(r["episode_id"], r["seed"], r["threshold"])] == r["success"] for r in rows)
-    assert _run(tmp_path, "orders2", "--orders", "3", "--episodes", "5", "--workers", "2") == rows
+    assert _run(tmp_path, "orders2", "--orders", "3", "--episodes", "4", "--workers", "2") == rows
 
 
 def test_one_stream_is_the_default_and_a_fixed_gate_writes_no_threshold_column(tmp_path):

@@ -1,0 +1,1 @@
+"""The shortest-path expert (app.expert): the paper's simulated human."""

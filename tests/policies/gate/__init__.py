@@ -1,0 +1,1 @@
+"""The interaction policies (policies.gate): learned, counterfactual and adaptive gates."""

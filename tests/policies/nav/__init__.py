@@ -1,0 +1,1 @@
+"""The frozen navigation policy (policies.nav)."""
