@@ -2,7 +2,7 @@
 played episodes every table, the fleet simulation and the calibrations read.
 
 A run's key (:func:`run_key`) names the agent, gate, takeover rules, episode pool, count
-and seed, and the SHA-1 of every file the policies are built from
+and seed (and the simulator's settings where they are not the defaults), and the SHA-1 of every file the policies are built from
 (``app.runner.policy_files``: checkpoints, statistics). A shipped checkpoint keeps its
 name when ``improve --ship`` replaces its weights, and the novelty gate's statistics are
 read beside its threshold, so a key that digested fewer files would hand back episodes
@@ -19,7 +19,7 @@ import csv
 import hashlib
 import json
 import logging
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from tqdm import tqdm
@@ -53,6 +53,8 @@ def run_key(agent: str, gate: str, takeover: str, pool_name: str, episodes: int,
     digests = {Path(name).name: hashlib.sha1(data).hexdigest() for name, data in sorted(policy_files(spec).items())}
     key = {"agent": agent, "gate": gate, "takeover": takeover, "pool": pool_name, "episodes": episodes,
            "seed": seed, "files_sha1": digests}
+    if config != SimConfig():  # another simulator (improve's tiny runs): its episodes are other episodes
+        key["sim"] = asdict(config)
     if orders is not None:
         key["orders"] = orders
     return key if helper == "expert" else {**key, "helper": helper}

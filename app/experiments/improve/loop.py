@@ -18,6 +18,7 @@ from dataclasses import asdict, replace
 from pathlib import Path
 
 from app.episode.interventions import describe
+from app.experiments.cached_runs import cached_run
 from app.experiments.improve.config import FINETUNE_FROM, ImproveConfig
 from app.experiments.improve.refit import gate_spec, refit_config, resolve_round0
 from app.experiments.improve.results import (
@@ -127,7 +128,9 @@ class Improve:
         """Round ``r``'s deployment of the last round's pair with the scripted helper, on
         the next ``episodes_per_round`` of the split's episodes in one seeded order (each
         used once until the split is spent), its helped steps stored in
-        ``folder/interventions``; returns what it cost and collected."""
+        ``folder/interventions``; returns what it cost and collected. Played afresh, not
+        through :func:`~app.experiments.cached_runs.cached_run` as the round's other runs are:
+        its product is the help collected while it plays, which a kept run does not hold."""
         pool = split_episodes(self.cfg.split)
         order = [ep for ep, _ in select_episodes(pool, len(pool), self.cfg.seed)]
         n = self.cfg.episodes_per_round
@@ -181,10 +184,8 @@ class Improve:
         seen = self.state.setdefault("nav_selection", {})
         if nav not in seen:
             name = f"{Path(nav).parent.name}-{Path(nav).stem}"
-            with progress_bar(total=n, desc=f"alone on deploy: {name}") as bar:
-                _, s = run_many(split_episodes(c.split), n, c.seed + 2000,
-                                RunSpec(f"nav:{nav}", "never", self.sim, TakeoverConfig()),
-                                self.work / "nav-select" / name, workers=c.workers, progress=episode_progress(bar))
+            s = cached_run(self.work / "nav-select" / name, f"nav:{nav}", "never", "per-step",
+                           split_episodes(c.split), c.split, n, c.seed + 2000, c.workers, self.sim).summary
             seen[nav] = {"success": s["success"], "spl": s["spl"]}
             self.save()
         return seen[nav]
@@ -216,14 +217,11 @@ class Improve:
         decisions sit where its PPO reward put them, which need not be where help is scarce."""
         rd, c = self._round(r), self.cfg
         folder = self.work / f"round-{r}" / "calibrate"
-        take = TakeoverConfig.parse(rd["takeover"])
         tried = []
         for k, point in enumerate(self.operating_points()):
             gate = f"learned:{rd['gate']}{point}"
-            with progress_bar(total=c.calibration_episodes, desc=f"round {r}: calibrate {point or 'sampled'}") as bar:
-                _, s = run_many(split_episodes(c.split), c.calibration_episodes, c.seed + 1000 + r,
-                                RunSpec(f"nav:{rd['nav']}", gate, self.sim, take), folder / f"point-{k}",
-                                workers=c.workers, progress=episode_progress(bar))
+            s = cached_run(folder / f"point-{k}", f"nav:{rd['nav']}", gate, rd["takeover"], split_episodes(c.split),
+                           c.split, c.calibration_episodes, c.seed + 1000 + r, c.workers, self.sim).summary
             tried.append({"point": point, "success": s["success"], "interaction_rate": s["interaction_rate"],
                           "operator_seconds_per_episode": s["operator_seconds_per_episode"]})
         good = [t for t in tried if t["success"] >= c.target_success]
@@ -238,23 +236,22 @@ class Improve:
         rd = self._round(r)
         folder = self.work / f"round-{r}" / "eval"
         nav = f"nav:{rd['nav']}"
-        takeover = TakeoverConfig.parse(rd["takeover"])
+        takeover = rd["takeover"]
 
-        def run(name: str, split: str, gate: str, episodes: int, seed: int, take: TakeoverConfig) -> dict:
-            with progress_bar(total=episodes, desc=f"round {r}: {name}") as bar:
-                _, s = run_many(split_episodes(split), episodes, seed, RunSpec(nav, gate, self.sim, take),
-                                folder / name, workers=self.cfg.workers, progress=episode_progress(bar))
+        def run(name: str, split: str, gate: str, episodes: int, seed: int, take: str) -> dict:
+            s = cached_run(folder / name, nav, gate, take, split_episodes(split), split, episodes, seed,
+                           self.cfg.workers, self.sim).summary
             return {k: s[k] for k in ("success", "spl", "interaction_rate", "handovers_per_episode",
                                       "operator_seconds_per_episode", "n_episodes")}
 
         c = self.cfg
         self._stage(r, "val_autonomous", lambda: run("val-autonomous", c.eval_split, "never", c.eval_episodes,
-                                                     c.eval_seed, TakeoverConfig()))
+                                                     c.eval_seed, "per-step"))
         self._stage(r, "calibrate", lambda: self._calibrate(r))
         self._stage(r, "val_gate", lambda: run("val-gate", c.eval_split, gate_spec(rd), c.eval_episodes,
                                                c.eval_seed, takeover))
         self._stage(r, "train_autonomous", lambda: run("train-autonomous", "train", "never", c.train_eval_episodes,
-                                                       c.eval_seed, TakeoverConfig()))
+                                                       c.eval_seed, "per-step"))
 
     # -- results -----------------------------------------------------------------------
     def rows(self) -> list[dict]:

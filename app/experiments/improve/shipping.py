@@ -16,10 +16,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from app.executors.files import fingerprint
+from app.experiments.cached_runs import cached_run
 from app.experiments.improve.results import portable
 from app.experiments.improve.table import point_label
-from app.roles.takeover import TakeoverConfig
-from app.runner import RunSpec, run_many
 from app.scenarios.bundled import split_episodes
 from app.tools.atomic import save_atomic, write_text_atomic
 from app.tools.sealed import refuse_sealed
@@ -90,12 +89,12 @@ def held_on_deploy(improve: Improve, dest: Path, nav_name: str, gate_name: str, 
     seen = improve.state.setdefault("held_on_deploy", {})
     if key not in seen:
         folder = improve.work / "ship-held"
-        spec = RunSpec(f"nav:{nav}", "never", improve.sim, TakeoverConfig())
-        _, alone = run_many(split_episodes(c.split), c.nav_selection_episodes or c.calibration_episodes,
-                            c.seed + 2000, spec, folder / "alone", workers=c.workers)
-        spec = RunSpec(f"nav:{nav}", f"learned:{gate}{point}", improve.sim, TakeoverConfig.parse(CONSOLE_TAKEOVER))
-        _, helped = run_many(split_episodes(c.split), c.calibration_episodes, c.seed + 1000 + r, spec,
-                             folder / "gate", workers=c.workers)
+        pool = split_episodes(c.split)
+        alone = cached_run(folder / "alone", f"nav:{nav}", "never", "per-step", pool, c.split,
+                           c.nav_selection_episodes or c.calibration_episodes, c.seed + 2000, c.workers,
+                           improve.sim).summary
+        helped = cached_run(folder / "gate", f"nav:{nav}", f"learned:{gate}{point}", CONSOLE_TAKEOVER, pool, c.split,
+                            c.calibration_episodes, c.seed + 1000 + r, c.workers, improve.sim).summary
         seen[key] = {"round": r, "deploy_autonomous_success": alone["success"],
                      "deploy_gate_success": helped["success"],
                      "deploy_gate_operator_s": helped["operator_seconds_per_episode"]}
