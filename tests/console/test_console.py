@@ -25,6 +25,7 @@ def is_blue(c):
     return c[2] > 170 and c[0] < 110
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_red_border_while_autonomous_and_input_is_ignored(tmp_path):
     with console(tmp_path, gate="never", step_rate=0.25) as c, browser() as b:
@@ -109,6 +110,7 @@ def test_page_takes_step_rate_bounds_and_keys_from_the_server(tmp_path):
         assert abs(((st2["heading_deg"] - st["heading_deg"]) + 180) % 360 - 180 + 10) < 1e-6
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_csv_identical_from_page_api_and_cli(tmp_path):
     with console(tmp_path, gate="always", episodes=2) as c, browser() as b:

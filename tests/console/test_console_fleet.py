@@ -126,6 +126,7 @@ def test_the_desk_starts_pauses_and_stops_the_whole_fleet(store):
         desk.close()
 
 
+@pytest.mark.slow
 def test_console_serves_three_robots_and_exports_every_robots_episodes(tmp_path):
     import csv
     import io

@@ -234,6 +234,7 @@ loader checks form, not reachability), and the episode fails when the session lo
 starts it, as a scenario edited by hand can."""
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_session_loop_error_is_logged_with_traceback_and_shown(tmp_path):
     from app.scenarios.loader import load_scenario

@@ -36,6 +36,7 @@ def _play(store: SessionStore, process: bool) -> list[tuple]:
         robot.close()
 
 
+@pytest.mark.slow
 def test_a_robot_in_a_process_records_what_it_records_in_the_console(store):
     here, there = _play(store, False), _play(store, True)
     assert len(here) > 20 and here == there

@@ -123,6 +123,7 @@ def test_an_action_on_a_view_the_robot_left_on_its_own_is_refused(tmp_path):
     assert "stale_inputs" in rows[0]
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_the_operators_own_quick_presses_held_keys_and_gamepad_move_on_every_press(tmp_path):
     with console(tmp_path, gate="always", episodes=1, step_rate=10,

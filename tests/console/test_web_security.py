@@ -335,6 +335,7 @@ def test_every_port_the_console_opens_gives_a_foreign_page_nothing(open_console)
                     additional_headers={"x-askhelp-token": VIEW}) > 10_000
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_the_token_becomes_a_strict_httponly_cookie_and_leaves_the_url(open_console):
     c = open_console

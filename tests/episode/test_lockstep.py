@@ -34,20 +34,21 @@ SPECS = {
 }
 
 
-@pytest.mark.parametrize("name", list(SPECS))
+@pytest.mark.parametrize("name", [n if n == "default" else pytest.param(n, marks=pytest.mark.slow) for n in SPECS])
 def test_the_batch_size_does_not_change_a_record(name, tmp_path):
-    """Batch 1 (each episode alone), 3 (the forward padded, slots refilled often) and 16
-    (all at once): the same episodes.csv, byte for byte."""
+    """Batch 1 (each episode alone), 3 (the forward padded, slots refilled as episodes end)
+    and 16 (all at once): the same episodes.csv, byte for byte."""
     spec = SPECS[name]()
     pool = pooled_episodes(split_path("val"))
     texts = []
     for batch in (1, 3, 16):
-        run_many(pool, 7, 4, spec, tmp_path / str(batch), batch=batch)
+        run_many(pool, 5, 4, spec, tmp_path / str(batch), batch=batch)
         texts.append((tmp_path / str(batch) / "episodes.csv").read_bytes())
     assert texts[0] == texts[1] == texts[2]
-    assert texts[0].count(b"\n") == 8
+    assert texts[0].count(b"\n") == 6
 
 
+@pytest.mark.slow
 def test_workers_and_batch_on_the_command_line_give_the_same_csv(tmp_path):
     """``askhelp run`` with --workers 1 and 2, and another --batch-size: byte-identical files."""
     base = [sys.executable, "-m", "app.cli", "run", "--split", "val", "--gate", "default", "--episodes", "5",

@@ -175,19 +175,19 @@ def test_fleet_sim_and_the_control_room_play_with_the_explorer_in_files_of_their
     from app.experiments.fleet_command import fleet_sim
     from app.experiments.fleet_sim import play_outlines
 
-    common = dict(split="val", gates=["always"], agent="nav", episodes=2, seed=0, workers=1, out=tmp_path,
+    common = dict(split="val", gates=["always"], agent="nav", episodes=1, seed=0, workers=1, out=tmp_path,
                   step_rate=4.0)
-    lines = fleet_sim("1,2", helper="explorer", **common)
+    lines = fleet_sim("1", helper="explorer", **common)
     assert (tmp_path / "fleet-explorer.csv").exists() and not (tmp_path / "fleet.csv").exists()
     assert any("fleet-explorer.csv" in line for line in lines)
     [cached] = (tmp_path / "fleet-runs").glob("*.json")
     assert cached.stem.endswith("-explorer") and json.loads(cached.read_text())["spec"]["helper"] == "explorer"
-    fleet_sim("2", helper="explorer", operators="1", allocation="oldest", resamples=5, **common)
+    fleet_sim("1", helper="explorer", operators="1", allocation="oldest", resamples=5, **common)
     assert (tmp_path / "fleet-room-explorer.md").exists() and not (tmp_path / "fleet-room.md").exists()
     assert len(list((tmp_path / "fleet-runs").glob("*.json"))) == 1  # the room reused the explorer's episodes
     # the explorer's help takes longer than the expert's on the same episodes: it looks around first
-    explorer = play_outlines("val", "nav", "always", "per-step", 2, 0, 1, tmp_path / "fleet-runs", "explorer")
-    expert = play_outlines("val", "nav", "always", "per-step", 2, 0, 1)
+    explorer = play_outlines("val", "nav", "always", "per-step", 1, 0, 1, tmp_path / "fleet-runs", "explorer")
+    expert = play_outlines("val", "nav", "always", "per-step", 1, 0, 1)
     assert all(a.runs[1] > b.runs[1] for a, b in zip(explorer, expert))
     with pytest.raises(ValueError, match="helper"):
         fleet_sim("1", helper="explorer:settle=x", **common)

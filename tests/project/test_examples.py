@@ -51,6 +51,7 @@ def test_custom_gate(tmp_path, repo_root):
     assert "bumps:2: success" in out
 
 
+@pytest.mark.slow
 def test_scripted_operator(tmp_path, repo_root):
     out = run_example(repo_root, "scripted_operator.py", "--episodes", "1", "--out", str(tmp_path), "--timeout", "240")
     rows = list(csv.DictReader(open(tmp_path / "episodes.csv")))

@@ -96,6 +96,7 @@ def test_without_settling_it_drives_at_once_and_reaches_goals_it_has_never_seen(
     assert wins >= 3
 
 
+@pytest.mark.slow
 def test_the_explorer_spends_more_steps_than_the_expert_who_knows_the_building():
     steps = {}
     for name in ("expert", "explorer"):

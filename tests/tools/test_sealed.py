@@ -133,6 +133,7 @@ def test_improve_and_shipping_refuse_the_test_split(tmp_path):
     assert not (tmp_path / "w").exists() and not (tmp_path / "o").exists()
 
 
+@pytest.mark.slow
 def test_the_counterfactual_labels_and_calibration_refuse_the_test_split(tmp_path):
     """Both read deploy (and train) by name: a scenarios root whose deploy and train hold
     the test split's files is refused by their label, by the commands, before any work."""

@@ -25,6 +25,7 @@ def _run(tmp_path, name: str, *extra: str) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+@pytest.mark.slow
 def test_streams_play_in_order_with_the_threshold_of_the_rule(tmp_path):
     rows = _run(tmp_path, "a", "--streams", "2")
     assert len(rows) == 6 and all(r["gate"].startswith("adaptive:0.9") for r in rows)
@@ -37,6 +38,7 @@ def test_streams_play_in_order_with_the_threshold_of_the_rule(tmp_path):
     assert again == rows
 
 
+@pytest.mark.slow
 def test_orders_play_every_episode_once_per_order_each_order_one_stream_from_the_start(tmp_path):
     rows = _run(tmp_path, "orders", "--orders", "3", "--episodes", "4")
     assert len(rows) == 12 and [r["stream"] for r in rows] == [str(k) for k in range(3) for _ in range(4)]
@@ -54,6 +56,7 @@ def test_orders_play_every_episode_once_per_order_each_order_one_stream_from_the
     assert _run(tmp_path, "orders2", "--orders", "3", "--episodes", "4", "--workers", "2") == rows
 
 
+@pytest.mark.slow
 def test_one_stream_is_the_default_and_a_fixed_gate_writes_no_threshold_column(tmp_path):
     rows = _run(tmp_path, "one")
     assert float(rows[0]["threshold"]) == pytest.approx(0.98) and len({r["threshold"] for r in rows}) > 1

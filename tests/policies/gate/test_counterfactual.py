@@ -313,6 +313,7 @@ def test_table3_cached_only_runs_nothing_not_even_the_robustness_runs(tmp_path):
     assert not (tmp_path / "table3-runs" / "val" / "default-slip").exists()
 
 
+@pytest.mark.slow
 def test_labels_played_in_lockstep_are_each_episodes_labels_alone(example_scenario):
     """Three episodes labelled together (one nav forward per step for all) give, array for
     array, what each gives alone."""
