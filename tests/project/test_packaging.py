@@ -26,6 +26,8 @@ REPO = Path(__file__).resolve().parents[2]
 SOURCES = ["pyproject.toml", "setup.py", "README.md", "app", "policies", "scenarios", "static"]
 """What a wheel is built from (the Dockerfile copies the same)."""
 
+pytestmark = pytest.mark.slow  # the wheel build and an installed copy in a fresh interpreter each
+
 
 @pytest.fixture(scope="module")
 def source(tmp_path_factory) -> Path:
