@@ -42,9 +42,12 @@ CONFIGS: dict[str, list[str]] = {
     "handover-aware": ["--agent", "nav", "--gate", "learned:gate-ho-lh1.pt:greedy:ask=0.3",
                        "--takeover", "sustained:min=4"],
     "never": ["--agent", "nav", "--gate", "never"],
+    "explorer": ["--agent", "nav:nav-deploy.pt", "--gate", "counterfactual:gate-cf.pt:ask=0.0125",
+                 "--takeover", "sustained:min=4", "--helper", "explorer"],
 }
 """The runs timed: ``--gate default`` (its nav policy and takeovers), Table III's
-handover-aware gate at one of its points, and the nav policy alone."""
+handover-aware gate at one of its points, the nav policy alone, and the counterfactual
+gate at one of Table III's points helped by the explorer (who maps and plans as it goes)."""
 
 
 def timed_run(repo: Path, args: list[str], out: Path, episodes: int, workers: int, split: str) -> dict:
@@ -131,7 +134,7 @@ def renderer_bound(args: list[str], episodes: int, workers: int, split: str) -> 
     if gate == "default":
         agent, gate, takeover = with_default_gate(agent, takeover)
     spec = RunSpec(agent or "expert", gate, takeover=TakeoverConfig.parse(takeover or "per-step"),
-                   keep_trajectory=True)
+                   keep_trajectory=True, helper=opts.get("--helper", "expert"))
     plan = select_episodes(pooled_episodes(split_path(split)), episodes, 0)
     jobs = []
     for (episode, _), rec in zip(plan, iter_records(plan, spec, workers=workers)):
