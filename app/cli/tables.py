@@ -182,6 +182,9 @@ def table4(
     horizon: Optional[int] = typer.Option(None, min=2, help="each adaptive gate's step from the bound for streams "
                                                              "of this many episodes (default: the gate's own); "
                                                              "writes table4-SPLIT-hH"),
+    start: str = typer.Option("default", help="default (each gate's own start) or deploy (--scores handover: each "
+                                              "target's start chosen on deploy, docs/adaptive.md); deploy writes "
+                                              "table4-SPLIT[-hH]-startdeploy"),
     ray: Ray = None,
     t_switch: TSwitch = None,
     t_action: TAction = None,
@@ -197,8 +200,9 @@ def table4(
         with on_cluster(ray):
             build_table4(split, episodes, seed, orders, workers, out,
                          score_names=tuple(x.strip() for x in scores.split(",") if x.strip()), targets=wanted,
-                         cached_only=cached_only, model=model, horizon=horizon)
+                         cached_only=cached_only, model=model, horizon=horizon, start=start)
     except (ScenarioError, ValueError) as exc:
         fail(str(exc))
-    stem = f"table4-{split}" + (f"-h{horizon}" if horizon is not None else "")
+    stem = f"table4-{split}" + (f"-h{horizon}" if horizon is not None else "") + ("-startdeploy" if start == "deploy"
+                                                                                   else "")
     typer.echo((out / f"{stem}{model_suffix(model)}.md").read_text())

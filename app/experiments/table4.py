@@ -134,17 +134,18 @@ def _at_threshold(gate: str, tau: float) -> str:
     return f"{head}:ask={tau:g}{tail}"
 
 
-def adaptive_gate(score: str, target: float, horizon: int | None = None) -> str:
+def adaptive_gate(score: str, target: float, horizon: int | None = None, start: float | None = None) -> str:
     """The gate spec of a score at a target; ``horizon``: with the step the bound gives for
-    streams of that many episodes (None: the gate's own default step)."""
+    streams of that many episodes (None: the gate's own default step); ``start``: the
+    first episode's threshold (None: the gate's own)."""
     spec = f"adaptive:{target:g}:over={score}"
     if horizon is None:
-        return spec
+        return spec + (f":start={start:g}" if start is not None else "")
     from app.roles.gates import build_gate
     from app.sim.config import SimConfig
 
     step = build_gate(spec, SimConfig()).step_for_horizon(horizon)
-    return f"{spec}:step={step:.6g}"
+    return f"{spec}:step={step:.6g}" + (f":start={start:g}" if start is not None else "")
 
 
 HORIZONS = (1000, 200, 100)
@@ -169,13 +170,68 @@ def choose_horizon(runs: Path, target: float = 0.90, horizons: tuple[int, ...] =
             "rule": "the longest horizon whose pooled success on deploy reaches target - 0.02, else the shortest"}
 
 
+START_RUNS = "adaptive-start-deploy"
+"""Where the deploy runs that choose each target's start live (``OUT/adaptive-start-deploy/``)."""
+
+
+def deploy_starts(out: Path, targets: tuple[float, ...], episodes: int = 200, seed: int = 0, workers: int = 2,
+                  cached_only: bool = False) -> dict:
+    """The rule written before the deploy runs (docs/adaptive.md, "A start per target"):
+    the handover-aware gate at each threshold of its fixed grid played on deploy; a
+    target's start is the threshold whose deploy success reaches the target for the least
+    operator time, else the most successful (on a tie, the cheaper). ``cached_only``: a
+    missing deploy run is named and nothing is chosen."""
+    [sc] = scores(("handover",))
+    pool = split_episodes("deploy")
+    seen: dict[float, dict] = {}
+    missing = []
+    for f in sc.fixed:
+        run = cached_run(out / START_RUNS / f.name, f.agent, f.gate, f.takeover, pool, "deploy", episodes, seed,
+                         workers, cached_only=cached_only)
+        if run is None:
+            missing.append(f.name)
+            continue
+        tau = float(f.gate.rpartition(":ask=")[2])
+        seen[tau] = {"success": run.summary["success"], "operator_seconds": run.summary["operator_seconds_per_episode"]}
+    if missing:
+        return {"starts": None, "missing": missing, "deploy": seen}
+    return {"starts": choose_starts(seen, targets), "deploy": seen, "episodes": episodes, "seed": seed,
+            "rule": "the grid's threshold reaching the target on deploy for the least operator time, else the most "
+                    "successful (a tie: the cheaper)"}
+
+
+def choose_starts(seen: dict[float, dict], targets: tuple[float, ...]) -> dict[float, float]:
+    """:func:`deploy_starts`' rule on the deploy figures ``seen`` (threshold -> success and
+    operator seconds per episode): per target, the cheapest threshold reaching it, else the
+    most successful (on a tie, the cheaper)."""
+    starts = {}
+    for target in targets:
+        good = [t for t in seen if round(seen[t]["success"], 9) >= round(target, 9)]
+        starts[target] = (min(good, key=lambda t: seen[t]["operator_seconds"]) if good else
+                          max(seen, key=lambda t: (seen[t]["success"], -seen[t]["operator_seconds"])))
+    return starts
+
+
 def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, orders: int = ORDERS,
                  workers: int = 2, out: Path = Path("results"), score_names: tuple[str, ...] = SCORES,
                  targets: tuple[float, ...] = TARGETS, cached_only: bool = False,
-                 model: metrics.OperatorModel = metrics.OPERATOR, horizon: int | None = None) -> dict:
+                 model: metrics.OperatorModel = metrics.OPERATOR, horizon: int | None = None,
+                 start: str = "default") -> dict:
     """Run (or read from ``OUT/table4-runs/SPLIT/`` and Table III's ``OUT/table3-runs/SPLIT/``)
     every run, read the table, write ``table4-SPLIT.{md,csv,json,png}``. ``cached_only``:
-    run nothing; what is missing is named in the table."""
+    run nothing; what is missing is named in the table. ``start``: ``default`` (each gate's
+    own start) or ``deploy`` (the handover score only: each target's start chosen on
+    deploy by :func:`deploy_starts`; writes ``table4-SPLIT[-hH]-startdeploy``)."""
+    if start not in ("default", "deploy"):
+        raise ValueError(f"--start: default or deploy, not {start!r}")
+    if start == "deploy" and tuple(score_names) != ("handover",):
+        raise ValueError("--start deploy chooses starts for the handover score only (--scores handover); the "
+                         "other scores start at their own deploy calibrations")
+    starts = deploy_starts(out, targets, episodes, seed, workers, cached_only) if start == "deploy" else None
+    if starts is not None and starts["starts"] is None:
+        raise ValueError(f"the deploy runs choosing the starts are missing ({', '.join(starts['missing'])}): run "
+                         "without --cached-only first")
+    suffix = "-startdeploy" if starts is not None else ""
     pool = split_episodes(split)
     chosen = scores(score_names)
     missing: list[str] = []
@@ -210,8 +266,8 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
         for sc in chosen:
             grid, control = fixed_runs(sc.fixed), fixed_runs(sc.control)
             for target in targets:
-                gate = adaptive_gate(sc.key, target, horizon)
-                name = f"{sc.key}-{target:g}" + (f"-h{horizon}" if horizon is not None else "")
+                gate = adaptive_gate(sc.key, target, horizon, starts["starts"][target] if starts else None)
+                name = f"{sc.key}-{target:g}" + (f"-h{horizon}" if horizon is not None else "") + suffix
                 played = get(out / "table4-runs" / split / name, sc.agent, gate, sc.takeover, orders)
                 bar.update(1)
                 if played is None:
@@ -228,13 +284,13 @@ def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, or
     calibrated = _calibrated(out / "table3-runs" / split, targets, model) if "counterfactual" in score_names else []
     result = {"split": split, "episodes": episodes, "seed": seed, "orders": orders, "last": LAST, "horizon": horizon,
               "targets": list(targets), "operator_model": vars(model), "rows": rows, "calibrated": calibrated,
-              "missing_runs": missing,
+              "missing_runs": missing, "starts": starts,
               "intervals": "95 % percentile bootstrap over episodes (app.measures.intervals: 10,000 resamples, seed 0), an "
                            f"episode's {orders} orders resampled together and every run of the comparison on the same "
                            "resampled episodes (paired); 'orders' gives the lowest and highest of the orders' "
                            "own figures; a time the comparison's frontier does not reach counts as more than its "
                            "sweep buys (Infinity)"}
-    stem = f"table4-{split}" + (f"-h{horizon}" if horizon is not None else "") + metrics.model_suffix(model)
+    stem = f"table4-{split}" + (f"-h{horizon}" if horizon is not None else "") + suffix + metrics.model_suffix(model)
     write_text_atomic(out / f"{stem}.json", json.dumps(result, indent=2) + "\n")
     write_text_atomic(out / f"{stem}.md", markdown(result))
     write_text_atomic(out / f"{stem}.csv", _csv(rows))
@@ -365,6 +421,13 @@ def markdown(res: dict) -> str:
             f"{r['success_orders_lo']:.3f}–{r['success_orders_hi']:.3f} | {_iv(r, 'success_last')}{mark_last} | "
             f"{_iv(r, 'operator_minutes_per_100', 1)} | {_versus(r, 'random')} | {_versus(r, 'fixed')} |")
     lines += ["", "✗: below target − 0.02 (all episodes) or target − 0.03 (last 100).", ""]
+    starts = res.get("starts")
+    if starts:
+        deploy = {float(t): v for t, v in starts["deploy"].items()}
+        lines += [f"Each target's start chosen on deploy ({starts['episodes']} episodes, seed {starts['seed']}; "
+                  f"{starts['rule']}): " + "; ".join(
+                      f"{float(t):g}: ask > {tau:g} (deploy success {deploy[float(tau)]['success']:.3f})"
+                      for t, tau in starts["starts"].items()) + ".", ""]
     if res["calibrated"]:
         lines += ["Split conformal beside it (`calibrated:TARGET`: the counterfactual gate at the threshold "
                   "conformal risk control chose on deploy, Table III's run):", "",

@@ -84,3 +84,22 @@ def test_the_step_is_the_longest_horizon_that_keeps_the_target_on_deploy(tmp_pat
     assert adaptive_gate("handover", 0.9) == "adaptive:0.9:over=handover"
     spec = adaptive_gate("handover", 0.9, 200)
     assert spec.startswith("adaptive:0.9:over=handover:step=") and abs(float(spec.rsplit("=", 1)[1]) - 0.5 / 9) < 1e-6
+
+
+def test_each_targets_start_is_the_cheapest_deploy_threshold_that_reaches_it():
+    from app.experiments.table4 import adaptive_gate, build_table4, choose_starts
+    from app.roles.gates import build_gate
+    from app.sim.config import SimConfig
+
+    seen = {0.1: {"success": 0.96, "operator_seconds": 90.0}, 0.3: {"success": 0.91, "operator_seconds": 50.0},
+            0.5: {"success": 0.90, "operator_seconds": 40.0}, 0.7: {"success": 0.80, "operator_seconds": 20.0}}
+    assert choose_starts(seen, (0.85, 0.90, 0.95)) == {0.85: 0.5, 0.90: 0.5, 0.95: 0.1}
+    assert choose_starts(seen, (0.99,)) == {0.99: 0.1}  # none reaches it: the most successful
+    tie = {0.2: {"success": 0.8, "operator_seconds": 30.0}, 0.4: {"success": 0.8, "operator_seconds": 20.0}}
+    assert choose_starts(tie, (0.9,)) == {0.9: 0.4}
+    spec = adaptive_gate("handover", 0.95, 200, start=0.1)
+    assert spec.endswith(":start=0.1") and build_gate(spec, SimConfig()).start == pytest.approx(0.1)
+    with pytest.raises(ValueError, match="handover score only"):
+        build_table4("transfer", score_names=("default",), start="deploy", cached_only=True)
+    with pytest.raises(ValueError, match="--start"):
+        build_table4("transfer", start="sometimes", cached_only=True)
