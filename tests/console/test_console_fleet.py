@@ -7,6 +7,7 @@ console's options and the desk's fleet-wide controls (real robots, pybullet, SQL
 
 from __future__ import annotations
 
+import time
 from dataclasses import replace
 
 import pytest
@@ -222,6 +223,7 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
 
         page.keyboard.press("Tab")  # the head of the queue: the robot waiting longest
         st = c.wait_for(lambda s: s["driven"] == a, what="Tab to take the first waiting robot")
+        served_a = time.monotonic()
         assert st["queue"] == [b_, first]  # the robot left while asking goes to the back
         assert st["robot"] == a and st["help_requested"]
         page.wait_for_function(f"window.askhelpState.driven === {a} && window.askhelpState.help_requested")
@@ -235,6 +237,7 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
         assert robot(c.state(), b_)["steps"] == 0 and robot(c.state(), first)["steps"] == 1
 
         page.keyboard.press("Tab")  # the next in the queue
+        served_b = time.monotonic()  # b has waited at least from a's serving until now
         st = c.wait_for(lambda s: s["driven"] == b_, what="Tab to take the second waiting robot")
         # robot a asks again once its next episode has begun (in its own process, that may come
         # just after the Tab): either way it waits behind the robot that has waited since the start
@@ -260,7 +263,9 @@ def test_three_robots_the_operator_serves_the_queue_from_the_keyboard(tmp_path):
         rows = {int(r["robot"]): r for r in csv.DictReader(io.StringIO(text))}
         assert sorted(rows) == sorted([a, b_]) and all(r["status"] == "finished" for r in rows.values())
         wait_a, wait_b = float(rows[a]["total_wait_s"]), float(rows[b_]["total_wait_s"])
-        assert 1.0 <= wait_a < wait_b  # b waited on while the operator served a
+        # b waited on while the operator served a (the robots' asks need not come at the same
+        # instant on a loaded machine, so it is the span a was served in that b must have waited)
+        assert wait_a >= 1.0 and wait_b >= served_b - served_a - 0.25
         assert rows[a]["max_wait_s"] == rows[a]["total_wait_s"] and int(rows[a]["help_responses"]) == 1
         assert rows[a]["fleet"] == rows[b_]["fleet"] != "" and rows[a]["session_id"] != rows[b_]["session_id"]
         out = tmp_path / "export.csv"
