@@ -204,12 +204,7 @@ def choose_starts(seen: dict[float, dict], targets: tuple[float, ...]) -> dict[f
     """:func:`deploy_starts`' rule on the deploy figures ``seen`` (threshold -> success and
     operator seconds per episode): per target, the cheapest threshold reaching it, else the
     most successful (on a tie, the cheaper)."""
-    starts = {}
-    for target in targets:
-        good = [t for t in seen if round(seen[t]["success"], 9) >= round(target, 9)]
-        starts[target] = (min(good, key=lambda t: seen[t]["operator_seconds"]) if good else
-                          max(seen, key=lambda t: (seen[t]["success"], -seen[t]["operator_seconds"])))
-    return starts
+    return {target: metrics.cheapest_reaching(seen, target) for target in targets}
 
 
 def build_table4(split: str = "transfer", episodes: int = 200, seed: int = 0, orders: int = ORDERS,

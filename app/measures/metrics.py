@@ -124,3 +124,15 @@ def operator_seconds(handovers: int, human_actions: int, model: OperatorModel = 
     interaction rate counts actions only; this also charges every context switch, which
     is what makes many short summonses expensive for a person."""
     return handovers * model.t_switch_s + human_actions * model.t_action_s
+
+
+def cheapest_reaching(points: Mapping, target: float, success: str = "success",
+                      cost: str = "operator_seconds") -> object:
+    """The operating point rule a calibration on deploy uses: of ``points`` (key -> figures),
+    the key whose ``success`` reaches ``target`` at the least ``cost``; if none reaches it,
+    the most successful (on a tie, the cheaper). Why one rule: improve's operating point and
+    Table IV's starts are both chosen this way, and two copies would drift apart."""
+    good = [k for k, v in points.items() if round(v[success], 9) >= round(target, 9)]
+    if good:
+        return min(good, key=lambda k: points[k][cost])
+    return max(points, key=lambda k: (points[k][success], -points[k][cost]))

@@ -31,6 +31,7 @@ from app.experiments.improve.results import (
     write_table,
 )
 from app.experiments.improve.table import INTERVAL_FIELDS, table_rows
+from app.measures.metrics import cheapest_reaching
 from app.roles.gates import STOP_CHECK
 from app.roles.takeover import TakeoverConfig
 from app.runner import RunSpec, run_many
@@ -224,11 +225,11 @@ class Improve:
                            c.split, c.calibration_episodes, c.seed + 1000 + r, c.workers, self.sim).summary
             tried.append({"point": point, "success": s["success"], "interaction_rate": s["interaction_rate"],
                           "operator_seconds_per_episode": s["operator_seconds_per_episode"]})
-        good = [t for t in tried if t["success"] >= c.target_success]
-        best = min(good, key=lambda t: t["operator_seconds_per_episode"]) if good else \
-            max(tried, key=lambda t: (t["success"], -t["operator_seconds_per_episode"]))
+        figures = dict(enumerate(tried))
+        best = tried[cheapest_reaching(figures, c.target_success, cost="operator_seconds_per_episode")]
         rd["operating_point"] = best["point"]
-        return {"tried": tried, "chosen": best["point"], "reached_target": bool(good)}
+        return {"tried": tried, "chosen": best["point"],
+                "reached_target": any(round(t["success"], 9) >= round(c.target_success, 9) for t in tried)}
 
     def evaluate(self, r: int) -> None:
         """Round ``r``'s measurements: its nav policy alone on val, its gate's operating point
